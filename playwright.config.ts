@@ -1,0 +1,76 @@
+/**
+ * End-to-end tests in headless Chromium (the Debian package at /usr/bin/chromium;
+ * `npx playwright install` cannot download browsers here).
+ *
+ * Two projects, one per graphics backend; every spec runs in both:
+ *   webgpu  WebGPU on SwiftShader's Vulkan (CPU)   → state().renderer === 'webgpu'
+ *   webgl2  no WebGPU flag: three falls back to WebGL2 → state().renderer === 'webgl2'
+ *
+ * Servers: the vite dev server (what `npm start` serves) and the BUILT dist/ under a
+ * sub-path (tests/e2e/serve_dist.mjs). dist/ must be built first (`npm run build`).
+ * Ports: E2E_DEV_PORT (default 4173), E2E_DIST_PORT (default 4174).
+ */
+import { defineConfig } from '@playwright/test';
+import { DEV_PORT, DEV_URL, DIST_PORT, DIST_PREFIX } from './tests/e2e/servers';
+
+const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+const BASE_FLAGS = [
+  '--headless=new',
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+// WebGPU needs SwiftShader's Vulkan (a CPU implementation) where there is no GPU.
+const WEBGPU_FLAGS = ['--enable-unsafe-webgpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'];
+// WebGL2 needs no flag: headless Chromium 156 picks ANGLE on SwiftShader by itself
+// (checked on the CI image: ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device ...))).
+// Without --enable-unsafe-webgpu, navigator.gpu offers no adapter, so three falls back.
+
+export default defineConfig({
+  testDir: 'tests/e2e',
+  testMatch: '*.spec.ts',
+  timeout: 45_000,
+  expect: { timeout: 15_000 },
+  fullyParallel: false,
+  workers: 1,
+  retries: 0,
+  reporter: process.env.CI ? 'line' : 'list',
+  use: {
+    baseURL: DEV_URL,
+    viewport: { width: 960, height: 600 },
+    trace: 'off',
+  },
+  projects: [
+    {
+      name: 'webgpu',
+      use: {
+        launchOptions: {
+          executablePath: CHROMIUM,
+          args: [...BASE_FLAGS, ...WEBGPU_FLAGS],
+        },
+      },
+    },
+    {
+      name: 'webgl2',
+      use: {
+        launchOptions: { executablePath: CHROMIUM, args: BASE_FLAGS },
+      },
+    },
+  ],
+  webServer: [
+    {
+      command: `npx vite --port ${DEV_PORT} --strictPort`,
+      url: DEV_URL,
+      reuseExistingServer: !process.env.CI,
+      timeout: 60_000,
+    },
+    {
+      command: `node tests/e2e/serve_dist.mjs --port ${DIST_PORT} --prefix ${DIST_PREFIX}`,
+      url: `http://127.0.0.1:${DIST_PORT}/healthz`,
+      reuseExistingServer: !process.env.CI,
+      timeout: 10_000,
+    },
+  ],
+});

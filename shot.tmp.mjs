@@ -1,0 +1,17 @@
+import { chromium } from '@playwright/test';
+const base = ['--headless=new','--no-sandbox','--disable-background-networking','--disable-component-update','--disable-sync','--no-first-run'];
+const webgpu = process.argv[3] !== 'webgl2';
+const url = process.argv[2] ?? 'http://127.0.0.1:4173/';
+const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: [...base, ...(webgpu ? ['--enable-unsafe-webgpu','--use-angle=swiftshader','--enable-unsafe-swiftshader', ...(process.env.XFLAGS ? process.env.XFLAGS.split(' ') : [])] : [])] });
+const page = await browser.newPage({ viewport: { width: 960, height: 600 } });
+page.on('console', m => console.log('console', m.type(), m.text()));
+page.on('pageerror', e => console.log('pageerror', e.message));
+const t0 = Date.now();
+await page.goto(url);
+await page.evaluate(() => window.homunculus.ready).catch(e => console.log('ready failed', e.message));
+console.log('ready in', Date.now() - t0, 'ms');
+await page.waitForTimeout(Number(process.argv[4] ?? 1500));
+console.log(JSON.stringify(await page.evaluate(() => window.homunculus.state()).catch(e => e.message)));
+console.log(await page.locator('#fps').textContent());
+await page.screenshot({ path: process.argv[5] ?? '/tmp/shot.png' });
+await browser.close();

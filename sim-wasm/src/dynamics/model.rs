@@ -1,0 +1,184 @@
+//! The articulated-body model (constant) and its preallocated workspace `Data` (mutable),
+//! after Pinocchio's `Model` / `Data` split: algorithms read the model and write only `Data`.
+//!
+//! Every joint is a 1-DOF revolute joint; a 3-DOF joint is three revolute joints meeting at
+//! one point with massless intermediate bodies. Body `i` carries joint `i`, so nq = nv = the
+//! number of bodies, and parents always precede children (`parent[i] < i`), which the
+//! recursive algorithms and the tree-sparse factorisation rely on.
+
+use crate::spatial::{Force, Motion, RigidInertia, SpatialMatrix, Transform, Vec3};
+
+/// Passive joint behaviour: a damped rotational spring τ = −ks(q − q0) − kd·q̇ (thesis eq. 3.1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointSpring {
+    /// Stiffness ks (N·m/rad).
+    pub stiffness: f64,
+    /// Damping kd (N·m·s/rad).
+    pub damping: f64,
+    /// Rest angle q0 (rad).
+    pub rest: f64,
+}
+
+impl JointSpring {
+    /// No spring and no damping.
+    pub const FREE: JointSpring = JointSpring { stiffness: 0.0, damping: 0.0, rest: 0.0 };
+}
+
+/// A capsule from `a` to `b` (body frame, m) of `radius` (m): the drawn and ray-traced bone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Capsule {
+    /// First end, body frame (m).
+    pub a: Vec3,
+    /// Second end, body frame (m).
+    pub b: Vec3,
+    /// Radius (m).
+    pub radius: f64,
+}
+
+/// One body of the tree together with the joint that connects it to its parent.
+#[derive(Clone, Debug)]
+pub struct Body {
+    /// Body name, unique.
+    pub name: String,
+    /// Joint name, unique (e.g. "left_shoulder_flexion").
+    pub joint_name: String,
+    /// Parent body, or `None` for a joint on the fixed torso/world.
+    pub parent: Option<usize>,
+    /// ᴶX_P: from the parent body frame (or world) to this joint's frame at q = 0.
+    pub placement: Transform,
+    /// Unit joint axis in the joint frame; motion subspace S = [axis; 0].
+    pub axis: Vec3,
+    /// Segment inertia in this body's frame (zero for intermediate bodies).
+    pub inertia: RigidInertia,
+    /// Passive spring and damping of the joint.
+    pub spring: JointSpring,
+    /// Visual / collision shape, if the body has one.
+    pub shape: Option<Capsule>,
+}
+
+/// The constant description of an articulated system on a fixed base.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// Bodies in topological order (parents first).
+    pub bodies: Vec<Body>,
+    /// Gravity acceleration in world coordinates (m/s²).
+    pub gravity: Vec3,
+    /// Spatial inertia of each body about its frame origin (cached from `bodies`).
+    pub spatial_inertia: Vec<SpatialMatrix>,
+    /// Fixed shapes in world coordinates (torso, pelvis...) for drawing and ray casting.
+    pub fixed_shapes: Vec<Capsule>,
+}
+
+impl Model {
+    /// Number of velocity degrees of freedom (= number of bodies = nq).
+    pub fn nv(&self) -> usize {
+        self.bodies.len()
+    }
+    /// Parent index of body `i`, if any.
+    #[inline]
+    pub fn parent(&self, i: usize) -> Option<usize> {
+        self.bodies[i].parent
+    }
+    /// Index of the joint named `name`.
+    pub fn joint_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.joint_name == name)
+    }
+    /// Total mass (kg).
+    pub fn mass(&self) -> f64 {
+        self.bodies.iter().map(|b| b.inertia.mass).sum()
+    }
+}
+
+/// Builds a `Model` body by body, enforcing parents-before-children.
+#[derive(Default)]
+pub struct ModelBuilder {
+    bodies: Vec<Body>,
+    fixed_shapes: Vec<Capsule>,
+}
+
+impl ModelBuilder {
+    /// An empty builder.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Adds a body and returns its index. Panics on a bad parent or a non-unit axis: models are
+    /// built from tables in this crate, so either is a programming error, not user input.
+    pub fn add(&mut self, body: Body) -> usize {
+        if let Some(p) = body.parent {
+            assert!(p < self.bodies.len(), "parent {p} of {} not yet added", body.name);
+        }
+        assert!((body.axis.norm() - 1.0).abs() < 1e-12, "axis of {} is not unit", body.joint_name);
+        self.bodies.push(body);
+        self.bodies.len() - 1
+    }
+    /// Adds a fixed shape in world coordinates.
+    pub fn add_fixed_shape(&mut self, shape: Capsule) {
+        self.fixed_shapes.push(shape);
+    }
+    /// The finished model, with gravity −9.81 m/s² along Y.
+    pub fn build(self) -> Model {
+        let spatial_inertia = self.bodies.iter().map(|b| b.inertia.spatial()).collect();
+        Model {
+            bodies: self.bodies,
+            gravity: Vec3::new(0.0, -9.81, 0.0),
+            spatial_inertia,
+            fixed_shapes: self.fixed_shapes,
+        }
+    }
+}
+
+/// Preallocated workspace for all algorithms; sized once from the model. Nothing in a step allocates.
+#[derive(Clone, Debug)]
+pub struct Data {
+    /// ᶦX_λ(i): parent (or world) → body i at the current q.
+    pub x_up: Vec<Transform>,
+    /// ᶦX_0: world → body i.
+    pub x_world: Vec<Transform>,
+    /// Body spatial velocities (body coordinates).
+    pub v: Vec<Motion>,
+    /// Body spatial accelerations (body coordinates).
+    pub a: Vec<Motion>,
+    /// Velocity-product accelerations c_i = v_i × S_i q̇_i.
+    pub c: Vec<Motion>,
+    /// Body forces (RNEA) or articulated bias forces (ABA).
+    pub f: Vec<Force>,
+    /// Composite (CRBA) or articulated (ABA) inertias.
+    pub inertia: Vec<SpatialMatrix>,
+    /// ABA: U_i = Iᴬ_i S_i.
+    pub u_vec: Vec<Force>,
+    /// ABA: D_i = S_iᵀ U_i.
+    pub d: Vec<f64>,
+    /// ABA: u_i = τ_i − S_iᵀ pᴬ_i.
+    pub u: Vec<f64>,
+    /// Joint torques out of RNEA (N·m), len nv.
+    pub tau: Vec<f64>,
+    /// Joint accelerations out of ABA (rad/s²), len nv.
+    pub qdd: Vec<f64>,
+    /// Joint-space mass matrix out of CRBA, row-major nv × nv (kg·m²).
+    pub mass_matrix: Vec<f64>,
+    /// Scratch vector, len nv.
+    pub scratch: Vec<f64>,
+}
+
+impl Data {
+    /// A workspace sized for `model`.
+    pub fn new(model: &Model) -> Self {
+        let n = model.nv();
+        Self {
+            x_up: vec![Transform::identity(); n],
+            x_world: vec![Transform::identity(); n],
+            v: vec![Motion::zero(); n],
+            a: vec![Motion::zero(); n],
+            c: vec![Motion::zero(); n],
+            f: vec![Force::zero(); n],
+            inertia: vec![SpatialMatrix::zero(); n],
+            u_vec: vec![Force::zero(); n],
+            d: vec![0.0; n],
+            u: vec![0.0; n],
+            tau: vec![0.0; n],
+            qdd: vec![0.0; n],
+            mass_matrix: vec![0.0; n * n],
+            scratch: vec![0.0; n],
+        }
+    }
+}

@@ -1,0 +1,26 @@
+//! # homunculus_sim
+//!
+//! The simulator of Homunculus, a biomimetic virtual human: the musculoskeletal dynamics of a
+//! seated body (Featherstone algorithms, linearised implicit Euler) and, in later stages, its
+//! muscles and retinas. One physics for every user: the browser reaches it through the
+//! `wasm` bindings, training through the `python` bindings (feature `python`, built with
+//! maturin). The core never imports either binding.
+//!
+//! Units are SI throughout (m, kg, s, rad, N); the world frame is right-handed with +Y up and
+//! the human facing +Z.
+
+#![warn(missing_docs)]
+
+pub mod body;
+pub mod dynamics;
+pub mod error;
+pub mod sim;
+pub mod spatial;
+
+#[cfg(feature = "python")]
+mod python;
+#[cfg(target_arch = "wasm32")]
+mod wasm;
+
+pub use error::{SimError, SimResult};
+pub use sim::Simulation;

@@ -1,0 +1,237 @@
+//! `Simulation`: the stepped state of the human, with input validation and the divergence
+//! guard. The wasm and Python bindings are thin wrappers over this type.
+
+use crate::body::skeleton::{seated_human, Skeleton};
+use crate::dynamics::energy::mechanical_energy;
+use crate::dynamics::implicit_euler::{self, StepWork};
+use crate::dynamics::kinematics::forward_kinematics;
+use crate::dynamics::{Data, Model};
+use crate::error::{SimError, SimResult};
+
+/// Default physics step (s).
+pub const DEFAULT_DT: f64 = 0.001;
+/// Largest accepted physics step (s); beyond it the explicit gravity/Coriolis terms lose accuracy.
+pub const MAX_DT: f64 = 0.01;
+/// Most steps accepted in one `step` call.
+pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
+/// A joint speed above this (rad/s) counts as divergence.
+pub const MAX_JOINT_SPEED: f64 = 500.0;
+
+/// The simulated human and its state.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    model: Model,
+    data: Data,
+    work: StepWork,
+    initial_q: Vec<f64>,
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    tau: Vec<f64>,
+    good_q: Vec<f64>,
+    good_qd: Vec<f64>,
+    time: f64,
+    dt: f64,
+    warnings: Vec<String>,
+}
+
+impl Default for Simulation {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Simulation {
+    /// The seated human in its starting pose, dt = 1 ms.
+    pub fn new() -> Self {
+        Self::from_skeleton(seated_human())
+    }
+
+    /// A simulation of any skeleton (tests use small chains).
+    pub fn from_skeleton(skeleton: Skeleton) -> Self {
+        let Skeleton { model, initial_q } = skeleton;
+        let n = model.nv();
+        assert_eq!(initial_q.len(), n, "initial pose length");
+        Self {
+            data: Data::new(&model),
+            work: StepWork::new(&model),
+            q: initial_q.clone(),
+            qd: vec![0.0; n],
+            tau: vec![0.0; n],
+            good_q: initial_q.clone(),
+            good_qd: vec![0.0; n],
+            initial_q,
+            model,
+            time: 0.0,
+            dt: DEFAULT_DT,
+            warnings: Vec::new(),
+        }
+    }
+
+    /// The articulated model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+    /// Number of degrees of freedom (nq = nv).
+    pub fn nv(&self) -> usize {
+        self.model.nv()
+    }
+    /// Physics step (s).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Joint angles (rad), len nv.
+    pub fn q(&self) -> &[f64] {
+        &self.q
+    }
+    /// Joint velocities (rad/s), len nv.
+    pub fn qd(&self) -> &[f64] {
+        &self.qd
+    }
+    /// Warnings raised so far (divergence resets), oldest first.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+    /// Joint names in q order.
+    pub fn joint_names(&self) -> Vec<String> {
+        self.model.bodies.iter().map(|b| b.joint_name.clone()).collect()
+    }
+
+    /// Sets the physics step (s): finite, in (0, `MAX_DT`].
+    pub fn set_dt(&mut self, dt: f64) -> SimResult<()> {
+        if !(dt.is_finite() && dt > 0.0 && dt <= MAX_DT) {
+            return Err(SimError::invalid("dt", dt, &format!("a finite number of seconds in (0, {MAX_DT}]")));
+        }
+        self.dt = dt;
+        Ok(())
+    }
+
+    /// Sets the joint angles (rad, len nv, finite); velocities are kept.
+    pub fn set_q(&mut self, q: &[f64]) -> SimResult<()> {
+        self.check_joint_vector("q", q)?;
+        self.q.copy_from_slice(q);
+        self.good_q.copy_from_slice(q);
+        Ok(())
+    }
+
+    /// Sets the joint velocities (rad/s, len nv, finite).
+    pub fn set_qd(&mut self, qd: &[f64]) -> SimResult<()> {
+        self.check_joint_vector("qd", qd)?;
+        self.qd.copy_from_slice(qd);
+        self.good_qd.copy_from_slice(qd);
+        Ok(())
+    }
+
+    /// Sets the applied joint torques (N·m, len nv, finite), held until changed.
+    pub fn set_joint_torques(&mut self, tau: &[f64]) -> SimResult<()> {
+        self.check_joint_vector("tau", tau)?;
+        self.tau.copy_from_slice(tau);
+        Ok(())
+    }
+
+    fn check_joint_vector(&self, name: &str, x: &[f64]) -> SimResult<()> {
+        if x.len() != self.nv() {
+            return Err(SimError::invalid(&format!("{name} length"), x.len(), &format!("nv = {}", self.nv())));
+        }
+        if let Some((i, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(SimError::invalid(&format!("{name}[{i}]"), v, "finite"));
+        }
+        Ok(())
+    }
+
+    /// Validates a step count given as a float (JavaScript numbers): an integer in 1..=`MAX_STEPS_PER_CALL`.
+    pub fn steps_from_f64(n: f64) -> SimResult<u64> {
+        if n.is_finite() && n.fract() == 0.0 && n >= 1.0 && n <= MAX_STEPS_PER_CALL as f64 {
+            Ok(n as u64)
+        } else {
+            Err(SimError::invalid("step: n", n, &format!("an integer in 1..={MAX_STEPS_PER_CALL}")))
+        }
+    }
+
+    /// Advances `n` physics steps (1 ≤ n ≤ `MAX_STEPS_PER_CALL`). A step that produces a
+    /// non-finite or runaway state is undone: the last good pose is restored at rest and a
+    /// warning is recorded.
+    pub fn step(&mut self, n: u64) -> SimResult<()> {
+        if n == 0 || n > MAX_STEPS_PER_CALL {
+            return Err(SimError::invalid("step: n", n, &format!("an integer in 1..={MAX_STEPS_PER_CALL}")));
+        }
+        for _ in 0..n {
+            let result = implicit_euler::step(
+                &self.model,
+                &mut self.data,
+                &mut self.work,
+                &mut self.q,
+                &mut self.qd,
+                &self.tau,
+                self.dt,
+            );
+            self.time += self.dt;
+            let healthy = result.is_ok()
+                && self.q.iter().all(|x| x.is_finite())
+                && self.qd.iter().all(|x| x.is_finite() && x.abs() < MAX_JOINT_SPEED);
+            if healthy {
+                self.good_q.copy_from_slice(&self.q);
+                self.good_qd.copy_from_slice(&self.qd);
+            } else {
+                self.recover(result.err());
+            }
+        }
+        Ok(())
+    }
+
+    fn recover(&mut self, bad_pivot: Option<usize>) {
+        let cause = match bad_pivot {
+            Some(i) => format!("system matrix not positive definite at joint {}", self.model.bodies[i].joint_name),
+            None => "non-finite or runaway joint velocity".to_string(),
+        };
+        self.warnings.push(format!("diverged at t = {:.4} s ({cause}); restored the last good pose at rest", self.time));
+        self.q.copy_from_slice(&self.good_q);
+        self.qd.iter_mut().for_each(|v| *v = 0.0);
+        self.good_qd.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    /// Back to the starting pose at rest, time 0; warnings are kept.
+    pub fn reset(&mut self) {
+        self.q.copy_from_slice(&self.initial_q);
+        self.qd.iter_mut().for_each(|v| *v = 0.0);
+        self.good_q.copy_from_slice(&self.initial_q);
+        self.good_qd.iter_mut().for_each(|v| *v = 0.0);
+        self.tau.iter_mut().for_each(|v| *v = 0.0);
+        self.time = 0.0;
+    }
+
+    /// Total mechanical energy (J): kinetic + gravitational + joint-spring potential.
+    pub fn energy(&mut self) -> f64 {
+        mechanical_energy(&self.model, &mut self.data, &self.q, &self.qd)
+    }
+
+    /// Writes each body's world pose into `out` (len 7·nv): position (m) then the rotation
+    /// body → world as a unit quaternion (x, y, z, w).
+    pub fn body_poses(&mut self, out: &mut [f64]) {
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        for (i, x) in self.data.x_world.iter().enumerate() {
+            let rot = nalgebra::Rotation3::from_matrix_unchecked(x.rot.transpose());
+            let quat = nalgebra::UnitQuaternion::from_rotation_matrix(&rot);
+            let o = &mut out[7 * i..7 * i + 7];
+            o[..3].copy_from_slice(x.trans.as_slice());
+            o[3..].copy_from_slice(&[quat.i, quat.j, quat.k, quat.w]);
+        }
+    }
+
+    /// A 64-bit FNV-1a digest of the exact bits of (time, q, q̇): equal digests mean
+    /// bit-identical states (determinism across native and wasm).
+    pub fn state_digest(&self) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let words = std::iter::once(self.time).chain(self.q.iter().copied()).chain(self.qd.iter().copied());
+        for x in words {
+            for byte in x.to_bits().to_le_bytes() {
+                h ^= byte as u64;
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        }
+        h
+    }
+}

@@ -1,0 +1,130 @@
+//! wasm-bindgen glue for the browser: a thin `Simulation` class over the core. Every
+//! argument from JavaScript is validated by the core; errors become JS `Error`s whose
+//! message names the bad value, and the simulation keeps its state.
+
+use wasm_bindgen::prelude::*;
+
+use crate::error::SimError;
+use crate::sim::Simulation as Core;
+
+fn js_error(e: SimError) -> JsError {
+    JsError::new(&e.message)
+}
+
+/// The simulated human, as seen from JavaScript.
+#[wasm_bindgen]
+pub struct Simulation {
+    core: Core,
+    poses: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl Simulation {
+    /// The seated human in its starting pose (dt = 1 ms).
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Simulation {
+        let core = Core::new();
+        let poses = vec![0.0; 7 * core.nv()];
+        Simulation { core, poses }
+    }
+
+    /// Physics step (s).
+    #[wasm_bindgen(getter)]
+    pub fn dt(&self) -> f64 {
+        self.core.dt()
+    }
+    /// Sets the physics step (s); throws on NaN, ≤ 0 or > 0.01, keeping the state.
+    pub fn set_dt(&mut self, dt: f64) -> Result<(), JsError> {
+        self.core.set_dt(dt).map_err(js_error)
+    }
+    /// Simulated time (s).
+    #[wasm_bindgen(getter)]
+    pub fn time(&self) -> f64 {
+        self.core.time()
+    }
+    /// Degrees of freedom.
+    #[wasm_bindgen(getter)]
+    pub fn nv(&self) -> usize {
+        self.core.nv()
+    }
+    /// Number of divergence resets so far.
+    #[wasm_bindgen(getter)]
+    pub fn warnings(&self) -> usize {
+        self.core.warnings().len()
+    }
+    /// Warning messages so far, oldest first.
+    pub fn warning_messages(&self) -> Vec<String> {
+        self.core.warnings().to_vec()
+    }
+    /// Advances `n` physics steps; `n` must be an integer in 1..=1e6 (a JS number).
+    pub fn step(&mut self, n: f64) -> Result<(), JsError> {
+        let n = Core::steps_from_f64(n).map_err(js_error)?;
+        self.core.step(n).map_err(js_error)
+    }
+    /// Back to the starting pose at rest, time 0.
+    pub fn reset(&mut self) {
+        self.core.reset();
+    }
+    /// Joint names in q order.
+    pub fn joint_names(&self) -> Vec<String> {
+        self.core.joint_names()
+    }
+    /// Joint angles (rad), len nv.
+    pub fn q(&self) -> Vec<f64> {
+        self.core.q().to_vec()
+    }
+    /// Joint velocities (rad/s), len nv.
+    pub fn qd(&self) -> Vec<f64> {
+        self.core.qd().to_vec()
+    }
+    /// Sets the joint angles (rad); throws on a wrong length or a non-finite entry.
+    pub fn set_q(&mut self, q: &[f64]) -> Result<(), JsError> {
+        self.core.set_q(q).map_err(js_error)
+    }
+    /// Sets the joint velocities (rad/s); throws on a wrong length or a non-finite entry.
+    pub fn set_qd(&mut self, qd: &[f64]) -> Result<(), JsError> {
+        self.core.set_qd(qd).map_err(js_error)
+    }
+    /// Number of moving bodies (= nv; intermediate bodies of 3-DOF joints have no shape).
+    pub fn body_count(&self) -> usize {
+        self.core.nv()
+    }
+    /// Body names in body order.
+    pub fn body_names(&self) -> Vec<String> {
+        self.core.model().bodies.iter().map(|b| b.name.clone()).collect()
+    }
+    /// World poses, 7 per body: px, py, pz (m), qx, qy, qz, qw (body → world).
+    pub fn body_poses(&mut self) -> Vec<f64> {
+        self.core.body_poses(&mut self.poses);
+        self.poses.clone()
+    }
+    /// Capsules in body frames, 7 per body: ax, ay, az, bx, by, bz, radius (m); radius 0 = no shape.
+    pub fn body_shapes(&self) -> Vec<f64> {
+        let mut out = Vec::with_capacity(7 * self.core.nv());
+        for body in &self.core.model().bodies {
+            match body.shape {
+                Some(c) => out.extend([c.a.x, c.a.y, c.a.z, c.b.x, c.b.y, c.b.z, c.radius]),
+                None => out.extend([0.0; 7]),
+            }
+        }
+        out
+    }
+    /// Fixed capsules (torso, pelvis, ...) in world coordinates, 7 per shape as `body_shapes`.
+    pub fn fixed_shapes(&self) -> Vec<f64> {
+        self.core.model().fixed_shapes.iter().flat_map(|c| [c.a.x, c.a.y, c.a.z, c.b.x, c.b.y, c.b.z, c.radius]).collect()
+    }
+    /// Total mechanical energy (J).
+    pub fn energy(&mut self) -> f64 {
+        self.core.energy()
+    }
+    /// Hex FNV-1a digest of the exact state bits (time, q, q̇).
+    pub fn state_digest(&self) -> String {
+        format!("{:016x}", self.core.state_digest())
+    }
+}
+
+impl Default for Simulation {
+    fn default() -> Self {
+        Self::new()
+    }
+}

@@ -1,0 +1,51 @@
+import { describe, expect, it } from 'vitest';
+import { parseParams } from './params';
+
+const scenes = ['default', 'cannon'];
+
+describe('parseParams', () => {
+  it('gives the defaults for an empty query', () => {
+    expect(parseParams('', scenes)).toEqual({
+      params: { renderer: 'auto', scene: 'default' },
+      problems: [],
+    });
+  });
+
+  it('accepts every valid renderer, with or without "?" and in any case', () => {
+    expect(parseParams('?renderer=webgpu', scenes).params.renderer).toBe('webgpu');
+    expect(parseParams('renderer=webgl2', scenes).params.renderer).toBe('webgl2');
+    expect(parseParams('?renderer=WebGL2', scenes).params.renderer).toBe('webgl2');
+    expect(parseParams('?renderer=auto', scenes).problems).toEqual([]);
+  });
+
+  it('selects a registered scene', () => {
+    expect(parseParams('?scene=cannon', scenes).params.scene).toBe('cannon');
+  });
+
+  it('falls back and names the bad renderer value', () => {
+    const { params, problems } = parseParams('?renderer=nope', scenes);
+    expect(params.renderer).toBe('auto');
+    expect(problems).toHaveLength(1);
+    expect(problems[0]).toContain('"nope"');
+    expect(problems[0]).toContain('webgpu');
+  });
+
+  it('falls back and names the bad scene value, keeping other params', () => {
+    const { params, problems } = parseParams('?scene=moon&renderer=webgl2', scenes);
+    expect(params).toEqual({ renderer: 'webgl2', scene: 'default' });
+    expect(problems[0]).toContain('"moon"');
+  });
+
+  it('reports an empty value rather than ignoring it', () => {
+    const { problems } = parseParams('?renderer=', scenes);
+    expect(problems[0]).toContain('""');
+  });
+
+  it('reports every bad parameter', () => {
+    expect(parseParams('?renderer=x&scene=y', scenes).problems).toHaveLength(2);
+  });
+
+  it('ignores unrelated parameters of an embedding page', () => {
+    expect(parseParams('?utm_source=course', scenes).problems).toEqual([]);
+  });
+});
