@@ -22,8 +22,17 @@ const BASE_FLAGS = [
   '--disable-sync',
   '--no-first-run',
 ];
-// WebGPU needs SwiftShader's Vulkan (a CPU implementation) where there is no GPU.
-const WEBGPU_FLAGS = ['--enable-unsafe-webgpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'];
+// WebGPU needs SwiftShader's Vulkan (a CPU implementation) where there is no GPU. The
+// compositor must run on Vulkan too (--enable-features=Vulkan --use-vulkan=swiftshader):
+// with a GL compositor, Chromium 156 destroys the WebGPU device within a few frames
+// ("A valid external Instance reference no longer exists" / "Device was destroyed").
+const WEBGPU_FLAGS = [
+  '--enable-unsafe-webgpu',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--enable-features=Vulkan',
+  '--use-vulkan=swiftshader',
+];
 // WebGL2 needs no flag: headless Chromium 156 picks ANGLE on SwiftShader by itself
 // (checked on the CI image: ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device ...))).
 // Without --enable-unsafe-webgpu, navigator.gpu offers no adapter, so three falls back.
@@ -39,7 +48,8 @@ export default defineConfig({
   reporter: process.env.CI ? 'line' : 'list',
   use: {
     baseURL: DEV_URL,
-    viewport: { width: 960, height: 600 },
+    // Small: SwiftShader renders on the CPU, a few frames per second at this size.
+    viewport: { width: 800, height: 500 },
     trace: 'off',
   },
   projects: [

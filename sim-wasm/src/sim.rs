@@ -132,7 +132,8 @@ impl Simulation {
         Ok(())
     }
 
-    fn check_joint_vector(&self, name: &str, x: &[f64]) -> SimResult<()> {
+    /// Checks that `x` (called `name` in messages) has length nv and only finite entries.
+    pub fn check_joint_vector(&self, name: &str, x: &[f64]) -> SimResult<()> {
         if x.len() != self.nv() {
             return Err(SimError::invalid(&format!("{name} length"), x.len(), &format!("nv = {}", self.nv())));
         }

@@ -6,8 +6,8 @@ import * as THREE from 'three/webgpu';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 /** Camera start: in front of and to the right of the seated human, looking at the chest. */
-const CAMERA_POSITION = new THREE.Vector3(1.5, 1.35, 2.3);
-const CAMERA_TARGET = new THREE.Vector3(0, 0.85, 0);
+const CAMERA_POSITION = new THREE.Vector3(1.75, 1.25, 2.6);
+const CAMERA_TARGET = new THREE.Vector3(0, 0.68, 0.12);
 
 export class Stage {
   readonly scene = new THREE.Scene();

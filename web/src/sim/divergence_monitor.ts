@@ -1,6 +1,7 @@
 /**
- * Turns the simulation's divergence-reset counter into user-visible warnings:
- * the Rust core resets a non-finite state by itself and counts it; this reports each new one.
+ * Turns the simulation's divergence resets into user-visible warnings: the Rust core
+ * resets a non-finite state by itself, counts it and keeps a message; this reports each
+ * new one once.
  */
 import type { Simulation } from './simulation';
 
@@ -14,13 +15,14 @@ export class DivergenceMonitor {
     this.seen = sim.warnings;
   }
 
-  /** Call after stepping; warns once per new reset. */
+  /** Call after stepping; warns once per new reset (cheap when there is none). */
   check(): void {
     const count = this.sim.warnings;
     if (count <= this.seen) return;
+    const messages = this.sim.warningMessages();
+    for (let i = this.seen; i < count; i++) {
+      this.warn(messages[i] ?? `The simulation diverged and was reset to its initial pose (reset ${i + 1}).`);
+    }
     this.seen = count;
-    this.warn(
-      `The simulation diverged and was reset to its initial pose (${count} reset${count === 1 ? '' : 's'} so far).`,
-    );
   }
 }

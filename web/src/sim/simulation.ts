@@ -70,6 +70,10 @@ export class Simulation {
   get warnings(): number {
     return this.live().warnings;
   }
+  /** The simulation's warning messages so far (one per divergence reset), oldest first. */
+  warningMessages(): string[] {
+    return guard(() => this.live().warning_messages());
+  }
 
   /** Advance exactly n physics steps (integer 1…1e6). Throws naming a bad n; state kept. */
   step(n: number): void {
@@ -94,8 +98,12 @@ export class Simulation {
     return guard(() => this.live().qd());
   }
   /** Set joint positions, rad, len nv. Throws naming the bad index/value; state kept. */
-  setQ(q: Float64Array): void {
+  setQ(q: Float64Array | number[]): void {
     guard(() => this.live().set_q(q));
+  }
+  /** Set joint velocities, rad/s, len nv. Throws naming the bad index/value; state kept. */
+  setQd(qd: Float64Array | number[]): void {
+    guard(() => this.live().set_qd(qd));
   }
 
   /** Number of moving bodies. */

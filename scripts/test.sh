@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# npm test: installs what is missing, then runs every test layer and prints a summary.
+#   cargo test (native) · wasm-pack test (headless Chromium) · vitest · Playwright · pytest
+# Usage: npm test [-- layer ...]   layers: cargo wasm vitest playwright pytest (default: all)
+source "$(dirname "$0")/lib.sh"
+
+layers=("$@")
+[ ${#layers[@]} -eq 0 ] && layers=(cargo wasm vitest playwright pytest)
+
+ensure_npm
+ensure_wasm_tools
+ensure_chromium
+ensure_venv
+
+declare -A result
+failed=0
+run_layer() {
+  local name=$1; shift
+  log "── $name ──────────────────────────────────────────────"
+  local start=$SECONDS
+  if "$@"; then result[$name]="ok ($((SECONDS - start)) s)"; else result[$name]="FAILED ($((SECONDS - start)) s)"; failed=1; fi
+}
+
+layer_cargo() { cargo test --release -p sim-wasm; }
+layer_wasm() { wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" --release sim-wasm --test wasm; }
+layer_vitest() { build_wasm && npx vitest run; }
+layer_playwright() { build_wasm && npx vite build --logLevel warn && npx playwright test; }
+layer_pytest() {
+  build_python || return 1
+  (cd training && "$VENV/bin/python" -m pytest -q)
+}
+
+for layer in "${layers[@]}"; do
+  case $layer in
+    cargo | wasm | vitest | playwright | pytest) run_layer "$layer" "layer_$layer" ;;
+    *) die "unknown test layer '$layer' (choose from: cargo wasm vitest playwright pytest)" ;;
+  esac
+done
+
+log "── summary ──"
+for layer in "${layers[@]}"; do printf '  %-11s %s\n' "$layer" "${result[$layer]}" >&2; done
+exit $failed

@@ -1,0 +1,34 @@
+//! The app's wrapper (web/src/sim/simulation.ts) over the real wasm: loads from bytes,
+//! turns every throw into an Error, and refuses use after free().
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { POSE_STRIDE, Simulation } from '../../web/src/sim/simulation';
+
+const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
+
+describe('Simulation wrapper', () => {
+  it('loads from bytes and steps', async () => {
+    const sim = await Simulation.load(bytes);
+    sim.step(20);
+    expect(sim.time).toBeCloseTo(20 * sim.dt, 12);
+    expect(sim.bodyPoses()).toHaveLength(POSE_STRIDE * sim.bodyCount());
+    sim.free();
+  });
+
+  it('throws Errors naming the bad value', async () => {
+    const sim = await Simulation.load(bytes);
+    expect(() => sim.step(Number.NaN)).toThrow(Error);
+    expect(() => sim.step(Number.NaN)).toThrow('NaN');
+    expect(() => sim.step('5' as unknown as number)).toThrow('string');
+    expect(() => sim.setDt(-0.001)).toThrow('-0.001');
+    expect(sim.time).toBe(0);
+    sim.free();
+  });
+
+  it('refuses use after free, and free twice is harmless', async () => {
+    const sim = await Simulation.load(bytes);
+    sim.free();
+    sim.free();
+    expect(() => sim.step(1)).toThrow('freed');
+  });
+});
