@@ -43,7 +43,7 @@ export default defineConfig({
   timeout: 45_000,
   expect: { timeout: 15_000 },
   fullyParallel: false,
-  workers: 1,
+  workers: 2, // two CPU cores; each spec opens its own page
   retries: 0,
   reporter: process.env.CI ? 'line' : 'list',
   use: {

@@ -9,6 +9,8 @@ test('?renderer=nope names the bad value, falls back and still renders', async (
   expect(s.warnings.join('\n')).toContain('nope');
   expect(luminanceSpread(await canvasImage(page))).toBeGreaterThan(MIN_LUMINANCE_SPREAD);
   await expect.poll(async () => (await state(page)).time).toBeGreaterThan(0);
+  await page.locator('#status .status-dismiss').click(); // the user can clear the message
+  await expect(page.locator('#status')).toBeHidden();
 });
 
 test('?scene=moon names the bad scene and loads the default one', async ({ page }) => {

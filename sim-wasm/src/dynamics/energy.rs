@@ -14,8 +14,7 @@ pub fn mechanical_energy(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) 
         e += 0.5 * v.dot(&model.spatial_inertia[i].mul_motion(&v));
         let com = point_in_world(data, i, &body.inertia.com);
         e -= body.inertia.mass * model.gravity.dot(&com);
-        let s = &body.spring;
-        e += 0.5 * s.stiffness * (q[i] - s.rest) * (q[i] - s.rest);
+        e += body.spring.energy(q[i]);
     }
     e
 }

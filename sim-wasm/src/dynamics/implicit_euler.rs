@@ -9,12 +9,16 @@
 //!   A δ₁ = Δt (τ(q½, q̇) − C(q½, q̇) − ½Δt·K q̇)              predictor
 //!   A δq̇ = Δt (τ(q½, q̇) − C(q½, q̇ + ½δ₁) − ½Δt·K q̇)        corrector
 //!   q̇ ← q̇ + δq̇,   q ← q½ + ½Δt q̇
+//! K includes the range-of-motion limit springs and the contact stiffness, D the joint and
+//! contact damping (see `contact`).
 //! Why: evaluating C at the start of the step (plain semi-implicit Euler) makes the energy of
 //! an undamped chain drift upward at first order in Δt — measured +0.67 J over 10 s on the
 //! fast 3-link test pendulum at Δt = 1 ms. The midpoint evaluation is second order; the cost
 //! is one extra RNEA per step.
 
+use super::contact;
 use super::crba::crba;
+use super::kinematics::forward_kinematics;
 use super::ltdl;
 use super::model::{Data, Model};
 use super::rnea::rnea;
@@ -53,15 +57,16 @@ pub fn step(
     for i in 0..n {
         q[i] += half * qd[i];
     }
-    // Applied, spring and damping torques, and the implicit correction −½Δt·K q̇.
-    for (i, body) in model.bodies.iter().enumerate() {
-        let s = &body.spring;
-        work.explicit[i] = tau_applied[i] - s.stiffness * (q[i] - s.rest) - s.damping * qd[i] - half * s.stiffness * qd[i];
-    }
+    // Applied, spring, limit and damping torques, and the implicit correction −½Δt·K q̇.
     crba(model, data, q);
     for (i, body) in model.bodies.iter().enumerate() {
-        let s = &body.spring;
-        data.mass_matrix[i * n + i] += dt * s.damping + half * dt * s.stiffness;
+        let (tau_passive, k) = body.spring.torque(q[i], qd[i]);
+        work.explicit[i] = tau_applied[i] + tau_passive - half * k * qd[i];
+        data.mass_matrix[i * n + i] += dt * body.spring.damping + half * dt * k;
+    }
+    if !model.contacts.is_empty() {
+        forward_kinematics(model, data, q);
+        contact::accumulate(model, data, qd, dt, &mut work.explicit);
     }
     if let Err(i) = ltdl::factorise(model, &mut data.mass_matrix) {
         for j in 0..n {

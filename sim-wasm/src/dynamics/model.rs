@@ -6,9 +6,16 @@
 //! number of bodies, and parents always precede children (`parent[i] < i`), which the
 //! recursive algorithms and the tree-sparse factorisation rely on.
 
+use super::contact::{ContactPoint, Support};
 use crate::spatial::{Force, Motion, RigidInertia, SpatialMatrix, Transform, Vec3};
 
-/// Passive joint behaviour: a damped rotational spring τ = −ks(q − q0) − kd·q̇ (thesis eq. 3.1).
+/// Stiffness of the smooth range-of-motion limits (N·m/rad): beyond a joint's anatomical range
+/// a stiff linear spring pushes it back (force continuous at the boundary, implicit like the
+/// joint springs so it stays stable at Δt = 1 ms).
+pub const LIMIT_STIFFNESS: f64 = 300.0;
+
+/// Passive joint behaviour: a damped rotational spring τ = −ks(q − q0) − kd·q̇ (thesis eq. 3.1)
+/// plus the range-of-motion limit spring.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointSpring {
     /// Stiffness ks (N·m/rad).
@@ -17,11 +24,37 @@ pub struct JointSpring {
     pub damping: f64,
     /// Rest angle q0 (rad).
     pub rest: f64,
+    /// Lower end of the anatomical range (rad).
+    pub lower: f64,
+    /// Upper end of the anatomical range (rad).
+    pub upper: f64,
 }
 
 impl JointSpring {
-    /// No spring and no damping.
-    pub const FREE: JointSpring = JointSpring { stiffness: 0.0, damping: 0.0, rest: 0.0 };
+    /// No spring, no damping, no limits.
+    pub const FREE: JointSpring =
+        JointSpring { stiffness: 0.0, damping: 0.0, rest: 0.0, lower: f64::NEG_INFINITY, upper: f64::INFINITY };
+
+    /// Passive torque (N·m) at (q rad, q̇ rad/s) and its stiffness −∂τ/∂q (N·m/rad).
+    #[inline]
+    pub fn torque(&self, q: f64, qd: f64) -> (f64, f64) {
+        let mut tau = -self.stiffness * (q - self.rest) - self.damping * qd;
+        let mut k = self.stiffness;
+        if q < self.lower {
+            tau -= LIMIT_STIFFNESS * (q - self.lower);
+            k += LIMIT_STIFFNESS;
+        } else if q > self.upper {
+            tau -= LIMIT_STIFFNESS * (q - self.upper);
+            k += LIMIT_STIFFNESS;
+        }
+        (tau, k)
+    }
+
+    /// Potential energy stored in the spring and the limit spring (J).
+    pub fn energy(&self, q: f64) -> f64 {
+        let over = if q < self.lower { q - self.lower } else if q > self.upper { q - self.upper } else { 0.0 };
+        0.5 * self.stiffness * (q - self.rest).powi(2) + 0.5 * LIMIT_STIFFNESS * over * over
+    }
 }
 
 /// A capsule from `a` to `b` (body frame, m) of `radius` (m): the drawn and ray-traced bone.
@@ -67,6 +100,26 @@ pub struct Model {
     pub spatial_inertia: Vec<SpatialMatrix>,
     /// Fixed shapes in world coordinates (torso, pelvis...) for drawing and ray casting.
     pub fixed_shapes: Vec<Capsule>,
+    /// Body points that can touch the supports (seat, floor).
+    pub contacts: Vec<ContactPoint>,
+    /// Horizontal support surfaces.
+    pub supports: Vec<Support>,
+    /// Where the eyes sit in their body (the skull).
+    pub eyes: Vec<EyeMount>,
+}
+
+/// An eye, kinematic: its centre is fixed in a body (the skull) and it turns by (θ, φ)
+/// without entering the dynamics.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EyeMount {
+    /// "left" or "right".
+    pub name: String,
+    /// The body the eye sits in.
+    pub body: usize,
+    /// Eye centre in that body's frame (m).
+    pub center: Vec3,
+    /// Eyeball radius (m).
+    pub radius: f64,
 }
 
 impl Model {
@@ -94,6 +147,9 @@ impl Model {
 pub struct ModelBuilder {
     bodies: Vec<Body>,
     fixed_shapes: Vec<Capsule>,
+    contacts: Vec<ContactPoint>,
+    supports: Vec<Support>,
+    eyes: Vec<EyeMount>,
 }
 
 impl ModelBuilder {
@@ -115,6 +171,20 @@ impl ModelBuilder {
     pub fn add_fixed_shape(&mut self, shape: Capsule) {
         self.fixed_shapes.push(shape);
     }
+    /// Adds a body point that can touch the supports.
+    pub fn add_contact(&mut self, contact: ContactPoint) {
+        assert!(contact.body < self.bodies.len());
+        self.contacts.push(contact);
+    }
+    /// Adds a horizontal support surface.
+    pub fn add_support(&mut self, support: Support) {
+        self.supports.push(support);
+    }
+    /// Adds an eye.
+    pub fn add_eye(&mut self, eye: EyeMount) {
+        assert!(eye.body < self.bodies.len());
+        self.eyes.push(eye);
+    }
     /// The finished model, with gravity −9.81 m/s² along Y.
     pub fn build(self) -> Model {
         let spatial_inertia = self.bodies.iter().map(|b| b.inertia.spatial()).collect();
@@ -123,6 +193,9 @@ impl ModelBuilder {
             gravity: Vec3::new(0.0, -9.81, 0.0),
             spatial_inertia,
             fixed_shapes: self.fixed_shapes,
+            contacts: self.contacts,
+            supports: self.supports,
+            eyes: self.eyes,
         }
     }
 }
@@ -156,8 +229,10 @@ pub struct Data {
     pub qdd: Vec<f64>,
     /// Joint-space mass matrix out of CRBA, row-major nv × nv (kg·m²).
     pub mass_matrix: Vec<f64>,
-    /// Scratch vector, len nv.
-    pub scratch: Vec<f64>,
+    /// Scratch Jacobian columns, len nv.
+    pub jacobian: Vec<Vec3>,
+    /// Number of contact points touching a support after the last step.
+    pub active_contacts: usize,
 }
 
 impl Data {
@@ -178,7 +253,8 @@ impl Data {
             tau: vec![0.0; n],
             qdd: vec![0.0; n],
             mass_matrix: vec![0.0; n * n],
-            scratch: vec![0.0; n],
+            jacobian: vec![Vec3::zeros(); n],
+            active_contacts: 0,
         }
     }
 }

@@ -27,7 +27,7 @@ pub fn three_link_pendulum(damping: f64, stiffness: f64) -> Skeleton {
             placement,
             axis: *axis,
             inertia,
-            spring: JointSpring { stiffness, damping, rest: 0.0 },
+            spring: JointSpring { stiffness, damping, ..JointSpring::FREE },
             shape: Some(Capsule { a: Vec3::zeros(), b: Vec3::new(0.0, -length, 0.0), radius: 0.02 }),
         }));
     }

@@ -29,16 +29,37 @@ export class StatusLine {
   }
 
   private render(): void {
-    const rows = this.lines.map(({ level, text }) => row(level, text));
+    const rows = this.lines.map((line) => {
+      const div = row(line.level, line.text);
+      div.append(this.dismissButton(line));
+      return div;
+    });
     if (this.info !== null) rows.push(row('info', this.info));
     this.element.replaceChildren(...rows);
     this.element.hidden = rows.length === 0;
+  }
+
+  /** A small × that removes one line (the message stays in state().warnings). */
+  private dismissButton(line: { level: StatusLevel; text: string }): HTMLButtonElement {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'status-dismiss';
+    button.textContent = '×';
+    button.setAttribute('aria-label', 'Dismiss this message');
+    button.addEventListener('click', () => {
+      const index = this.lines.indexOf(line);
+      if (index >= 0) this.lines.splice(index, 1);
+      this.render();
+    });
+    return button;
   }
 }
 
 function row(level: StatusLevel, text: string): HTMLElement {
   const div = document.createElement('div');
   div.className = `status-${level}`;
-  div.textContent = level === 'info' ? text : `${level === 'error' ? 'Error' : 'Warning'}: ${text}`;
+  const message = document.createElement('span');
+  message.textContent = level === 'info' ? text : `${level === 'error' ? 'Error' : 'Warning'}: ${text}`;
+  div.append(message);
   return div;
 }
