@@ -23,8 +23,8 @@ run_layer() {
 
 layer_cargo() { cargo test --release -p sim-wasm; }
 layer_wasm() { wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" --release sim-wasm --test wasm; }
-layer_vitest() { build_wasm && npx vitest run; }
-layer_playwright() { build_wasm && npx vite build --logLevel warn && npx playwright test; }
+layer_vitest() { build_wasm && npx tsc -p . && npx vitest run; }
+layer_playwright() { build_wasm && npx vite build --logLevel warn && CI=1 npx playwright test; }
 layer_pytest() {
   build_python || return 1
   (cd training && "$VENV/bin/python" -m pytest -q)
