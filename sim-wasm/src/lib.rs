@@ -14,6 +14,7 @@
 pub mod body;
 pub mod dynamics;
 pub mod error;
+pub mod export;
 pub mod sim;
 pub mod spatial;
 

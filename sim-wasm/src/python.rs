@@ -166,6 +166,25 @@ impl Human {
         let (q, qd, tau) = (self.joint_vector("q", &q)?, self.joint_vector("qd", &qd)?, self.joint_vector("tau", &tau)?);
         Ok(PyArray1::from_slice(py, aba(self.sim.model(), &mut self.scratch, &q, &qd, &tau)))
     }
+    /// The skeleton as URDF (for Pinocchio, RViz): joint names and q order match `joint_names()`.
+    fn to_urdf(&self) -> String {
+        crate::export::to_urdf(self.sim.model())
+    }
+    /// The skeleton as MJCF (for MuJoCo): joint names and q order match `joint_names()`.
+    fn to_mjcf(&self) -> String {
+        crate::export::to_mjcf(self.sim.model())
+    }
+    /// World position (m, (3,)) of a limb's end effector; limb in {"left_arm", "right_arm",
+    /// "left_leg", "right_leg"}.
+    fn end_effector<'py>(&mut self, py: Python<'py>, limb: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let p = self.sim.end_effector(limb).map_err(value_error)?;
+        Ok(PyArray1::from_slice(py, &p))
+    }
+    /// Number of contact points touching the seat or the floor after the last step.
+    #[getter]
+    fn contacts(&self) -> usize {
+        self.sim.active_contacts()
+    }
     fn __repr__(&self) -> String {
         format!("Human(seed={}, nv={}, t={:.3} s)", self.seed, self.sim.nv(), self.sim.time())
     }

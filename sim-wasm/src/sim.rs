@@ -209,6 +209,36 @@ impl Simulation {
         mechanical_energy(&self.model, &mut self.data, &self.q, &self.qd)
     }
 
+    /// Names of the limbs with end effectors.
+    pub const LIMBS: [&'static str; 4] = ["left_arm", "right_arm", "left_leg", "right_leg"];
+
+    /// World position (m) of `limb`'s end effector (palm centre or ball of the foot).
+    pub fn end_effector(&mut self, limb: &str) -> SimResult<[f64; 3]> {
+        let e = self
+            .model
+            .end_effector(limb)
+            .ok_or_else(|| SimError::invalid("limb", format!("'{limb}'"), "one of left_arm, right_arm, left_leg, right_leg"))?;
+        let (body, point) = (e.body, e.point);
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        Ok(self.data.x_world[body].inv_apply_point(&point).into())
+    }
+
+    /// World centres (m) of the eyes, in `model().eyes` order.
+    pub fn eye_centers(&mut self) -> Vec<[f64; 3]> {
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        self.model.eyes.iter().map(|e| self.data.x_world[e.body].inv_apply_point(&e.center).into()).collect()
+    }
+
+    /// Contact points touching a support after the last step.
+    pub fn active_contacts(&self) -> usize {
+        self.data.active_contacts
+    }
+
+    /// Largest joint speed |q̇| (rad/s): a measure of how settled the body is.
+    pub fn max_joint_speed(&self) -> f64 {
+        self.qd.iter().fold(0.0, |m, v| m.max(v.abs()))
+    }
+
     /// Writes each body's world pose into `out` (len 7·nv): position (m) then the rotation
     /// body → world as a unit quaternion (x, y, z, w).
     pub fn body_poses(&mut self, out: &mut [f64]) {

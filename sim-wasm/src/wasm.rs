@@ -113,6 +113,29 @@ impl Simulation {
     pub fn fixed_shapes(&self) -> Vec<f64> {
         self.core.model().fixed_shapes.iter().flat_map(|c| [c.a.x, c.a.y, c.a.z, c.b.x, c.b.y, c.b.z, c.radius]).collect()
     }
+    /// Horizontal supports, 4 per support: height, centre x, centre z, radius (m; Infinity for the floor).
+    pub fn supports(&self) -> Vec<f64> {
+        self.core.model().supports.iter().flat_map(|s| [s.height, s.center_x, s.center_z, s.extent]).collect()
+    }
+    /// World position (m) of a limb's end effector: limb is "left_arm", "right_arm",
+    /// "left_leg" or "right_leg"; throws on anything else.
+    pub fn end_effector(&mut self, limb: &str) -> Result<Vec<f64>, JsError> {
+        self.core.end_effector(limb).map(|p| p.to_vec()).map_err(js_error)
+    }
+    /// Eye centres and radii, 4 per eye (left, right): x, y, z (m, world), radius (m).
+    pub fn eyes(&mut self) -> Vec<f64> {
+        let radii: Vec<f64> = self.core.model().eyes.iter().map(|e| e.radius).collect();
+        self.core.eye_centers().iter().zip(radii).flat_map(|(c, r)| [c[0], c[1], c[2], r]).collect()
+    }
+    /// Contact points touching the seat or floor after the last step.
+    #[wasm_bindgen(getter)]
+    pub fn contacts(&self) -> usize {
+        self.core.active_contacts()
+    }
+    /// Largest joint speed (rad/s).
+    pub fn max_joint_speed(&self) -> f64 {
+        self.core.max_joint_speed()
+    }
     /// Total mechanical energy (J).
     pub fn energy(&mut self) -> f64 {
         self.core.energy()

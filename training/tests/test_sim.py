@@ -87,3 +87,16 @@ def test_algorithms_agree_and_leave_state_untouched(human):
 def test_negative_seed_raises():
     with pytest.raises(ValueError, match="-1"):
         hs.Human(seed=-1)
+
+
+def test_end_effectors_and_contacts(human):
+    for limb in ["left_arm", "right_arm", "left_leg", "right_leg"]:
+        p = human.end_effector(limb)
+        assert p.shape == (3,) and np.all(np.isfinite(p))
+    assert human.end_effector("left_arm")[0] > 0 > human.end_effector("right_arm")[0]  # the human's left is +x
+    with pytest.raises(ValueError, match="'left_wing'"):
+        human.end_effector("left_wing")
+    human.step(2000)
+    assert human.contacts >= 4  # thighs on the seat, feet on the floor
+    hand_before = hs.Human().end_effector("left_arm")[1]
+    assert human.end_effector("left_arm")[1] < hand_before - 0.2  # the raised arm fell

@@ -18,7 +18,7 @@
 //! rotation at C1–C2. They are enforced by the smooth limit springs of `JointSpring`.
 
 use super::anthropometry::*;
-use crate::dynamics::{Body, Capsule, ContactPoint, EyeMount, JointSpring, Model, ModelBuilder, Support};
+use crate::dynamics::{Body, Capsule, ContactPoint, EndEffector, EyeMount, JointSpring, Model, ModelBuilder, Support};
 use crate::spatial::{Mat3, RigidInertia, Transform, Vec3};
 
 /// Height of the stool's seat above the floor (m).
@@ -235,7 +235,9 @@ fn add_arm(b: &mut ModelBuilder, side: Side) {
         joint(format!("{s}_wrist_deviation"), Transform::identity(), side.axis(0.0, 0.0, 1.0), (-30.0, 20.0), 0.0, d)
             .carrying(format!("{s}_hand"), HAND.inertia_hanging(), bone(2.2 * HAND.length(), 0.03)),
     ];
-    add_chain(b, None, joints);
+    let hand = *add_chain(b, None, joints).last().expect("arm has a hand");
+    // The palm centre: third metacarpale (de Leva's hand length), slightly palmar.
+    b.add_end_effector(EndEffector { limb: format!("{s}_arm"), body: hand, point: Vec3::new(0.0, -HAND.length(), 0.01) });
 }
 
 /// One leg: hip (flexion, abduction, rotation), knee flexion, ankle (dorsiflexion, inversion);
@@ -262,6 +264,8 @@ fn add_leg(b: &mut ModelBuilder, side: Side) {
     ];
     let bodies = add_chain(b, None, joints);
     let (thigh, foot) = (bodies[2], bodies[5]);
+    // The ball of the foot, on the sole under the metatarsal heads.
+    b.add_end_effector(EndEffector { limb: format!("{s}_leg"), body: foot, point: Vec3::new(0.0, sole, toe - 0.06) });
     for along in [0.08, 0.30] {
         b.add_contact(ContactPoint { body: thigh, point: Vec3::new(0.0, -along, 0.0), radius: 0.09 });
     }

@@ -12,4 +12,4 @@ pub mod model;
 pub mod rnea;
 
 pub use contact::{ContactPoint, Support};
-pub use model::{Body, Capsule, Data, EyeMount, JointSpring, Model, ModelBuilder};
+pub use model::{Body, Capsule, Data, EndEffector, EyeMount, JointSpring, Model, ModelBuilder};

@@ -106,6 +106,19 @@ pub struct Model {
     pub supports: Vec<Support>,
     /// Where the eyes sit in their body (the skull).
     pub eyes: Vec<EyeMount>,
+    /// The limbs' end effectors (hands, feet).
+    pub end_effectors: Vec<EndEffector>,
+}
+
+/// A limb's end effector: a point fixed in a body (the palm of a hand, the ball of a foot).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EndEffector {
+    /// "left_arm", "right_arm", "left_leg" or "right_leg".
+    pub limb: String,
+    /// The body carrying it.
+    pub body: usize,
+    /// The point in that body's frame (m).
+    pub point: Vec3,
 }
 
 /// An eye, kinematic: its centre is fixed in a body (the skull) and it turns by (θ, φ)
@@ -136,6 +149,10 @@ impl Model {
     pub fn joint_index(&self, name: &str) -> Option<usize> {
         self.bodies.iter().position(|b| b.joint_name == name)
     }
+    /// The end effector of `limb` ("left_arm", "right_arm", "left_leg", "right_leg").
+    pub fn end_effector(&self, limb: &str) -> Option<&EndEffector> {
+        self.end_effectors.iter().find(|e| e.limb == limb)
+    }
     /// Total mass (kg).
     pub fn mass(&self) -> f64 {
         self.bodies.iter().map(|b| b.inertia.mass).sum()
@@ -150,6 +167,7 @@ pub struct ModelBuilder {
     contacts: Vec<ContactPoint>,
     supports: Vec<Support>,
     eyes: Vec<EyeMount>,
+    end_effectors: Vec<EndEffector>,
 }
 
 impl ModelBuilder {
@@ -185,6 +203,11 @@ impl ModelBuilder {
         assert!(eye.body < self.bodies.len());
         self.eyes.push(eye);
     }
+    /// Adds a limb's end effector.
+    pub fn add_end_effector(&mut self, e: EndEffector) {
+        assert!(e.body < self.bodies.len());
+        self.end_effectors.push(e);
+    }
     /// The finished model, with gravity −9.81 m/s² along Y.
     pub fn build(self) -> Model {
         let spatial_inertia = self.bodies.iter().map(|b| b.inertia.spatial()).collect();
@@ -196,6 +219,7 @@ impl ModelBuilder {
             contacts: self.contacts,
             supports: self.supports,
             eyes: self.eyes,
+            end_effectors: self.end_effectors,
         }
     }
 }
