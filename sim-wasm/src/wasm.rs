@@ -4,6 +4,7 @@
 
 use wasm_bindgen::prelude::*;
 
+use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::Simulation as Core;
 
@@ -16,6 +17,8 @@ fn js_error(e: SimError) -> JsError {
 pub struct Simulation {
     core: Core,
     poses: Vec<f64>,
+    /// Workspace for the explicit-argument algorithms, apart from the state's.
+    scratch: Data,
 }
 
 #[wasm_bindgen]
@@ -25,7 +28,8 @@ impl Simulation {
     pub fn new() -> Simulation {
         let core = Core::new();
         let poses = vec![0.0; 7 * core.nv()];
-        Simulation { core, poses }
+        let scratch = Data::new(core.model());
+        Simulation { core, poses, scratch }
     }
 
     /// Physics step (s).
@@ -135,6 +139,44 @@ impl Simulation {
     /// Largest joint speed (rad/s).
     pub fn max_joint_speed(&self) -> f64 {
         self.core.max_joint_speed()
+    }
+    /// Inverse dynamics τ = RNEA(q, q̇, q̈) (N·m) under gravity; the state is untouched.
+    pub fn rnea(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<f64>, JsError> {
+        for (name, x) in [("q", q), ("qd", qd), ("qdd", qdd)] {
+            self.core.check_joint_vector(name, x).map_err(js_error)?;
+        }
+        Ok(rnea(self.core.model(), &mut self.scratch, q, qd, qdd).to_vec())
+    }
+    /// Mass matrix M(q) (kg·m²), row-major nv × nv; the state is untouched.
+    pub fn crba(&mut self, q: &[f64]) -> Result<Vec<f64>, JsError> {
+        self.core.check_joint_vector("q", q).map_err(js_error)?;
+        Ok(crba(self.core.model(), &mut self.scratch, q).to_vec())
+    }
+    /// Forward dynamics q̈ = ABA(q, q̇, τ) (rad/s²) under gravity; the state is untouched.
+    pub fn aba(&mut self, q: &[f64], qd: &[f64], tau: &[f64]) -> Result<Vec<f64>, JsError> {
+        for (name, x) in [("q", q), ("qd", qd), ("tau", tau)] {
+            self.core.check_joint_vector(name, x).map_err(js_error)?;
+        }
+        Ok(aba(self.core.model(), &mut self.scratch, q, qd, tau).to_vec())
+    }
+    /// Benchmark hook: runs `algorithm` ("rnea", "crba" or "aba") `iterations` times at the
+    /// current state, without copying across the JS boundary, so a caller can time it.
+    /// Returns a checksum of the last result (keeps the work from being optimised away).
+    pub fn run_algorithm(&mut self, algorithm: &str, iterations: u32) -> Result<f64, JsError> {
+        let model = self.core.model();
+        let (q, qd) = (self.core.q(), self.core.qd());
+        let zeros = vec![0.0; model.nv()];
+        let mut sum = 0.0;
+        for _ in 0..iterations {
+            let out = match algorithm {
+                "rnea" => rnea(model, &mut self.scratch, q, qd, &zeros),
+                "crba" => crba(model, &mut self.scratch, q),
+                "aba" => aba(model, &mut self.scratch, q, qd, &zeros),
+                other => return Err(JsError::new(&format!("algorithm must be one of rnea, crba, aba, got '{other}'"))),
+            };
+            sum = out[0];
+        }
+        Ok(sum)
     }
     /// Total mechanical energy (J).
     pub fn energy(&mut self) -> f64 {

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# npm run bench [-- --json]: native, wasm and (where installed) MuJoCo measurements of the
+# simulator, printed as a table; with --json, one JSON object last.
+source "$(dirname "$0")/lib.sh"
+json=0
+for arg in "$@"; do
+  case $arg in
+    --json) json=1 ;;
+    *) die "unknown option '$arg' (use --json)" ;;
+  esac
+done
+ensure_npm
+build_wasm
+log "native measurements (cargo run --release --example bench)"
+native=$(cargo run --release --quiet -p sim-wasm --example bench)
+log "wasm measurements (node scripts/bench_wasm.mjs)"
+wasm=$(node scripts/bench_wasm.mjs)
+mujoco='{}'
+if build_python && "$VENV/bin/python" -c 'import mujoco' 2>/dev/null; then
+  log "MuJoCo on the same model (to_mjcf)"
+  mujoco=$("$VENV/bin/python" scripts/bench_mujoco.py)
+fi
+node scripts/bench_report.mjs "$json" "$native" "$wasm" "$mujoco"

@@ -1,0 +1,36 @@
+// The wasm half of `npm run bench`: loads sim-wasm/pkg in Node and prints one JSON object of
+// medians (µs): the full physics step and the rigid-body algorithms, run inside wasm.
+import { readFileSync } from 'node:fs';
+import init, { Simulation } from '../sim-wasm/pkg/homunculus_sim.js';
+
+await init({ module_or_path: readFileSync(new URL('../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url)) });
+
+/** Median time per unit (µs) of `run(k)` doing k units, over `samples` batches of ~5 ms. */
+function medianUs(run, samples = 31) {
+  let k = 1;
+  for (;;) {
+    const t = performance.now();
+    run(k);
+    if (performance.now() - t > 5) break;
+    k *= 2;
+  }
+  const times = [];
+  for (let s = 0; s < samples; s++) {
+    const t = performance.now();
+    run(k);
+    times.push(((performance.now() - t) * 1000) / k);
+  }
+  times.sort((a, b) => a - b);
+  return times[samples >> 1];
+}
+
+const sim = new Simulation();
+sim.step(300); // the same generic state as the native bench
+const result = {
+  rnea_us_wasm: medianUs((k) => sim.run_algorithm('rnea', k)),
+  crba_us_wasm: medianUs((k) => sim.run_algorithm('crba', k)),
+  aba_us_wasm: medianUs((k) => sim.run_algorithm('aba', k)),
+  step_us_wasm: medianUs((k) => sim.step(k)),
+};
+sim.free();
+console.log(JSON.stringify(Object.fromEntries(Object.entries(result).map(([key, v]) => [key, Number(v.toFixed(3))]))));
