@@ -15,6 +15,7 @@ pub mod body;
 pub mod dynamics;
 pub mod error;
 pub mod export;
+pub mod muscle;
 pub mod sim;
 pub mod spatial;
 

@@ -7,6 +7,7 @@ use crate::dynamics::implicit_euler::{self, StepWork};
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::{Data, Model};
 use crate::error::{SimError, SimResult};
+use crate::muscle::{Muscles, DEFAULT_MUSCLES_JSON, GROUPS};
 
 /// Default physics step (s).
 pub const DEFAULT_DT: f64 = 0.001;
@@ -24,6 +25,8 @@ pub struct Simulation {
     data: Data,
     work: StepWork,
     initial_q: Vec<f64>,
+    natural_q: Vec<f64>,
+    muscles: Muscles,
     q: Vec<f64>,
     qd: Vec<f64>,
     tau: Vec<f64>,
@@ -41,14 +44,16 @@ impl Default for Simulation {
 }
 
 impl Simulation {
-    /// The seated human in its starting pose, dt = 1 ms.
+    /// The seated human in its starting pose with the default muscle set, dt = 1 ms.
     pub fn new() -> Self {
-        Self::from_skeleton(seated_human())
+        let mut sim = Self::from_skeleton(seated_human());
+        sim.load_muscles(DEFAULT_MUSCLES_JSON).expect("the default muscle file is valid");
+        sim
     }
 
-    /// A simulation of any skeleton (tests use small chains).
+    /// A simulation of any skeleton, without muscles (tests use small chains).
     pub fn from_skeleton(skeleton: Skeleton) -> Self {
-        let Skeleton { model, initial_q } = skeleton;
+        let Skeleton { model, initial_q, natural_q } = skeleton;
         let n = model.nv();
         assert_eq!(initial_q.len(), n, "initial pose length");
         Self {
@@ -60,6 +65,8 @@ impl Simulation {
             good_q: initial_q.clone(),
             good_qd: vec![0.0; n],
             initial_q,
+            natural_q,
+            muscles: Muscles::none(),
             model,
             time: 0.0,
             dt: DEFAULT_DT,
@@ -94,6 +101,10 @@ impl Simulation {
     /// Warnings raised so far (divergence resets), oldest first.
     pub fn warnings(&self) -> &[String] {
         &self.warnings
+    }
+    /// The natural (relaxed seated) pose, where muscle rest lengths are measured (rad).
+    pub fn natural_q(&self) -> &[f64] {
+        &self.natural_q
     }
     /// Joint names in q order.
     pub fn joint_names(&self) -> Vec<String> {
@@ -167,6 +178,7 @@ impl Simulation {
                 &mut self.q,
                 &mut self.qd,
                 &self.tau,
+                Some(&mut self.muscles),
                 self.dt,
             );
             self.time += self.dt;
@@ -194,6 +206,75 @@ impl Simulation {
         self.good_qd.iter_mut().for_each(|v| *v = 0.0);
     }
 
+    /// Replaces the muscle set with the one described by `json` (format of
+    /// `muscle::set`); on a malformed file the error names the muscle and field and the
+    /// current set is kept. Activations start at 0.
+    pub fn load_muscles(&mut self, json: &str) -> SimResult<()> {
+        self.muscles = Muscles::from_json(json, &self.model, &self.natural_q)?;
+        self.refresh_muscles();
+        Ok(())
+    }
+
+    /// The muscles (definitions, state and last evaluation).
+    pub fn muscles(&self) -> &Muscles {
+        &self.muscles
+    }
+
+    /// Muscle names, in activation order.
+    pub fn muscle_names(&self) -> Vec<String> {
+        self.muscles.defs.iter().map(|d| d.name.clone()).collect()
+    }
+
+    /// Muscle indices per group (neck, left_arm, right_arm, left_leg, right_leg).
+    pub fn muscle_groups(&self) -> Vec<(&'static str, Vec<usize>)> {
+        GROUPS.iter().enumerate().map(|(g, name)| (*name, (0..self.muscles.len()).filter(|&i| self.muscles.defs[i].group == g).collect())).collect()
+    }
+
+    /// Voluntary activations a_f (len = number of muscles), as set.
+    pub fn activations(&self) -> &[f64] {
+        &self.muscles.excitation
+    }
+
+    /// Sets the voluntary activations, clipped to [0, 1]; NaN or a wrong length is rejected.
+    pub fn set_activations(&mut self, a: &[f64]) -> SimResult<()> {
+        self.muscles.set_excitation(a)
+    }
+
+    /// Sets the reflex gain s (≥ 0, finite; 0 turns the reflex off) and takes the current
+    /// strains as the reflex setpoint (the setpoint method, thesis §3.2.3).
+    pub fn set_reflex(&mut self, gain: f64) -> SimResult<()> {
+        if !(gain.is_finite() && gain >= 0.0) {
+            return Err(SimError::invalid("reflex gain", gain, "a finite number ≥ 0"));
+        }
+        self.refresh_muscles();
+        let m = &mut self.muscles;
+        m.reflex_gain = gain;
+        for i in 0..m.len() {
+            let l0 = m.params[i].rest_length;
+            m.setpoint_strain[i] = (m.length[i] - l0) / l0;
+            m.setpoint_rate[i] = 0.0;
+        }
+        Ok(())
+    }
+
+    /// Recomputes muscle lengths, speeds and moment arms at the current state.
+    fn refresh_muscles(&mut self) {
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        self.muscles.update_geometry(&self.model, &self.data, &self.qd);
+    }
+
+    /// Muscle lengths (m) at the current pose.
+    pub fn muscle_lengths(&mut self) -> Vec<f64> {
+        self.refresh_muscles();
+        self.muscles.length.clone()
+    }
+
+    /// Moment arms P = −∂l/∂q at the current pose: row-major (muscles × nv), m.
+    pub fn moment_arms(&mut self) -> Vec<f64> {
+        self.refresh_muscles();
+        self.muscles.moment_arm_matrix(self.nv())
+    }
+
     /// Back to the starting pose at rest, time 0; warnings are kept.
     pub fn reset(&mut self) {
         self.q.copy_from_slice(&self.initial_q);
@@ -202,6 +283,7 @@ impl Simulation {
         self.good_qd.iter_mut().for_each(|v| *v = 0.0);
         self.tau.iter_mut().for_each(|v| *v = 0.0);
         self.time = 0.0;
+        self.refresh_muscles();
     }
 
     /// Total mechanical energy (J): kinetic + gravitational + joint-spring potential.

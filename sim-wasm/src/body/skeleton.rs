@@ -31,6 +31,9 @@ pub const LEFT_SHOULDER: [f64; 3] = [0.18, 1.00, 0.0];
 pub const LEFT_HIP: [f64; 3] = [0.09, 0.52, 0.02];
 /// The T1–C7 joint, base of the neck (m).
 pub const T1: [f64; 3] = [0.0, 1.04, -0.04];
+/// Forward inclination of the cervical column in the natural pose (dz per dy): the neck leans
+/// forward from T1 (≈ 14°), putting the atlas ≈ 3.5 cm in front of T1, as in a relaxed seated posture.
+pub const NECK_FORWARD_LEAN: f64 = 0.25;
 /// Joint-to-joint spacing of the cervical spine (m).
 pub const VERTEBRA_SPACING: f64 = 0.02;
 /// Joint damping (N·m·s/rad) of the arms, legs and neck: passive tissue (not given by the thesis).
@@ -80,6 +83,9 @@ pub struct Skeleton {
     pub model: Model,
     /// Joint angles of the starting pose (rad), len nv.
     pub initial_q: Vec<f64>,
+    /// The natural pose (rad): relaxed seated posture — neck upright, arms hanging with the
+    /// elbows slightly bent, hips and knees at 90°. Muscle rest lengths are measured here.
+    pub natural_q: Vec<f64>,
 }
 
 /// One revolute joint of a chain and, if it carries one, its segment.
@@ -164,7 +170,18 @@ pub fn seated_human() -> Skeleton {
     for (name, angle) in pose {
         initial_q[model.joint_index(name).expect("joint exists")] = angle;
     }
-    Skeleton { model, initial_q }
+    let mut natural_q = vec![0.0; model.nv()];
+    for (name, angle) in [
+        ("left_elbow_flexion", 0.35),
+        ("right_elbow_flexion", 0.35),
+        ("left_hip_flexion", 1.5708),
+        ("right_hip_flexion", 1.5708),
+        ("left_knee_flexion", 1.5708),
+        ("right_knee_flexion", 1.5708),
+    ] {
+        natural_q[model.joint_index(name).expect("joint exists")] = angle;
+    }
+    Skeleton { model, initial_q, natural_q }
 }
 
 /// Trunk, shoulder girdle and pelvis (drawn and ray-traced, not simulated), floor and seat.
@@ -184,7 +201,7 @@ fn add_neck(b: &mut ModelBuilder) {
     let levels = ["c7", "c6", "c5", "c4", "c3", "c2", "c1", "skull"];
     let mut parent = None;
     for (k, level) in levels.iter().enumerate() {
-        let placement = if k == 0 { Transform::translation(Vec3::from(T1)) } else { Transform::translation(Vec3::new(0.0, VERTEBRA_SPACING, 0.0)) };
+        let placement = if k == 0 { Transform::translation(Vec3::from(T1)) } else { Transform::translation(Vec3::new(0.0, VERTEBRA_SPACING, NECK_FORWARD_LEAN * VERTEBRA_SPACING)) };
         let is_skull = *level == "skull";
         let (k_bend, k_twist) = if is_skull { SKULL_JOINT_STIFFNESS } else { VERTEBRA_JOINT_STIFFNESS };
         // Per-joint ranges: flexion/extension, lateral bending, axial rotation (most at C1–C2).

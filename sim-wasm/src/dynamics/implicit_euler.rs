@@ -22,6 +22,7 @@ use super::kinematics::forward_kinematics;
 use super::ltdl;
 use super::model::{Data, Model};
 use super::rnea::rnea;
+use crate::muscle::Muscles;
 
 /// Preallocated vectors for `step`, len nv each.
 #[derive(Clone, Debug)]
@@ -40,8 +41,8 @@ impl StepWork {
     }
 }
 
-/// Advances (`q` rad, `qd` rad/s) by `dt` seconds under gravity, the joint springs and the
-/// applied joint torques `tau_applied` (N·m, len nv). Returns `Err(i)` if the system matrix is
+/// Advances (`q` rad, `qd` rad/s) by `dt` seconds under gravity, the joint springs, the
+/// contacts, the muscles (if given) and the applied joint torques `tau_applied` (N·m, len nv). Returns `Err(i)` if the system matrix is
 /// not positive definite at joint `i` (the state is then left unchanged).
 pub fn step(
     model: &Model,
@@ -50,6 +51,7 @@ pub fn step(
     q: &mut [f64],
     qd: &mut [f64],
     tau_applied: &[f64],
+    muscles: Option<&mut Muscles>,
     dt: f64,
 ) -> Result<(), usize> {
     let n = model.nv();
@@ -64,9 +66,13 @@ pub fn step(
         work.explicit[i] = tau_applied[i] + tau_passive - half * k * qd[i];
         data.mass_matrix[i * n + i] += dt * body.spring.damping + half * dt * k;
     }
-    if !model.contacts.is_empty() {
+    let muscles = muscles.filter(|m| !m.is_empty());
+    if !model.contacts.is_empty() || muscles.is_some() {
         forward_kinematics(model, data, q);
         contact::accumulate(model, data, qd, dt, &mut work.explicit);
+        if let Some(m) = muscles {
+            m.accumulate(model, data, qd, dt, &mut work.explicit);
+        }
     }
     if let Err(i) = ltdl::factorise(model, &mut data.mass_matrix) {
         for j in 0..n {

@@ -31,7 +31,7 @@ pub fn three_link_pendulum(damping: f64, stiffness: f64) -> Skeleton {
             shape: Some(Capsule { a: Vec3::zeros(), b: Vec3::new(0.0, -length, 0.0), radius: 0.02 }),
         }));
     }
-    Skeleton { model: b.build(), initial_q: vec![1.2, 0.7, -0.5] }
+    Skeleton { model: b.build(), initial_q: vec![1.2, 0.7, -0.5], natural_q: vec![0.0; 3] }
 }
 
 /// A deterministic pseudo-random generator (xorshift64*) for reproducible test states.
