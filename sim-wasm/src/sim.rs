@@ -275,6 +275,18 @@ impl Simulation {
         self.muscles.moment_arm_matrix(self.nv())
     }
 
+    /// World positions (m) of every muscle path point, 3 per point, muscles in order.
+    pub fn muscle_path_points(&mut self) -> Vec<f64> {
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        let mut out = Vec::new();
+        for path in &self.muscles.paths {
+            for k in 0..path.points.len() {
+                out.extend_from_slice(path.world_point(&self.data, k).as_slice());
+            }
+        }
+        out
+    }
+
     /// Back to the starting pose at rest, time 0; warnings are kept.
     pub fn reset(&mut self) {
         self.q.copy_from_slice(&self.initial_q);

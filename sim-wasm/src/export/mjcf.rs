@@ -1,10 +1,10 @@
 //! MJCF export of the skeleton, for MuJoCo.
 //!
-//! The body tree follows the simulator's, but a 3-DOF joint becomes one MuJoCo body with three
-//! `hinge` joints (MuJoCo composes the joints of a body in order, each axis in the frame
-//! rotated by the previous ones — the same kinematics as the simulator's massless
-//! intermediate bodies, which MuJoCo would reject as moving bodies without mass). Joint names
-//! and q order match the simulator's. Joint springs (`stiffness`, `springref`), damping and the
+//! The body tree is the simulator's, one MuJoCo body with one `hinge` joint per simulator
+//! body; the massless intermediate bodies of 3-DOF joints get a negligible mass (MuJoCo
+//! rejects massless moving bodies), so joint names, q order and dynamics match. Muscles
+//! become spatial tendons through sites with MuJoCo `muscle` actuators of the same peak force
+//! and optimal length (MuJoCo's muscle curves are its own, not thesis eq. 3.6–3.7). Joint springs (`stiffness`, `springref`), damping and the
 //! range-of-motion limits (`range`, soft) are included; the seat and floor are planes and
 //! boxes with MuJoCo's own contact model. Gravity is −9.81 m/s² along Y.
 
@@ -13,6 +13,7 @@ use std::fmt::Write;
 use nalgebra::UnitQuaternion;
 
 use crate::dynamics::{Capsule, Model};
+use crate::muscle::{hill, Muscles};
 use crate::spatial::{Mat3, Vec3};
 
 fn v3(v: &Vec3) -> String {
@@ -33,8 +34,14 @@ fn capsule_geom(out: &mut String, indent: &str, c: &Capsule, contact: bool) {
     }
 }
 
-/// The skeleton as an MJCF document (a string of XML).
-pub fn to_mjcf(model: &Model) -> String {
+/// Mass given to massless intermediate bodies in MJCF (kg).
+pub const MASSLESS_KG: f64 = 1e-10;
+/// Rotational inertia given to massless intermediate bodies in MJCF (kg·m²).
+pub const MASSLESS_INERTIA: f64 = 1e-13;
+
+/// The skeleton (and, if given, the muscles as spatial tendons through sites driven by muscle
+/// actuators) as an MJCF document (a string of XML).
+pub fn to_mjcf(model: &Model, muscles: Option<&Muscles>) -> String {
     let mut out = String::new();
     out.push_str("<!-- Homunculus seated human, exported by homunculus_sim. SI units; world +Y up, the human faces +Z. -->\n");
     out.push_str("<mujoco model=\"homunculus\">\n  <compiler angle=\"radian\" inertiafromgeom=\"false\" autolimits=\"true\"/>\n");
@@ -51,66 +58,70 @@ pub fn to_mjcf(model: &Model) -> String {
     for c in &model.fixed_shapes {
         capsule_geom(&mut out, "    ", c, false);
     }
-    // Each MuJoCo body is a run of joints ending at a body with mass or children elsewhere.
-    let n = model.nv();
-    let children = |i: usize| (0..n).filter(move |&j| model.bodies[j].parent == Some(i));
-    // A body "merges" into its parent's MuJoCo body when its placement is the identity and it
-    // is the only child of a massless, shapeless parent.
-    let merges = |i: usize| -> bool {
-        let b = &model.bodies[i];
-        match b.parent {
-            Some(p) => {
-                let pb = &model.bodies[p];
-                pb.inertia.mass == 0.0 && pb.shape.is_none() && children(p).count() == 1 && b.placement.trans.norm() == 0.0 && b.placement.rot == Mat3::identity()
+    // Muscle path points as sites, grouped by body (None = the fixed torso, in the worldbody).
+    let mut sites: Vec<Vec<(String, Vec3)>> = vec![Vec::new(); model.nv() + 1];
+    if let Some(m) = muscles {
+        for (def, path) in m.defs.iter().zip(&m.paths) {
+            for (k, p) in path.points.iter().enumerate() {
+                sites[p.body.map_or(model.nv(), |b| b)].push((format!("{}_{k}", def.name), p.point));
             }
-            None => false,
         }
-    };
-    fn emit(model: &Model, out: &mut String, i: usize, depth: usize, merges: &dyn Fn(usize) -> bool) {
+    }
+    for (name, p) in &sites[model.nv()] {
+        let _ = writeln!(out, r#"    <site name="{name}" pos="{}" size="0.003"/>"#, v3(p));
+    }
+    fn emit(model: &Model, sites: &[Vec<(String, Vec3)>], out: &mut String, i: usize, depth: usize) {
         let indent = "  ".repeat(depth + 2);
-        // Collect the run i, i', i'' … of bodies merged into one MuJoCo body.
-        let mut run = vec![i];
-        loop {
-            let last = *run.last().unwrap();
-            match (0..model.nv()).find(|&j| model.bodies[j].parent == Some(last) && merges(j)) {
-                Some(j) => run.push(j),
-                None => break,
-            }
-        }
-        let last = *run.last().unwrap();
-        let b0 = &model.bodies[i];
-        let _ = writeln!(out, r#"{indent}<body name="{}" pos="{}" quat="{}">"#, model.bodies[last].name, v3(&b0.placement.trans), quat(&b0.placement.rot.transpose()));
-        for &j in &run {
-            let b = &model.bodies[j];
-            let s = &b.spring;
-            let range = if s.lower.is_finite() && s.upper.is_finite() { format!(r#" range="{} {}""#, s.lower, s.upper) } else { String::new() };
-            let _ = writeln!(
-                out,
-                r#"{indent}  <joint name="{}" type="hinge" axis="{}" stiffness="{}" springref="{}" damping="{}"{range}/>"#,
-                b.joint_name, v3(&b.axis), s.stiffness, s.rest, s.damping
-            );
-        }
-        let body = &model.bodies[last];
-        let inertia = &body.inertia;
+        let b = &model.bodies[i];
+        let _ = writeln!(out, r#"{indent}<body name="{}" pos="{}" quat="{}">"#, b.name, v3(&b.placement.trans), quat(&b.placement.rot.transpose()));
+        let s = &b.spring;
+        let range = if s.lower.is_finite() && s.upper.is_finite() { format!(r#" range="{} {}""#, s.lower, s.upper) } else { String::new() };
+        let _ = writeln!(out, r#"{indent}  <joint name="{}" type="hinge" axis="{}" stiffness="{}" springref="{}" damping="{}"{range}/>"#, b.joint_name, v3(&b.axis), s.stiffness, s.rest, s.damping);
+        let inertia = &b.inertia;
         if inertia.mass > 0.0 {
             let m = &inertia.inertia_com;
-            let _ = writeln!(
-                out,
-                r#"{indent}  <inertial pos="{}" mass="{}" fullinertia="{} {} {} {} {} {}"/>"#,
-                v3(&inertia.com), inertia.mass, m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]
-            );
+            let _ = writeln!(out, r#"{indent}  <inertial pos="{}" mass="{}" fullinertia="{} {} {} {} {} {}"/>"#, v3(&inertia.com), inertia.mass, m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 1)], m[(0, 2)], m[(1, 2)]);
+        } else {
+            // MuJoCo rejects moving bodies without mass: a negligible one (changes M by < 1e-10).
+            let _ = writeln!(out, r#"{indent}  <inertial pos="0 0 0" mass="{MASSLESS_KG}" diaginertia="{MASSLESS_INERTIA} {MASSLESS_INERTIA} {MASSLESS_INERTIA}"/>"#);
         }
-        if let Some(c) = &body.shape {
+        if let Some(c) = &b.shape {
             capsule_geom(out, &format!("{indent}  "), c, true);
         }
-        for j in (0..model.nv()).filter(|&j| model.bodies[j].parent == Some(last)) {
-            emit(model, out, j, depth + 1, merges);
+        for (name, p) in &sites[i] {
+            let _ = writeln!(out, r#"{indent}  <site name="{name}" pos="{}" size="0.003"/>"#, v3(p));
+        }
+        for j in (0..model.nv()).filter(|&j| model.bodies[j].parent == Some(i)) {
+            emit(model, sites, out, j, depth + 1);
         }
         let _ = writeln!(out, "{indent}</body>");
     }
-    for root in (0..n).filter(|&i| model.bodies[i].parent.is_none()) {
-        emit(model, &mut out, root, 0, &merges);
+    for root in (0..model.nv()).filter(|&i| model.bodies[i].parent.is_none()) {
+        emit(model, &sites, &mut out, root, 0);
     }
-    out.push_str("  </worldbody>\n</mujoco>\n");
+    out.push_str("  </worldbody>\n");
+    if let Some(m) = muscles {
+        out.push_str("  <tendon>\n");
+        for (def, path) in m.defs.iter().zip(&m.paths) {
+            let _ = writeln!(out, r#"    <spatial name="{}" width="0.002">"#, def.name);
+            for k in 0..path.points.len() {
+                let _ = writeln!(out, r#"      <site site="{}_{k}"/>"#, def.name);
+            }
+            out.push_str("    </spatial>\n");
+        }
+        out.push_str("  </tendon>\n  <actuator>\n");
+        for (def, p) in m.defs.iter().zip(&m.params) {
+            // MuJoCo's own muscle model, with the same peak force and optimal length l0
+            // (lengthrange chosen so that MuJoCo's L0 equals l0 for range 0.75–1.05).
+            let l0 = p.rest_length;
+            let _ = writeln!(
+                out,
+                r#"    <muscle name="{}" tendon="{}" force="{}" lengthrange="{} {}" range="0.75 1.05"/>"#,
+                def.name, def.name, hill::SPECIFIC_TENSION * def.strength, 0.75 * l0, 1.05 * l0
+            );
+        }
+        out.push_str("  </actuator>\n");
+    }
+    out.push_str("</mujoco>\n");
     out
 }

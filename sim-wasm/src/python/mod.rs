@@ -9,14 +9,16 @@ use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::{Simulation, MAX_STEPS_PER_CALL};
 
-fn value_error(e: SimError) -> PyErr {
+mod muscles;
+
+pub(crate) fn value_error(e: SimError) -> PyErr {
     PyValueError::new_err(e.message)
 }
 
 /// The seated human: skeleton dynamics, stepped at a fixed dt.
 #[pyclass(module = "homunculus_sim", unsendable)]
 pub struct Human {
-    sim: Simulation,
+    pub(crate) sim: Simulation,
     /// Workspace for the explicit-argument algorithms (rnea, crba, aba), apart from the state's.
     scratch: Data,
     seed: u64,
@@ -170,9 +172,10 @@ impl Human {
     fn to_urdf(&self) -> String {
         crate::export::to_urdf(self.sim.model())
     }
-    /// The skeleton as MJCF (for MuJoCo): joint names and q order match `joint_names()`.
+    /// The skeleton and muscles as MJCF (for MuJoCo): joint names and q order match
+    /// `joint_names()`; each muscle is a spatial tendon with a muscle actuator.
     fn to_mjcf(&self) -> String {
-        crate::export::to_mjcf(self.sim.model())
+        crate::export::to_mjcf(self.sim.model(), Some(self.sim.muscles()))
     }
     /// World position (m, (3,)) of a limb's end effector; limb in {"left_arm", "right_arm",
     /// "left_leg", "right_leg"}.

@@ -8,7 +8,9 @@ use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::Simulation as Core;
 
-fn js_error(e: SimError) -> JsError {
+mod muscles;
+
+pub(crate) fn js_error(e: SimError) -> JsError {
     JsError::new(&e.message)
 }
 

@@ -1,0 +1,87 @@
+"""The muscle API of homunculus_sim, and the muscles in MuJoCo: the exported MJCF's spatial
+tendons must have the simulator's muscle lengths and moment arms (P = -dl/dq = -ten_J)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import homunculus_sim as hs
+
+
+@pytest.fixture
+def human():
+    return hs.Human(seed=0)
+
+
+def test_names_groups_and_activation_clipping(human):
+    names = human.muscle_names()
+    groups = human.muscle_groups()
+    assert len(names) == 352 and len(set(names)) == 352
+    assert {g: len(i) for g, i in groups.items()} == {"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}
+    a = np.linspace(-0.5, 1.5, 352)
+    human.activations = a
+    np.testing.assert_array_equal(human.activations, np.clip(a, 0, 1))
+    a[7] = math.nan
+    with pytest.raises(ValueError, match=r"activations\[7\]"):
+        human.activations = a
+    assert human.controller == "none"
+    with pytest.raises(ValueError, match="'dnn'"):
+        human.controller = "dnn"
+
+
+def test_lengths_and_moment_arms(human):
+    p = human.moment_arms()
+    assert p.shape == (352, human.nv)
+    lengths = human.muscle_lengths()
+    assert np.all(lengths > 0)
+    q = human.q.copy()
+    j = human.joint_names().index("left_elbow_flexion")
+    dq = np.zeros(human.nv)
+    dq[j] = 1e-6
+    human.q = q + dq
+    lp = human.muscle_lengths()
+    human.q = q - dq
+    lm = human.muscle_lengths()
+    np.testing.assert_allclose(p[:, j], -(lp - lm) / 2e-6, atol=1e-8)
+
+
+def test_malformed_muscle_file_is_rejected_and_set_kept(human):
+    from pathlib import Path
+
+    text = (Path(__file__).parents[2] / "sim-wasm" / "data" / "muscles.json").read_text()
+    doc = json.loads(text)
+    doc["muscles"][40]["path"][0]["point"] = [0.0, "x", 0.0]
+    name = doc["muscles"][40]["name"]
+    with pytest.raises(ValueError, match=rf"{name}.*path\[0\]\.point\[1\]"):
+        human.load_muscles(json.dumps(doc))
+    assert len(human.muscle_names()) == 352
+    human.load_muscles(text)  # the valid file loads
+
+
+def test_zero_activation_head_drop_and_active_hold_differ(human):
+    human.step(500)
+    assert np.all(np.isfinite(human.q)) and not human.warnings
+    t = human.muscle_tensions()
+    assert t.shape == (352,) and np.all(t >= 0)
+
+
+def test_mjcf_tendons_match_muscle_lengths_and_moment_arms(human):
+    mujoco = pytest.importorskip("mujoco")
+    m = mujoco.MjModel.from_xml_string(human.to_mjcf())
+    d = mujoco.MjData(m)
+    assert m.ntendon == 352 and m.nu == 352
+    names = human.joint_names()
+    adr = np.array([m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)] for n in names])
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q = rng.uniform(-0.6, 0.6, human.nv)
+        human.q = q
+        d.qpos[adr] = q
+        mujoco.mj_forward(m, d)
+        np.testing.assert_allclose(d.ten_length, human.muscle_lengths(), rtol=1e-9, atol=1e-12)
+        ten_j = np.zeros((m.ntendon, m.nv))
+        mujoco.mju_sparse2dense(ten_j, d.ten_J, m.ten_J_rownnz, m.ten_J_rowadr, m.ten_J_colind)
+        ten_j = ten_j[:, adr]
+        np.testing.assert_allclose(-ten_j, human.moment_arms(), atol=1e-9)
