@@ -6,12 +6,13 @@ const rows = [
   ['RNEA', all.rnea_us, all.rnea_us_wasm, 'µs'],
   ['CRBA', all.crba_us, all.crba_us_wasm, 'µs'],
   ['ABA', all.aba_us, all.aba_us_wasm, 'µs'],
-  ['full step (skeleton + contacts)', all.step_us_native, all.step_us_wasm, 'µs'],
+  ['full step, skeleton only', all.step_skeleton_us_native, all.step_skeleton_us_wasm, 'µs'],
+  [`full step, ${all.muscles ?? 0} muscles`, all.step_us_native, all.step_us_wasm, 'µs'],
 ];
 const fmt = (v) => (v === undefined ? '—' : v.toFixed(2)).padStart(10);
 console.log(`\nHomunculus bench, ${all.nv} DOF (medians)\n`);
 console.log(`${'measure'.padEnd(34)}${'native'.padStart(10)}${'wasm'.padStart(10)}  unit`);
 for (const [name, n, w, unit] of rows) console.log(`${name.padEnd(34)}${fmt(n)}${fmt(w)}  ${unit}`);
-if (all.mujoco_step_us) console.log(`${'MuJoCo step, same model (to_mjcf)'.padEnd(34)}${fmt(all.mujoco_step_us)}${''.padStart(10)}  µs  (ours/MuJoCo = ${all.mujoco_ratio})`);
+if (all.mujoco_step_us) console.log(`${'MuJoCo step, same model + muscles'.padEnd(34)}${fmt(all.mujoco_step_us)}${''.padStart(10)}  µs  (ours/MuJoCo = ${all.mujoco_ratio})`);
 console.log('');
 if (json === '1') console.log(JSON.stringify(all));

@@ -32,5 +32,9 @@ const result = {
   aba_us_wasm: medianUs((k) => sim.run_algorithm('aba', k)),
   step_us_wasm: medianUs((k) => sim.step(k)),
 };
+const skeleton = Simulation.skeleton_only();
+skeleton.step(300);
+result.step_skeleton_us_wasm = medianUs((k) => skeleton.step(k));
+skeleton.free();
 sim.free();
 console.log(JSON.stringify(Object.fromEntries(Object.entries(result).map(([key, v]) => [key, Number(v.toFixed(3))]))));

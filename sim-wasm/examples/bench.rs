@@ -1,4 +1,5 @@
-//! Native benchmark of the rigid-body algorithms and the full step on the seated human.
+//! Native benchmark of the rigid-body algorithms and the full step on the seated human (with
+//! its 352 muscles, and the skeleton alone).
 //! Prints one JSON object: medians in µs. Run: `cargo run --release --example bench`
 //! (`npm run bench` runs it together with the wasm and MuJoCo measurements).
 
@@ -6,6 +7,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use homunculus_sim::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
+use homunculus_sim::body::seated_human;
 use homunculus_sim::Simulation;
 
 /// Median over `samples` batches of the time per call (µs), batches sized to ~2 ms.
@@ -53,8 +55,14 @@ fn main() {
     let step_us = median_us(samples, || {
         sim.step(1).unwrap();
     });
+    let mut skeleton = Simulation::from_skeleton(seated_human());
+    skeleton.step(300).unwrap();
+    let skeleton_us = median_us(samples, || {
+        skeleton.step(1).unwrap();
+    });
     println!(
-        "{{\"nv\": {n}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"native_warnings\": {}}}",
-        sim.warnings().len()
+        "{{\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"native_warnings\": {}}}",
+        sim.muscles().len(),
+        sim.warnings().len() + skeleton.warnings().len()
     );
 }

@@ -34,6 +34,14 @@ impl Simulation {
         Simulation { core, poses, scratch }
     }
 
+    /// The skeleton alone, without muscles (benchmarks, "arm without muscles" studies).
+    pub fn skeleton_only() -> Simulation {
+        let core = Core::from_skeleton(crate::body::seated_human());
+        let poses = vec![0.0; 7 * core.nv()];
+        let scratch = Data::new(core.model());
+        Simulation { core, poses, scratch }
+    }
+
     /// Physics step (s).
     #[wasm_bindgen(getter)]
     pub fn dt(&self) -> f64 {
