@@ -15,6 +15,8 @@ pub const DEFAULT_DT: f64 = 0.001;
 pub const MAX_DT: f64 = 0.01;
 /// Most steps accepted in one `step` call.
 pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
+/// Reflex gain s used by `hold_pose` around the held pose.
+pub const HOLD_REFLEX_GAIN: f64 = 1.0;
 /// A joint speed above this (rad/s) counts as divergence.
 pub const MAX_JOINT_SPEED: f64 = 500.0;
 
@@ -240,21 +242,77 @@ impl Simulation {
         self.muscles.set_excitation(a)
     }
 
-    /// Sets the reflex gain s (≥ 0, finite; 0 turns the reflex off) and takes the current
-    /// strains as the reflex setpoint (the setpoint method, thesis §3.2.3).
+    /// Sets the reflex gain s (≥ 0, finite; 0 turns the reflex off) of every muscle and takes
+    /// the current strains as the reflex setpoint (the setpoint method, thesis §3.2.3).
     pub fn set_reflex(&mut self, gain: f64) -> SimResult<()> {
+        let all: Vec<usize> = (0..self.muscles.len()).collect();
+        self.set_reflex_for(&all, gain)
+    }
+
+    fn set_reflex_for(&mut self, muscles: &[usize], gain: f64) -> SimResult<()> {
         if !(gain.is_finite() && gain >= 0.0) {
             return Err(SimError::invalid("reflex gain", gain, "a finite number ≥ 0"));
         }
         self.refresh_muscles();
         let m = &mut self.muscles;
-        m.reflex_gain = gain;
-        for i in 0..m.len() {
+        for &i in muscles {
             let l0 = m.params[i].rest_length;
+            m.reflex_gain[i] = gain;
             m.setpoint_strain[i] = (m.length[i] - l0) / l0;
             m.setpoint_rate[i] = 0.0;
         }
         Ok(())
+    }
+
+    /// Indices of the muscles of `group` (neck, left_arm, right_arm, left_leg, right_leg).
+    pub fn muscle_group(&self, group: &str) -> SimResult<Vec<usize>> {
+        let g = GROUPS.iter().position(|g| *g == group).ok_or_else(|| SimError::invalid("muscle group", format!("'{group}'"), &format!("one of {GROUPS:?}")))?;
+        Ok((0..self.muscles.len()).filter(|&i| self.muscles.defs[i].group == g).collect())
+    }
+
+    /// Switches a muscle group on or off. Off forces its activations (reflex included) to 0,
+    /// as in the deactivation experiments of thesis §5.1.1; on restores what was set.
+    pub fn set_group_active(&mut self, group: &str, active: bool) -> SimResult<()> {
+        for i in self.muscle_group(group)? {
+            self.muscles.deactivated[i] = !active;
+        }
+        Ok(())
+    }
+
+    /// A static holding pattern for `group` at the current pose: the least activations (QP,
+    /// `muscle::optimisation`) whose forces, with the passive muscle forces and joint springs,
+    /// balance gravity on the group's joints; sets them as the group's activations with a
+    /// reflex (gain `HOLD_REFLEX_GAIN`) around the current pose for stability. Returns the
+    /// largest torque residual (N·m).
+    pub fn hold_pose(&mut self, group: &str) -> SimResult<f64> {
+        let muscles = self.muscle_group(group)?;
+        self.refresh_muscles();
+        let zeros = vec![0.0; self.nv()];
+        let gravity = crate::dynamics::rnea::rnea(&self.model, &mut self.data, &self.q, &zeros, &zeros).to_vec();
+        let mut joints: Vec<usize> = muscles.iter().flat_map(|&i| self.muscles.paths[i].joints.clone()).collect();
+        joints.sort_unstable();
+        joints.dedup();
+        let (rows, cols) = (joints.len(), muscles.len());
+        let mut a = vec![0.0; rows * cols];
+        let mut tau: Vec<f64> = joints.iter().map(|&j| gravity[j] - self.model.bodies[j].spring.torque(self.q[j], 0.0).0).collect();
+        for (c, &i) in muscles.iter().enumerate() {
+            let p = &self.muscles.params[i];
+            let l = self.muscles.length[i];
+            let f_passive = p.passive(l, 0.0);
+            let f_active = p.force_length(l);
+            for (&j, &arm) in self.muscles.paths[i].joints.iter().zip(&self.muscles.moment_arms[i]) {
+                let r = joints.binary_search(&j).expect("joint listed");
+                a[r * cols + c] = arm * f_active;
+                tau[r] -= arm * f_passive;
+            }
+        }
+        let (activations, residual) = crate::muscle::optimisation::optimal_activations(&a, rows, cols, &tau)?;
+        for (c, &i) in muscles.iter().enumerate() {
+            self.muscles.excitation[i] = activations[c];
+            self.muscles.deactivated[i] = false;
+        }
+        self.set_reflex_for(&muscles, HOLD_REFLEX_GAIN)?;
+        Ok(residual.iter().fold(0.0, |m: f64, r| m.max(r.abs())))
     }
 
     /// Recomputes muscle lengths, speeds and moment arms at the current state.

@@ -193,3 +193,35 @@ fn head_drops_with_all_activations_zero() {
     assert!(max_pitch > 20.0, "the head pitched only {max_pitch:.1}° in 1 s");
     assert!(sim.warnings().is_empty());
 }
+
+fn head_pitch_deg(sim: &mut Simulation) -> f64 {
+    let skull = sim.model().bodies.iter().position(|b| b.name == "skull").unwrap();
+    let mut poses = vec![0.0; 7 * sim.nv()];
+    sim.body_poses(&mut poses);
+    let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(poses[7 * skull + 6], poses[7 * skull + 3], poses[7 * skull + 4], poses[7 * skull + 5]));
+    let f = q * nalgebra::Vector3::z();
+    (-f.y).atan2(f.z).to_degrees()
+}
+
+#[test]
+fn holding_pattern_keeps_the_head_up_and_deactivation_drops_it() {
+    let mut sim = Simulation::new();
+    let residual = sim.hold_pose("neck").unwrap();
+    assert!(residual < 1e-3, "holding pattern leaves {residual} N·m unbalanced");
+    let neck = sim.muscle_group("neck").unwrap();
+    assert!(neck.iter().all(|&i| (0.0..=1.0).contains(&sim.activations()[i])));
+    sim.step(2000).unwrap();
+    assert!(head_pitch_deg(&mut sim).abs() < 2.0, "held head pitched {}", head_pitch_deg(&mut sim));
+    sim.set_group_active("neck", false).unwrap();
+    let mut dropped: f64 = 0.0;
+    for _ in 0..50 {
+        sim.step(20).unwrap();
+        dropped = dropped.max(head_pitch_deg(&mut sim).abs());
+    }
+    assert!(dropped > 20.0, "head dropped only {dropped:.1}°");
+    sim.set_group_active("neck", true).unwrap();
+    sim.step(1500).unwrap();
+    assert!(head_pitch_deg(&mut sim).abs() < 3.0, "reactivated head at {}°", head_pitch_deg(&mut sim));
+    assert!(sim.warnings().is_empty());
+    assert!(sim.set_group_active("tail", false).unwrap_err().message.contains("'tail'"));
+}

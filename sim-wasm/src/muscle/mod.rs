@@ -4,6 +4,7 @@
 //! D = Σ ∂f/∂l̇ · P Pᵀ), so stiff, strongly activated muscles stay stable at Δt = 1 ms.
 
 pub mod hill;
+pub mod optimisation;
 pub mod path;
 pub mod reflex;
 pub mod set;
@@ -28,8 +29,11 @@ pub struct Muscles {
     pub excitation: Vec<f64>,
     /// Total activations a after the reflex (eq. 3.8), from the last step.
     pub activation: Vec<f64>,
-    /// Reflex feedback gain s (0 = reflex off).
-    pub reflex_gain: f64,
+    /// Reflex feedback gain s per muscle (0 = reflex off).
+    pub reflex_gain: Vec<f64>,
+    /// Muscles switched off (activation forced to 0, reflex included): the deactivation
+    /// experiments of thesis §5.1.1.
+    pub deactivated: Vec<bool>,
     /// Reflex setpoint strain e_d per muscle.
     pub setpoint_strain: Vec<f64>,
     /// Reflex setpoint strain rate ė_d per muscle (1/s).
@@ -61,7 +65,8 @@ impl Muscles {
             paths,
             excitation: vec![0.0; n],
             activation: vec![0.0; n],
-            reflex_gain: 0.0,
+            reflex_gain: vec![0.0; n],
+            deactivated: vec![false; n],
             setpoint_strain: vec![0.0; n],
             setpoint_rate: vec![0.0; n],
             length: vec![0.0; n],
@@ -79,7 +84,8 @@ impl Muscles {
             paths: Vec::new(),
             excitation: Vec::new(),
             activation: Vec::new(),
-            reflex_gain: 0.0,
+            reflex_gain: Vec::new(),
+            deactivated: Vec::new(),
             setpoint_strain: Vec::new(),
             setpoint_rate: Vec::new(),
             length: Vec::new(),
@@ -117,9 +123,11 @@ impl Muscles {
         for i in 0..self.len() {
             let p = &self.params[i];
             let (l, ldot) = (self.length[i], self.velocity[i]);
-            let a = if self.reflex_gain != 0.0 {
+            let a = if self.deactivated[i] {
+                0.0
+            } else if self.reflex_gain[i] != 0.0 {
                 let l0 = p.rest_length;
-                reflex::activation(self.excitation[i], self.reflex_gain, (l - l0) / l0, ldot / l0, self.setpoint_strain[i], self.setpoint_rate[i])
+                reflex::activation(self.excitation[i], self.reflex_gain[i], (l - l0) / l0, ldot / l0, self.setpoint_strain[i], self.setpoint_rate[i])
             } else {
                 self.excitation[i]
             };

@@ -48,11 +48,22 @@ impl Human {
     /// Reflex feedback gain s (eq. 3.9); setting it takes the current strains as setpoints.
     #[getter]
     fn reflex_gain(&self) -> f64 {
-        self.sim.muscles().reflex_gain
+        self.sim.muscles().reflex_gain.iter().copied().fold(0.0, f64::max)
     }
     #[setter]
     fn set_reflex_gain(&mut self, gain: f64) -> PyResult<()> {
         self.sim.set_reflex(gain).map_err(value_error)
+    }
+    /// hold_pose(group) -> float: a static holding pattern for a muscle group at the current
+    /// pose (least activations balancing gravity, plus a reflex around the pose); returns the
+    /// largest torque residual (N·m).
+    fn hold_pose(&mut self, group: &str) -> PyResult<f64> {
+        self.sim.hold_pose(group).map_err(value_error)
+    }
+    /// set_group_active(group, active): switch a muscle group off (activations forced to 0)
+    /// or back on (thesis §5.1.1 deactivation experiments).
+    fn set_group_active(&mut self, group: &str, active: bool) -> PyResult<()> {
+        self.sim.set_group_active(group, active).map_err(value_error)
     }
     /// load_muscles(text): replace the muscle set with a muscle file's contents (JSON, format
     /// "homunculus-muscles"); a malformed file raises ValueError naming the muscle and field.

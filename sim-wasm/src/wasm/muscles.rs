@@ -61,6 +61,15 @@ impl Simulation {
     pub fn set_reflex(&mut self, gain: f64) -> Result<(), JsError> {
         self.core.set_reflex(gain).map_err(js_error)
     }
+    /// A static holding pattern for a muscle group at the current pose (least activations
+    /// balancing gravity, plus a reflex around it); returns the largest torque residual (N·m).
+    pub fn hold_pose(&mut self, group: &str) -> Result<f64, JsError> {
+        self.core.hold_pose(group).map_err(js_error)
+    }
+    /// Switches a muscle group off (activations forced to 0) or back on.
+    pub fn set_group_active(&mut self, group: &str, active: bool) -> Result<(), JsError> {
+        self.core.set_group_active(group, active).map_err(js_error)
+    }
     /// Replaces the muscle set from a muscle file's text; throws naming the muscle and field.
     pub fn load_muscles(&mut self, json: &str) -> Result<(), JsError> {
         self.core.load_muscles(json).map_err(js_error)
