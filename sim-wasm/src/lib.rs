@@ -15,8 +15,10 @@ pub mod body;
 pub mod dynamics;
 pub mod error;
 pub mod export;
+pub mod retina;
 pub mod sim;
 pub mod spatial;
+pub mod world;
 
 #[cfg(feature = "python")]
 mod python;

@@ -7,6 +7,7 @@ use crate::dynamics::implicit_euler::{self, StepWork};
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::{Data, Model};
 use crate::error::{SimError, SimResult};
+use crate::retina::Vision;
 
 /// Default physics step (s).
 pub const DEFAULT_DT: f64 = 0.001;
@@ -20,11 +21,11 @@ pub const MAX_JOINT_SPEED: f64 = 500.0;
 /// The simulated human and its state.
 #[derive(Clone, Debug)]
 pub struct Simulation {
-    model: Model,
-    data: Data,
+    pub(crate) model: Model,
+    pub(crate) data: Data,
     work: StepWork,
     initial_q: Vec<f64>,
-    q: Vec<f64>,
+    pub(crate) q: Vec<f64>,
     qd: Vec<f64>,
     tau: Vec<f64>,
     good_q: Vec<f64>,
@@ -32,6 +33,8 @@ pub struct Simulation {
     time: f64,
     dt: f64,
     warnings: Vec<String>,
+    /// Eyes, retinas, ball and room (`crate::retina::vision`); never read by the dynamics.
+    pub(crate) vision: Vision,
 }
 
 impl Default for Simulation {
@@ -60,6 +63,7 @@ impl Simulation {
             good_q: initial_q.clone(),
             good_qd: vec![0.0; n],
             initial_q,
+            vision: Vision::new(model.eyes.len(), 0),
             model,
             time: 0.0,
             dt: DEFAULT_DT,
@@ -170,6 +174,7 @@ impl Simulation {
                 self.dt,
             );
             self.time += self.dt;
+            self.vision.advance(self.dt);
             let healthy = result.is_ok()
                 && self.q.iter().all(|x| x.is_finite())
                 && self.qd.iter().all(|x| x.is_finite() && x.abs() < MAX_JOINT_SPEED);
@@ -202,6 +207,7 @@ impl Simulation {
         self.good_qd.iter_mut().for_each(|v| *v = 0.0);
         self.tau.iter_mut().for_each(|v| *v = 0.0);
         self.time = 0.0;
+        self.vision.reset();
     }
 
     /// Total mechanical energy (J): kinetic + gravitational + joint-spring potential.

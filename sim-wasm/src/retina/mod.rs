@@ -1,0 +1,12 @@
+//! Eyes and retinas (thesis 4.2): eye model, photoreceptor layout, ray casting, Phong shading, optic nerve vectors.
+
+pub mod eye;
+pub mod layout;
+pub mod onv;
+pub mod raycast;
+pub mod shading;
+pub mod vision;
+
+pub use eye::Eye;
+pub use layout::{RetinaLayout, RetinaParams};
+pub use vision::Vision;

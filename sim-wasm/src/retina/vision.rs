@@ -1,0 +1,223 @@
+//! `Vision`: the eyes, their retinas and the world they look at, kept inside `Simulation`;
+//! and the vision methods of `Simulation` (this `impl` block), which the bindings wrap.
+//!
+//! Vision never touches the dynamics: rendering only reads the pose (forward kinematics into
+//! the state's workspace, which every step recomputes anyway), so the physics digest is the
+//! same with or without it.
+
+use super::eye::Eye;
+use super::layout::{eye_seed, RetinaLayout, RetinaParams};
+use super::onv::render_onv;
+use super::raycast::{Scene, Viewpoint};
+use super::shading::{Lights, Material};
+use crate::dynamics::kinematics::forward_kinematics;
+use crate::error::{SimError, SimResult};
+use crate::sim::Simulation;
+use crate::spatial::{Mat3, Vec3};
+use crate::world::ball::Ball;
+use crate::world::geometry::Shape;
+use crate::world::room::{floor, stool, World};
+
+/// Eyes, retinas, world, and the rendering workspace.
+#[derive(Clone, Debug)]
+pub struct Vision {
+    /// The ball and the extra planes.
+    pub world: World,
+    /// One per `model.eyes` entry (left, right).
+    pub eyes: Vec<Eye>,
+    /// One retina per eye.
+    pub layouts: Vec<RetinaLayout>,
+    /// The seed the retinas were drawn from (`Human(seed)`).
+    pub seed: u64,
+    scene: Scene,
+    view: Viewpoint,
+    ball_index: Option<usize>,
+}
+
+impl Vision {
+    /// Vision for `eye_count` eyes with default retinas drawn from `seed`.
+    pub fn new(eye_count: usize, seed: u64) -> Self {
+        let params = RetinaParams::default();
+        Self {
+            world: World::default(),
+            eyes: vec![Eye::default(); eye_count],
+            layouts: (0..eye_count).map(|e| RetinaLayout::generate(&params, eye_seed(seed, e))).collect(),
+            seed,
+            scene: Scene::new(Lights::default(), 0),
+            view: Viewpoint::default(),
+            ball_index: None,
+        }
+    }
+
+    /// One physics step of `dt` s: the ball moves, the eyes saccade toward their targets.
+    pub fn advance(&mut self, dt: f64) {
+        self.world.ball.advance(dt);
+        self.eyes.iter_mut().for_each(|e| e.advance(dt));
+    }
+
+    /// Eyes straight ahead, the default ball; retinas and slopes are kept.
+    pub fn reset(&mut self) {
+        self.eyes.iter_mut().for_each(|e| *e = Eye::default());
+        self.world.ball = Ball::default();
+    }
+
+    /// The scene being rendered (lights, reflection depth): read access.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+}
+
+impl Simulation {
+    /// Index of the eye called `name` ("left" or "right").
+    pub fn eye_index(&self, name: &str) -> SimResult<usize> {
+        self.model.eyes.iter().position(|e| e.name == name).ok_or_else(|| {
+            let names: Vec<&str> = self.model.eyes.iter().map(|e| e.name.as_str()).collect();
+            SimError::invalid("eye", format!("'{name}'"), &format!("one of {}", names.join(", ")))
+        })
+    }
+
+    /// The ball.
+    pub fn ball(&self) -> &Ball {
+        &self.vision.world.ball
+    }
+    /// Places the ball: position (m), velocity (m/s), radius (m, ≥ 0; 0 = no ball).
+    pub fn set_ball(&mut self, position: [f64; 3], velocity: [f64; 3], radius: f64) -> SimResult<()> {
+        self.vision.world.ball = Ball::new(position, velocity, radius)?;
+        Ok(())
+    }
+    /// The world (ball, slopes), mutable: e.g. `world_mut().add_slope(..)`.
+    pub fn world_mut(&mut self) -> &mut World {
+        &mut self.vision.world
+    }
+
+    /// (θ, φ) of eye `name` (rad; θ toward the human's left, φ up).
+    pub fn eye_angles(&self, name: &str) -> SimResult<(f64, f64)> {
+        let e = &self.vision.eyes[self.eye_index(name)?];
+        Ok((e.theta, e.phi))
+    }
+    /// Turns eye `name` to (θ, φ) (rad, finite, within ±π/2) at once.
+    pub fn set_eye_angles(&mut self, name: &str, theta: f64, phi: f64) -> SimResult<()> {
+        let i = self.eye_index(name)?;
+        self.vision.eyes[i].set_angles(theta, phi)
+    }
+    /// Sets eye `name`'s saccade target (rad); each step moves it there at ≤ 900°/s.
+    pub fn set_eye_target(&mut self, name: &str, theta: f64, phi: f64) -> SimResult<()> {
+        let i = self.eye_index(name)?;
+        self.vision.eyes[i].set_target(theta, phi)
+    }
+
+    /// The retina of eye `name`.
+    pub fn retina_layout(&self, name: &str) -> SimResult<&RetinaLayout> {
+        Ok(&self.vision.layouts[self.eye_index(name)?])
+    }
+    /// Redraws both retinas with `params` from `seed` (eye e gets `eye_seed(seed, e)`).
+    pub fn set_retina(&mut self, params: RetinaParams, seed: u64) -> SimResult<()> {
+        params.validate()?;
+        self.vision.seed = seed;
+        self.vision.layouts = (0..self.model.eyes.len()).map(|e| RetinaLayout::generate(&params, eye_seed(seed, e))).collect();
+        Ok(())
+    }
+    /// Sets the lights and background and the reflection depth (0 = none, at most 4).
+    pub fn set_lighting(&mut self, lights: Lights, reflection_depth: u32) -> SimResult<()> {
+        if reflection_depth > 4 {
+            return Err(SimError::invalid("reflection depth", reflection_depth, "an integer in 0..=4"));
+        }
+        self.vision.scene.lights = lights;
+        self.vision.scene.reflection_depth = reflection_depth;
+        Ok(())
+    }
+
+    /// World pupil position (m) and eye → world rotation (columns: left, up, gaze) of eye `i`;
+    /// needs `forward_kinematics` for the current q.
+    fn eye_pose(&self, i: usize) -> (Vec3, Mat3) {
+        let mount = &self.model.eyes[i];
+        let x = &self.data.x_world[mount.body];
+        let rotation = x.rot.transpose() * self.vision.eyes[i].rotation();
+        let center = x.inv_apply_point(&mount.center);
+        (center + rotation.column(2) * mount.radius, rotation)
+    }
+
+    /// Pupil (pinhole) of eye `name` in the world (m).
+    pub fn pupil(&mut self, name: &str) -> SimResult<[f64; 3]> {
+        let i = self.eye_index(name)?;
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        Ok(self.eye_pose(i).0.into())
+    }
+
+    /// World unit ray directions of every `stride`-th photoreceptor of eye `name` (stride ≥ 1),
+    /// 3 per photoreceptor: for drawing the rays.
+    pub fn photoreceptor_directions(&mut self, name: &str, stride: usize) -> SimResult<Vec<f64>> {
+        let i = self.eye_index(name)?;
+        if stride == 0 {
+            return Err(SimError::invalid("stride", stride, "an integer ≥ 1"));
+        }
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        let (_, rotation) = self.eye_pose(i);
+        Ok(self.vision.layouts[i].directions.iter().step_by(stride).flat_map(|d| <[f64; 3]>::from(rotation * d)).collect())
+    }
+
+    /// Rebuilds the ray-traced scene for the current pose: body capsules, fixed capsules,
+    /// stool, floor, slopes, ball.
+    fn build_scene(&mut self) {
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        let scene = &mut self.vision.scene;
+        scene.objects.clear();
+        for (body, x) in self.model.bodies.iter().zip(&self.data.x_world) {
+            if let Some(c) = body.shape {
+                scene.push(Shape::Capsule { a: x.inv_apply_point(&c.a), b: x.inv_apply_point(&c.b), radius: c.radius }, Material::BODY);
+            }
+        }
+        for c in &self.model.fixed_shapes {
+            scene.push(Shape::Capsule { a: c.a, b: c.b, radius: c.radius }, Material::BODY);
+        }
+        for shape in stool() {
+            scene.push(shape, Material::WOOD);
+        }
+        scene.push(floor(), Material::FLOOR);
+        for slope in &self.vision.world.slopes {
+            scene.push(*slope, Material::SLOPE);
+        }
+        let ball = &self.vision.world.ball;
+        self.vision.ball_index = (ball.radius > 0.0).then(|| scene.push(Shape::Sphere { center: ball.position, radius: ball.radius }, Material::BALL));
+    }
+
+    /// Renders eye `name`'s Optic Nerve Vector (RGB interleaved, len 3 × photoreceptors) into
+    /// `out` at the current pose, ball and eye angles.
+    pub fn render_onv(&mut self, name: &str, out: &mut [f32]) -> SimResult<()> {
+        let i = self.eye_index(name)?;
+        let n = 3 * self.vision.layouts[i].len();
+        if out.len() != n {
+            return Err(SimError::invalid("onv buffer length", out.len(), &format!("{n}")));
+        }
+        self.build_scene();
+        let (pupil, rotation) = self.eye_pose(i);
+        let vision = &mut self.vision;
+        vision.scene.viewpoint(pupil, &mut vision.view);
+        render_onv(&vision.scene, &vision.view, &rotation, &vision.layouts[i], vision.ball_index, out);
+        Ok(())
+    }
+
+    /// Eye `name`'s Optic Nerve Vector, freshly allocated (len 10,800 for the default retina).
+    pub fn onv(&mut self, name: &str) -> SimResult<Vec<f32>> {
+        let i = self.eye_index(name)?;
+        let mut out = vec![0.0; 3 * self.vision.layouts[i].len()];
+        self.render_onv(name, &mut out)?;
+        Ok(out)
+    }
+
+    /// FNV-1a digest of the exact bits of both eyes' ONVs (left then right): native and wasm
+    /// must agree (`tests/golden_onv_digest.txt`).
+    pub fn onv_digest(&mut self) -> SimResult<u64> {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let names: Vec<String> = self.model.eyes.iter().map(|e| e.name.clone()).collect();
+        for name in names {
+            for x in self.onv(&name)? {
+                for byte in x.to_bits().to_le_bytes() {
+                    h ^= byte as u64;
+                    h = h.wrapping_mul(0x0000_0100_0000_01b3);
+                }
+            }
+        }
+        Ok(h)
+    }
+}
