@@ -144,6 +144,13 @@ impl Simulation {
         Ok(self.eye_pose(i).0.into())
     }
 
+    /// Gaze direction (world unit vector, the optical axis) of eye `name`.
+    pub fn gaze(&mut self, name: &str) -> SimResult<[f64; 3]> {
+        let i = self.eye_index(name)?;
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        Ok(self.eye_pose(i).1.column(2).into_owned().into())
+    }
+
     /// World unit ray directions of every `stride`-th photoreceptor of eye `name` (stride ≥ 1),
     /// 3 per photoreceptor: for drawing the rays.
     pub fn photoreceptor_directions(&mut self, name: &str, stride: usize) -> SimResult<Vec<f64>> {
