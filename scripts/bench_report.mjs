@@ -7,6 +7,7 @@ const rows = [
   ['CRBA', all.crba_us, all.crba_us_wasm, 'µs'],
   ['ABA', all.aba_us, all.aba_us_wasm, 'µs'],
   ['full step (skeleton + contacts)', all.step_us_native, all.step_us_wasm, 'µs'],
+  ['raycast, both eyes (7,200 rays)', all.raycast_ms_native, all.raycast_ms_wasm, 'ms'],
 ];
 const fmt = (v) => (v === undefined ? '—' : v.toFixed(2)).padStart(10);
 console.log(`\nHomunculus bench, ${all.nv} DOF (medians)\n`);

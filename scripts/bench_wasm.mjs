@@ -1,5 +1,6 @@
 // The wasm half of `npm run bench`: loads sim-wasm/pkg in Node and prints one JSON object of
-// medians (µs): the full physics step and the rigid-body algorithms, run inside wasm.
+// medians (µs): the full physics step and the rigid-body algorithms, run inside wasm; and
+// both eyes' ray-cast optic nerve vectors (ms).
 import { readFileSync } from 'node:fs';
 import init, { Simulation } from '../sim-wasm/pkg/homunculus_sim.js';
 
@@ -32,5 +33,10 @@ const result = {
   aba_us_wasm: medianUs((k) => sim.run_algorithm('aba', k)),
   step_us_wasm: medianUs((k) => sim.step(k)),
 };
+// Both eyes' ONVs with the ball in view, as the native bench (ms).
+const seeing = new Simulation();
+seeing.set_ball(new Float64Array([0.15, 1.05, 1.2]), new Float64Array(3), 0.1);
+result.raycast_ms_wasm = medianUs((k) => seeing.run_raycast(k), 15) / 1000;
+seeing.free();
 sim.free();
-console.log(JSON.stringify(Object.fromEntries(Object.entries(result).map(([key, v]) => [key, Number(v.toFixed(3))]))));
+console.log(JSON.stringify(Object.fromEntries(Object.entries(result).map(([key, v]) => [key, Number(v.toFixed(key.startsWith("raycast") ? 4 : 3))]))));

@@ -1,5 +1,5 @@
 //! Native benchmark of the rigid-body algorithms and the full step on the seated human.
-//! Prints one JSON object: medians in µs. Run: `cargo run --release --example bench`
+//! Prints one JSON object: medians in µs (the raycast in ms). Run: `cargo run --release --example bench`
 //! (`npm run bench` runs it together with the wasm and MuJoCo measurements).
 
 use std::hint::black_box;
@@ -53,8 +53,18 @@ fn main() {
     let step_us = median_us(samples, || {
         sim.step(1).unwrap();
     });
+    // Both eyes' ONVs (2 × 3,600 rays with shading and shadow rays), the ball in view.
+    let mut vision = Simulation::new();
+    vision.set_ball([0.15, 1.05, 1.2], [0.0; 3], 0.1).unwrap();
+    let mut onv = vec![0.0f32; 10_800];
+    let raycast_ms = 1e-3
+        * median_us(samples, || {
+            vision.render_onv("left", &mut onv).unwrap();
+            vision.render_onv("right", &mut onv).unwrap();
+            black_box(&onv);
+        });
     println!(
-        "{{\"nv\": {n}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"native_warnings\": {}}}",
+        "{{\"nv\": {n}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
         sim.warnings().len()
     );
 }

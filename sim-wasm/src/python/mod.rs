@@ -1,6 +1,8 @@
 //! PyO3 glue: the `homunculus_sim` Python module (API.md). A thin `Human` class over the core;
 //! bad arguments raise `ValueError` naming the value and leave the simulation untouched.
 
+mod vision;
+
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -9,7 +11,7 @@ use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::{Simulation, MAX_STEPS_PER_CALL};
 
-fn value_error(e: SimError) -> PyErr {
+pub(crate) fn value_error(e: SimError) -> PyErr {
     PyValueError::new_err(e.message)
 }
 
@@ -40,7 +42,8 @@ impl Human {
         if seed < 0 {
             return Err(PyValueError::new_err(format!("seed must be a non-negative integer, got {seed}")));
         }
-        let sim = Simulation::new();
+        let mut sim = Simulation::new();
+        sim.set_retina(crate::retina::RetinaParams::default(), seed as u64).map_err(value_error)?;
         let scratch = Data::new(sim.model());
         Ok(Self { sim, scratch, seed: seed as u64 })
     }

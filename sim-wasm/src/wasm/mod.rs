@@ -2,20 +2,22 @@
 //! argument from JavaScript is validated by the core; errors become JS `Error`s whose
 //! message names the bad value, and the simulation keeps its state.
 
+mod vision;
+
 use wasm_bindgen::prelude::*;
 
 use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::Simulation as Core;
 
-fn js_error(e: SimError) -> JsError {
+pub(crate) fn js_error(e: SimError) -> JsError {
     JsError::new(&e.message)
 }
 
 /// The simulated human, as seen from JavaScript.
 #[wasm_bindgen]
 pub struct Simulation {
-    core: Core,
+    pub(crate) core: Core,
     poses: Vec<f64>,
     /// Workspace for the explicit-argument algorithms, apart from the state's.
     scratch: Data,
