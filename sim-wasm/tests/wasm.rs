@@ -32,3 +32,16 @@ fn bad_input_is_rejected_and_state_kept() {
     assert!(err.message.contains("NaN"), "{}", err.message);
     assert_eq!(sim.state_digest(), before);
 }
+
+const GOLDEN_ONV_DIGEST: &str = include_str!("golden_onv_digest.txt");
+
+/// The retina's bits in the browser equal the native ones (`tests/retina.rs`, `golden_onv_scene`).
+#[wasm_bindgen_test]
+fn onv_digest_matches_native() {
+    let mut sim = Simulation::new();
+    sim.set_ball([0.15, 1.05, 1.2], [-0.2, 0.1, -0.5], 0.1).unwrap();
+    sim.set_eye_angles("left", 0.05, -0.1).unwrap();
+    sim.set_eye_target("right", -0.1, -0.2).unwrap();
+    sim.step(300).unwrap();
+    assert_eq!(format!("{:016x}", sim.onv_digest().unwrap()), GOLDEN_ONV_DIGEST.trim());
+}
