@@ -5,7 +5,13 @@
 //! the cone of directions it subtends from there (`Viewpoint`): a primary ray tests an object
 //! only when d·u ≥ cos α (u toward the bounding sphere's centre, sin α = R / distance), one dot
 //! product instead of a sphere test. Objects that contain the pinhole are dropped for that eye
-//! (front faces only: the eye looks out through its own skull).
+//! (front faces only: the eye looks out through its own skull), and so are objects whose
+//! cone lies wholly outside the rays' reach (the field of view plus the widest aperture).
+//!
+//! Shadow rays all run along the one key-light direction l, so each bounded object is also
+//! kept as its bounding circle in the plane ⊥ l (light space): a shadow ray from p tests an
+//! object only when p's light-space position falls inside that circle and the object is not
+//! behind p — two differences and a squared distance per object.
 
 use super::shading::{phong, Lights, Material, Rgb};
 use crate::spatial::Vec3;
@@ -34,6 +40,27 @@ pub struct Scene {
     pub lights: Lights,
     /// Mirror bounces after the first hit (0 = none).
     pub reflection_depth: u32,
+    /// Bounded objects in light space (see the module doc), rebuilt by `push`.
+    shadow_casters: Vec<LightSpaceBound>,
+    /// Unbounded objects (planes), tested by every shadow ray.
+    unbounded: Vec<usize>,
+}
+
+/// An object's bounding sphere in light space: (u, v) = centre·(e1, e2), w = centre·l.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LightSpaceBound {
+    index: usize,
+    u: f64,
+    v: f64,
+    w: f64,
+    radius: f64,
+}
+
+/// Two unit vectors completing the unit `l` to an orthonormal basis.
+fn light_basis(l: &Vec3) -> (Vec3, Vec3) {
+    let helper = if l.x.abs() < 0.9 { Vec3::x() } else { Vec3::y() };
+    let e1 = l.cross(&helper).normalize();
+    (e1, l.cross(&e1))
 }
 
 /// One bounded object as seen from a pinhole: object index, unit direction to its bounding
@@ -58,17 +85,39 @@ pub struct Viewpoint {
 impl Scene {
     /// An empty scene.
     pub fn new(lights: Lights, reflection_depth: u32) -> Self {
-        Self { objects: Vec::new(), lights, reflection_depth }
+        Self { objects: Vec::new(), lights, reflection_depth, shadow_casters: Vec::new(), unbounded: Vec::new() }
     }
 
-    /// Adds a primitive and returns its index.
+    /// Removes every object (lights and depth are kept).
+    pub fn clear(&mut self) {
+        self.objects.clear();
+        self.shadow_casters.clear();
+        self.unbounded.clear();
+    }
+
+    /// Adds a primitive and returns its index. Change `lights` only on an empty scene.
     pub fn push(&mut self, shape: Shape, material: Material) -> usize {
-        self.objects.push(Object { shape, material, bounds: shape.bounds() });
-        self.objects.len() - 1
+        let bounds = shape.bounds();
+        let index = self.objects.len();
+        self.objects.push(Object { shape, material, bounds });
+        match bounds {
+            Some((c, radius)) => {
+                let l = self.lights.key_direction;
+                let (e1, e2) = light_basis(&l);
+                self.shadow_casters.push(LightSpaceBound { index, u: c.dot(&e1), v: c.dot(&e2), w: c.dot(&l), radius });
+            }
+            None => self.unbounded.push(index),
+        }
+        index
     }
 
-    /// Fills `view` for rays leaving `origin` (m).
+    /// Fills `view` for rays leaving `origin` (m) in any direction.
     pub fn viewpoint(&self, origin: Vec3, view: &mut Viewpoint) {
+        self.viewpoint_within(origin, Vec3::z(), std::f64::consts::PI, view);
+    }
+
+    /// Fills `view` for rays leaving `origin` (m) at most `reach` (rad) from the unit `axis`.
+    pub fn viewpoint_within(&self, origin: Vec3, axis: Vec3, reach: f64, view: &mut Viewpoint) {
         view.origin = origin;
         view.cones.clear();
         view.planes.clear();
@@ -81,13 +130,18 @@ impl Scene {
                 Some((center, radius)) => {
                     let to = center - origin;
                     let dist = to.norm();
-                    let (axis, cos_half_angle) = if dist > radius {
+                    if dist > radius {
                         let s = radius / dist;
-                        (to / dist, (1.0 - s * s).sqrt())
+                        let cone_axis = to / dist;
+                        let half_angle = libm::asin(s);
+                        // Wholly outside the reach: no ray of this eye can meet it.
+                        if reach + half_angle < std::f64::consts::PI && libm::acos(cone_axis.dot(&axis).clamp(-1.0, 1.0)) > reach + half_angle {
+                            continue;
+                        }
+                        view.cones.push(ConeBound { index, axis: cone_axis, cos_half_angle: (1.0 - s * s).sqrt() });
                     } else {
-                        (Vec3::z(), -1.0)
-                    };
-                    view.cones.push(ConeBound { index, axis, cos_half_angle });
+                        view.cones.push(ConeBound { index, axis: Vec3::z(), cos_half_angle: -1.0 });
+                    }
                 }
             }
         }
@@ -135,11 +189,17 @@ impl Scene {
         best
     }
 
-    /// Whether anything lies along `ray` (a shadow ray toward the directional light).
-    pub fn occluded(&self, ray: &Ray) -> bool {
-        self.objects
-            .iter()
-            .any(|object| ray_meets_bounds(ray, object.bounds, f64::INFINITY) && object.shape.hit(ray, f64::INFINITY).is_some())
+    /// Whether anything lies along the shadow ray from `origin` toward the key light.
+    pub fn occluded(&self, origin: &Vec3) -> bool {
+        let l = self.lights.key_direction;
+        let ray = Ray { origin: *origin, dir: l };
+        let (e1, e2) = light_basis(&l);
+        let (pu, pv, pw) = (origin.dot(&e1), origin.dot(&e2), origin.dot(&l));
+        let blocked = |index: usize| self.objects[index].shape.hit(&ray, f64::INFINITY).is_some();
+        self.shadow_casters.iter().any(|b| {
+            let (du, dv) = (b.u - pu, b.v - pv);
+            du * du + dv * dv <= b.radius * b.radius && b.w - pw >= -b.radius && blocked(b.index)
+        }) || self.unbounded.iter().any(|&index| blocked(index))
     }
 
     /// Radiance arriving along `ray` that hit object `index` at `hit`: Phong with a shadow ray,
@@ -148,7 +208,7 @@ impl Scene {
         let material = &self.objects[index].material;
         let point = ray.origin + ray.dir * hit.t + hit.normal * SURFACE_EPSILON;
         let l = self.lights.key_direction;
-        let lit = hit.normal.dot(&l) > 0.0 && !self.occluded(&Ray { origin: point, dir: l });
+        let lit = hit.normal.dot(&l) > 0.0 && !self.occluded(&point);
         let mut color = phong(material, &hit.normal, &ray.dir, &self.lights, lit);
         if depth > 0 && material.reflectivity > 0.0 {
             let dir = ray.dir - hit.normal * (2.0 * ray.dir.dot(&hit.normal));

@@ -168,7 +168,7 @@ impl Simulation {
     fn build_scene(&mut self) {
         forward_kinematics(&self.model, &mut self.data, &self.q);
         let scene = &mut self.vision.scene;
-        scene.objects.clear();
+        scene.clear();
         for (body, x) in self.model.bodies.iter().zip(&self.data.x_world) {
             if let Some(c) = body.shape {
                 scene.push(Shape::Capsule { a: x.inv_apply_point(&c.a), b: x.inv_apply_point(&c.b), radius: c.radius }, Material::BODY);
@@ -199,7 +199,9 @@ impl Simulation {
         self.build_scene();
         let (pupil, rotation) = self.eye_pose(i);
         let vision = &mut self.vision;
-        vision.scene.viewpoint(pupil, &mut vision.view);
+        let layout = &vision.layouts[i];
+        let widest = layout.apertures.last().copied().unwrap_or(0.0);
+        vision.scene.viewpoint_within(pupil, rotation.column(2).into_owned(), 0.5 * layout.params.field_of_view + widest, &mut vision.view);
         render_onv(&vision.scene, &vision.view, &rotation, &vision.layouts[i], vision.ball_index, out);
         Ok(())
     }
