@@ -8,6 +8,7 @@ const rows = [
   ['ABA', all.aba_us, all.aba_us_wasm, 'µs'],
   ['full step, skeleton only', all.step_skeleton_us_native, all.step_skeleton_us_wasm, 'µs'],
   [`full step, ${all.muscles ?? 0} muscles`, all.step_us_native, all.step_us_wasm, 'µs'],
+  ['raycast, both eyes (7,200 rays)', all.raycast_ms_native, all.raycast_ms_wasm, 'ms'],
 ];
 const fmt = (v) => (v === undefined ? '—' : v.toFixed(2)).padStart(10);
 console.log(`\nHomunculus bench, ${all.nv} DOF (medians)\n`);

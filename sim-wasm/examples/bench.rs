@@ -1,6 +1,6 @@
-//! Native benchmark of the rigid-body algorithms and the full step on the seated human (with
-//! its 352 muscles, and the skeleton alone).
-//! Prints one JSON object: medians in µs. Run: `cargo run --release --example bench`
+//! Native benchmark of the rigid-body algorithms, the full step on the seated human (with its
+//! 352 muscles, and the skeleton alone) and the retinas' raycast.
+//! Prints one JSON object: medians in µs (the raycast in ms). Run: `cargo run --release --example bench`
 //! (`npm run bench` runs it together with the wasm and MuJoCo measurements).
 
 use std::hint::black_box;
@@ -60,8 +60,18 @@ fn main() {
     let skeleton_us = median_us(samples, || {
         skeleton.step(1).unwrap();
     });
+    // Both eyes' ONVs (2 × 3,600 rays with shading and shadow rays), the ball in view.
+    let mut vision = Simulation::new();
+    vision.set_ball([0.15, 1.05, 1.2], [0.0; 3], 0.1).unwrap();
+    let mut onv = vec![0.0f32; 10_800];
+    let raycast_ms = 1e-3
+        * median_us(samples, || {
+            vision.render_onv("left", &mut onv).unwrap();
+            vision.render_onv("right", &mut onv).unwrap();
+            black_box(&onv);
+        });
     println!(
-        "{{\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"native_warnings\": {}}}",
+        "{{\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
         sim.muscles().len(),
         sim.warnings().len() + skeleton.warnings().len()
     );

@@ -16,8 +16,10 @@ pub mod dynamics;
 pub mod error;
 pub mod export;
 pub mod muscle;
+pub mod retina;
 pub mod sim;
 pub mod spatial;
+pub mod world;
 
 #[cfg(feature = "python")]
 mod python;

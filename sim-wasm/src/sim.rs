@@ -8,6 +8,7 @@ use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::{Data, Model};
 use crate::error::{SimError, SimResult};
 use crate::muscle::{Muscles, DEFAULT_MUSCLES_JSON, GROUPS};
+use crate::retina::Vision;
 
 /// Default physics step (s).
 pub const DEFAULT_DT: f64 = 0.001;
@@ -23,13 +24,13 @@ pub const MAX_JOINT_SPEED: f64 = 500.0;
 /// The simulated human and its state.
 #[derive(Clone, Debug)]
 pub struct Simulation {
-    model: Model,
-    data: Data,
+    pub(crate) model: Model,
+    pub(crate) data: Data,
     work: StepWork,
     initial_q: Vec<f64>,
     natural_q: Vec<f64>,
     muscles: Muscles,
-    q: Vec<f64>,
+    pub(crate) q: Vec<f64>,
     qd: Vec<f64>,
     tau: Vec<f64>,
     good_q: Vec<f64>,
@@ -37,6 +38,8 @@ pub struct Simulation {
     time: f64,
     dt: f64,
     warnings: Vec<String>,
+    /// Eyes, retinas, ball and room (`crate::retina::vision`); never read by the dynamics.
+    pub(crate) vision: Vision,
 }
 
 impl Default for Simulation {
@@ -69,6 +72,7 @@ impl Simulation {
             initial_q,
             natural_q,
             muscles: Muscles::none(),
+            vision: Vision::new(model.eyes.len(), 0),
             model,
             time: 0.0,
             dt: DEFAULT_DT,
@@ -184,6 +188,7 @@ impl Simulation {
                 self.dt,
             );
             self.time += self.dt;
+            self.vision.advance(self.dt);
             let healthy = result.is_ok()
                 && self.q.iter().all(|x| x.is_finite())
                 && self.qd.iter().all(|x| x.is_finite() && x.abs() < MAX_JOINT_SPEED);
@@ -354,6 +359,7 @@ impl Simulation {
         self.tau.iter_mut().for_each(|v| *v = 0.0);
         self.time = 0.0;
         self.refresh_muscles();
+        self.vision.reset();
     }
 
     /// Total mechanical energy (J): kinetic + gravitational + joint-spring potential.

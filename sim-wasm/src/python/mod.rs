@@ -1,6 +1,8 @@
 //! PyO3 glue: the `homunculus_sim` Python module (API.md). A thin `Human` class over the core;
 //! bad arguments raise `ValueError` naming the value and leave the simulation untouched.
 
+mod vision;
+
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -42,7 +44,8 @@ impl Human {
         if seed < 0 {
             return Err(PyValueError::new_err(format!("seed must be a non-negative integer, got {seed}")));
         }
-        let sim = Simulation::new();
+        let mut sim = Simulation::new();
+        sim.set_retina(crate::retina::RetinaParams::default(), seed as u64).map_err(value_error)?;
         let scratch = Data::new(sim.model());
         Ok(Self { sim, scratch, seed: seed as u64 })
     }

@@ -2,6 +2,8 @@
 //! argument from JavaScript is validated by the core; errors become JS `Error`s whose
 //! message names the bad value, and the simulation keeps its state.
 
+mod vision;
+
 use wasm_bindgen::prelude::*;
 
 use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
@@ -17,7 +19,7 @@ pub(crate) fn js_error(e: SimError) -> JsError {
 /// The simulated human, as seen from JavaScript.
 #[wasm_bindgen]
 pub struct Simulation {
-    core: Core,
+    pub(crate) core: Core,
     poses: Vec<f64>,
     /// Workspace for the explicit-argument algorithms, apart from the state's.
     scratch: Data,
