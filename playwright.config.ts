@@ -71,7 +71,9 @@ export default defineConfig({
   ],
   webServer: [
     {
-      command: `npx vite --port ${DEV_PORT} --strictPort`,
+      // --bypass-lock: vite 8 refuses a second dev server for the same project (e.g. an
+      // `npm start` already running on 5173); the tests use their own port, so allow it.
+      command: `npx vite --port ${DEV_PORT} --strictPort --bypass-lock`,
       url: DEV_URL,
       reuseExistingServer: !process.env.CI,
       timeout: 60_000,

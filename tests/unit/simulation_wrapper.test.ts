@@ -25,6 +25,21 @@ describe('Simulation wrapper', () => {
     sim.free();
   });
 
+  it('endEffector returns [x, y, z] and rejects a bad limb by name', async () => {
+    const sim = await Simulation.load(bytes);
+    const hand = sim.endEffector('left_arm');
+    expect(hand).toHaveLength(3);
+    expect(Array.isArray(hand)).toBe(true);
+    expect(() => sim.endEffector('tail')).toThrow(Error);
+    expect(() => sim.endEffector('tail')).toThrow("'tail'");
+    expect(() => sim.endEffector(7 as unknown as string)).toThrow('7 (number)');
+    expect(sim.supports()).toHaveLength(8);
+    expect(sim.eyes()).toHaveLength(8);
+    expect(sim.contacts).toBe(0);
+    expect(sim.maxJointSpeed()).toBe(0);
+    sim.free();
+  });
+
   it('refuses use after free, and free twice is harmless', async () => {
     const sim = await Simulation.load(bytes);
     sim.free();

@@ -40,7 +40,8 @@ async function start(): Promise<void> {
   if (notice) reporter.warn(notice);
 
   const stage = new Stage(renderer, canvas);
-  SCENES[params.scene]({ scene: stage.scene, sim });
+  const sceneInfo = SCENES[params.scene]({ scene: stage.scene, sim });
+  reporter.caption(sceneInfo.caption ?? null);
   const bodyView = new BodyView(sim);
   stage.scene.add(bodyView.root);
 
@@ -82,7 +83,14 @@ async function start(): Promise<void> {
   };
 
   reporter.progress(null);
-  pageApi.attach({ sim, loop, backend, warnings: reporter.warnings, redraw });
+  pageApi.attach({
+    sim,
+    loop,
+    backend,
+    warnings: reporter.warnings,
+    redraw,
+    setView: (position, target) => stage.setView(position, target),
+  });
   renderer.setAnimationLoop(frame);
 }
 

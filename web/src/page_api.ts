@@ -15,8 +15,15 @@ export interface HomunculusState {
   paused: boolean;
   controller: 'none';
   renderer: ActiveBackend;
+  /** Contact points touching the seat or the floor after the last step. */
+  contacts: number;
+  /** Largest joint speed |q̇|, rad/s (an extension: tells whether the body has come to rest). */
+  jointSpeed: number;
   warnings: string[];
 }
+
+/** A point or direction in the world frame, m: [x, y, z]. */
+export type Vec3 = [number, number, number];
 
 export interface HomunculusApi {
   /** Resolves when the wasm is loaded and the first frame can draw; rejects on failure. */
@@ -31,6 +38,18 @@ export interface HomunculusApi {
   on(event: string, callback: Listener): () => void;
   /** For tests: a plain-array copy of body_poses() (7 per body: position m, quaternion xyzw). */
   bodyPoses(): number[];
+  /** Body names in body_poses() order. */
+  bodyNames(): string[];
+  /**
+   * World position (m) of a limb's end effector: limb is 'left_arm', 'right_arm',
+   * 'left_leg' or 'right_leg'; anything else throws an Error naming it.
+   */
+  endEffector(limb: string): Vec3;
+  /**
+   * Place the camera at `position` looking at `target` (world, m) and redraw. Throws
+   * naming a value that is not a finite [x, y, z].
+   */
+  setView(position: Vec3, target: Vec3): void;
 }
 
 /** What the API drives once the app has started. */
@@ -41,6 +60,8 @@ export interface AttachedApp {
   warnings: readonly string[];
   /** Sync meshes to the sim and draw one frame now. */
   redraw(): void;
+  /** Move the camera (validated points, m). */
+  setView(position: Vec3, target: Vec3): void;
 }
 
 export interface PageApiHandle {
@@ -76,6 +97,8 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         paused: loop.isPaused,
         controller: 'none',
         renderer: backend,
+        contacts: sim.contacts,
+        jointSpeed: sim.maxJointSpeed(),
         warnings: [...warnings],
       };
     },
@@ -93,6 +116,13 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
     },
     on: (event, callback) => emitter.on(event, callback),
     bodyPoses: () => Array.from(attached().sim.bodyPoses()),
+    bodyNames: () => attached().sim.bodyNames(),
+    endEffector: (limb) => attached().sim.endEffector(limb),
+    setView(position, target) {
+      const current = attached();
+      current.setView(vec3('position', position), vec3('target', target));
+      current.redraw();
+    },
   };
 
   return {
@@ -103,6 +133,16 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
     },
     fail: (error) => rejectReady(error),
   };
+}
+
+/** Accept a finite [x, y, z] (m) or throw naming the bad value. */
+export function vec3(name: string, value: unknown): Vec3 {
+  const finite = (v: unknown): boolean => typeof v === 'number' && Number.isFinite(v);
+  if (!Array.isArray(value) || value.length !== 3 || !value.every(finite)) {
+    const shown = JSON.stringify(value) ?? String(value);
+    throw new TypeError(`${name} must be a finite [x, y, z] in metres, got ${shown}`);
+  }
+  return [value[0], value[1], value[2]];
 }
 
 declare global {

@@ -20,6 +20,11 @@ export class Reporter {
     this.status.setInfo(text);
   }
 
+  /** The running scene's caption (what to watch for); null clears it. */
+  caption(text: string | null): void {
+    this.status.setCaption(text);
+  }
+
   /** Something is off but the app goes on (bad URL parameter, divergence reset). */
   warn(message: string): void {
     this.warnings.push(message);

@@ -1,29 +1,44 @@
 /**
- * The ONE place that reads the simulation's pose arrays into meshes.
+ * The ONE place that maps simulator bodies to meshes and reads their poses each frame.
  *
- * Each moving body is a Group placed at its world pose every frame; its capsule child
- * keeps the static body-frame offset from body_shapes(). Fixed bodies (torso, pelvis…)
- * are static capsules from fixed_shapes(), in the world frame. Units: metres.
+ * Each moving body is a Group placed at its world pose (body_poses()); its bone meshes
+ * (bone_geometry.ts, picked by body name, sized from body_shapes()) are static in the
+ * body frame. The fixed axial skeleton (axial_geometry.ts, from fixed_shapes()) is static
+ * in the world frame. The two eyes are placed at eyes() every frame and, until the eyes
+ * get their own joints, turned with the skull. Units: metres.
  */
 import * as THREE from 'three/webgpu';
-import { POSE_STRIDE, SHAPE_STRIDE, type Simulation } from '../sim/simulation';
+import { EYE_STRIDE, POSE_STRIDE, SHAPE_STRIDE, type Simulation } from '../sim/simulation';
+import { axialSkeletonParts } from './axial_geometry';
+import { bodyBoneParts } from './bone_geometry';
+import type { BoneParts, Capsule } from './bone_primitives';
 
-/** Off-white, slightly glossy: reads as bone. */
-const BONE_COLOR = 0xeee6d6;
-const CAPSULE_CAP_SEGMENTS = 6;
-const CAPSULE_RADIAL_SEGMENTS = 16;
+const BONE_COLOR = 0xe8dcc2;
 
-/** Scratch objects reused while building capsules (no per-call allocation). */
-const scratchA = new THREE.Vector3();
-const scratchB = new THREE.Vector3();
-const scratchAxis = new THREE.Vector3();
-const UP = new THREE.Vector3(0, 1, 0);
+/** Materials by BoneParts key, plus the eyes'. */
+function createMaterials() {
+  return {
+    // Ivory, matte.
+    bone: new THREE.MeshStandardMaterial({ color: BONE_COLOR, roughness: 0.7 }),
+    shell: new THREE.MeshStandardMaterial({ color: BONE_COLOR, roughness: 0.7, side: THREE.DoubleSide }),
+    cartilage: new THREE.MeshStandardMaterial({ color: 0xbfd0d6, roughness: 0.5 }),
+    cavity: new THREE.MeshStandardMaterial({ color: 0x2f2622, roughness: 0.95 }),
+    sclera: new THREE.MeshStandardMaterial({ color: 0xf8f6f0, roughness: 0.25 }),
+    iris: new THREE.MeshStandardMaterial({ color: 0x4b6f86, roughness: 0.35 }),
+    pupil: new THREE.MeshStandardMaterial({ color: 0x0b0b0d, roughness: 0.2 }),
+  };
+}
+
+/** Eye orientation when there is no skull. */
+const IDENTITY = new THREE.Quaternion();
 
 export class BodyView {
   /** Holds every body mesh; add it to the scene once. */
   readonly root = new THREE.Group();
   private readonly bodies: THREE.Group[] = [];
-  private readonly material = new THREE.MeshStandardMaterial({ color: BONE_COLOR, roughness: 0.55 });
+  private readonly eyes: THREE.Group[] = [];
+  private readonly skullIndex: number;
+  private readonly materials = createMaterials();
 
   constructor(sim: Simulation) {
     this.root.name = 'body';
@@ -33,24 +48,39 @@ export class BodyView {
     if (shapes.length !== count * SHAPE_STRIDE) {
       throw new Error(`body_shapes() has ${shapes.length} floats, expected ${count} bodies × ${SHAPE_STRIDE}`);
     }
+    this.skullIndex = names.indexOf('skull');
+    const eyeData = sim.eyes();
+    const eyesInSkull = this.eyesInSkullFrame(sim.bodyPoses(), eyeData);
+
     for (let i = 0; i < count; i++) {
       const body = new THREE.Group();
       body.name = names[i] ?? `body_${i}`;
-      const capsule = this.capsule(shapes, i * SHAPE_STRIDE);
-      if (capsule) body.add(capsule);
+      const parts = bodyBoneParts(body.name, capsuleAt(shapes, i * SHAPE_STRIDE), i === this.skullIndex ? eyesInSkull : []);
+      if (parts) this.addMeshes(body, parts);
       this.bodies.push(body);
       this.root.add(body);
     }
 
     const fixed = sim.fixedShapes();
+    const capsules: Capsule[] = [];
     for (let offset = 0; offset + SHAPE_STRIDE <= fixed.length; offset += SHAPE_STRIDE) {
-      const capsule = this.capsule(fixed, offset);
-      if (capsule) this.root.add(capsule);
+      if (fixed[offset + 6] > 0) capsules.push(capsuleAt(fixed, offset));
+    }
+    const axial = new THREE.Group();
+    axial.name = 'axial_skeleton';
+    axialSkeletonParts(capsules).forEach((parts) => this.addMeshes(axial, parts));
+    this.root.add(axial);
+
+    for (let offset = 0; offset + EYE_STRIDE <= eyeData.length; offset += EYE_STRIDE) {
+      const eye = this.eyeball(eyeData[offset + 3]);
+      eye.name = offset === 0 ? 'left_eye' : 'right_eye';
+      this.eyes.push(eye);
+      this.root.add(eye);
     }
     this.sync(sim);
   }
 
-  /** Copy the current world poses (body_poses(), POSE_STRIDE per body) onto the meshes. */
+  /** Copy the current world poses (body_poses(), POSE_STRIDE per body) and eyes() onto the meshes. */
   sync(sim: Simulation): void {
     const poses = sim.bodyPoses();
     const count = Math.min(this.bodies.length, Math.floor(poses.length / POSE_STRIDE));
@@ -60,31 +90,68 @@ export class BodyView {
       body.position.set(poses[o], poses[o + 1], poses[o + 2]);
       body.quaternion.set(poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]);
     }
+    if (this.eyes.length === 0) return;
+    const eyeData = sim.eyes();
+    const orientation = this.bodies[this.skullIndex]?.quaternion ?? IDENTITY;
+    this.eyes.forEach((eye, k) => {
+      const o = k * EYE_STRIDE;
+      eye.position.set(eyeData[o], eyeData[o + 1], eyeData[o + 2]);
+      eye.quaternion.copy(orientation);
+    });
   }
 
   dispose(): void {
     this.root.traverse((object) => {
       if (object instanceof THREE.Mesh) object.geometry.dispose();
     });
-    this.material.dispose();
+    Object.values(this.materials).forEach((material) => material.dispose());
   }
 
-  /** A capsule mesh from 7 floats at `offset` (a→b segment, radius); null when radius is 0. */
-  private capsule(shapes: Float64Array, offset: number): THREE.Mesh | null {
-    const radius = shapes[offset + 6];
-    if (!(radius > 0)) return null;
-    scratchA.set(shapes[offset], shapes[offset + 1], shapes[offset + 2]);
-    scratchB.set(shapes[offset + 3], shapes[offset + 4], shapes[offset + 5]);
-    scratchAxis.subVectors(scratchB, scratchA);
-    const length = scratchAxis.length();
-
-    const geometry = new THREE.CapsuleGeometry(radius, length, CAPSULE_CAP_SEGMENTS, CAPSULE_RADIAL_SEGMENTS);
-    const mesh = new THREE.Mesh(geometry, this.material);
-    // CapsuleGeometry runs along +Y, centred on the origin.
-    mesh.position.addVectors(scratchA, scratchB).multiplyScalar(0.5);
-    if (length > 1e-9) mesh.quaternion.setFromUnitVectors(UP, scratchAxis.divideScalar(length));
-    mesh.castShadow = true;
-    mesh.receiveShadow = true;
-    return mesh;
+  /** One mesh per material of `parts`, casting and receiving shadows, added to `parent`. */
+  private addMeshes(parent: THREE.Object3D, parts: BoneParts): void {
+    for (const key of ['bone', 'shell', 'cartilage', 'cavity'] as const) {
+      const geometry = parts[key];
+      if (!geometry) continue;
+      const mesh = new THREE.Mesh(geometry, this.materials[key]);
+      mesh.name = `${parent.name}_${key}`;
+      mesh.castShadow = true;
+      mesh.receiveShadow = true;
+      parent.add(mesh);
+    }
   }
+
+  /** An eyeball of radius `radius` (m) looking along its +Z: sclera, iris and pupil. */
+  private eyeball(radius: number): THREE.Group {
+    const eye = new THREE.Group();
+    const cap = (scale: number, angle: number): THREE.BufferGeometry =>
+      new THREE.SphereGeometry(radius * scale, 16, 3, 0, Math.PI * 2, 0, angle).rotateX(Math.PI / 2);
+    eye.add(
+      new THREE.Mesh(new THREE.SphereGeometry(radius, 16, 10), this.materials.sclera),
+      new THREE.Mesh(cap(1.006, 0.58), this.materials.iris),
+      new THREE.Mesh(cap(1.012, 0.26), this.materials.pupil),
+    );
+    return eye;
+  }
+
+  /** The eye centres of eyes() expressed in the skull's body frame (empty without a skull). */
+  private eyesInSkullFrame(poses: Float64Array, eyeData: Float64Array): THREE.Vector3[] {
+    if (this.skullIndex < 0) return [];
+    const o = this.skullIndex * POSE_STRIDE;
+    const position = new THREE.Vector3(poses[o], poses[o + 1], poses[o + 2]);
+    const inverse = new THREE.Quaternion(poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]).invert();
+    const eyes: THREE.Vector3[] = [];
+    for (let e = 0; e + EYE_STRIDE <= eyeData.length; e += EYE_STRIDE) {
+      eyes.push(new THREE.Vector3(eyeData[e], eyeData[e + 1], eyeData[e + 2]).sub(position).applyQuaternion(inverse));
+    }
+    return eyes;
+  }
+}
+
+/** The capsule of 7 floats at `offset`: a (m), b (m), radius (m). */
+function capsuleAt(shapes: Float64Array, offset: number): Capsule {
+  return {
+    a: new THREE.Vector3(shapes[offset], shapes[offset + 1], shapes[offset + 2]),
+    b: new THREE.Vector3(shapes[offset + 3], shapes[offset + 4], shapes[offset + 5]),
+    radius: shapes[offset + 6],
+  };
 }

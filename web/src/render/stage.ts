@@ -6,8 +6,8 @@ import * as THREE from 'three/webgpu';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 /** Camera start: in front of and to the right of the seated human, looking at the chest. */
-const CAMERA_POSITION = new THREE.Vector3(1.75, 1.25, 2.6);
-const CAMERA_TARGET = new THREE.Vector3(0, 0.68, 0.12);
+const CAMERA_POSITION = new THREE.Vector3(1.5, 1.15, 2.3);
+const CAMERA_TARGET = new THREE.Vector3(0, 0.62, 0.15);
 
 export class Stage {
   readonly scene = new THREE.Scene();
@@ -41,6 +41,13 @@ export class Stage {
   render(): void {
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
+  }
+
+  /** Put the camera at `position` looking at `target` (world, m). */
+  setView(position: readonly number[], target: readonly number[]): void {
+    this.camera.position.set(position[0], position[1], position[2]);
+    this.controls.target.set(target[0], target[1], target[2]);
+    this.controls.update();
   }
 
   /** Match the drawing buffer and camera aspect to the canvas's CSS size. */

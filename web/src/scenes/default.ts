@@ -1,7 +1,8 @@
-/** The default scene: the seated human on a stool in an empty room. */
-import { createFloor, createStool } from '../render/environment';
-import type { SceneContext } from './index';
+/** The default scene: the seated human on the simulated stool in an empty room. */
+import { createRoom, parseSupports } from '../render/environment';
+import type { SceneContext, SceneInfo } from './index';
 
-export function buildDefaultScene({ scene }: SceneContext): void {
-  scene.add(createFloor(), createStool());
+export function buildDefaultScene({ scene, sim }: SceneContext): SceneInfo {
+  scene.add(createRoom(parseSupports(sim.supports())));
+  return {};
 }

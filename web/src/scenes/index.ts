@@ -4,6 +4,7 @@
  */
 import type * as THREE from 'three/webgpu';
 import type { Simulation } from '../sim/simulation';
+import { buildArmWithoutMusclesScene } from './arm_without_muscles';
 import { buildDefaultScene } from './default';
 
 /** What a scene builder may use. */
@@ -14,12 +15,19 @@ export interface SceneContext {
   sim: Simulation;
 }
 
-/** Populates a scene; runs once after the simulation is loaded. */
-export type SceneBuilder = (context: SceneContext) => void;
+/** What a scene tells the page once built. */
+export interface SceneInfo {
+  /** One line shown in the status line while the scene runs (what to watch for). */
+  caption?: string;
+}
+
+/** Populates a scene; runs once after the simulation is loaded, before the body is drawn. */
+export type SceneBuilder = (context: SceneContext) => SceneInfo;
 
 /** Every scene by name; the first entry is the default. */
 export const SCENES: Readonly<Record<string, SceneBuilder>> = {
   default: buildDefaultScene,
+  'arm-without-muscles': buildArmWithoutMusclesScene, // thesis 5.1
 };
 
 export const SCENE_NAMES: readonly string[] = Object.keys(SCENES);

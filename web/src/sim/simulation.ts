@@ -17,6 +17,14 @@ export const POSE_STRIDE = 7;
 /** Floats per capsule: ax, ay, az, bx, by, bz (m, segment a→b), radius (m; 0 = no shape). */
 export const SHAPE_STRIDE = 7;
 
+/** Floats per support in supports(): height, centre x, centre z, radius (m; Infinity = floor). */
+export const SUPPORT_STRIDE = 4;
+/** Floats per eye in eyes(): centre x, y, z (m, world), radius (m); left eye first. */
+export const EYE_STRIDE = 4;
+/** The limbs whose end effectors (hands, feet) can be queried. */
+export const LIMBS = ['left_arm', 'right_arm', 'left_leg', 'right_leg'] as const;
+export type Limb = (typeof LIMBS)[number];
+
 /** Where the wasm bytes come from: a URL (browser) or the bytes themselves (Node tests). */
 export type WasmSource = BufferSource | URL | string | Response;
 
@@ -125,6 +133,34 @@ export class Simulation {
   /** Capsules of the fixed bodies (torso, pelvis…) in the world frame, SHAPE_STRIDE each. */
   fixedShapes(): Float64Array {
     return guard(() => this.live().fixed_shapes());
+  }
+
+  /** Horizontal supports (floor, stool seat), SUPPORT_STRIDE each. */
+  supports(): Float64Array {
+    return guard(() => this.live().supports());
+  }
+  /** Eye centres and radii, EYE_STRIDE each (left, right). */
+  eyes(): Float64Array {
+    return guard(() => this.live().eyes());
+  }
+  /**
+   * World position (m) of a limb's end effector (hand or foot) as [x, y, z].
+   * Throws an Error naming `limb` unless it is one of LIMBS.
+   */
+  endEffector(limb: string): [number, number, number] {
+    if (typeof limb !== 'string') {
+      throw new TypeError(`endEffector: limb must be one of ${LIMBS.join(', ')}, got ${String(limb)} (${typeof limb})`);
+    }
+    const [x, y, z] = guard(() => this.live().end_effector(limb));
+    return [x, y, z];
+  }
+  /** Contact points touching the seat or the floor after the last step. */
+  get contacts(): number {
+    return this.live().contacts;
+  }
+  /** Largest |q̇| over all joints, rad/s. */
+  maxJointSpeed(): number {
+    return guard(() => this.live().max_joint_speed());
   }
 
   /** Total mechanical energy, J. */

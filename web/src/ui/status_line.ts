@@ -1,14 +1,15 @@
 /**
- * The status line under the view: loading progress, warnings (bad URL parameters,
- * divergence resets) and errors. Never leaves the user with a silent blank page.
+ * The status line under the view: the scene's caption, loading progress, warnings (bad
+ * URL parameters, divergence resets) and errors. Never leaves the user with a silent blank page.
  */
-export type StatusLevel = 'info' | 'warning' | 'error';
+export type StatusLevel = 'info' | 'caption' | 'warning' | 'error';
 
 /** Most messages kept on screen; older ones scroll away. */
 const MAX_LINES = 5;
 
 export class StatusLine {
   private info: string | null = null;
+  private caption: string | null = null;
   private readonly lines: { level: StatusLevel; text: string }[] = [];
 
   constructor(private readonly element: HTMLElement) {}
@@ -19,8 +20,14 @@ export class StatusLine {
     this.render();
   }
 
+  /** The scene's caption (what to watch for), shown first until dismissed; null clears it. */
+  setCaption(text: string | null): void {
+    this.caption = text;
+    this.render();
+  }
+
   /** Add a lasting warning or error line (a repeat of the last line is not duplicated). */
-  add(level: Exclude<StatusLevel, 'info'>, text: string): void {
+  add(level: 'warning' | 'error', text: string): void {
     const last = this.lines[this.lines.length - 1];
     if (last && last.level === level && last.text === text) return;
     this.lines.push({ level, text });
@@ -31,24 +38,33 @@ export class StatusLine {
   private render(): void {
     const rows = this.lines.map((line) => {
       const div = row(line.level, line.text);
-      div.append(this.dismissButton(line));
+      div.append(
+        this.dismissButton(() => {
+          const index = this.lines.indexOf(line);
+          if (index >= 0) this.lines.splice(index, 1);
+        }),
+      );
       return div;
     });
+    if (this.caption !== null) {
+      const div = row('caption', this.caption);
+      div.append(this.dismissButton(() => (this.caption = null)));
+      rows.unshift(div);
+    }
     if (this.info !== null) rows.push(row('info', this.info));
     this.element.replaceChildren(...rows);
     this.element.hidden = rows.length === 0;
   }
 
-  /** A small × that removes one line (the message stays in state().warnings). */
-  private dismissButton(line: { level: StatusLevel; text: string }): HTMLButtonElement {
+  /** A small × that removes one line (a warning stays in state().warnings). */
+  private dismissButton(remove: () => void): HTMLButtonElement {
     const button = document.createElement('button');
     button.type = 'button';
     button.className = 'status-dismiss';
     button.textContent = '×';
     button.setAttribute('aria-label', 'Dismiss this message');
     button.addEventListener('click', () => {
-      const index = this.lines.indexOf(line);
-      if (index >= 0) this.lines.splice(index, 1);
+      remove();
       this.render();
     });
     return button;
@@ -59,7 +75,8 @@ function row(level: StatusLevel, text: string): HTMLElement {
   const div = document.createElement('div');
   div.className = `status-${level}`;
   const message = document.createElement('span');
-  message.textContent = level === 'info' ? text : `${level === 'error' ? 'Error' : 'Warning'}: ${text}`;
+  const prefix = level === 'error' ? 'Error: ' : level === 'warning' ? 'Warning: ' : '';
+  message.textContent = `${prefix}${text}`;
   div.append(message);
   return div;
 }
