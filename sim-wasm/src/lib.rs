@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod body;
+pub mod control;
 pub mod dynamics;
 pub mod error;
 pub mod export;

@@ -28,15 +28,16 @@ pub struct Simulation {
     pub(crate) data: Data,
     work: StepWork,
     initial_q: Vec<f64>,
-    natural_q: Vec<f64>,
-    muscles: Muscles,
+    pub(crate) natural_q: Vec<f64>,
+    pub(crate) muscles: Muscles,
+    pub(crate) controller: crate::control::Controller,
     pub(crate) q: Vec<f64>,
-    qd: Vec<f64>,
+    pub(crate) qd: Vec<f64>,
     tau: Vec<f64>,
     good_q: Vec<f64>,
     good_qd: Vec<f64>,
     time: f64,
-    dt: f64,
+    pub(crate) dt: f64,
     warnings: Vec<String>,
     /// Eyes, retinas, ball and room (`crate::retina::vision`); never read by the dynamics.
     pub(crate) vision: Vision,
@@ -72,6 +73,7 @@ impl Simulation {
             initial_q,
             natural_q,
             muscles: Muscles::none(),
+            controller: crate::control::Controller::new(n),
             vision: Vision::new(model.eyes.len(), 0),
             model,
             time: 0.0,
@@ -177,6 +179,12 @@ impl Simulation {
             return Err(SimError::invalid("step: n", n, &format!("an integer in 1..={MAX_STEPS_PER_CALL}")));
         }
         for _ in 0..n {
+            if self.controller.kind == crate::control::ControllerKind::Oracle {
+                if self.controller.steps % self.controller.period_steps == 0 {
+                    self.oracle_tick();
+                }
+                self.controller.steps += 1;
+            }
             let result = implicit_euler::step(
                 &self.model,
                 &mut self.data,
@@ -311,9 +319,10 @@ impl Simulation {
                 tau[r] -= arm * f_passive;
             }
         }
-        let (activations, residual) = crate::muscle::optimisation::optimal_activations(&a, rows, cols, &tau)?;
+        let solution = crate::muscle::optimisation::optimal_activations(&a, rows, cols, &tau, 0.0)?;
+        let residual = solution.residual;
         for (c, &i) in muscles.iter().enumerate() {
-            self.muscles.excitation[i] = activations[c];
+            self.muscles.excitation[i] = solution.a[c];
             self.muscles.deactivated[i] = false;
         }
         self.set_reflex_for(&muscles, HOLD_REFLEX_GAIN)?;
@@ -321,7 +330,7 @@ impl Simulation {
     }
 
     /// Recomputes muscle lengths, speeds and moment arms at the current state.
-    fn refresh_muscles(&mut self) {
+    pub(crate) fn refresh_muscles(&mut self) {
         forward_kinematics(&self.model, &mut self.data, &self.q);
         self.muscles.update_geometry(&self.model, &self.data, &self.qd);
     }
@@ -358,6 +367,7 @@ impl Simulation {
         self.good_qd.iter_mut().for_each(|v| *v = 0.0);
         self.tau.iter_mut().for_each(|v| *v = 0.0);
         self.time = 0.0;
+        self.data.active_contacts = 0;
         self.refresh_muscles();
         self.vision.reset();
     }

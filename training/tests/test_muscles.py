@@ -85,3 +85,25 @@ def test_mjcf_tendons_match_muscle_lengths_and_moment_arms(human):
         mujoco.mju_sparse2dense(ten_j, d.ten_J, m.ten_J_rownnz, m.ten_J_rowadr, m.ten_J_colind)
         ten_j = ten_j[:, adr]
         np.testing.assert_allclose(-ten_j, human.moment_arms(), atol=1e-9)
+
+
+def test_oracle_turns_the_head_and_synthesises_neck_data(human):
+    human.controller = "oracle"
+    assert human.controller == "oracle"
+    human.set_head_target(0.3, 0.1)
+    human.step(1000)
+    theta, phi = human.head_orientation()
+    assert abs(theta - 0.3) < 0.02 and abs(phi - 0.1) < 0.02
+    with pytest.raises(ValueError, match="(?i)nan"):
+        human.set_head_target(math.nan, 0.0)
+    with pytest.raises(ValueError, match="'left_wing'"):
+        human.set_limb_target("left_wing", np.zeros(3))
+    x, y = human.synth_neck(40, seed=1, jobs=1)
+    assert x.shape == (40, 218) and y.shape == (40, 216) and x.dtype == np.float32
+    assert np.all(np.isfinite(x)) and np.all(np.isfinite(y))
+    assert np.all((x[:, 2:] >= 0) & (x[:, 2:] <= 1))  # current activations
+    assert np.all((x[:, 2:] + y >= -1e-6) & (x[:, 2:] + y <= 1 + 1e-6))  # desired = current + delta in [0, 1]
+    x2, y2 = human.synth_neck(40, seed=1, jobs=2)
+    np.testing.assert_array_equal(x, x2)  # the dataset depends on (n, seed), not on jobs
+    xl, yl = human.synth_limb("right_leg", 10, seed=2)
+    assert xl.shape == (10, 42) and yl.shape == (10, 39)

@@ -9,12 +9,13 @@
 /// Exponential shape factor of the passive element (thesis: 7 for all muscles).
 pub const KC: f64 = 7.0;
 /// Specific tension (N per cm² of the strength weight = PCSA): the contractile force at
-/// rest length and full activation is `SPECIFIC_TENSION · strength`.
-pub const SPECIFIC_TENSION: f64 = 35.0;
+/// rest length and full activation is `SPECIFIC_TENSION · strength` (61 N/cm² in Arnold et
+/// al. 2010, whose PCSAs the strength weights follow).
+pub const SPECIFIC_TENSION: f64 = 60.0;
 /// Passive stiffness ks as a fraction of the isometric force (N): f_P ≈ ks at 10 % strain.
-pub const PASSIVE_STIFFNESS_FRACTION: f64 = 0.02;
+pub const PASSIVE_STIFFNESS_FRACTION: f64 = 0.01;
 /// Passive damping kd as a fraction of the isometric force (N per unit strain rate, s).
-pub const PASSIVE_DAMPING_FRACTION: f64 = 0.02;
+pub const PASSIVE_DAMPING_FRACTION: f64 = 0.01;
 
 /// The constants of one muscle, derived from its rest length and strength weight.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -11,6 +11,7 @@ use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::{Simulation, MAX_STEPS_PER_CALL};
 
+mod control;
 mod muscles;
 
 pub(crate) fn value_error(e: SimError) -> PyErr {

@@ -70,17 +70,4 @@ impl Human {
     fn load_muscles(&mut self, text: &str) -> PyResult<()> {
         self.sim.load_muscles(text).map_err(value_error)
     }
-    /// The active controller: "none" (activations as set). The oracle lands with the
-    /// inverse solvers; asking for another name raises ValueError.
-    #[getter]
-    fn controller(&self) -> &'static str {
-        "none"
-    }
-    #[setter]
-    fn set_controller(&mut self, name: &str) -> PyResult<()> {
-        match name {
-            "none" => Ok(()),
-            other => Err(PyValueError::new_err(format!("controller must be one of ['none'] in this version, got '{other}'"))),
-        }
-    }
 }

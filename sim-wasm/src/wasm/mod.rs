@@ -10,6 +10,7 @@ use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::Simulation as Core;
 
+mod control;
 mod muscles;
 
 pub(crate) fn js_error(e: SimError) -> JsError {

@@ -1,0 +1,207 @@
+//! Training-data synthesis for the motor networks (thesis §3.3, eq. 3.11): the oracle drives
+//! one body part toward random targets along trajectories, and every control tick yields one
+//! pair — input [e, a_c] (the task error and the current activations), output Δa = a_d − a_c.
+//! Targets are drawn over the visual field (head: yaw within ±45°, pitch within ±35°) or the
+//! comfortable reachable workspace (limbs: forward kinematics of random joint angles inside
+//! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`). Every `EPISODE_TARGETS` targets the part restarts
+//! from a perturbed pose with random activations, so the data cover varied states.
+//! Natively the work is split into fixed chunks run on all cores; the chunking, not the
+//! thread count, fixes the random streams, so a dataset depends only on (n, seed).
+
+use super::{ControllerKind, LIMBS};
+use crate::error::{SimError, SimResult};
+use crate::retina::layout::SplitMix64;
+use crate::sim::Simulation;
+
+/// Control ticks spent on each target (at 50 Hz: 0.4 s).
+pub const TICKS_PER_TARGET: usize = 20;
+/// Targets per episode before the part restarts from a perturbed pose.
+pub const EPISODE_TARGETS: usize = 4;
+/// Samples per chunk of work (the unit of parallelism and of the random streams).
+pub const CHUNK: usize = 200;
+/// Head targets: |yaw| ≤ 45°, |pitch| ≤ 35° (deg).
+pub const HEAD_RANGE_DEG: (f64, f64) = (45.0, 35.0);
+/// Comfortable arm ranges (deg) in joint order: shoulder flexion, abduction, rotation, elbow,
+/// pronation, wrist flexion, deviation.
+pub const ARM_RANGES_DEG: [(f64, f64); 7] = [(0.0, 110.0), (0.0, 60.0), (-30.0, 30.0), (20.0, 110.0), (0.0, 90.0), (-20.0, 20.0), (-10.0, 10.0)];
+/// Comfortable leg ranges (deg): hip flexion, abduction, rotation, knee, dorsiflexion, inversion.
+pub const LEG_RANGES_DEG: [(f64, f64); 6] = [(92.0, 112.0), (-10.0, 15.0), (-15.0, 15.0), (40.0, 100.0), (-20.0, 10.0), (-10.0, 10.0)];
+
+/// A motor training set: row-major inputs (n × input_dim) and outputs (n × output_dim).
+#[derive(Clone, Debug, Default)]
+pub struct MotorSamples {
+    /// Rows [e, a_c].
+    pub inputs: Vec<f32>,
+    /// Rows Δa = a_d − a_c.
+    pub outputs: Vec<f32>,
+    /// 2 + m (neck) or 3 + m (limbs).
+    pub input_dim: usize,
+    /// m, the group's muscle count.
+    pub output_dim: usize,
+}
+
+fn uniform(rng: &mut SplitMix64, lo: f64, hi: f64) -> f64 {
+    lo + (hi - lo) * rng.uniform()
+}
+
+/// A random head target (θ, φ) over the visual field (rad).
+pub fn sample_head_target(rng: &mut SplitMix64) -> (f64, f64) {
+    let (y, p) = HEAD_RANGE_DEG;
+    (uniform(rng, -y, y).to_radians(), uniform(rng, -p, p).to_radians())
+}
+
+impl Simulation {
+    /// A random reachable target for `limb` (world, m): the end effector at random joint
+    /// angles inside the comfortable ranges. The state is unchanged.
+    pub fn sample_limb_target(&mut self, limb: &str, rng: &mut SplitMix64) -> SimResult<[f64; 3]> {
+        let joints = self.group_joints(limb)?;
+        let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
+        let saved = self.q.clone();
+        let mut q = saved.clone();
+        for (&j, &(lo, hi)) in joints.iter().zip(ranges) {
+            q[j] = uniform(rng, lo, hi).to_radians();
+        }
+        self.q.copy_from_slice(&q);
+        let p = self.end_effector(limb);
+        self.q.copy_from_slice(&saved);
+        p
+    }
+
+    /// `n` neck samples (input 2 + 216, output 216) from seed `seed`, on `threads` threads.
+    pub fn synth_neck(&self, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
+        self.synth("neck", n, seed, threads, progress)
+    }
+
+    /// `n` samples for `limb` (input 3 + m, output m) from seed `seed`, on `threads` threads.
+    pub fn synth_limb(&self, limb: &str, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
+        if !LIMBS.contains(&limb) {
+            return Err(SimError::invalid("limb", format!("'{limb}'"), "one of left_arm, right_arm, left_leg, right_leg"));
+        }
+        self.synth(limb, n, seed, threads, progress)
+    }
+
+    fn synth(&self, group: &str, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
+        if n == 0 || n > 50_000_000 {
+            return Err(SimError::invalid("n", n, "a sample count in 1..=50000000"));
+        }
+        // The template: the human at its natural pose, every other group holding it.
+        let mut template = self.clone();
+        template.reset();
+        let natural = template.natural_q.clone();
+        template.set_q(&natural)?;
+        for g in crate::muscle::GROUPS {
+            template.hold_pose(g)?;
+        }
+        let m = template.muscle_group(group)?.len();
+        let input_dim = if group == "neck" { 2 } else { 3 } + m;
+        let chunks = n.div_ceil(CHUNK);
+        let run = |k: usize| synth_chunk(&template, group, CHUNK.min(n - k * CHUNK), seed.wrapping_mul(0x9e37_79b9).wrapping_add(k as u64));
+        let results = run_chunks(chunks, threads, progress, group, n, &run)?;
+        let mut out = MotorSamples { inputs: Vec::with_capacity(n * input_dim), outputs: Vec::with_capacity(n * m), input_dim, output_dim: m };
+        for (x, y) in results {
+            out.inputs.extend(x);
+            out.outputs.extend(y);
+        }
+        Ok(out)
+    }
+}
+
+type Chunk = (Vec<f32>, Vec<f32>);
+
+#[cfg(not(target_arch = "wasm32"))]
+fn run_chunks(chunks: usize, threads: usize, progress: bool, group: &str, n: usize, run: &(dyn Fn(usize) -> SimResult<Chunk> + Sync)) -> SimResult<Vec<Chunk>> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let slots: Mutex<Vec<Option<SimResult<Chunk>>>> = Mutex::new((0..chunks).map(|_| None).collect());
+    let start = std::time::Instant::now();
+    let threads = threads.clamp(1, 64);
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::SeqCst);
+                if k >= chunks {
+                    break;
+                }
+                let r = run(k);
+                slots.lock().expect("no panics")[k] = Some(r);
+                let finished = done.fetch_add(1, Ordering::SeqCst) + 1;
+                if progress {
+                    let samples = (finished * CHUNK).min(n);
+                    let rate = samples as f64 / start.elapsed().as_secs_f64();
+                    eprint!("\rsynth {group}: {samples}/{n} samples ({:.0}%), {rate:.0}/s   ", 100.0 * samples as f64 / n as f64);
+                }
+            });
+        }
+    });
+    if progress {
+        eprintln!();
+    }
+    slots.into_inner().expect("no panics").into_iter().map(|s| s.expect("every chunk ran")).collect()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn run_chunks(chunks: usize, _threads: usize, _progress: bool, _group: &str, _n: usize, run: &(dyn Fn(usize) -> SimResult<Chunk> + Sync)) -> SimResult<Vec<Chunk>> {
+    (0..chunks).map(run).collect()
+}
+
+/// One chunk: `count` samples along oracle trajectories from `template`.
+fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64) -> SimResult<Chunk> {
+    let mut sim = template.clone();
+    let mut rng = SplitMix64(seed);
+    let muscles = sim.muscle_group(group)?;
+    let joints = sim.group_joints(group)?;
+    let natural = sim.natural_q.clone();
+    sim.controller.kind = ControllerKind::None; // ticks are driven here, one sample each
+    let period = ((1.0 / (super::CONTROL_RATE_HZ * sim.dt)).round() as u64).max(1);
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    let mut produced = 0;
+    'episodes: loop {
+        // A perturbed starting pose at rest, with random voluntary activations.
+        let mut q = sim.q.clone();
+        for &j in &joints {
+            let s = &sim.model.bodies[j].spring;
+            let spread = if group == "neck" { 0.06 } else { 0.25 };
+            q[j] = (natural[j] + uniform(&mut rng, -spread, spread)).clamp(s.lower, s.upper);
+        }
+        sim.set_q(&q)?;
+        sim.set_qd(&vec![0.0; sim.nv()])?;
+        for &i in &muscles {
+            sim.muscles.excitation[i] = uniform(&mut rng, 0.0, 0.2);
+        }
+        for _ in 0..EPISODE_TARGETS {
+            if group == "neck" {
+                let (t, p) = sample_head_target(&mut rng);
+                sim.set_head_target(t, p)?;
+            } else {
+                let target = sim.sample_limb_target(group, &mut rng)?;
+                sim.set_limb_target(group, Some(target))?;
+            }
+            for _ in 0..TICKS_PER_TARGET {
+                let error: Vec<f64> = if group == "neck" {
+                    let (t, p) = sim.head_orientation();
+                    let (tt, tp) = sim.controller.head_target;
+                    vec![tt - t, tp - p]
+                } else {
+                    let k = LIMBS.iter().position(|l| *l == group).expect("limb");
+                    let target = sim.controller.limb_targets[k].expect("target set");
+                    let p = sim.end_effector(group)?;
+                    (0..3).map(|i| target[i] - p[i]).collect()
+                };
+                let current: Vec<f64> = muscles.iter().map(|&i| sim.muscles.excitation[i]).collect();
+                let q_target = sim.oracle_target(group)?;
+                let desired = sim.oracle_activations(group, &q_target)?.a;
+                xs.extend(error.iter().chain(&current).map(|&v| v as f32));
+                ys.extend(desired.iter().zip(&current).map(|(d, c)| (d - c) as f32));
+                sim.apply_group_activations(group, &desired, &q_target)?;
+                sim.step(period)?;
+                produced += 1;
+                if produced == count {
+                    break 'episodes;
+                }
+            }
+        }
+    }
+    Ok((xs, ys))
+}

@@ -1,0 +1,69 @@
+//! Python API of the controllers and the training-data synthesis (API.md).
+
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+use super::{value_error, Human};
+
+fn point3(v: &PyReadonlyArray1<'_, f64>, what: &str) -> PyResult<[f64; 3]> {
+    let s = v.as_slice().map_err(|e| PyValueError::new_err(format!("{what}: {e}")))?;
+    if s.len() != 3 {
+        return Err(PyValueError::new_err(format!("{what} must have 3 entries (x, y, z), got {}", s.len())));
+    }
+    Ok([s[0], s[1], s[2]])
+}
+
+#[pymethods]
+impl Human {
+    /// The active controller: "none" (activations as set), "oracle" (IK + ID + muscle
+    /// optimisation every control tick) or "external" (set from outside every tick).
+    #[getter]
+    fn controller(&self) -> &'static str {
+        self.sim.controller_name()
+    }
+    #[setter]
+    fn set_controller(&mut self, name: &str) -> PyResult<()> {
+        self.sim.set_controller(name).map_err(value_error)
+    }
+    /// set_head_target(theta, phi): egocentric gaze-direction target (rad; θ yaw + left, φ pitch + up).
+    fn set_head_target(&mut self, theta: f64, phi: f64) -> PyResult<()> {
+        self.sim.set_head_target(theta, phi).map_err(value_error)
+    }
+    /// set_limb_target(limb, xyz): a world point (m) for the limb's end effector; None clears it.
+    #[pyo3(signature = (limb, xyz = None))]
+    fn set_limb_target(&mut self, limb: &str, xyz: Option<PyReadonlyArray1<'_, f64>>) -> PyResult<()> {
+        let target = match xyz {
+            Some(v) => Some(point3(&v, &format!("{limb} target"))?),
+            None => None,
+        };
+        self.sim.set_limb_target(limb, target).map_err(value_error)
+    }
+    /// head_orientation() -> (theta, phi): the head's egocentric orientation (rad).
+    fn head_orientation(&mut self) -> (f64, f64) {
+        self.sim.head_orientation()
+    }
+    /// synth_neck(n, seed, jobs=0, progress=False) -> (X, Y): n training pairs of eq. 3.11 for
+    /// the neck network, X (n, 218) = [Δθ, Δφ, a_neck], Y (n, 216) = Δa, float32. jobs = 0
+    /// uses every core.
+    #[pyo3(signature = (n, seed, jobs = 0, progress = false))]
+    fn synth_neck<'py>(&self, py: Python<'py>, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<(Bound<'py, PyArray2<f32>>, Bound<'py, PyArray2<f32>>)> {
+        let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+        let sim = &self.sim;
+        let samples = py.detach(|| sim.synth_neck(n, seed, threads, progress)).map_err(value_error)?;
+        let x = PyArray1::from_vec(py, samples.inputs).reshape([n, samples.input_dim])?;
+        let y = PyArray1::from_vec(py, samples.outputs).reshape([n, samples.output_dim])?;
+        Ok((x, y))
+    }
+    /// synth_limb(limb, n, seed, jobs=0, progress=False) -> (X, Y): X (n, 3 + m) = [Δx, Δy,
+    /// Δz, a_limb], Y (n, m) = Δa, float32, m = 29 (arms) or 39 (legs).
+    #[pyo3(signature = (limb, n, seed, jobs = 0, progress = false))]
+    fn synth_limb<'py>(&self, py: Python<'py>, limb: &str, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<(Bound<'py, PyArray2<f32>>, Bound<'py, PyArray2<f32>>)> {
+        let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+        let sim = &self.sim;
+        let samples = py.detach(|| sim.synth_limb(limb, n, seed, threads, progress)).map_err(value_error)?;
+        let x = PyArray1::from_vec(py, samples.inputs).reshape([n, samples.input_dim])?;
+        let y = PyArray1::from_vec(py, samples.outputs).reshape([n, samples.output_dim])?;
+        Ok((x, y))
+    }
+}

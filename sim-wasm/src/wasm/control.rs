@@ -1,0 +1,38 @@
+//! JavaScript API of the controllers: choose one, set head and limb targets.
+
+use wasm_bindgen::prelude::*;
+
+use super::{js_error, Simulation};
+
+#[wasm_bindgen]
+impl Simulation {
+    /// Chooses the controller: "none", "oracle" or "external"; throws on anything else.
+    pub fn set_controller(&mut self, name: &str) -> Result<(), JsError> {
+        self.core.set_controller(name).map_err(js_error)
+    }
+    /// The active controller's name.
+    #[wasm_bindgen(getter)]
+    pub fn controller(&self) -> String {
+        self.core.controller_name().to_string()
+    }
+    /// Egocentric head target (rad): θ yaw (+ toward the left), φ pitch (+ up).
+    pub fn set_head_target(&mut self, theta: f64, phi: f64) -> Result<(), JsError> {
+        self.core.set_head_target(theta, phi).map_err(js_error)
+    }
+    /// A world point (m, 3 numbers) for a limb's end effector.
+    pub fn set_limb_target(&mut self, limb: &str, xyz: &[f64]) -> Result<(), JsError> {
+        if xyz.len() != 3 {
+            return Err(JsError::new(&format!("{limb} target must have 3 entries (x, y, z), got {}", xyz.len())));
+        }
+        self.core.set_limb_target(limb, Some([xyz[0], xyz[1], xyz[2]])).map_err(js_error)
+    }
+    /// Clears a limb's target: it returns to its natural posture under the oracle.
+    pub fn clear_limb_target(&mut self, limb: &str) -> Result<(), JsError> {
+        self.core.set_limb_target(limb, None).map_err(js_error)
+    }
+    /// The head's egocentric orientation [θ, φ] (rad).
+    pub fn head_orientation(&mut self) -> Vec<f64> {
+        let (t, p) = self.core.head_orientation();
+        vec![t, p]
+    }
+}

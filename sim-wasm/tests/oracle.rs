@@ -1,0 +1,86 @@
+//! The oracle controller (thesis §3.3) in closed loop, with fixed seeds: the muscle QP meets
+//! its constraints and reproduces feasible torques; the head reaches random targets over the
+//! visual field and holds them in gravity; the head is lifted back after a deactivation.
+//! (The limbs' reaching rates are measured by `cargo run --release --example oracle_eval`:
+//! they do not yet meet the targets, so they are reported, not asserted.)
+//! Targets run on both cores (each from a fresh copy of one settled template).
+
+use homunculus_sim::control::synth::sample_head_target;
+use homunculus_sim::muscle::optimisation::optimal_activations;
+use homunculus_sim::retina::layout::SplitMix64;
+use homunculus_sim::Simulation;
+
+/// The human at its natural pose, all groups holding it, under the oracle.
+fn template() -> Simulation {
+    let mut sim = Simulation::new();
+    let natural = sim.natural_q().to_vec();
+    sim.set_q(&natural).unwrap();
+    sim.set_controller("oracle").unwrap();
+    sim.step(300).unwrap();
+    sim
+}
+
+/// Runs `trial` for seeds 0..n on two threads; returns the fraction that succeeded.
+fn success_rate(n: u64, trial: impl Fn(u64) -> bool + Sync) -> f64 {
+    let trial = &trial;
+    let ok: u64 = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..2u64).map(|t| s.spawn(move || (0..n).filter(|k| k % 2 == t).filter(|&k| trial(k)).count() as u64)).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).sum()
+    });
+    ok as f64 / n as f64
+}
+
+#[test]
+fn qp_meets_constraints_and_reproduces_feasible_torques() {
+    let mut rng = SplitMix64(4);
+    let (rows, cols) = (6, 30);
+    let a: Vec<f64> = (0..rows * cols).map(|_| 40.0 * (rng.uniform() - 0.5)).collect();
+    let truth: Vec<f64> = (0..cols).map(|_| 0.1 + 0.8 * rng.uniform()).collect();
+    let tau: Vec<f64> = (0..rows).map(|r| (0..cols).map(|c| a[r * cols + c] * truth[c]).sum()).collect();
+    let sol = optimal_activations(&a, rows, cols, &tau, 0.0).unwrap();
+    assert!(sol.a.iter().all(|x| (0.0..=1.0).contains(x)));
+    let scale = tau.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+    let worst = sol.residual.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    assert!(worst <= 1e-6 * scale, "relative residual {}", worst / scale);
+    // The minimal activations use no more effort than the ones that generated τ.
+    assert!(sol.a.iter().map(|x| x * x).sum::<f64>() <= truth.iter().map(|x| x * x).sum::<f64>() + 1e-9);
+    // Infeasible: the best achievable, still within bounds.
+    let far: Vec<f64> = tau.iter().map(|t| t * 100.0).collect();
+    let best = optimal_activations(&a, rows, cols, &far, 0.0).unwrap();
+    assert!(best.a.iter().all(|x| (0.0..=1.0).contains(x)));
+    assert!(best.residual.iter().any(|r| r.abs() > 1.0));
+}
+
+#[test]
+fn head_reaches_and_holds_random_targets() {
+    let base = template();
+    let rate = success_rate(200, |k| {
+        let mut sim = base.clone();
+        sim.set_oracle_groups(&["neck"]).unwrap();
+        let (theta, phi) = sample_head_target(&mut SplitMix64(1000 + k));
+        sim.set_head_target(theta, phi).unwrap();
+        sim.step(1000).unwrap();
+        (0..=20).all(|_| {
+            let (t, p) = sim.head_orientation();
+            let ok = (t - theta).abs().to_degrees() <= 1.0 && (p - phi).abs().to_degrees() <= 1.0;
+            sim.step(100).unwrap();
+            ok
+        })
+    });
+    println!("head: {:.1}% of 200 targets reached within 1° after 1 s and held for 2 s", 100.0 * rate);
+    assert!(rate >= 0.95, "head success rate {rate}");
+}
+
+#[test]
+fn oracle_lifts_the_head_back_after_deactivation() {
+    let mut sim = template();
+    sim.step(500).unwrap();
+    sim.set_group_active("neck", false).unwrap();
+    sim.step(1000).unwrap();
+    let (_, dropped) = sim.head_orientation();
+    assert!(dropped.to_degrees().abs() > 15.0, "head dropped only {:.1}°", dropped.to_degrees());
+    sim.set_group_active("neck", true).unwrap();
+    sim.step(1500).unwrap();
+    let (t, p) = sim.head_orientation();
+    assert!(t.to_degrees().abs() < 2.0 && p.to_degrees().abs() < 2.0, "head at ({:.2}°, {:.2}°) 1.5 s after reactivation", t.to_degrees(), p.to_degrees());
+}
