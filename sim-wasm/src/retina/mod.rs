@@ -1,6 +1,8 @@
 //! Eyes and retinas (thesis 4.2): eye model, photoreceptor layout, ray casting, Phong shading, optic nerve vectors.
 
 pub mod eye;
+#[cfg(feature = "gpu")]
+pub mod gpu;
 pub mod layout;
 pub mod onv;
 pub mod raycast;
@@ -9,4 +11,4 @@ pub mod vision;
 
 pub use eye::Eye;
 pub use layout::{RetinaLayout, RetinaParams};
-pub use vision::Vision;
+pub use vision::{RenderPath, Vision};

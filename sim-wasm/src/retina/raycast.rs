@@ -147,6 +147,12 @@ impl Scene {
         }
     }
 
+    /// Whether primary rays from `view` test object `index` at all: it neither contains the
+    /// pinhole nor lies wholly outside the rays' reach (the GPU path uploads this per object).
+    pub fn primary_candidate(view: &Viewpoint, index: usize) -> bool {
+        view.planes.contains(&index) || view.cones.iter().any(|c| c.index == index)
+    }
+
     /// The nearest hit of a ray from `view.origin` along the unit `dir`, skipping object `skip`.
     pub fn primary_hit(&self, view: &Viewpoint, dir: &Vec3, skip: Option<usize>) -> Option<(usize, Hit)> {
         let ray = Ray { origin: view.origin, dir: *dir };

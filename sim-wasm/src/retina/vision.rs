@@ -18,6 +18,33 @@ use crate::world::ball::Ball;
 use crate::world::geometry::Shape;
 use crate::world::room::{floor, stool, World};
 
+/// Which raycaster renders the ONVs (`retina::gpu::choice` has the rule).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RenderPath {
+    /// The GPU for retinas of ≥ 20,000 photoreceptors when the `gpu` feature is compiled and
+    /// an adapter exists (native: Vulkan), else the CPU.
+    #[default]
+    Auto,
+    /// Always the CPU raycaster (the reference).
+    Cpu,
+    /// Always the GPU; an error when there is none or the `gpu` feature is not compiled.
+    Gpu,
+}
+
+/// One eye's view of the scene at the current pose: what both raycasters render.
+pub(crate) struct EyeView<'a> {
+    /// The scene (world, m).
+    pub scene: &'a Scene,
+    /// The scene seen from the pupil.
+    pub view: &'a Viewpoint,
+    /// Eye → world rotation (columns: left, up, gaze).
+    pub eye_to_world: Mat3,
+    /// The ball's scene index, if there is a ball.
+    pub ball: Option<usize>,
+    /// The eye's retina.
+    pub layout: &'a RetinaLayout,
+}
+
 /// Eyes, retinas, world, and the rendering workspace.
 #[derive(Clone, Debug)]
 pub struct Vision {
@@ -32,6 +59,10 @@ pub struct Vision {
     scene: Scene,
     view: Viewpoint,
     ball_index: Option<usize>,
+    /// Which raycaster renders the ONVs.
+    pub render_path: RenderPath,
+    #[cfg(feature = "gpu")]
+    pub(crate) gpu: super::gpu::choice::GpuSlot,
 }
 
 impl Vision {
@@ -46,6 +77,9 @@ impl Vision {
             scene: Scene::new(Lights::default(), 0),
             view: Viewpoint::default(),
             ball_index: None,
+            render_path: RenderPath::Auto,
+            #[cfg(feature = "gpu")]
+            gpu: Default::default(),
         }
     }
 
@@ -188,22 +222,41 @@ impl Simulation {
         self.vision.ball_index = (ball.radius > 0.0).then(|| scene.push(Shape::Sphere { center: ball.position, radius: ball.radius }, Material::BALL));
     }
 
-    /// Renders eye `name`'s Optic Nerve Vector (RGB interleaved, len 3 × photoreceptors) into
-    /// `out` at the current pose, ball and eye angles.
-    pub fn render_onv(&mut self, name: &str, out: &mut [f32]) -> SimResult<()> {
-        let i = self.eye_index(name)?;
-        let n = 3 * self.vision.layouts[i].len();
-        if out.len() != n {
-            return Err(SimError::invalid("onv buffer length", out.len(), &format!("{n}")));
-        }
+    /// Builds the scene for the current pose and eye `i`'s viewpoint: the inputs of both raycasters.
+    pub(crate) fn prepare_view(&mut self, i: usize) -> EyeView<'_> {
         self.build_scene();
         let (pupil, rotation) = self.eye_pose(i);
         let vision = &mut self.vision;
         let layout = &vision.layouts[i];
         let widest = layout.apertures.last().copied().unwrap_or(0.0);
         vision.scene.viewpoint_within(pupil, rotation.column(2).into_owned(), 0.5 * layout.params.field_of_view + widest, &mut vision.view);
-        render_onv(&vision.scene, &vision.view, &rotation, &vision.layouts[i], vision.ball_index, out);
+        EyeView { scene: &vision.scene, view: &vision.view, eye_to_world: rotation, ball: vision.ball_index, layout: &vision.layouts[i] }
+    }
+
+    /// Renders eye `name`'s Optic Nerve Vector (RGB interleaved, len 3 × photoreceptors) into
+    /// `out` at the current pose, ball and eye angles, on the path `render_path` picks.
+    pub fn render_onv(&mut self, name: &str, out: &mut [f32]) -> SimResult<()> {
+        let i = self.eye_index(name)?;
+        let n = 3 * self.vision.layouts[i].len();
+        if out.len() != n {
+            return Err(SimError::invalid("onv buffer length", out.len(), &format!("{n}")));
+        }
+        if self.render_onv_gpu(i, out)? {
+            return Ok(());
+        }
+        let v = self.prepare_view(i);
+        render_onv(v.scene, v.view, &v.eye_to_world, v.layout, v.ball, out);
         Ok(())
+    }
+
+    /// Chooses the raycaster (default `Auto`: the GPU for large retinas where there is one).
+    pub fn set_render_path(&mut self, path: RenderPath) {
+        self.vision.render_path = path;
+    }
+
+    /// The raycaster choice.
+    pub fn render_path(&self) -> RenderPath {
+        self.vision.render_path
     }
 
     /// Eye `name`'s Optic Nerve Vector, freshly allocated (len 10,800 for the default retina).
@@ -228,5 +281,16 @@ impl Simulation {
             }
         }
         Ok(h)
+    }
+}
+
+#[cfg(not(feature = "gpu"))]
+impl Simulation {
+    /// Built without the `gpu` feature: the CPU renders, and forcing the GPU is an error.
+    pub(crate) fn render_onv_gpu(&mut self, _i: usize, _out: &mut [f32]) -> SimResult<bool> {
+        match self.vision.render_path {
+            RenderPath::Gpu => Err(SimError::invalid("render path", "Gpu", "Auto or Cpu (built without the `gpu` feature)")),
+            _ => Ok(false),
+        }
     }
 }

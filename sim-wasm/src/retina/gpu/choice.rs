@@ -1,0 +1,100 @@
+//! Which raycaster renders an ONV: the GPU when the `gpu` feature is compiled, an adapter
+//! exists and the retina is large (`GPU_MIN_PHOTORECEPTORS`), else the CPU; `RenderPath`
+//! forces either. The device is opened once, on first use, and shared by clones.
+
+use std::sync::{Arc, Mutex};
+
+use super::upload::{flatten_scene, SceneUpload};
+use super::GpuRetina;
+use crate::error::{SimError, SimResult};
+use crate::retina::layout::RetinaLayout;
+use crate::retina::vision::RenderPath;
+use crate::sim::Simulation;
+
+/// Photoreceptors per eye from which `RenderPath::Auto` prefers the GPU: below, the upload,
+/// dispatch and readback (~1 ms) cost more than the CPU's raycast.
+pub const GPU_MIN_PHOTORECEPTORS: usize = 20_000;
+
+/// The lazily opened device: `None` until first asked for, then the device or why none.
+#[derive(Clone, Debug, Default)]
+pub struct GpuSlot(Arc<Mutex<Option<Result<GpuRetina, String>>>>);
+
+impl GpuSlot {
+    /// Runs `f` on the device, opening it first (blocking; native only).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn with<T>(&self, f: impl FnOnce(&mut GpuRetina) -> T) -> Result<T, String> {
+        let mut slot = self.0.lock().unwrap();
+        match slot.get_or_insert_with(GpuRetina::new_blocking) {
+            Ok(gpu) => Ok(f(gpu)),
+            Err(why) => Err(why.clone()),
+        }
+    }
+
+    /// Renders `upload` for `layout`, opening the device first (async: wasm and native).
+    pub async fn render(&self, upload: &SceneUpload, layout: &RetinaLayout) -> Result<Vec<f32>, String> {
+        let mut gpu = match self.0.lock().unwrap().take() {
+            Some(Ok(gpu)) => gpu,
+            Some(Err(why)) => {
+                *self.0.lock().unwrap() = Some(Err(why.clone()));
+                return Err(why);
+            }
+            None => match GpuRetina::new().await {
+                Ok(gpu) => gpu,
+                Err(why) => {
+                    *self.0.lock().unwrap() = Some(Err(why.clone()));
+                    return Err(why);
+                }
+            },
+        };
+        // The device is taken out while the render is awaited, so that no lock is held.
+        let result = gpu.render(upload, layout).await;
+        *self.0.lock().unwrap() = Some(Ok(gpu));
+        result
+    }
+}
+
+impl Simulation {
+    /// Eye `name`'s scene flattened for the GPU at the current pose, with its retina.
+    pub fn gpu_upload(&mut self, name: &str) -> SimResult<(SceneUpload, RetinaLayout, GpuSlot)> {
+        let i = self.eye_index(name)?;
+        let gpu = self.vision.gpu.clone();
+        let v = self.prepare_view(i);
+        Ok((flatten_scene(v.scene, v.view, &v.eye_to_world, v.layout.len(), v.ball), v.layout.clone(), gpu))
+    }
+
+    /// The GPU adapter ("name (type, backend)"), opening it if needed, or why there is none.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn gpu_adapter(&self) -> Result<String, String> {
+        self.vision.gpu.with(|g| g.adapter().to_string())
+    }
+
+    /// Renders eye `i` on the GPU into `out` if the render path says so: `Ok(true)` done,
+    /// `Ok(false)` use the CPU (small retina, no adapter under `Auto`).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub(crate) fn render_onv_gpu(&mut self, i: usize, out: &mut [f32]) -> SimResult<bool> {
+        let path = self.vision.render_path;
+        if path == RenderPath::Cpu || (path == RenderPath::Auto && self.vision.layouts[i].len() < GPU_MIN_PHOTORECEPTORS) {
+            return Ok(false);
+        }
+        let gpu = self.vision.gpu.clone();
+        let v = self.prepare_view(i);
+        let (upload, layout) = (flatten_scene(v.scene, v.view, &v.eye_to_world, v.layout.len(), v.ball), v.layout);
+        match gpu.with(|g| pollster::block_on(g.render(&upload, layout))).and_then(|r| r) {
+            Ok(onv) => {
+                out.copy_from_slice(&onv);
+                Ok(true)
+            }
+            Err(_) if path == RenderPath::Auto => Ok(false),
+            Err(why) => Err(SimError::invalid("GPU render path", why, "an available GPU adapter (or RenderPath::Auto / Cpu)")),
+        }
+    }
+
+    /// In wasm the GPU answers asynchronously (`onv_gpu`): `render_onv` uses the CPU.
+    #[cfg(target_arch = "wasm32")]
+    pub(crate) fn render_onv_gpu(&mut self, _i: usize, _out: &mut [f32]) -> SimResult<bool> {
+        match self.vision.render_path {
+            RenderPath::Gpu => Err(SimError::invalid("render path", "Gpu", "Auto or Cpu in wasm's synchronous onv (use the async onv_gpu)")),
+            _ => Ok(false),
+        }
+    }
+}
