@@ -48,6 +48,14 @@ fn check_both_eyes(sim: &mut Simulation, label: &str) -> f32 {
         sim.set_render_path(RenderPath::Gpu);
         let gpu = sim.onv(eye).unwrap();
         let (max, beyond) = compare(&cpu, &gpu);
+        // HOMUNCULUS_SHOW_DELTAS=1 lists the photoreceptors beyond the tolerance.
+        if std::env::var("HOMUNCULUS_SHOW_DELTAS").is_ok() {
+            for k in 0..cpu.len() / 3 {
+                if (0..3).any(|c| (cpu[3 * k + c] - gpu[3 * k + c]).abs() > TOLERANCE) {
+                    eprintln!("  photoreceptor {k}: cpu {:?} gpu {:?}", &cpu[3 * k..3 * k + 3], &gpu[3 * k..3 * k + 3]);
+                }
+            }
+        }
         eprintln!("{label}, {eye} eye ({} photoreceptors): max |Δ| = {max:.2e}, {beyond} values > {TOLERANCE}", cpu.len() / 3);
         assert!(beyond == 0, "{label}, {eye}: {beyond} values differ by more than {TOLERANCE} (max {max})");
         assert!(cpu.iter().any(|&x| x != cpu[0]), "a blank ONV proves nothing");
@@ -110,7 +118,7 @@ fn gpu_lit_sphere_and_shadow_known_answers() {
         return assert!(std::env::var("HOMUNCULUS_REQUIRE_GPU").as_deref() != Ok("1"), "no adapter");
     };
     // A lit ball in front of the eye over a floor it shadows, seen by a small retina.
-    let mut scene = Scene::new(Lights::default(), 1);
+    let mut scene = Scene::new(Lights::default(), 0);
     scene.push(Shape::Plane { normal: Vec3::y(), offset: 0.0 }, Material::FLOOR);
     let ball = scene.push(Shape::Sphere { center: Vec3::new(0.0, 0.5, 3.0), radius: 0.4 }, Material::BALL);
     scene.push(Shape::Capsule { a: Vec3::new(-0.5, 0.2, 2.0), b: Vec3::new(0.6, 0.9, 2.5), radius: 0.08 }, Material::BODY);
@@ -119,7 +127,7 @@ fn gpu_lit_sphere_and_shadow_known_answers() {
     let mut view = Viewpoint::default();
     scene.viewpoint(Vec3::new(0.0, 1.2, 0.0), &mut view);
     // Looking ahead and 20° down.
-    let (s, c) = (0.342f64, 0.940f64);
+    let (s, c) = (libm::sin(20f64.to_radians()), libm::cos(20f64.to_radians()));
     let eye_to_world = Mat3::from_columns(&[Vec3::x(), Vec3::new(0.0, c, s), Vec3::new(0.0, -s, c)]);
     let mut cpu = vec![0.0f32; 3 * layout.len()];
     render_onv(&scene, &view, &eye_to_world, &layout, Some(ball), &mut cpu);

@@ -5,16 +5,17 @@
 //! **f32 against f64.** The shader repeats the CPU's rays, tests and shading in f32
 //! (relative rounding 6e-8 instead of 1e-16). Smooth quantities — Phong terms, the covered
 //! fraction w, the blend w·I_ball + (1 − w)·I_rest — then differ by a few 1e-7 (colours are
-//! sums of O(1) terms), far below 1e-3. Three places would lose more and are rewritten
-//! (`upload.rs`, `raycast.wgsl`): positions are relative to the pupil; the ball's angle δ from
-//! a ray is atan2(|d × u|, d·u) in the eye frame (acos near 1 keeps only ~3e-4 rad in f32,
-//! more than a foveal aperture of ~5e-5 rad); the covered fraction uses circular segments
-//! with a series (the lens formula cancels when the aperture is much smaller than the ball).
-//! What no rounding can make continuous are the ONV's true discontinuities: a central ray
-//! that grazes a silhouette or a shadow edge within ~1e-6 rad may hit on one path and miss
-//! on the other. With ~1e-7 rad direction error such rays are about one in 10⁶–10⁷ of a
-//! retina's, so a frame of 10⁵ photoreceptors is almost always within 1e-3 everywhere;
-//! `tests/retina_gpu.rs` measures it on several scenes and poses.
+//! sums of O(1) terms), far below 1e-3. What would lose more is rewritten (`upload.rs`,
+//! `raycast.wgsl`): positions are relative to the pupil; the ball's angle δ from a ray is
+//! atan2(|d × u|, d·u) in the eye frame, with a ~1-ulp atan (acos near 1, or WGSL's atan2 at
+//! its allowed 4096 ulp, err by 1e-5–3e-4 rad, more than a foveal aperture of ~5e-5 rad);
+//! the covered fraction uses circular segments with a series (the lens formula cancels when
+//! the aperture is far smaller than the ball); sphere, capsule and cylinder tests use the
+//! stable discriminant r² − |q|² (q: closest approach), since the f64 form b² − a·c cancels
+//! at silhouettes and would move them by ~1e-4 rad, flipping a few rays per 10⁵ between body,
+//! ball and floor. What remains at a silhouette or shadow edge is ~1e-7 rad, so a ray flips
+//! only when it grazes an edge that closely: none of the 10⁵-photoreceptor frames tested
+//! does. Measured (`tests/retina_gpu.rs`, lavapipe): max |Δ| ≈ 1e-5 per value.
 
 pub mod choice;
 pub mod upload;

@@ -73,13 +73,18 @@ fn capsule_entry(o: vec3<f32>, d: vec3<f32>, a: vec3<f32>, b: vec3<f32>, r: f32)
     let baba = dot(ba, ba);
     let bard = dot(ba, d);
     let baoa = dot(ba, oa);
-    let k2 = baba - bard * bard;
-    if (k2 > 0.0) {
-        let k1 = baba * dot(oa, d) - baoa * bard;
-        let k0 = baba * dot(oa, oa) - baoa * baoa - r * r * baba;
-        let h = k1 * k1 - k2 * k0;
-        if (k0 > 0.0 && h >= 0.0) {
-            let t = (-k1 - sqrt(h)) / k2;
+    // Side, as a circle test in the plane ⊥ ba (the CPU's k0, k1, k2 divided by |ba|²), with
+    // the stable discriminant r² − |q|² (q: closest approach): the f64 form h = k1² − k2·k0
+    // cancels at silhouettes and would shift them by ~1e-4 rad in f32.
+    let op = oa - ba * (baoa / baba);
+    let dp = d - ba * (bard / baba);
+    let a2 = dot(dp, dp);
+    if (a2 > 0.0 && dot(op, op) > r * r) {
+        let b2 = dot(op, dp);
+        let q = op - dp * (b2 / a2);
+        let h = r * r - dot(q, q);
+        if (h >= 0.0) {
+            let t = (-b2 - sqrt(a2 * h)) / a2;
             let y = baoa + t * bard;
             if (t > 0.0 && y > 0.0 && y < baba) {
                 let p = oa + d * t;
@@ -112,9 +117,11 @@ fn cylinder_entry(o: vec3<f32>, d: vec3<f32>, cx: f32, cz: f32, y0: f32, y1: f32
     let a = d.x * d.x + d.z * d.z;
     if (radial > 0.0 && a > 0.0) {
         let b = ox * d.x + oz * d.z;
-        let h = b * b - a * radial;
+        let qx = ox - d.x * (b / a);
+        let qz = oz - d.z * (b / a);
+        let h = r * r - (qx * qx + qz * qz); // stable form of (b² − a·radial)/a
         if (b < 0.0 && h >= 0.0) {
-            let t = (-b - sqrt(h)) / a;
+            let t = (-b - sqrt(a * h)) / a;
             let y = o.y + t * d.y;
             if (y >= y0 && y <= y1) {
                 return Hit(t, vec3<f32>((ox + t * d.x) / r, 0.0, (oz + t * d.z) / r), 0u, true);
@@ -262,6 +269,31 @@ fn trace_primary(d0: vec3<f32>, skip: u32) -> vec3<f32> {
     return acc;
 }
 
+// atan2 to ~1 ulp (Cephes' atanf reduction and polynomial): WGSL's built-in may be off by
+// 4096 ulp, i.e. 1e-5 rad at the ball's 0.1 rad, more than a foveal aperture (5e-5 rad) allows.
+fn atan_precise(y: f32, x: f32) -> f32 {
+    // y, x ≥ 0: atan(y / x) in [0, π/2].
+    var z = 0.0;
+    var base = 0.0;
+    if (y > 2.414213562 * x) {
+        z = -x / y;
+        base = 0.5 * PI;
+    } else if (y > 0.414213562 * x) {
+        z = (y - x) / (y + x);
+        base = 0.25 * PI;
+    } else if (x > 0.0) {
+        z = y / x;
+    }
+    let zz = z * z;
+    return base + ((((8.05374449538e-2 * zz - 1.38776856032e-1) * zz + 1.99777106478e-1) * zz - 3.33329491539e-1) * zz * z + z);
+}
+
+fn atan2_precise(y: f32, x: f32) -> f32 {
+    let a = atan_precise(abs(y), abs(x));
+    let b = select(a, PI - a, x < 0.0);
+    return select(b, -b, y < 0.0);
+}
+
 // x − sin x, with its series where the difference cancels (x < 0.5).
 fn x_minus_sin(x: f32) -> f32 {
     if (x < 0.5) {
@@ -285,8 +317,8 @@ fn covered_fraction(a: f32, b: f32, dd: f32) -> f32 {
         return (b * b) / (a * a);
     }
     let q = sqrt(max((-dd + a + b) * (dd + a - b) * (dd - a + b) * (dd + a + b), 0.0));
-    let alpha_a = atan2(q, (dd - b) * (dd + b) + a * a);
-    let alpha_b = atan2(q, (dd - a) * (dd + a) + b * b);
+    let alpha_a = atan2_precise(q, (dd - b) * (dd + b) + a * a);
+    let alpha_b = atan2_precise(q, (dd - a) * (dd + a) + b * b);
     let ratio = b / a;
     let w = (x_minus_sin(2.0 * alpha_a) + ratio * ratio * x_minus_sin(2.0 * alpha_b)) / (2.0 * PI);
     return clamp(w, 0.0, 1.0);
@@ -309,7 +341,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         let axis = params.ball.xyz;
         let radius = params.ball.w;
         let normal = cross(d_eye, axis);
-        let delta = atan2(length(normal), dot(d_eye, axis));
+        let delta = atan2_precise(length(normal), dot(d_eye, axis));
         if (delta < min(aperture + radius, PI)) {
             var w = 0.0;
             if (aperture > 0.0) {
