@@ -71,8 +71,36 @@ fn main() {
             black_box(&onv);
         });
     println!(
-        "{{\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
+        "{{{}\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
+        gpu_fields(),
         sim.muscles().len(),
         sim.warnings().len() + skeleton.warnings().len()
     );
+}
+
+/// With `--features gpu`: `"gpu_adapter": …, "gpu_rays_per_s": …, ` — central rays per second of
+/// the wgpu retina (both eyes of a 320 × 320 retina, upload, dispatch and readback included;
+/// the ball's few photoreceptors cast two rays, counted as one). Empty otherwise.
+fn gpu_fields() -> String {
+    #[cfg(feature = "gpu")]
+    {
+        use homunculus_sim::retina::{RenderPath, RetinaParams};
+        let mut sim = Simulation::new();
+        sim.set_retina(RetinaParams::with_counts(320, 320), 1).unwrap();
+        sim.set_ball([0.15, 1.05, 1.2], [0.0; 3], 0.1).unwrap();
+        sim.set_render_path(RenderPath::Gpu);
+        let adapter = match sim.gpu_adapter() {
+            Ok(name) => name,
+            Err(why) => return format!("\"gpu_adapter\": {why:?}, "),
+        };
+        let mut onv = vec![0.0f32; 3 * 102_400];
+        sim.render_onv("left", &mut onv).unwrap(); // pipeline and buffers
+        let ms = 1e-3 * median_us(9, || {
+            sim.render_onv("left", &mut onv).unwrap();
+            sim.render_onv("right", &mut onv).unwrap();
+        });
+        format!("\"gpu_adapter\": {adapter:?}, \"gpu_raycast_ms_102400x2\": {ms:.3}, \"gpu_rays_per_s\": {:.0}, ", 2.0 * 102_400.0 / (ms * 1e-3))
+    }
+    #[cfg(not(feature = "gpu"))]
+    String::new()
 }

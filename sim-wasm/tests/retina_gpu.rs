@@ -105,11 +105,12 @@ fn gpu_onv_matches_cpu_on_a_large_retina() {
     sim.set_ball([0.1, 1.0, 0.9], [0.0; 3], 0.1).unwrap();
     sim.set_eye_angles("left", 0.2, -0.3).unwrap();
     check_both_eyes(&mut sim, "320 × 320 retina");
-    // Auto picks the GPU at this size, and gives the GPU's bits.
-    sim.set_render_path(RenderPath::Gpu);
-    let gpu = sim.onv("right").unwrap();
+    // Auto picks the GPU at this size unless it is a software one (then the CPU, faster).
+    let software = GpuRetina::new_blocking().unwrap().is_software();
+    sim.set_render_path(if software { RenderPath::Cpu } else { RenderPath::Gpu });
+    let want = sim.onv("right").unwrap();
     sim.set_render_path(RenderPath::Auto);
-    assert_eq!(sim.onv("right").unwrap(), gpu);
+    assert_eq!(sim.onv("right").unwrap(), want);
 }
 
 #[test]

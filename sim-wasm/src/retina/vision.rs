@@ -22,7 +22,7 @@ use crate::world::room::{floor, stool, World};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum RenderPath {
     /// The GPU for retinas of ≥ 20,000 photoreceptors when the `gpu` feature is compiled and
-    /// an adapter exists (native: Vulkan), else the CPU.
+    /// a hardware adapter exists (native: Vulkan), else the CPU.
     #[default]
     Auto,
     /// Always the CPU raycaster (the reference).

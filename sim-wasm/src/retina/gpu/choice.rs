@@ -1,5 +1,7 @@
 //! Which raycaster renders an ONV: the GPU when the `gpu` feature is compiled, an adapter
-//! exists and the retina is large (`GPU_MIN_PHOTORECEPTORS`), else the CPU; `RenderPath`
+//! exists, is a hardware GPU (a software one such as lavapipe is slower than the CPU
+//! raycaster: ~0.8 M against ~17 M rays/s on 2 cores) and the retina is large
+//! (`GPU_MIN_PHOTORECEPTORS`), else the CPU; `RenderPath`
 //! forces either. The device is opened once, on first use, and shared by clones.
 
 use std::sync::{Arc, Mutex};
@@ -79,7 +81,8 @@ impl Simulation {
         let gpu = self.vision.gpu.clone();
         let v = self.prepare_view(i);
         let (upload, layout) = (flatten_scene(v.scene, v.view, &v.eye_to_world, v.layout.len(), v.ball), v.layout);
-        match gpu.with(|g| pollster::block_on(g.render(&upload, layout))).and_then(|r| r) {
+        let auto = path == RenderPath::Auto;
+        match gpu.with(|g| if auto && g.is_software() { Err("a software adapter".to_string()) } else { pollster::block_on(g.render(&upload, layout)) }).and_then(|r| r) {
             Ok(onv) => {
                 out.copy_from_slice(&onv);
                 Ok(true)

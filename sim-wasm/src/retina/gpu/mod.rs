@@ -38,6 +38,8 @@ pub struct GpuRetina {
     queue: wgpu::Queue,
     pipeline: wgpu::ComputePipeline,
     adapter: String,
+    /// A CPU adapter (lavapipe, SwiftShader): slower than the CPU raycaster, so `Auto` skips it.
+    software: bool,
     buffers: Option<Buffers>,
 }
 
@@ -84,7 +86,7 @@ impl GpuRetina {
             compilation_options: Default::default(),
             cache: None,
         });
-        Ok(Self { device, queue, pipeline, adapter: format!("{} ({:?}, {:?})", info.name, info.device_type, info.backend), buffers: None })
+        Ok(Self { device, queue, pipeline, adapter: format!("{} ({:?}, {:?})", info.name, info.device_type, info.backend), software: info.device_type == wgpu::DeviceType::Cpu, buffers: None })
     }
 
     /// `new`, blocking (native only).
@@ -96,6 +98,11 @@ impl GpuRetina {
     /// The adapter's name, type and backend, e.g. "llvmpipe (LLVM 19.1.7, 256 bits) (Cpu, Vulkan)".
     pub fn adapter(&self) -> &str {
         &self.adapter
+    }
+
+    /// Whether the adapter is a software rasteriser on the CPU (Mesa lavapipe, SwiftShader).
+    pub fn is_software(&self) -> bool {
+        self.software
     }
 
     /// (Re)creates the buffers when the retina or the object count outgrows them.
