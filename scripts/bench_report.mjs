@@ -15,5 +15,6 @@ console.log(`\nHomunculus bench, ${all.nv} DOF (medians)\n`);
 console.log(`${'measure'.padEnd(34)}${'native'.padStart(10)}${'wasm'.padStart(10)}  unit`);
 for (const [name, n, w, unit] of rows) console.log(`${name.padEnd(34)}${fmt(n)}${fmt(w)}  ${unit}`);
 if (all.mujoco_step_us) console.log(`${'MuJoCo step, same model + muscles'.padEnd(34)}${fmt(all.mujoco_step_us)}${''.padStart(10)}  µs  (ours/MuJoCo = ${all.mujoco_ratio})`);
+if (all.gpu_rays_per_s) console.log(`${'GPU retina rays/s'.padEnd(34)}${(all.gpu_rays_per_s / 1e6).toFixed(2).padStart(10)}${''.padStart(10)}  M rays/s (${all.gpu_adapter}, 2 × 102,400 rays)`);
 console.log('');
 if (json === '1') console.log(JSON.stringify(all));

@@ -70,14 +70,16 @@ ensure_wasm_tools() {
   fi
 }
 
-# Debian's chromium and chromedriver, for wasm-pack's headless tests and Playwright.
+# Debian's chromium and chromedriver (wasm-pack's headless tests, Playwright) and Mesa's
+# lavapipe Vulkan driver (the wgpu retina tests on the CPU).
+LAVAPIPE_ICD=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
 ensure_chromium() {
-  [ -x "$CHROMIUM" ] && [ -x "$CHROMEDRIVER" ] && return 0
-  log "installing Debian chromium and chromium-driver"
+  [ -x "$CHROMIUM" ] && [ -x "$CHROMEDRIVER" ] && [ -f "$LAVAPIPE_ICD" ] && return 0
+  log "installing Debian chromium, chromium-driver and mesa-vulkan-drivers"
   local sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium chromium-driver >/dev/null \
-    || die "could not install chromium; install the Debian packages chromium and chromium-driver, or set CHROMIUM and CHROMEDRIVER"
+  $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium chromium-driver mesa-vulkan-drivers >/dev/null \
+    || die "could not install chromium/mesa; install the Debian packages chromium, chromium-driver and mesa-vulkan-drivers, or set CHROMIUM and CHROMEDRIVER"
 }
 
 # The Python venv, outside the repo, keyed by the requirements file.

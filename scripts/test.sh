@@ -21,7 +21,11 @@ run_layer() {
   if "$@"; then result[$name]="ok ($((SECONDS - start)) s)"; else result[$name]="FAILED ($((SECONDS - start)) s)"; failed=1; fi
 }
 
-layer_cargo() { cargo test --release -p sim-wasm; }
+layer_cargo() {
+  cargo test --release -p sim-wasm || return 1
+  # The wgpu retina against the CPU one, on Mesa's lavapipe (a CPU Vulkan driver).
+  HOMUNCULUS_REQUIRE_GPU=1 cargo test --release -p sim-wasm --features gpu --test retina_gpu
+}
 layer_wasm() { wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" --release sim-wasm --test wasm; }
 layer_vitest() { build_wasm && npx tsc -p . && npx vitest run; }
 layer_playwright() { build_wasm && npx vite build --logLevel warn && CI=1 npx playwright test; }
