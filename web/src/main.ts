@@ -1,5 +1,5 @@
 /**
- * Entry point: wires the renderer, simulation, scene, UI and page API together,
+ * Entry point: wires the renderer, simulation, scene, views, UI and page API together,
  * then hands the frame function to `renderer.setAnimationLoop`. No logic lives here.
  */
 import './ui/style.css';
@@ -7,16 +7,21 @@ import { Emitter } from './events';
 import { SimulationLoop } from './loop';
 import { createPageApi } from './page_api';
 import { parseParams } from './params';
-import { BodyView } from './render/body_view';
 import { createRenderer } from './render/renderer';
+import { SimView } from './render/sim_view';
 import { Stage } from './render/stage';
 import { Reporter } from './reporter';
 import { SCENES, SCENE_NAMES } from './scenes/index';
+import { ScenePlayer } from './scenes/scene_player';
 import { DivergenceMonitor } from './sim/divergence_monitor';
 import { Simulation } from './sim/simulation';
 import { bindControls } from './ui/controls';
+import { createGui } from './ui/gui';
 import { Hud } from './ui/hud';
+import { MuscleInfoPanel } from './ui/muscle_info_panel';
+import { RetinaPanels } from './ui/retina_panels';
 import { StatusLine } from './ui/status_line';
+import { ViewController } from './view_controller';
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 
@@ -42,20 +47,29 @@ async function start(): Promise<void> {
   const stage = new Stage(renderer, canvas);
   const sceneInfo = SCENES[params.scene]({ scene: stage.scene, sim });
   reporter.caption(sceneInfo.caption ?? null);
-  const bodyView = new BodyView(sim);
-  stage.scene.add(bodyView.root);
+  if (sceneInfo.view) stage.setView(sceneInfo.view.position, sceneInfo.view.target);
+  const player = new ScenePlayer(sim, sceneInfo.script ?? null);
+  const simView = new SimView(sim);
+  stage.scene.add(simView.root);
 
-  const loop = new SimulationLoop(sim);
+  const loop = new SimulationLoop(player);
   const divergence = new DivergenceMonitor(sim, (message) => reporter.warn(message));
+  const view = new ViewController({
+    sim,
+    stage,
+    simView,
+    panels: new RetinaPanels(byId('retina-panels'), sim),
+    muscleCard: new MuscleInfoPanel(byId('muscle-info'), () => view.select(null)),
+    phase: () => player.phase(),
+    caption: (text) => reporter.caption(text),
+    beforeSync: () => divergence.check(),
+  });
+  if (sceneInfo.display) view.setDisplay(sceneInfo.display);
+
   const pauseButton = byId<HTMLButtonElement>('pause');
   const hud = new Hud({ time: byId('sim-time'), fps: byId('fps'), renderer: byId('renderer-label'), pauseButton });
   hud.setRenderer(backend);
-
-  const redraw = (): void => {
-    divergence.check();
-    bodyView.sync(sim);
-    stage.render();
-  };
+  const onError = (error: unknown) => reporter.error(error);
   bindControls(
     { canvas, pauseButton, stepButton: byId('step'), resetButton: byId('reset') },
     {
@@ -65,14 +79,24 @@ async function start(): Promise<void> {
         loop.step(1);
       },
       reset: () => loop.reset(),
-      onError: (error) => reporter.error(error),
+      toggleMuscles: () => view.toggle('muscles'),
+      toggleRays: () => view.toggle('photoreceptorRays'),
+      pick: (x, y) => view.pickAt(x, y),
+      onError,
     },
   );
+  createGui(byId('gui'), {
+    display: view.display,
+    groups: view.groups,
+    onDisplayChange: () => view.applyDisplay(),
+    onGroupChange: (group, active) => view.setGroupActive(group, active),
+    onError,
+  });
 
   const frame = (nowMs: number): void => {
     try {
       loop.tick(nowMs);
-      redraw();
+      view.redraw();
       hud.update(nowMs, sim.time, loop.isPaused);
     } catch (error) {
       // A bug, not bad input: stop rather than repeat the error every frame.
@@ -88,7 +112,10 @@ async function start(): Promise<void> {
     loop,
     backend,
     warnings: reporter.warnings,
-    redraw,
+    scene: params.scene,
+    phase: () => player.phase(),
+    view,
+    redraw: () => view.redraw(true),
     setView: (position, target) => stage.setView(position, target),
   });
   renderer.setAnimationLoop(frame);

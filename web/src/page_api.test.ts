@@ -9,4 +9,8 @@ describe('vec3', () => {
   it.each([[[1, 2]], [[1, Number.NaN, 3]], ['1,2,3'], [null], [[1, '2', 3]]])('rejects %j, naming it', (bad) => {
     expect(() => vec3('target', bad)).toThrow('target must be a finite [x, y, z]');
   });
+
+  it('shows NaN and Infinity as such', () => {
+    expect(() => vec3('ball position', [0, Number.NaN, Infinity])).toThrow('got [0, NaN, Infinity]');
+  });
 });

@@ -2,10 +2,15 @@
  * `window.homunculus`: the scripting surface of the app page (shared/API.md).
  * Installed at once with a pending `ready`; its methods work once the app is attached.
  */
+import type { DisplayParams } from './display';
 import type { Emitter, Listener } from './events';
 import type { SimulationLoop } from './loop';
 import type { ActiveBackend } from './render/renderer';
-import type { Simulation } from './sim/simulation';
+import type { ScenePhase } from './scenes/index';
+import type { MuscleInfo } from './sim/muscle_info';
+import { describeMuscle } from './sim/muscle_info';
+import { EYE_NAMES, type BallState, type Simulation } from './sim/simulation';
+import type { ViewController } from './view_controller';
 
 /** Snapshot returned by `state()`. Times in s. */
 export interface HomunculusState {
@@ -20,6 +25,18 @@ export interface HomunculusState {
   /** Largest joint speed |q̇|, rad/s (an extension: tells whether the body has come to rest). */
   jointSpeed: number;
   warnings: string[];
+  /** The running scene (?scene=). */
+  scene: string;
+  /** Id of the scene timeline's current phase (e.g. 'hold', 'neck-off', 'neck-on'), or null. */
+  scenePhase: string | null;
+  /** The ball: centre (m), velocity (m/s), radius (m). */
+  ball: BallState;
+  /** Eye angles (rad): θ toward the human's left, φ up. */
+  eyes: Record<'left' | 'right', { theta: number; phi: number }>;
+  /** The display toggles. */
+  display: DisplayParams;
+  /** The picked muscle's name, or null. */
+  selectedMuscle: string | null;
 }
 
 /** A point or direction in the world frame, m: [x, y, z]. */
@@ -50,6 +67,32 @@ export interface HomunculusApi {
    * naming a value that is not a finite [x, y, z].
    */
   setView(position: Vec3, target: Vec3): void;
+
+  // Muscles (thesis 3.2.2)
+  /** Muscle names in activation order (352 in the default set). */
+  muscleNames(): string[];
+  /** {name, group, length (m), force (N), activation, voluntary, groupActive} of one muscle; throws naming an unknown name. */
+  muscleInfo(name: string): MuscleInfo;
+  /** World points (m) of a muscle's path at the current pose: origin, via points, insertion. */
+  musclePath(name: string): Vec3[];
+  /** Show a muscle's card and highlight it (null: none). Returns its info. Throws naming an unknown name. */
+  selectMuscle(name: string | null): MuscleInfo | null;
+  /** Pick the muscle line nearest canvas point (x, y) (CSS px, top-left origin), as a click does; its name or null. */
+  pickMuscleAt(x: number, y: number): string | null;
+  /** Switch a muscle group (neck, left_arm, right_arm, left_leg, right_leg) off or back on. */
+  setMuscleGroupActive(group: string, active: boolean): void;
+
+  // World and eyes (thesis 4.2)
+  /** Place the ball: centre (m), velocity (m/s, default at rest), radius (m, default unchanged); redraws. */
+  setBall(pos: Vec3, vel?: Vec3, radius?: number): void;
+  /** Turn an eye ('left' | 'right') to (θ, φ), rad within ±π/2; redraws. */
+  setEyeAngles(eye: string, theta: number, phi: number): void;
+
+  // Display
+  /** Change display toggles ({muscles, photoreceptorRays, gazeLines, retinaPanels}: booleans); returns them all. */
+  setDisplay(changes: Partial<DisplayParams>): DisplayParams;
+  /** Canvas pixel (CSS px, top-left origin) where world point p (m) is drawn, or null behind the camera. */
+  projectToCanvas(p: Vec3): [number, number] | null;
 }
 
 /** What the API drives once the app has started. */
@@ -58,7 +101,11 @@ export interface AttachedApp {
   loop: SimulationLoop;
   backend: ActiveBackend;
   warnings: readonly string[];
-  /** Sync meshes to the sim and draw one frame now. */
+  scene: string;
+  /** The scene timeline's phase now, or null. */
+  phase(): ScenePhase | null;
+  view: ViewController;
+  /** Sync meshes to the sim and draw one frame now (retina panels included). */
   redraw(): void;
   /** Move the camera (validated points, m). */
   setView(position: Vec3, target: Vec3): void;
@@ -90,7 +137,13 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
   const api: HomunculusApi = {
     ready,
     state() {
-      const { sim, loop, backend, warnings } = attached();
+      const { sim, loop, backend, warnings, scene, view } = attached();
+      const eyes = Object.fromEntries(
+        EYE_NAMES.map((eye) => {
+          const [theta, phi] = sim.eyeAngles(eye);
+          return [eye, { theta, phi }];
+        }),
+      ) as HomunculusState['eyes'];
       return {
         time: sim.time,
         dt: sim.dt,
@@ -100,6 +153,12 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         contacts: sim.contacts,
         jointSpeed: sim.maxJointSpeed(),
         warnings: [...warnings],
+        scene,
+        scenePhase: attached().phase()?.id ?? null,
+        ball: sim.ball(),
+        eyes,
+        display: { ...view.display },
+        selectedMuscle: view.selected,
       };
     },
     pause: () => attached().loop.pause(),
@@ -123,6 +182,52 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       current.setView(vec3('position', position), vec3('target', target));
       current.redraw();
     },
+
+    muscleNames: () => attached().sim.muscleNames(),
+    muscleInfo: (name) => describeMuscle(attached().sim, name),
+    musclePath(name) {
+      const { sim } = attached();
+      const k = sim.muscleIndex(name);
+      const offsets = sim.musclePathOffsets();
+      const points = sim.musclePaths();
+      const path: Vec3[] = [];
+      for (let p = offsets[k]; p < offsets[k + 1]; p++) path.push([points[3 * p], points[3 * p + 1], points[3 * p + 2]]);
+      return path;
+    },
+    selectMuscle(name) {
+      if (name !== null && typeof name !== 'string') {
+        throw new TypeError(`selectMuscle: name must be a muscle name or null, got ${String(name)} (${typeof name})`);
+      }
+      return attached().view.select(name);
+    },
+    pickMuscleAt: (x, y) => attached().view.pickAt(x, y),
+    setMuscleGroupActive(group, active) {
+      const current = attached();
+      current.view.setGroupActive(group, active);
+      current.redraw();
+    },
+    setBall(pos, vel = [0, 0, 0], radius) {
+      const current = attached();
+      const position = vec3('ball position', pos);
+      const velocity = vec3('ball velocity', vel);
+      if (radius !== undefined && !(typeof radius === 'number' && Number.isFinite(radius) && radius >= 0)) {
+        throw new TypeError(`ball radius must be a finite number of metres ≥ 0, got ${String(radius)}`);
+      }
+      current.sim.setBall(position, velocity, radius);
+      current.redraw();
+    },
+    setEyeAngles(eye, theta, phi) {
+      const current = attached();
+      current.sim.setEyeAngles(eye, theta, phi);
+      current.redraw();
+    },
+    setDisplay(changes) {
+      const current = attached();
+      const display = current.view.setDisplay(changes);
+      current.redraw();
+      return display;
+    },
+    projectToCanvas: (p) => attached().view.project(vec3('point', p)),
   };
 
   return {
@@ -139,7 +244,8 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
 export function vec3(name: string, value: unknown): Vec3 {
   const finite = (v: unknown): boolean => typeof v === 'number' && Number.isFinite(v);
   if (!Array.isArray(value) || value.length !== 3 || !value.every(finite)) {
-    const shown = JSON.stringify(value) ?? String(value);
+    // Show NaN and Infinity as such (JSON would print them as null).
+    const shown = Array.isArray(value) ? `[${value.map((v) => (typeof v === 'string' ? JSON.stringify(v) : String(v))).join(', ')}]` : (JSON.stringify(value) ?? String(value));
     throw new TypeError(`${name} must be a finite [x, y, z] in metres, got ${shown}`);
   }
   return [value[0], value[1], value[2]];

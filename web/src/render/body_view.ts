@@ -4,11 +4,12 @@
  * Each moving body is a Group placed at its world pose (body_poses()); its bone meshes
  * (bone_geometry.ts, picked by body name, sized from body_shapes()) are static in the
  * body frame. The fixed axial skeleton (axial_geometry.ts, from fixed_shapes()) is static
- * in the world frame. The two eyes are placed at eyes() every frame and, until the eyes
- * get their own joints, turned with the skull. Units: metres.
+ * in the world frame. The two eyes are placed at eyes() every frame and turned with the
+ * skull and then by their own angles (θ about the skull's vertical, φ up: R_y(θ)·R_x(−φ),
+ * retina/eye.rs). Units: metres.
  */
 import * as THREE from 'three/webgpu';
-import { EYE_STRIDE, POSE_STRIDE, SHAPE_STRIDE, type Simulation } from '../sim/simulation';
+import { EYE_NAMES, EYE_STRIDE, POSE_STRIDE, SHAPE_STRIDE, type Simulation } from '../sim/simulation';
 import { axialSkeletonParts } from './axial_geometry';
 import { bodyBoneParts } from './bone_geometry';
 import type { BoneParts, Capsule } from './bone_primitives';
@@ -31,6 +32,14 @@ function createMaterials() {
 
 /** Eye orientation when there is no skull. */
 const IDENTITY = new THREE.Quaternion();
+const Y_AXIS = new THREE.Vector3(0, 1, 0);
+const X_AXIS = new THREE.Vector3(1, 0, 0);
+
+/** Eye → skull rotation for eye angles θ (toward the left), φ (up), rad: R_y(θ)·R_x(−φ). */
+export function eyeRotation(theta: number, phi: number, out = new THREE.Quaternion()): THREE.Quaternion {
+  const pitch = new THREE.Quaternion().setFromAxisAngle(X_AXIS, -phi);
+  return out.setFromAxisAngle(Y_AXIS, theta).multiply(pitch);
+}
 
 export class BodyView {
   /** Holds every body mesh; add it to the scene once. */
@@ -39,6 +48,7 @@ export class BodyView {
   private readonly eyes: THREE.Group[] = [];
   private readonly skullIndex: number;
   private readonly materials = createMaterials();
+  private readonly eyeTurn = new THREE.Quaternion();
 
   constructor(sim: Simulation) {
     this.root.name = 'body';
@@ -96,7 +106,8 @@ export class BodyView {
     this.eyes.forEach((eye, k) => {
       const o = k * EYE_STRIDE;
       eye.position.set(eyeData[o], eyeData[o + 1], eyeData[o + 2]);
-      eye.quaternion.copy(orientation);
+      const [theta, phi] = sim.eyeAngles(EYE_NAMES[k] ?? 'left');
+      eye.quaternion.copy(orientation).multiply(eyeRotation(theta, phi, this.eyeTurn));
     });
   }
 

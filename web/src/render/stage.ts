@@ -50,6 +50,11 @@ export class Stage {
     this.controls.update();
   }
 
+  /** The canvas's CSS size, px (picking and projection work in these units). */
+  canvasSize(): { width: number; height: number } {
+    return { width: Math.max(1, this.canvas.clientWidth), height: Math.max(1, this.canvas.clientHeight) };
+  }
+
   /** Match the drawing buffer and camera aspect to the canvas's CSS size. */
   resize(): void {
     const width = Math.max(1, this.canvas.clientWidth);

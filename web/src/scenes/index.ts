@@ -5,7 +5,9 @@
 import type * as THREE from 'three/webgpu';
 import type { Simulation } from '../sim/simulation';
 import { buildArmWithoutMusclesScene } from './arm_without_muscles';
+import { buildBallTrackingScene } from './ball_tracking';
 import { buildDefaultScene } from './default';
+import { buildMuscleDeactivationScene } from './muscle_deactivation';
 
 /** What a scene builder may use. */
 export interface SceneContext {
@@ -15,10 +17,55 @@ export interface SceneContext {
   sim: Simulation;
 }
 
+/** Display toggles a scene may preset (the user can change them afterwards). */
+export interface SceneDisplay {
+  muscles?: boolean;
+  photoreceptorRays?: boolean;
+  gazeLines?: boolean;
+  retinaPanels?: boolean;
+}
+
+/** A stretch of a scene's timeline: a short id (for scripts) and what the user is told. */
+export interface ScenePhase {
+  id: string;
+  caption: string;
+}
+
+/** Something a scene does once, when simulated time reaches `at` (s). */
+export interface SceneEvent {
+  at: number;
+  run(sim: Simulation): void;
+}
+
+/** Something a scene does every `period` s of simulated time, starting at t = 0. */
+export interface SceneTick {
+  period: number;
+  run(sim: Simulation, time: number): void;
+}
+
+/**
+ * A scene's timeline, run off SIMULATED time by ScenePlayer (scene_player.ts): the physics
+ * is stepped up to each event exactly, whatever the frame rate or the size of step(n).
+ */
+export interface SceneScript {
+  /** Set up the start (t = 0): once after building, and again after every reset. */
+  restart(sim: Simulation): void;
+  /** One-off events, in ascending time. */
+  events?: readonly SceneEvent[];
+  /** Periodic actions (e.g. moving the ball at a fixed control rate). */
+  ticks?: readonly SceneTick[];
+  /** The phase at simulated time `time` (s), shown as the caption. */
+  phaseAt?(time: number): ScenePhase;
+}
+
 /** What a scene tells the page once built. */
 export interface SceneInfo {
   /** One line shown in the status line while the scene runs (what to watch for). */
   caption?: string;
+  /** Camera: position and target (world, m). */
+  view?: { position: [number, number, number]; target: [number, number, number] };
+  display?: SceneDisplay;
+  script?: SceneScript;
 }
 
 /** Populates a scene; runs once after the simulation is loaded, before the body is drawn. */
@@ -28,6 +75,8 @@ export type SceneBuilder = (context: SceneContext) => SceneInfo;
 export const SCENES: Readonly<Record<string, SceneBuilder>> = {
   default: buildDefaultScene,
   'arm-without-muscles': buildArmWithoutMusclesScene, // thesis 5.1
+  'muscle-deactivation': buildMuscleDeactivationScene, // thesis 5.1.1, Fig. 5.2
+  'ball-tracking': buildBallTrackingScene, // thesis 4.2, Figs. 4.8–4.10
 };
 
 export const SCENE_NAMES: readonly string[] = Object.keys(SCENES);

@@ -24,6 +24,19 @@ export const EYE_STRIDE = 4;
 /** The limbs whose end effectors (hands, feet) can be queried. */
 export const LIMBS = ['left_arm', 'right_arm', 'left_leg', 'right_leg'] as const;
 export type Limb = (typeof LIMBS)[number];
+/** The two eyes, in the order of eyes(). */
+export const EYE_NAMES = ['left', 'right'] as const;
+export type EyeName = (typeof EYE_NAMES)[number];
+/** Photoreceptors per retina: 40 rings × 90 angles (index k = ring·RETINA_ANGLES + angle). */
+export const RETINA_RINGS = 40;
+export const RETINA_ANGLES = 90;
+
+/** The ball: centre (m), velocity (m/s), radius (m; 0 = no ball). */
+export interface BallState {
+  pos: [number, number, number];
+  vel: [number, number, number];
+  radius: number;
+}
 
 /** Where the wasm bytes come from: a URL (browser) or the bytes themselves (Node tests). */
 export type WasmSource = BufferSource | URL | string | Response;
@@ -44,12 +57,19 @@ function loadWasm(source: WasmSource): Promise<void> {
   return pending;
 }
 
-/** The seated human's physics: a fixed torso with free limbs. */
+/** The seated human's physics: a fixed torso with free limbs, muscles and two eyes. */
 export class Simulation {
   private raw: WasmSimulation | null;
+  /** Muscle names (cached: they change only with loadMuscles) and their index by name. */
+  private names: string[] = [];
+  private indexByName = new Map<string, number>();
+  /** Whether each muscle group is switched on (set_group_active), by group name. */
+  private readonly groupActive = new Map<string, boolean>();
 
   private constructor(raw: WasmSimulation) {
     this.raw = raw;
+    this.cacheMuscleNames();
+    for (const group of this.muscleGroupNames()) this.groupActive.set(group, true);
   }
 
   /** Load the wasm module (once) and create a simulation in its initial pose. */
@@ -172,10 +192,165 @@ export class Simulation {
     return guard(() => this.live().state_digest());
   }
 
+  // ---- Muscles (thesis 3.2.2; 352 in the default set) ----
+
+  /** Number of muscles. */
+  get muscleCount(): number {
+    return this.live().muscle_count;
+  }
+  /** Muscle names in activation order, len muscleCount (a copy). */
+  muscleNames(): string[] {
+    return [...this.names];
+  }
+  /** Index of the muscle called `name`; throws an Error naming it when there is none. */
+  muscleIndex(name: string): number {
+    const index = typeof name === 'string' ? this.indexByName.get(name) : undefined;
+    if (index === undefined) {
+      const shown = typeof name === 'string' ? `'${name}'` : `${String(name)} (${typeof name})`;
+      throw new Error(`Unknown muscle ${shown}: expected one of the ${this.names.length} names of muscleNames(), e.g. '${this.names[0] ?? ''}'`);
+    }
+    return index;
+  }
+  /** Group names (neck, left_arm, right_arm, left_leg, right_leg), indexed by muscleGroupIds(). */
+  muscleGroupNames(): string[] {
+    return guard(() => this.live().muscle_group_names());
+  }
+  /** Group index of each muscle, len muscleCount. */
+  muscleGroupIds(): Uint32Array {
+    return guard(() => this.live().muscle_group_ids());
+  }
+  /** Voluntary activations as set, in [0, 1], len muscleCount. */
+  activations(): Float64Array {
+    return guard(() => this.live().activations());
+  }
+  /** Total activations after the reflex (eqs. 3.8–3.10) from the last step, len muscleCount. */
+  effectiveActivations(): Float64Array {
+    return guard(() => this.live().effective_activations());
+  }
+  /** Set the voluntary activations (len muscleCount), clipped to [0, 1]; NaN throws, state kept. */
+  setActivations(activations: Float64Array | number[]): void {
+    guard(() => this.live().set_activations(activations));
+  }
+  /** Muscle lengths at the current pose, m, len muscleCount. */
+  muscleLengths(): Float64Array {
+    return guard(() => this.live().muscle_lengths());
+  }
+  /** Muscle tensions from the last step, N, len muscleCount. */
+  muscleTensions(): Float64Array {
+    return guard(() => this.live().muscle_tensions());
+  }
+  /** Start of each muscle's points in musclePaths() (in points), len muscleCount + 1. */
+  musclePathOffsets(): Uint32Array {
+    return guard(() => this.live().muscle_path_offsets());
+  }
+  /** World positions of every muscle path point at the current pose, m, 3 per point. */
+  musclePaths(): Float64Array {
+    return guard(() => this.live().muscle_paths());
+  }
+  /**
+   * Hold `group` at the current pose: a static least-activation pattern balancing gravity
+   * plus a reflex around the pose; switches the group on. Returns the largest torque
+   * residual, N·m (≈ 0 when the pose can be held). Throws naming an unknown group.
+   */
+  holdPose(group: string): number {
+    const residual = guard(() => this.live().hold_pose(checkedString('group', group)));
+    this.groupActive.set(group, true);
+    return residual;
+  }
+  /** Switch a muscle group off (its activations forced to 0) or back on. Throws naming a bad value. */
+  setGroupActive(group: string, active: boolean): void {
+    if (typeof active !== 'boolean') {
+      throw new TypeError(`setGroupActive: active must be true or false, got ${String(active)} (${typeof active})`);
+    }
+    guard(() => this.live().set_group_active(checkedString('group', group), active));
+    this.groupActive.set(group, active);
+  }
+  /** Whether `group` is switched on (as last set through this wrapper). */
+  isGroupActive(group: string): boolean {
+    const active = this.groupActive.get(group);
+    if (active === undefined) throw new Error(`Unknown muscle group '${group}' (expected one of ${[...this.groupActive.keys()].join(', ')})`);
+    return active;
+  }
+  /** Replace the muscle set from a muscle file's JSON text; throws naming the muscle and field. */
+  loadMuscles(json: string): void {
+    guard(() => this.live().load_muscles(checkedString('muscle file', json)));
+    this.cacheMuscleNames();
+  }
+
+  // ---- World and eyes (thesis 4.2) ----
+
+  /**
+   * Place the ball: centre (m), velocity (m/s, default at rest), radius (m, default the
+   * current one). Throws naming a non-finite component or a bad radius; the ball is kept.
+   */
+  setBall(pos: readonly number[], vel: readonly number[] = [0, 0, 0], radius = this.ball().radius): void {
+    guard(() => this.live().set_ball(Float64Array.from(pos), Float64Array.from(vel), radius));
+  }
+  /** The ball now. */
+  ball(): BallState {
+    const b = guard(() => this.live().ball());
+    return { pos: [b[0], b[1], b[2]], vel: [b[3], b[4], b[5]], radius: b[6] };
+  }
+  /** [θ, φ] of an eye, rad: θ toward the human's left, φ up (0, 0 = straight ahead). */
+  eyeAngles(eye: string): [number, number] {
+    const [theta, phi] = guard(() => this.live().eye_angles(checkedString('eye', eye)));
+    return [theta, phi];
+  }
+  /** Turn an eye to (θ, φ) at once (rad, within ±π/2). Throws naming a bad value. */
+  setEyeAngles(eye: string, theta: number, phi: number): void {
+    guard(() => this.live().set_eye_angles(checkedString('eye', eye), theta, phi));
+  }
+  /** Saccade target of an eye (rad); each step turns it there at ≤ 900°/s. */
+  setEyeTarget(eye: string, theta: number, phi: number): void {
+    guard(() => this.live().set_eye_target(checkedString('eye', eye), theta, phi));
+  }
+  /** Retinal positions, 2 per photoreceptor (normalised: 1 = edge of the field of view). */
+  retinaLayout(eye: string): Float64Array {
+    return guard(() => this.live().retina_layout(checkedString('eye', eye)));
+  }
+  /**
+   * The Optic Nerve Vector of an eye at the current pose and ball (a CPU raycast, a few ms):
+   * RGB in [0, 1] per photoreceptor, len 3·RETINA_RINGS·RETINA_ANGLES, ring-major — which is
+   * also the row-major layout of the rings × angles retino-cortical map.
+   */
+  onv(eye: string): Float32Array {
+    return guard(() => this.live().onv(checkedString('eye', eye)));
+  }
+  /** The retino-cortical map: RETINA_RINGS rows × RETINA_ANGLES columns × RGB (the ONV reshaped). */
+  corticalMap(eye: string): Float32Array {
+    return guard(() => this.live().cortical_map(checkedString('eye', eye)));
+  }
+  /** World unit ray directions of every `stride`-th photoreceptor (stride ≥ 1), 3 each. */
+  photoreceptorDirections(eye: string, stride: number): Float64Array {
+    if (!Number.isInteger(stride) || stride < 1) {
+      throw new RangeError(`photoreceptorDirections: stride must be an integer ≥ 1, got ${String(stride)}`);
+    }
+    return guard(() => this.live().photoreceptor_directions(checkedString('eye', eye), stride));
+  }
+  /** World position of an eye's pupil (the pinhole its rays start from), m. */
+  pupil(eye: string): [number, number, number] {
+    const [x, y, z] = guard(() => this.live().pupil(checkedString('eye', eye)));
+    return [x, y, z];
+  }
+  /** Gaze direction of an eye: world unit vector along its optical axis (eye centre → pupil). */
+  gaze(eye: string): [number, number, number] {
+    const pupil = this.pupil(eye);
+    const centres = this.eyes();
+    const o = EYE_NAMES.indexOf(eye as EyeName) * EYE_STRIDE;
+    const d = [pupil[0] - centres[o], pupil[1] - centres[o + 1], pupil[2] - centres[o + 2]];
+    const length = Math.hypot(d[0], d[1], d[2]);
+    return [d[0] / length, d[1] / length, d[2] / length];
+  }
+
   /** Release the wasm memory; any later call throws. Safe to call twice. */
   free(): void {
     this.raw?.free();
     this.raw = null;
+  }
+
+  private cacheMuscleNames(): void {
+    this.names = guard(() => this.live().muscle_names());
+    this.indexByName = new Map(this.names.map((name, i) => [name, i]));
   }
 
   private live(): WasmSimulation {
@@ -191,6 +366,12 @@ function guard<T>(call: () => T): T {
   } catch (thrown) {
     throw thrown instanceof Error ? thrown : new Error(messageOf(thrown));
   }
+}
+
+/** `value` if it is a string; otherwise a TypeError naming it (wasm would only say "expected a string"). */
+function checkedString(name: string, value: unknown): string {
+  if (typeof value !== 'string') throw new TypeError(`${name} must be a string, got ${String(value)} (${typeof value})`);
+  return value;
 }
 
 function messageOf(thrown: unknown): string {

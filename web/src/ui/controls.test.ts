@@ -7,6 +7,9 @@ describe('keyAction', () => {
     expect(keyAction('.')).toBe('stepOnce');
     expect(keyAction('ArrowRight')).toBe('stepOnce');
     expect(keyAction('r')).toBe('reset');
+    expect(keyAction('m')).toBe('toggleMuscles');
+    expect(keyAction('M')).toBe('toggleMuscles');
+    expect(keyAction('y')).toBe('toggleRays');
   });
 
   it('ignores every other key', () => {

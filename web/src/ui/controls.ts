@@ -1,9 +1,12 @@
 /**
- * Buttons and keyboard shortcuts. Keys are bound to the canvas (focusable,
+ * Buttons, keyboard shortcuts and click picking. Keys are bound to the canvas (focusable,
  * tabindex=0), not to `document`, so a page that embeds the app keeps its own keys:
  *   Space          pause / resume
  *   . or →         one physics step
  *   r              reset to the initial pose
+ *   m              muscles shown / hidden
+ *   y              photoreceptor rays shown / hidden
+ * A click (press and release without dragging the orbit camera) picks the muscle under it.
  */
 
 /** What the controls can ask of the app. Each may throw; errors go to `onError`. */
@@ -11,6 +14,10 @@ export interface Commands {
   togglePause(): void;
   stepOnce(): void;
   reset(): void;
+  toggleMuscles(): void;
+  toggleRays(): void;
+  /** Pick at canvas point (x, y), CSS px from its top-left corner. */
+  pick(x: number, y: number): void;
   onError(error: unknown): void;
 }
 
@@ -20,6 +27,9 @@ export interface ControlElements {
   stepButton: HTMLButtonElement;
   resetButton: HTMLButtonElement;
 }
+
+/** A press that moves less than this (px) before release is a click, not an orbit drag. */
+export const CLICK_SLOP_PX = 4;
 
 export function bindControls(elements: ControlElements, commands: Commands): void {
   const guarded = (command: () => void) => () => {
@@ -34,8 +44,18 @@ export function bindControls(elements: ControlElements, commands: Commands): voi
   elements.resetButton.addEventListener('click', guarded(() => commands.reset()));
 
   const { canvas } = elements;
+  let press: { x: number; y: number } | null = null;
   // Orbit dragging does not focus a canvas by itself; focus it so the keys work after a click.
-  canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
+  canvas.addEventListener('pointerdown', (event) => {
+    canvas.focus({ preventScroll: true });
+    press = event.button === 0 ? { x: event.offsetX, y: event.offsetY } : null;
+  });
+  canvas.addEventListener('pointerup', (event) => {
+    const start = press;
+    press = null;
+    if (start === null || Math.hypot(event.offsetX - start.x, event.offsetY - start.y) > CLICK_SLOP_PX) return;
+    guarded(() => commands.pick(event.offsetX, event.offsetY))();
+  });
   canvas.addEventListener('keydown', (event) => {
     if (event.ctrlKey || event.metaKey || event.altKey) return; // leave browser shortcuts alone
     const action = keyAction(event.key);
@@ -45,8 +65,10 @@ export function bindControls(elements: ControlElements, commands: Commands): voi
   });
 }
 
+type KeyCommand = 'togglePause' | 'stepOnce' | 'reset' | 'toggleMuscles' | 'toggleRays';
+
 /** Which command a key triggers, or null. Exported for tests. */
-export function keyAction(key: string): 'togglePause' | 'stepOnce' | 'reset' | null {
+export function keyAction(key: string): KeyCommand | null {
   switch (key) {
     case ' ':
       return 'togglePause';
@@ -56,6 +78,12 @@ export function keyAction(key: string): 'togglePause' | 'stepOnce' | 'reset' | n
     case 'r':
     case 'R':
       return 'reset';
+    case 'm':
+    case 'M':
+      return 'toggleMuscles';
+    case 'y':
+    case 'Y':
+      return 'toggleRays';
     default:
       return null;
   }

@@ -1,0 +1,103 @@
+/**
+ * One panel per eye, in a 2-D canvas overlay (so it works on WebGPU and WebGL2 alike): the
+ * retina on the left (each photoreceptor a dot at its retinal position, coloured by its ONV
+ * response) and the 40 × 90 retino-cortical map on the right (rows = rings, fovea at the
+ * top; columns = angles), as in thesis Figs. 4.8–4.10 and 5.22.
+ *
+ * Rendering an ONV is a CPU raycast (a few ms per eye), so the panels refresh only every
+ * REFRESH_EVERY_FRAMES frames, and only when simulated time moved since the last refresh —
+ * or at once when forced (the page API after step() or setBall()).
+ */
+import { EYE_NAMES, RETINA_ANGLES, RETINA_RINGS, type EyeName, type Simulation } from '../sim/simulation';
+import { corticalImage, drawRetina, retinaDots, type RetinaDots } from './retina_drawing';
+
+/** Retina disc diameter, px. */
+export const RETINA_SIZE = 112;
+/** Cortical map magnification: each map cell is MAP_SCALE × MAP_SCALE px. */
+export const MAP_SCALE = 2;
+const GAP = 8;
+/** Panel canvas size, px: the retina, a gap, the map. */
+export const PANEL_WIDTH = RETINA_SIZE + GAP + RETINA_ANGLES * MAP_SCALE;
+export const PANEL_HEIGHT = RETINA_SIZE;
+/** Refresh the panels at most every this many frames. */
+export const REFRESH_EVERY_FRAMES = 4;
+
+interface Panel {
+  eye: EyeName;
+  canvas: HTMLCanvasElement;
+  context: CanvasRenderingContext2D;
+  dots: RetinaDots;
+}
+
+export class RetinaPanels {
+  private readonly panels: Panel[];
+  private readonly mapCanvas: HTMLCanvasElement;
+  private readonly mapContext: CanvasRenderingContext2D;
+  private readonly mapImage: ImageData;
+  private frames = 0;
+  private drawnAt: number | null = null;
+  /** How many times the panels were redrawn (for tests and the page API). */
+  refreshes = 0;
+
+  constructor(
+    private readonly container: HTMLElement,
+    sim: Simulation,
+  ) {
+    this.mapCanvas = document.createElement('canvas');
+    this.mapCanvas.width = RETINA_ANGLES;
+    this.mapCanvas.height = RETINA_RINGS;
+    this.mapContext = context2d(this.mapCanvas);
+    this.mapImage = this.mapContext.createImageData(RETINA_ANGLES, RETINA_RINGS);
+    this.panels = EYE_NAMES.map((eye) => {
+      const figure = document.createElement('figure');
+      figure.className = 'retina-panel';
+      const caption = document.createElement('figcaption');
+      caption.textContent = `${eye} eye — retina · retino-cortical map (rings × angles)`;
+      const canvas = document.createElement('canvas');
+      canvas.id = `retina-${eye}`;
+      canvas.width = PANEL_WIDTH;
+      canvas.height = PANEL_HEIGHT;
+      canvas.setAttribute('role', 'img');
+      canvas.setAttribute('aria-label', `What the ${eye} eye sees: its retina and its retino-cortical map`);
+      figure.append(caption, canvas);
+      container.append(figure);
+      return { eye, canvas, context: context2d(canvas), dots: retinaDots(sim.retinaLayout(eye), RETINA_SIZE) };
+    });
+  }
+
+  get visible(): boolean {
+    return !this.container.hidden;
+  }
+  set visible(shown: boolean) {
+    this.container.hidden = !shown;
+    if (!shown) this.drawnAt = null; // redraw when shown again
+  }
+
+  /** Call once per frame; redraws when due (see the module comment) or when `force`d. */
+  sync(sim: Simulation, force = false): void {
+    this.frames++;
+    if (!this.visible) return;
+    const due = this.frames % REFRESH_EVERY_FRAMES === 0 && sim.time !== this.drawnAt;
+    if (!(force || due || this.drawnAt === null)) return;
+    for (const panel of this.panels) this.draw(panel, sim.onv(panel.eye));
+    this.drawnAt = sim.time;
+    this.refreshes++;
+  }
+
+  private draw(panel: Panel, onv: Float32Array): void {
+    const { context } = panel;
+    context.clearRect(0, 0, PANEL_WIDTH, PANEL_HEIGHT);
+    drawRetina(context, panel.dots, onv, RETINA_SIZE);
+    corticalImage(onv, RETINA_RINGS, RETINA_ANGLES, this.mapImage.data);
+    this.mapContext.putImageData(this.mapImage, 0, 0);
+    context.imageSmoothingEnabled = false;
+    const top = (PANEL_HEIGHT - RETINA_RINGS * MAP_SCALE) / 2;
+    context.drawImage(this.mapCanvas, RETINA_SIZE + GAP, top, RETINA_ANGLES * MAP_SCALE, RETINA_RINGS * MAP_SCALE);
+  }
+}
+
+function context2d(canvas: HTMLCanvasElement): CanvasRenderingContext2D {
+  const context = canvas.getContext('2d');
+  if (!context) throw new Error('This browser cannot draw 2-D canvases (needed for the retina panels)');
+  return context;
+}
