@@ -15,6 +15,8 @@ console.log(`\nHomunculus bench, ${all.nv} DOF (medians)\n`);
 console.log(`${'measure'.padEnd(34)}${'native'.padStart(10)}${'wasm'.padStart(10)}  unit`);
 for (const [name, n, w, unit] of rows) console.log(`${name.padEnd(34)}${fmt(n)}${fmt(w)}  ${unit}`);
 if (all.mujoco_step_us) console.log(`${'MuJoCo step, same model + muscles'.padEnd(34)}${fmt(all.mujoco_step_us)}${''.padStart(10)}  µs  (ours/MuJoCo = ${all.mujoco_ratio})`);
+if (all.oracle_tick_ms_native) console.log(`${'oracle control tick (all groups)'.padEnd(34)}${fmt(all.oracle_tick_ms_native)}${fmt(all.oracle_tick_ms_wasm)}  ms`);
+if (all.synth_neck_samples_per_s) console.log(`${'neck synthesis'.padEnd(34)}${fmt(all.synth_neck_samples_per_s)}${''.padStart(10)}  samples/s (${all.synth_threads} threads)`);
 if (all.gpu_rays_per_s) console.log(`${'GPU retina rays/s'.padEnd(34)}${(all.gpu_rays_per_s / 1e6).toFixed(2).padStart(10)}${''.padStart(10)}  M rays/s (${all.gpu_adapter}, 2 × 102,400 rays)`);
 console.log('');
 if (json === '1') console.log(JSON.stringify(all));

@@ -59,7 +59,9 @@ describe('MuscleView', () => {
     const neckColor = muscles.segmentColor(segmentOf(strongest));
     const legColor = muscles.segmentColor(segmentOf(leg));
     const brightness = (c: number[], full: readonly number[]) => c[0] / full[0];
-    expect(brightness(neckColor, GROUP_COLORS.neck)).toBeGreaterThan(IDLE_BRIGHTNESS + 0.1);
+    expect(activations[strongest]).toBeGreaterThan(0.02);
+    // Brightness is linear in the activation above the idle floor.
+    expect(brightness(neckColor, GROUP_COLORS.neck)).toBeCloseTo(IDLE_BRIGHTNESS + (1 - IDLE_BRIGHTNESS) * activations[strongest], 5);
     expect(brightness(legColor, GROUP_COLORS.left_leg)).toBeCloseTo(IDLE_BRIGHTNESS, 5);
 
     muscles.select(leg);

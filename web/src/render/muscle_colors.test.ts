@@ -12,6 +12,8 @@ describe('muscle colours', () => {
   it('are dim at activation 0, full at 1, and rise monotonically in between', () => {
     expect(activationBrightness(0)).toBe(IDLE_BRIGHTNESS);
     expect(activationBrightness(1)).toBe(1);
+    // Linear in the activation above the idle floor.
+    expect(activationBrightness(0.5) - IDLE_BRIGHTNESS).toBeCloseTo(0.5 * (1 - IDLE_BRIGHTNESS), 12);
     let last = -1;
     for (let a = 0; a <= 1.0001; a += 0.05) {
       const b = activationBrightness(a);

@@ -3,9 +3,8 @@
  * activation — dark at a = 0, full colour at a = 1 (as in the red-muscles-over-bones figures
  * of Lee, Park, Lee & Lee, SIGGRAPH 2018 / Nakada 2017 Fig. 5.2).
  *
- * Brightness follows √a rather than a: a static holding pattern asks only ~0.01–0.15 of most
- * muscles, which a linear ramp would leave indistinguishable from "off". The mapping is
- * still monotone, 0 → dim and 1 → bright.
+ * Brightness rises linearly with a (the issue asks for brightness proportional to activation),
+ * over a small idle floor so that inactive muscles stay visible as dim lines.
  */
 
 /** Linear RGB in [0, 1]. */
@@ -29,7 +28,7 @@ export const IDLE_BRIGHTNESS = 0.28;
 /** Brightness factor in [IDLE_BRIGHTNESS, 1] for an activation (clamped to [0, 1]; NaN → idle). */
 export function activationBrightness(activation: number): number {
   const a = activation > 0 ? Math.min(activation, 1) : 0; // also maps NaN to 0
-  return IDLE_BRIGHTNESS + (1 - IDLE_BRIGHTNESS) * Math.sqrt(a);
+  return IDLE_BRIGHTNESS + (1 - IDLE_BRIGHTNESS) * a;
 }
 
 /** Write the colour of a muscle of `groupColor` at `activation` into `out` at `offset`. */
