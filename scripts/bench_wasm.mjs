@@ -42,12 +42,18 @@ const seeing = new Simulation();
 seeing.set_ball(new Float64Array([0.15, 1.05, 1.2]), new Float64Array(3), 0.1);
 result.raycast_ms_wasm = medianUs((k) => seeing.run_raycast(k), 15) / 1000;
 seeing.free();
-// One oracle control tick in wasm (all groups): a step with the oracle ticking every step.
-const oracle = new Simulation();
-oracle.set_controller('oracle');
-oracle.step(100);
-const tickPlusStep = medianUs((k) => oracle.step(k), 7);
-result.oracle_tick_ms_wasm = (tickPlusStep - result.step_us_wasm) / 1000 * 20; // one tick per 20 steps
-oracle.free();
+// One oracle control tick in wasm (all five groups): 1 s of simulation with the oracle ticking
+// at 50 Hz, less the same second without it, per tick.
+const timeSecond = (controller) => {
+  const s = new Simulation();
+  s.set_controller(controller);
+  s.step(100);
+  const t = performance.now();
+  s.step(1000);
+  const ms = performance.now() - t;
+  s.free();
+  return ms;
+};
+result.oracle_tick_ms_wasm = (Math.min(timeSecond('oracle'), timeSecond('oracle')) - Math.min(timeSecond('none'), timeSecond('none'))) / 50;
 sim.free();
 console.log(JSON.stringify(Object.fromEntries(Object.entries(result).map(([key, v]) => [key, Number(v.toFixed(key.startsWith("raycast") ? 4 : 3))]))));

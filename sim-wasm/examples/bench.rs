@@ -70,8 +70,27 @@ fn main() {
             vision.render_onv("right", &mut onv).unwrap();
             black_box(&onv);
         });
+    // Training-data synthesis throughput (neck, eq. 3.11) on every core.
+    let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+    let t = Instant::now();
+    let synth_samples = 1000;
+    sim.synth_neck(synth_samples, 7, threads, false).unwrap();
+    let synth_neck_per_s = synth_samples as f64 / t.elapsed().as_secs_f64();
+    // One oracle control tick for every group (IK, inverse dynamics, five muscle QPs).
+    let mut oracle = Simulation::new();
+    oracle.set_controller("oracle").unwrap();
+    oracle.set_head_target(0.3, 0.1).unwrap();
+    oracle.step(200).unwrap();
+    let oracle_tick_ms = 1e-3
+        * median_us(11, || {
+            for group in homunculus_sim::muscle::GROUPS {
+                let target = oracle.oracle_target(group).unwrap();
+                black_box(oracle.oracle_activations(group, &target).unwrap());
+            }
+        });
+    let control = format!("\"synth_neck_samples_per_s\": {synth_neck_per_s:.1}, \"synth_threads\": {threads}, \"oracle_tick_ms_native\": {oracle_tick_ms:.3}, ");
     println!(
-        "{{{}\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
+        "{{{}{control}\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
         gpu_fields(),
         sim.muscles().len(),
         sim.warnings().len() + skeleton.warnings().len()
