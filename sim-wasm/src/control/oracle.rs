@@ -4,7 +4,7 @@
 //!   2. desired accelerations by the PD law q̈* = kp(q* − q) + kd(q̇* − q̇)   (eq. 3.12),
 //!      kp = 2(1 − γ)/h², kd = 2/h, h = γ = 0.1, q̇* = 0;
 //!   3. inverse dynamics (RNEA, gravity included) for the required joint torques, minus the
-//!      passive joint and muscle forces;
+//!      passive joint and muscle forces and the last step's contact torques (seat, floor);
 //!   4. muscle optimisation (`muscle::optimisation`): the least activations producing them;
 //!   5. reflex setpoints: the muscle strains at q* (the setpoint method, §3.2.3).
 //! It is exact but expensive, generates the motor training data (`synth`) and stays in the
@@ -181,7 +181,8 @@ impl Simulation {
         forward_kinematics(&self.model, &mut self.data, &self.q);
         self.muscles.update_geometry(&self.model, &self.data, &self.qd);
         let (rows, cols) = (joints.len(), muscles.len());
-        let mut required: Vec<f64> = joints.iter().map(|&j| tau[j] - self.model.bodies[j].spring.torque(self.q[j], self.qd[j]).0).collect();
+        // Passive joint torques and the seat/floor contact torques of the last step help.
+        let mut required: Vec<f64> = joints.iter().map(|&j| tau[j] - self.model.bodies[j].spring.torque(self.q[j], self.qd[j]).0 - self.data.contact_torque[j]).collect();
         let mut a = vec![0.0; rows * cols];
         for (c, &i) in muscles.iter().enumerate() {
             let p = &self.muscles.params[i];

@@ -3,7 +3,7 @@
 //! pair — input [e, a_c] (the task error and the current activations), output Δa = a_d − a_c.
 //! Targets are drawn over the visual field (head: yaw within ±45°, pitch within ±35°) or the
 //! comfortable reachable workspace (limbs: forward kinematics of random joint angles inside
-//! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`). Every `EPISODE_TARGETS` targets the part restarts
+//! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`, kept if the limb can statically hold the pose). Every `EPISODE_TARGETS` targets the part restarts
 //! from a perturbed pose with random activations, so the data cover varied states.
 //! Natively the work is split into fixed chunks run on all cores; the chunking, not the
 //! thread count, fixes the random streams, so a dataset depends only on (n, seed).
@@ -26,6 +26,11 @@ pub const HEAD_RANGE_DEG: (f64, f64) = (45.0, 35.0);
 pub const ARM_RANGES_DEG: [(f64, f64); 7] = [(0.0, 110.0), (0.0, 60.0), (-30.0, 30.0), (20.0, 110.0), (0.0, 90.0), (-20.0, 20.0), (-10.0, 10.0)];
 /// Comfortable leg ranges (deg): hip flexion, abduction, rotation, knee, dorsiflexion, inversion.
 pub const LEG_RANGES_DEG: [(f64, f64); 6] = [(92.0, 112.0), (-10.0, 15.0), (-15.0, 15.0), (40.0, 100.0), (-20.0, 10.0), (-10.0, 10.0)];
+
+/// Largest static torque residual (N·m) for a limb target to count as reachable.
+pub const HOLDABLE_RESIDUAL: f64 = 0.5;
+/// Lowest foot target above the floor (m): the ball of the foot clear of it.
+pub const MIN_FOOT_HEIGHT: f64 = 0.08;
 
 /// A motor training set: row-major inputs (n × input_dim) and outputs (n × output_dim).
 #[derive(Clone, Debug, Default)]
@@ -52,19 +57,32 @@ pub fn sample_head_target(rng: &mut SplitMix64) -> (f64, f64) {
 
 impl Simulation {
     /// A random reachable target for `limb` (world, m): the end effector at random joint
-    /// angles inside the comfortable ranges. The state is unchanged.
+    /// angles inside the comfortable ranges, kept only if the limb can also hold it — the
+    /// static muscle optimisation at that pose leaves at most `HOLDABLE_RESIDUAL` N·m — and,
+    /// for a foot, if it is clear of the floor. The state is unchanged.
     pub fn sample_limb_target(&mut self, limb: &str, rng: &mut SplitMix64) -> SimResult<[f64; 3]> {
         let joints = self.group_joints(limb)?;
         let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
-        let saved = self.q.clone();
-        let mut q = saved.clone();
-        for (&j, &(lo, hi)) in joints.iter().zip(ranges) {
-            q[j] = uniform(rng, lo, hi).to_radians();
+        let (saved_q, saved_qd) = (self.q.clone(), self.qd.clone());
+        let mut result = None;
+        for _ in 0..100 {
+            let mut q = saved_q.clone();
+            for (&j, &(lo, hi)) in joints.iter().zip(ranges) {
+                q[j] = uniform(rng, lo, hi).to_radians();
+            }
+            self.q.copy_from_slice(&q);
+            self.qd.iter_mut().for_each(|v| *v = 0.0);
+            let p = self.end_effector(limb)?;
+            let clear = limb.ends_with("arm") || p[1] > MIN_FOOT_HEIGHT;
+            let holdable = clear && self.oracle_activations(limb, &q).is_ok_and(|s| s.residual.iter().all(|r| r.abs() <= HOLDABLE_RESIDUAL));
+            if holdable {
+                result = Some(p);
+                break;
+            }
         }
-        self.q.copy_from_slice(&q);
-        let p = self.end_effector(limb);
-        self.q.copy_from_slice(&saved);
-        p
+        self.q.copy_from_slice(&saved_q);
+        self.qd.copy_from_slice(&saved_qd);
+        result.ok_or_else(|| SimError { message: format!("no holdable target found for {limb} in 100 draws") })
     }
 
     /// `n` neck samples (input 2 + 216, output 216) from seed `seed`, on `threads` threads.

@@ -64,6 +64,7 @@ pub fn accumulate(model: &Model, data: &mut Data, qd: &[f64], dt: f64, tau: &mut
     let mut chain = [0usize; 64];
     // Moved out for the loop so it can be filled while `data` is borrowed (no allocation).
     let mut jac = std::mem::take(&mut data.jacobian);
+    data.contact_torque.iter_mut().for_each(|t| *t = 0.0);
     for contact in &model.contacts {
         let p = point_in_world(data, contact.body, &contact.point);
         let Some(support) = model.supports.iter().filter(|s| s.covers(&p)).map(|s| s.height).reduce(f64::max) else {
@@ -95,7 +96,9 @@ pub fn accumulate(model: &Model, data: &mut Data, qd: &[f64], dt: f64, tau: &mut
         let kn_vy = CONTACT_STIFFNESS * v.y;
         for &j in chain {
             let col = jac[j];
-            tau[j] += col.dot(&force) - half * kn_vy * col.y;
+            let jt_f = col.dot(&force);
+            tau[j] += jt_f - half * kn_vy * col.y;
+            data.contact_torque[j] += jt_f;
         }
         let normal_gain = dt * CONTACT_DAMPING + half * dt * CONTACT_STIFFNESS;
         let tangent_gain = dt * friction;

@@ -257,6 +257,8 @@ pub struct Data {
     pub jacobian: Vec<Vec3>,
     /// Number of contact points touching a support after the last step.
     pub active_contacts: usize,
+    /// Joint torques of the contact forces, Jᵀf, at the last step (N·m, len nv).
+    pub contact_torque: Vec<f64>,
 }
 
 impl Data {
@@ -279,6 +281,7 @@ impl Data {
             mass_matrix: vec![0.0; n * n],
             jacobian: vec![Vec3::zeros(); n],
             active_contacts: 0,
+            contact_torque: vec![0.0; n],
         }
     }
 }

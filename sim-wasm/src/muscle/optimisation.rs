@@ -75,7 +75,7 @@ fn solve(a: &[f64], rows: usize, cols: usize, tau: &[f64], tone: f64, with_slack
     let cones = [ZeroConeT(rows), NonnegativeConeT(2 * cols)];
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
-        .max_iter(60)
+        .max_iter(150)
         .tol_gap_abs(1e-9)
         .tol_gap_rel(1e-9)
         .build()
