@@ -2,7 +2,7 @@
 //! gravity, swing and come to rest, and the head droops forward against the damped
 //! springs of the cervical joints. Stepped by the page API (synchronous, fixed dt), so
 //! the outcome does not depend on the frame rate.
-import { canvasImage, changedFraction, expect, openApp, state, test } from './fixtures';
+import { canvasImage, changedFraction, expect, openApp, state, test, thrownMessages } from './fixtures';
 
 /** The skull's world "up" (its +Y axis) from body_poses(): z > 0 means tilted forward. */
 async function skullUp(page: import('@playwright/test').Page): Promise<{ y: number; z: number; height: number }> {
@@ -66,20 +66,10 @@ test('the arms fall and come to rest; the head droops', async ({ page }) => {
 
 test('endEffector names a bad limb; setView rejects a bad point', async ({ page }) => {
   await openApp(page, './?scene=arm-without-muscles');
-  const messages = await page.evaluate(() => {
-    const attempt = (call: () => unknown) => {
-      try {
-        call();
-        return 'no error';
-      } catch (error) {
-        return (error as Error).message;
-      }
-    };
-    return [
-      attempt(() => window.homunculus.endEffector('tail')),
-      attempt(() => window.homunculus.setView([0, Number.NaN, 2], [0, 0.7, 0])),
-    ];
-  });
+  const messages = await thrownMessages(page, [
+    () => window.homunculus.endEffector('tail'),
+    () => window.homunculus.setView([0, Number.NaN, 2], [0, 0.7, 0]),
+  ]);
   expect(messages[0]).toContain("'tail'");
   expect(messages[1]).toContain('position');
   expect((await state(page)).warnings).toEqual([]);

@@ -39,6 +39,18 @@ export async function openApp(page: Page, url = './'): Promise<void> {
   await page.evaluate(() => window.homunculus.ready);
 }
 
+/**
+ * Runs each call in the page, in order, and returns the message of the Error it throws
+ * ('no error' when it returns): for checking that bad input is rejected by name.
+ */
+export async function thrownMessages(page: Page, calls: Array<() => unknown>): Promise<string[]> {
+  const messages: string[] = [];
+  for (const call of calls) {
+    messages.push(await page.evaluate(call).then(() => 'no error', (error: Error) => error.message));
+  }
+  return messages;
+}
+
 export function state(page: Page): Promise<HomunculusState> {
   return page.evaluate(() => window.homunculus.state());
 }

@@ -4,7 +4,7 @@
 //! paused, so the outcome does not depend on the frame rate. Also: the muscle view's key,
 //! click picking, and bad muscle input named without stopping the simulation.
 import type { Page } from '@playwright/test';
-import { expect, openApp, state, test } from './fixtures';
+import { expect, openApp, state, test, thrownMessages } from './fixtures';
 
 /** Head pitch (deg, + = chin down) from the skull pose: f = R·(0, 0, 1), atan2(−f.y, f.z). */
 function headPitch(page: Page): Promise<number> {
@@ -85,24 +85,13 @@ test('m toggles the muscles; a click picks one; bad muscle input is named', asyn
   expect(info.length).toBeGreaterThan(0.005);
   expect(info.activation).toBeGreaterThanOrEqual(0);
 
-  const messages = await page.evaluate(() => {
-    const attempt = (call: () => unknown) => {
-      try {
-        call();
-        return 'no error';
-      } catch (error) {
-        return (error as Error).message;
-      }
-    };
-    const h = window.homunculus;
-    return [
-      attempt(() => h.muscleInfo('tail_wagger')),
-      attempt(() => h.selectMuscle('tail_wagger')),
-      attempt(() => h.setMuscleGroupActive('tail', false)),
-      attempt(() => h.setMuscleGroupActive('neck', 'off' as unknown as boolean)),
-      attempt(() => h.setDisplay({ skin: true } as never)),
-    ];
-  });
+  const messages = await thrownMessages(page, [
+    () => window.homunculus.muscleInfo('tail_wagger'),
+    () => window.homunculus.selectMuscle('tail_wagger'),
+    () => window.homunculus.setMuscleGroupActive('tail', false),
+    () => window.homunculus.setMuscleGroupActive('neck', 'off' as unknown as boolean),
+    () => window.homunculus.setDisplay({ skin: true } as never),
+  ]);
   expect(messages[0]).toContain("'tail_wagger'");
   expect(messages[1]).toContain("'tail_wagger'");
   expect(messages[2]).toContain("'tail'");

@@ -3,7 +3,7 @@
 //! both WebGPU and WebGL2. Moving the ball — by the scene's timeline or by setBall() — changes
 //! the map; a bad ball position is named and the simulation keeps running.
 import type { Page } from '@playwright/test';
-import { expect, openApp, state, test } from './fixtures';
+import { expect, openApp, state, test, thrownMessages } from './fixtures';
 
 interface PanelPixels {
   /** Luminance standard deviation (0…255) over the retina disc and over the map. */
@@ -81,22 +81,11 @@ test('a bad ball is named and kept out; y toggles the rays; panels can be hidden
   await openApp(page, './?scene=ball-tracking');
   await page.evaluate(() => window.homunculus.pause());
   const before = await state(page);
-  const messages = await page.evaluate(() => {
-    const attempt = (call: () => unknown) => {
-      try {
-        call();
-        return 'no error';
-      } catch (error) {
-        return (error as Error).message;
-      }
-    };
-    const h = window.homunculus;
-    return [
-      attempt(() => h.setBall([0, Number.NaN, 1])),
-      attempt(() => h.setBall([0, 1, 1], [0, 0, 0], -2)),
-      attempt(() => h.setEyeAngles('middle', 0, 0)),
-    ];
-  });
+  const messages = await thrownMessages(page, [
+    () => window.homunculus.setBall([0, Number.NaN, 1]),
+    () => window.homunculus.setBall([0, 1, 1], [0, 0, 0], -2),
+    () => window.homunculus.setEyeAngles('middle', 0, 0),
+  ]);
   expect(messages[0]).toContain('ball position');
   expect(messages[0]).toContain('[0, NaN, 1]');
   expect(messages[1]).toContain('-2');

@@ -14,6 +14,17 @@ fn point3(v: &PyReadonlyArray1<'_, f64>, what: &str) -> PyResult<[f64; 3]> {
     Ok([s[0], s[1], s[2]])
 }
 
+type Samples<'py> = (Bound<'py, PyArray2<f32>>, Bound<'py, PyArray2<f32>>);
+
+/// Runs a synthesis with the GIL released (`jobs` = 0: every core) and returns (X, Y).
+fn synthesise<'py>(py: Python<'py>, n: usize, jobs: usize, run: impl FnOnce(usize) -> crate::SimResult<crate::control::synth::MotorSamples> + Send) -> PyResult<Samples<'py>> {
+    let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+    let samples = py.detach(|| run(threads)).map_err(value_error)?;
+    let x = PyArray1::from_vec(py, samples.inputs).reshape([n, samples.input_dim])?;
+    let y = PyArray1::from_vec(py, samples.outputs).reshape([n, samples.output_dim])?;
+    Ok((x, y))
+}
+
 #[pymethods]
 impl Human {
     /// The active controller: "none" (activations as set), "oracle" (IK + ID + muscle
@@ -47,23 +58,15 @@ impl Human {
     /// the neck network, X (n, 218) = [Δθ, Δφ, a_neck], Y (n, 216) = Δa, float32. jobs = 0
     /// uses every core.
     #[pyo3(signature = (n, seed, jobs = 0, progress = false))]
-    fn synth_neck<'py>(&self, py: Python<'py>, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<(Bound<'py, PyArray2<f32>>, Bound<'py, PyArray2<f32>>)> {
-        let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+    fn synth_neck<'py>(&self, py: Python<'py>, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<Samples<'py>> {
         let sim = &self.sim;
-        let samples = py.detach(|| sim.synth_neck(n, seed, threads, progress)).map_err(value_error)?;
-        let x = PyArray1::from_vec(py, samples.inputs).reshape([n, samples.input_dim])?;
-        let y = PyArray1::from_vec(py, samples.outputs).reshape([n, samples.output_dim])?;
-        Ok((x, y))
+        synthesise(py, n, jobs, |threads| sim.synth_neck(n, seed, threads, progress))
     }
     /// synth_limb(limb, n, seed, jobs=0, progress=False) -> (X, Y): X (n, 3 + m) = [Δx, Δy,
     /// Δz, a_limb], Y (n, m) = Δa, float32, m = 29 (arms) or 39 (legs).
     #[pyo3(signature = (limb, n, seed, jobs = 0, progress = false))]
-    fn synth_limb<'py>(&self, py: Python<'py>, limb: &str, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<(Bound<'py, PyArray2<f32>>, Bound<'py, PyArray2<f32>>)> {
-        let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+    fn synth_limb<'py>(&self, py: Python<'py>, limb: &str, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<Samples<'py>> {
         let sim = &self.sim;
-        let samples = py.detach(|| sim.synth_limb(limb, n, seed, threads, progress)).map_err(value_error)?;
-        let x = PyArray1::from_vec(py, samples.inputs).reshape([n, samples.input_dim])?;
-        let y = PyArray1::from_vec(py, samples.outputs).reshape([n, samples.output_dim])?;
-        Ok((x, y))
+        synthesise(py, n, jobs, |threads| sim.synth_limb(limb, n, seed, threads, progress))
     }
 }
