@@ -3,6 +3,7 @@
 //! synthesis built on it (eq. 3.11).
 
 pub mod ik;
+pub mod look_at;
 pub mod oracle;
 pub mod synth;
 pub mod task;

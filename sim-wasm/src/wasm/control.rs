@@ -26,6 +26,25 @@ impl Simulation {
         }
         self.core.set_limb_target(limb, Some([xyz[0], xyz[1], xyz[2]])).map_err(js_error)
     }
+    /// Points the head at a world point (m, 3 numbers) from the eye midpoint: sets and
+    /// returns the head target [θ, φ] (rad, clamped to the head-target limits). Throws
+    /// naming a non-finite or too-near point; the previous target is kept.
+    pub fn set_head_target_toward(&mut self, xyz: &[f64]) -> Result<Vec<f64>, JsError> {
+        let point = look_at_point(xyz)?;
+        let (t, p) = self.core.set_head_target_toward(point).map_err(js_error)?;
+        Ok(vec![t, p])
+    }
+    /// The head target [θ, φ] (rad) that would look at a world point (m), without setting it.
+    pub fn head_angles_toward(&mut self, xyz: &[f64]) -> Result<Vec<f64>, JsError> {
+        let point = look_at_point(xyz)?;
+        let (t, p) = self.core.head_angles_toward(point).map_err(js_error)?;
+        Ok(vec![t, p])
+    }
+    /// The current head target [θ, φ] (rad).
+    pub fn head_target(&self) -> Vec<f64> {
+        let (t, p) = self.core.controller.head_target;
+        vec![t, p]
+    }
     /// Clears a limb's target: it returns to its natural posture under the oracle.
     pub fn clear_limb_target(&mut self, limb: &str) -> Result<(), JsError> {
         self.core.set_limb_target(limb, None).map_err(js_error)
@@ -34,5 +53,12 @@ impl Simulation {
     pub fn head_orientation(&mut self) -> Vec<f64> {
         let (t, p) = self.core.head_orientation();
         vec![t, p]
+    }
+}
+
+fn look_at_point(xyz: &[f64]) -> Result<[f64; 3], JsError> {
+    match xyz {
+        [x, y, z] => Ok([*x, *y, *z]),
+        _ => Err(JsError::new(&format!("look-at point must have 3 entries (x, y, z), got {}", xyz.len()))),
     }
 }
