@@ -2,7 +2,8 @@
 //! "arm-without-muscles" (thesis 5.1) restarts the simulation from its raised-arm pose
 //! and captions what to watch for; "muscle-deactivation" (5.1.1) switches the neck off at
 //! 2 s and on at 4 s of simulated time however the steps are chunked; "ball-tracking" moves
-//! the ball along its path.
+//! the ball along its path; "reach" presets the oracle and a target within the right hand's
+//! reach (tests/unit/reach_control.test.ts follows it).
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three/webgpu';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -20,7 +21,7 @@ afterAll(() => sim.free());
 
 describe('scenes', () => {
   it('lists default first, then the thesis scenes', () => {
-    expect(SCENE_NAMES).toEqual(['default', 'arm-without-muscles', 'muscle-deactivation', 'ball-tracking']);
+    expect(SCENE_NAMES).toEqual(['default', 'arm-without-muscles', 'muscle-deactivation', 'ball-tracking', 'reach']);
   });
 
   it.each(SCENE_NAMES)('%s adds the stool with its seat at the simulated seat height', (name) => {
@@ -81,6 +82,18 @@ describe('muscle-deactivation', () => {
     expect(sim.isGroupActive('neck')).toBe(true);
     player.step(1000);
     expect(Math.abs(headPitch(sim))).toBeLessThan(1);
+  });
+});
+
+describe('reach', () => {
+  it('presets the oracle and a target in front of the chest, right hand reaching', () => {
+    const info = SCENES.reach({ scene: new THREE.Scene(), sim });
+    expect(info.control).toMatchObject({ controller: 'oracle', limb: 'right_arm' });
+    const [x, y, z] = info.control!.target!;
+    expect(x).toBeLessThan(0); // the human's right
+    expect(y).toBeGreaterThan(0.7);
+    expect(z).toBeGreaterThan(0.2); // in front of the chest
+    expect(info.caption).toMatch(/^Reach/);
   });
 });
 

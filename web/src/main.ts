@@ -3,6 +3,7 @@
  * then hands the frame function to `renderer.setAnimationLoop`. No logic lives here.
  */
 import './ui/style.css';
+import { ReachControl } from './control/reach_control';
 import { Emitter } from './events';
 import { SimulationLoop } from './loop';
 import { createPageApi } from './page_api';
@@ -10,6 +11,7 @@ import { parseParams } from './params';
 import { createRenderer } from './render/renderer';
 import { SimView } from './render/sim_view';
 import { Stage } from './render/stage';
+import { TargetMarker } from './render/target_marker';
 import { Reporter } from './reporter';
 import { SCENES, SCENE_NAMES } from './scenes/index';
 import { ScenePlayer } from './scenes/scene_player';
@@ -21,6 +23,7 @@ import { Hud } from './ui/hud';
 import { MuscleInfoPanel } from './ui/muscle_info_panel';
 import { RetinaPanels } from './ui/retina_panels';
 import { StatusLine } from './ui/status_line';
+import { TargetDrag } from './ui/target_drag';
 import { ViewController } from './view_controller';
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -48,9 +51,12 @@ async function start(): Promise<void> {
   const sceneInfo = SCENES[params.scene]({ scene: stage.scene, sim });
   reporter.caption(sceneInfo.caption ?? null);
   if (sceneInfo.view) stage.setView(sceneInfo.view.position, sceneInfo.view.target);
-  const player = new ScenePlayer(sim, sceneInfo.script ?? null);
+  const reach = new ReachControl(sim, (message) => reporter.warn(message));
+  if (sceneInfo.control) reach.preset(sceneInfo.control);
+  const player = new ScenePlayer(sim, sceneInfo.script ?? null, () => reach.apply());
   const simView = new SimView(sim);
-  stage.scene.add(simView.root);
+  stage.scene.add(simView.root, new TargetMarker(reach).root);
+  const targetDrag = new TargetDrag(canvas, stage, reach);
 
   const loop = new SimulationLoop(player);
   const divergence = new DivergenceMonitor(sim, (message) => reporter.warn(message));
@@ -86,6 +92,10 @@ async function start(): Promise<void> {
     },
   );
   createGui(byId('gui'), {
+    control: reach.params,
+    onControllerChange: (name) => reach.trySetController(name),
+    onLimbChange: (limb) => reach.setLimb(limb),
+    onShowTargetChange: (show) => reach.setShowTarget(show),
     display: view.display,
     groups: view.groups,
     onDisplayChange: () => view.applyDisplay(),
@@ -115,6 +125,8 @@ async function start(): Promise<void> {
     scene: params.scene,
     phase: () => player.phase(),
     view,
+    reach,
+    targetOnCanvas: () => targetDrag.markerOnCanvas(),
     redraw: () => view.redraw(true),
     setView: (position, target) => stage.setView(position, target),
   });

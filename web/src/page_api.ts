@@ -2,6 +2,8 @@
  * `window.homunculus`: the scripting surface of the app page (shared/API.md).
  * Installed at once with a pending `ready`; its methods work once the app is attached.
  */
+import type { AvailableController } from './control/controller_choice';
+import type { ReachControl, TargetLimb } from './control/reach_control';
 import type { DisplayParams } from './display';
 import type { Emitter, Listener } from './events';
 import type { SimulationLoop } from './loop';
@@ -18,7 +20,8 @@ export interface HomunculusState {
   /** Physics step, s (an extension of API.md: lets scripts reason in whole steps). */
   dt: number;
   paused: boolean;
-  controller: 'none';
+  /** The running controller ('dnn' is named by setController but not available yet). */
+  controller: AvailableController;
   renderer: ActiveBackend;
   /** Contact points touching the seat or the floor after the last step. */
   contacts: number;
@@ -33,6 +36,10 @@ export interface HomunculusState {
   ball: BallState;
   /** Eye angles (rad): θ toward the human's left, φ up. */
   eyes: Record<'left' | 'right', { theta: number; phi: number }>;
+  /** The head's egocentric orientation now (rad): θ toward the human's left, φ up. */
+  head: { theta: number; phi: number };
+  /** The reach target (see setTarget). */
+  target: TargetState;
   /** The display toggles. */
   display: DisplayParams;
   /** The picked muscle's name, or null. */
@@ -41,6 +48,18 @@ export interface HomunculusState {
 
 /** A point or direction in the world frame, m: [x, y, z]. */
 export type Vec3 = [number, number, number];
+
+/** The reach target: what the head looks at and the chosen limb reaches for under the oracle. */
+export interface TargetState {
+  /** World point, m. */
+  position: Vec3;
+  /** The limb reaching for it ('none': only the head follows). */
+  limb: TargetLimb;
+  /** Whether the marker is drawn (and draggable): under the oracle, or shown explicitly. */
+  visible: boolean;
+  /** The head target set toward it by the look-at (rad), from the eye midpoint. */
+  headTarget: { theta: number; phi: number };
+}
 
 export interface HomunculusApi {
   /** Resolves when the wasm is loaded and the first frame can draw; rejects on failure. */
@@ -88,6 +107,24 @@ export interface HomunculusApi {
   /** Turn an eye ('left' | 'right') to (θ, φ), rad within ±π/2; redraws. */
   setEyeAngles(eye: string, theta: number, phi: number): void;
 
+  // Controllers (thesis 3.3) and the reach target
+  /**
+   * Choose the controller: 'oracle' (IK + inverse dynamics + muscle optimisation) or 'none'
+   * (activations as set). 'dnn' is not available yet: it, or any other value, is shown in
+   * the status line and thrown as an Error naming it, and the current controller is kept.
+   */
+  setController(name: 'oracle' | 'none' | 'dnn'): void;
+  /**
+   * Move the reach target to world point `position` (m; clamped to a box around the human)
+   * and optionally pick the limb that reaches for it ('left_arm' | 'right_arm' | 'left_leg'
+   * | 'right_leg' | 'none'). The head looks at it (the look-at, from the eye midpoint) and
+   * the limb reaches for it whenever the oracle runs — as when the marker is dragged.
+   * Redraws; returns the new target. Throws naming a bad point or limb; nothing changes.
+   */
+  setTarget(position: Vec3, options?: { limb?: TargetLimb }): TargetState;
+  /** Canvas pixel (CSS px, top-left origin) of the target marker's centre, or null when hidden: where to press to drag it. */
+  targetOnCanvas(): [number, number] | null;
+
   // Display
   /** Change display toggles ({muscles, photoreceptorRays, gazeLines, retinaPanels}: booleans); returns them all. */
   setDisplay(changes: Partial<DisplayParams>): DisplayParams;
@@ -105,6 +142,10 @@ export interface AttachedApp {
   /** The scene timeline's phase now, or null. */
   phase(): ScenePhase | null;
   view: ViewController;
+  /** The controller choice and the reach target. */
+  reach: ReachControl;
+  /** The target marker's canvas pixel, or null (TargetDrag.markerOnCanvas). */
+  targetOnCanvas(): [number, number] | null;
   /** Sync meshes to the sim and draw one frame now (retina panels included). */
   redraw(): void;
   /** Move the camera (validated points, m). */
@@ -148,7 +189,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         time: sim.time,
         dt: sim.dt,
         paused: loop.isPaused,
-        controller: 'none',
+        controller: attached().reach.controller,
         renderer: backend,
         contacts: sim.contacts,
         jointSpeed: sim.maxJointSpeed(),
@@ -157,6 +198,8 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         scenePhase: attached().phase()?.id ?? null,
         ball: sim.ball(),
         eyes,
+        head: headOf(sim),
+        target: targetOf(attached().reach),
         display: { ...view.display },
         selectedMuscle: view.selected,
       };
@@ -221,6 +264,19 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       current.sim.setEyeAngles(eye, theta, phi);
       current.redraw();
     },
+    setController(name) {
+      attached().reach.setController(name);
+    },
+    setTarget(position, options = {}) {
+      const current = attached();
+      if (typeof options !== 'object' || options === null) {
+        throw new TypeError(`setTarget: options must be an object like {limb: 'right_arm'}, got ${String(options)}`);
+      }
+      current.reach.setTarget(vec3('target', position), options.limb);
+      current.redraw();
+      return targetOf(current.reach);
+    },
+    targetOnCanvas: () => attached().targetOnCanvas(),
     setDisplay(changes) {
       const current = attached();
       const display = current.view.setDisplay(changes);
@@ -238,6 +294,16 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
     },
     fail: (error) => rejectReady(error),
   };
+}
+
+function headOf(sim: Simulation): { theta: number; phi: number } {
+  const [theta, phi] = sim.headOrientation();
+  return { theta, phi };
+}
+
+function targetOf(reach: ReachControl): TargetState {
+  const [theta, phi] = reach.headTarget;
+  return { position: reach.target, limb: reach.params.limb, visible: reach.markerVisible, headTarget: { theta, phi } };
 }
 
 /** Accept a finite [x, y, z] (m) or throw naming the bad value. */

@@ -3,11 +3,13 @@
  * To add a scene, write `scenes/<name>.ts` exporting a SceneBuilder and list it here.
  */
 import type * as THREE from 'three/webgpu';
+import type { ControlPreset } from '../control/reach_control';
 import type { Simulation } from '../sim/simulation';
 import { buildArmWithoutMusclesScene } from './arm_without_muscles';
 import { buildBallTrackingScene } from './ball_tracking';
 import { buildDefaultScene } from './default';
 import { buildMuscleDeactivationScene } from './muscle_deactivation';
+import { buildReachScene } from './reach';
 
 /** What a scene builder may use. */
 export interface SceneContext {
@@ -66,6 +68,8 @@ export interface SceneInfo {
   view?: { position: [number, number, number]; target: [number, number, number] };
   display?: SceneDisplay;
   script?: SceneScript;
+  /** Controller and reach target to start with (re-applied after every reset). */
+  control?: ControlPreset;
 }
 
 /** Populates a scene; runs once after the simulation is loaded, before the body is drawn. */
@@ -77,6 +81,7 @@ export const SCENES: Readonly<Record<string, SceneBuilder>> = {
   'arm-without-muscles': buildArmWithoutMusclesScene, // thesis 5.1
   'muscle-deactivation': buildMuscleDeactivationScene, // thesis 5.1.1, Fig. 5.2
   'ball-tracking': buildBallTrackingScene, // thesis 4.2, Figs. 4.8–4.10
+  reach: buildReachScene, // thesis 3.3: the oracle follows a dragged target
 };
 
 export const SCENE_NAMES: readonly string[] = Object.keys(SCENES);

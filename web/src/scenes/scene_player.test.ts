@@ -63,6 +63,22 @@ describe('ScenePlayer', () => {
     expect(log).toEqual(['restart@0.000', 'tick@0.000', 'off@0.002']);
   });
 
+  it('runs afterRestart after the script restart, at build and on every reset, before t = 0 ticks', () => {
+    const log: string[] = [];
+    const sim = new FakeSim();
+    const script: SceneScript = {
+      restart: () => log.push('restart'),
+      ticks: [{ period: 0.003, run: (_sim, t) => log.push(`tick@${t.toFixed(3)}`) }],
+    };
+    const player = new ScenePlayer(sim as unknown as Simulation, script, () => log.push('after'));
+    player.step(2);
+    player.reset();
+    expect(log).toEqual(['restart', 'after', 'tick@0.000', 'restart', 'after', 'tick@0.000']);
+    const plain = new ScenePlayer(new FakeSim() as unknown as Simulation, null, () => log.push('plain'));
+    plain.reset();
+    expect(log.slice(-2)).toEqual(['plain', 'plain']);
+  });
+
   it('passes a bad n to the simulation untouched (its error names it), and works without a script', () => {
     const { player, sim } = scripted();
     expect(() => player.step(Number.NaN)).toThrow('NaN');

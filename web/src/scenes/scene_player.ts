@@ -16,9 +16,14 @@ export class ScenePlayer implements Steppable {
   /** Index of the next event not yet run. */
   private cursor = 0;
 
+  /**
+   * `afterRestart` runs after the script's restart, at t = 0 (the app re-applies the
+   * controller and its targets there, so a reset replays the same control ticks).
+   */
   constructor(
     private readonly sim: Simulation,
     private readonly script: SceneScript | null = null,
+    private readonly afterRestart: ((sim: Simulation) => void) | null = null,
   ) {
     this.restart();
   }
@@ -58,9 +63,9 @@ export class ScenePlayer implements Steppable {
 
   private restart(): void {
     this.cursor = 0;
-    if (this.script === null) return;
-    this.script.restart(this.sim);
-    this.runDue();
+    this.script?.restart(this.sim);
+    this.afterRestart?.(this.sim);
+    if (this.script !== null) this.runDue();
   }
 
   /** Run the events whose time has come and the ticks due at this exact step. */

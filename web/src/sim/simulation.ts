@@ -277,6 +277,52 @@ export class Simulation {
     this.cacheMuscleNames();
   }
 
+  // ---- Controllers (thesis 3.3: the oracle; the DNN controller comes later) ----
+
+  /** The active controller: 'none' (activations as set), 'oracle' or 'external'. */
+  get controller(): string {
+    return this.live().controller;
+  }
+  /** Choose the controller by its wasm name ('none', 'oracle', 'external'); throws naming anything else. */
+  setController(name: string): void {
+    guard(() => this.live().set_controller(checkedString('controller', name)));
+  }
+  /** Egocentric head target (rad): θ yaw (+ toward the human's left), φ pitch (+ up); within ±80°, ±60°. */
+  setHeadTarget(theta: number, phi: number): void {
+    guard(() => this.live().set_head_target(theta, phi));
+  }
+  /** The head target [θ, φ] (rad). */
+  headTarget(): [number, number] {
+    const [theta, phi] = guard(() => this.live().head_target());
+    return [theta, phi];
+  }
+  /**
+   * Point the head at world point p (m) from the eye midpoint (the Rust look-at): sets and
+   * returns the head target [θ, φ] (rad, clamped to the limits). Throws naming a bad point.
+   */
+  setHeadTargetToward(p: readonly number[]): [number, number] {
+    const [theta, phi] = guard(() => this.live().set_head_target_toward(Float64Array.from(p)));
+    return [theta, phi];
+  }
+  /** The head target [θ, φ] (rad) that would look at world point p (m), without setting it. */
+  headAnglesToward(p: readonly number[]): [number, number] {
+    const [theta, phi] = guard(() => this.live().head_angles_toward(Float64Array.from(p)));
+    return [theta, phi];
+  }
+  /** The head's egocentric orientation now [θ, φ] (rad). */
+  headOrientation(): [number, number] {
+    const [theta, phi] = guard(() => this.live().head_orientation());
+    return [theta, phi];
+  }
+  /** Target of a limb's end effector (world point, m); throws naming a bad limb or point. */
+  setLimbTarget(limb: string, p: readonly number[]): void {
+    guard(() => this.live().set_limb_target(checkedString('limb', limb), Float64Array.from(p)));
+  }
+  /** Clear a limb's target: under the oracle it returns to its natural posture. */
+  clearLimbTarget(limb: string): void {
+    guard(() => this.live().clear_limb_target(checkedString('limb', limb)));
+  }
+
   // ---- World and eyes (thesis 4.2) ----
 
   /**

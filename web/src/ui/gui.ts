@@ -1,19 +1,35 @@
 /**
- * The settings panel (lil-gui), bound to the one params object of ViewController: display
- * toggles (muscles, photoreceptor rays, gaze lines, retina panels) and a checkbox per muscle
- * group (on / deactivated). Controllers `listen()`, so changes made by keys, the page API
- * or a scene's timeline show up here too.
+ * The settings panel (lil-gui), bound to the params objects of ViewController and
+ * ReachControl: the controller (oracle / none / dnn, which is refused for now), the limb
+ * that reaches for the target and a "show target" toggle; display toggles (muscles,
+ * photoreceptor rays, gaze lines, retina panels) and a checkbox per muscle group (on /
+ * deactivated). Controllers `listen()`, so changes made by keys, the page API or a scene's
+ * timeline show up here too.
  */
 import GUI from 'lil-gui';
+import { CONTROLLER_CHOICES } from '../control/controller_choice';
+import { TARGET_LIMBS, type ControlParams, type TargetLimb } from '../control/reach_control';
 import type { DisplayParams } from '../display';
 
 export interface GuiBindings {
+  control: ControlParams;
+  /** A new controller choice (the binding refuses 'dnn' with a message and reverts the field). */
+  onControllerChange(name: string): void;
+  onLimbChange(limb: TargetLimb): void;
+  onShowTargetChange(show: boolean): void;
   display: DisplayParams;
   groups: Record<string, boolean>;
   onDisplayChange(): void;
   onGroupChange(group: string, active: boolean): void;
   onError(error: unknown): void;
 }
+
+/** Dropdown labels of the controllers. */
+const CONTROLLER_LABELS: Record<(typeof CONTROLLER_CHOICES)[number], string> = {
+  oracle: 'oracle',
+  none: 'none',
+  dnn: 'dnn (not yet)',
+};
 
 const DISPLAY_LABELS: Record<keyof DisplayParams, string> = {
   muscles: 'muscles (m)',
@@ -31,6 +47,23 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
       bindings.onError(error);
     }
   };
+  const control = gui.addFolder('Control');
+  const controllerOptions = Object.fromEntries(CONTROLLER_CHOICES.map((name) => [CONTROLLER_LABELS[name], name]));
+  control
+    .add(bindings.control, 'controller', controllerOptions)
+    .name('controller')
+    .listen()
+    .onChange((name: string) => guarded(() => bindings.onControllerChange(name)));
+  control
+    .add(bindings.control, 'limb', [...TARGET_LIMBS])
+    .name('reaching limb')
+    .listen()
+    .onChange((limb: TargetLimb) => guarded(() => bindings.onLimbChange(limb)));
+  control
+    .add(bindings.control, 'showTarget')
+    .name('show target')
+    .listen()
+    .onChange((show: boolean) => guarded(() => bindings.onShowTargetChange(show)));
   for (const key of Object.keys(DISPLAY_LABELS) as (keyof DisplayParams)[]) {
     gui
       .add(bindings.display, key)

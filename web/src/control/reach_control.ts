@@ -1,0 +1,186 @@
+/**
+ * The controller choice and the reach target, in one typed params object that the GUI
+ * binds (lil-gui), the page API and the target drag drive. The target is a world point:
+ * the head looks at it (the Rust look-at, from the eye midpoint) and the chosen limb's
+ * end effector reaches for it, under the oracle (thesis 3.3). Everything is pushed to the
+ * simulation at once; `apply()` pushes it again after a reset.
+ *
+ * Units: metres, radians; world frame +Y up, the human faces +Z.
+ */
+import { LIMBS, type Simulation } from '../sim/simulation';
+import { checkControllerChoice, type AvailableController, type ControllerChoice } from './controller_choice';
+
+type Vec3 = [number, number, number];
+
+/** Which limb reaches for the target: one of the four, or none (the head alone follows). */
+export const TARGET_LIMBS = ['right_arm', 'left_arm', 'right_leg', 'left_leg', 'none'] as const;
+export type TargetLimb = (typeof TARGET_LIMBS)[number];
+
+/** Where the target may go (world, m): a box around the seated human, above the floor. */
+export const TARGET_BOUNDS = { min: [-1.2, 0.05, -0.6] as Vec3, max: [1.2, 2.0, 1.5] as Vec3 };
+
+/** Start of the target: in front of the chest, to the right, within the right hand's reach. */
+export const DEFAULT_TARGET: Vec3 = [-0.2, 0.95, 0.35];
+
+/** The GUI's params object (lil-gui reads and writes these fields). */
+export interface ControlParams {
+  /** What the GUI shows; 'dnn' only for the moment before it is rejected. */
+  controller: ControllerChoice;
+  /** The limb that reaches for the target. */
+  limb: TargetLimb;
+  /** Show (and allow dragging) the target even when the oracle is off. */
+  showTarget: boolean;
+}
+
+/** What a scene may preset: the controller, the target and its limb. */
+export interface ControlPreset {
+  controller?: AvailableController;
+  target?: Vec3;
+  limb?: TargetLimb;
+  showTarget?: boolean;
+}
+
+/** `p` clamped into TARGET_BOUNDS, component by component. */
+export function clampTarget(p: readonly number[]): Vec3 {
+  const { min, max } = TARGET_BOUNDS;
+  return [0, 1, 2].map((c) => Math.min(max[c], Math.max(min[c], p[c]))) as Vec3;
+}
+
+/** `value` if it is one of TARGET_LIMBS, else an Error naming it. */
+export function checkTargetLimb(value: unknown): TargetLimb {
+  if ((TARGET_LIMBS as readonly unknown[]).includes(value)) return value as TargetLimb;
+  const shown = typeof value === 'string' ? `'${value}'` : `${String(value)} (${typeof value})`;
+  throw new Error(`Unknown target limb ${shown}: expected one of ${TARGET_LIMBS.join(', ')}`);
+}
+
+export class ReachControl {
+  readonly params: ControlParams = { controller: 'none', limb: 'right_arm', showTarget: false };
+  /** The controller running (params.controller is what the GUI shows; the same but for a moment). */
+  private active: AvailableController = 'none';
+  private point: Vec3 = [...DEFAULT_TARGET];
+  private headAngles: [number, number] = [0, 0];
+  private readonly listeners: Array<() => void> = [];
+
+  /** `warn` shows a message to the user (the status line) — a rejected controller choice. */
+  constructor(
+    private readonly sim: Simulation,
+    private readonly warn: (message: string) => void = () => {},
+  ) {}
+
+  /** The target (world, m; a copy). */
+  get target(): Vec3 {
+    return [...this.point];
+  }
+  /** The head target [θ, φ] (rad) last set toward the target. */
+  get headTarget(): [number, number] {
+    return [...this.headAngles];
+  }
+  /** The controller running. */
+  get controller(): AvailableController {
+    return this.active;
+  }
+  /** Whether the marker is drawn and draggable: under the oracle, or when shown explicitly. */
+  get markerVisible(): boolean {
+    return this.active === 'oracle' || this.params.showTarget;
+  }
+
+  /** Called after every change (the marker redraws itself). */
+  onChange(listener: () => void): void {
+    this.listeners.push(listener);
+  }
+
+  /** Apply a scene's preset (then push everything to the sim). Throws naming a bad value. */
+  preset(preset: ControlPreset): void {
+    if (preset.limb !== undefined) this.params.limb = checkTargetLimb(preset.limb);
+    if (preset.showTarget !== undefined) this.params.showTarget = preset.showTarget;
+    if (preset.target !== undefined) this.point = clampTarget(preset.target);
+    if (preset.controller !== undefined) this.active = checkControllerChoice(preset.controller, this.active);
+    this.apply();
+  }
+
+  /**
+   * Choose the controller ('oracle' | 'none' | 'dnn'). 'dnn' (not available yet) or an
+   * unknown name is shown to the user and thrown, naming it; the current one is kept.
+   */
+  setController(name: unknown): void {
+    let choice: AvailableController;
+    try {
+      choice = checkControllerChoice(name, this.active);
+    } catch (error) {
+      this.params.controller = this.active; // the GUI had already written the rejected choice
+      this.warn((error as Error).message);
+      throw error;
+    }
+    this.active = choice;
+    this.apply();
+  }
+
+  /** As setController, for the GUI: a rejected choice is only shown; returns whether it took. */
+  trySetController(name: unknown): boolean {
+    try {
+      this.setController(name);
+      return true;
+    } catch {
+      return false;
+    }
+  }
+
+  /**
+   * Move the target to world point p (m; clamped into TARGET_BOUNDS) and, when given, pick
+   * the limb that reaches for it. Throws naming a non-finite point or an unknown limb
+   * before anything changes.
+   */
+  setTarget(p: readonly number[], limb?: unknown): void {
+    const chosen = limb === undefined ? this.params.limb : checkTargetLimb(limb);
+    if (!Array.isArray(p) || p.length !== 3 || !p.every((v) => typeof v === 'number' && Number.isFinite(v))) {
+      throw new TypeError(`target must be a finite [x, y, z] in metres, got ${Array.isArray(p) ? `[${p.map(String).join(', ')}]` : String(p)}`);
+    }
+    const point = clampTarget(p);
+    // The look-at first: it throws (keeping everything) for a point at the eyes.
+    this.headAngles = this.sim.setHeadTargetToward(point);
+    this.point = point;
+    this.params.limb = chosen;
+    this.pushLimbTargets();
+    this.notify();
+  }
+
+  /** Pick the limb that reaches for the target ('none': only the head follows). */
+  setLimb(limb: unknown): void {
+    this.params.limb = checkTargetLimb(limb);
+    this.pushLimbTargets();
+    this.notify();
+  }
+
+  /** Show the marker even without the oracle (a display toggle). */
+  setShowTarget(show: boolean): void {
+    this.params.showTarget = show;
+    this.notify();
+  }
+
+  /**
+   * Push everything to the simulation: the controller (choosing it again restarts its
+   * control-tick phase, so a reset replays exactly), the head target toward the target
+   * point and the limb targets. Target moves push only the targets, so dragging does not
+   * disturb the fixed control rate.
+   */
+  apply(): void {
+    this.params.controller = this.active;
+    // Choosing 'none' again would also zero the reflex gains of a scene's holding pattern.
+    if (this.active === 'oracle' || this.sim.controller !== this.active) this.sim.setController(this.active);
+    this.headAngles = this.sim.setHeadTargetToward(this.point);
+    this.pushLimbTargets();
+    this.notify();
+  }
+
+  /** The chosen limb reaches for the target; the others' targets are cleared (natural posture). */
+  private pushLimbTargets(): void {
+    for (const limb of LIMBS) {
+      if (limb === this.params.limb) this.sim.setLimbTarget(limb, this.point);
+      else this.sim.clearLimbTarget(limb);
+    }
+  }
+
+  private notify(): void {
+    for (const listener of this.listeners) listener();
+  }
+}
