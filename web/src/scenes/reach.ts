@@ -10,7 +10,8 @@ import { createRoom, parseSupports } from '../render/environment';
 import type { SceneContext, SceneInfo } from './index';
 import { restInHoldingPose } from './holding_pose';
 
-export const REACH_CAPTION = 'Reach: drag the orange target — the head looks at it and the right hand reaches for it (oracle controller).';
+export const REACH_CAPTION =
+  'Reach: drag the orange target — the head looks at it and the reaching limb (right arm unless changed in Control) follows it, under the oracle.';
 
 export function buildReachScene({ scene, sim }: SceneContext): SceneInfo {
   scene.add(createRoom(parseSupports(sim.supports())));
