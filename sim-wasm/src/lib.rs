@@ -17,6 +17,7 @@ pub mod dynamics;
 pub mod error;
 pub mod export;
 pub mod muscle;
+pub mod parallel;
 pub mod retina;
 pub mod sim;
 pub mod spatial;

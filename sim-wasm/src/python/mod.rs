@@ -1,6 +1,7 @@
 //! PyO3 glue: the `homunculus_sim` Python module (API.md). A thin `Human` class over the core;
 //! bad arguments raise `ValueError` naming the value and leave the simulation untouched.
 
+mod perception;
 mod vision;
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};

@@ -7,6 +7,7 @@ pub mod layout;
 pub mod onv;
 pub mod raycast;
 pub mod shading;
+pub mod synth;
 pub mod vision;
 
 pub use eye::Eye;

@@ -1,0 +1,43 @@
+//! Perception training data (thesis §4.3) for Python: a third `#[pymethods]` block of `Human`.
+//! `retina::synth` documents the sampling, the label frames and the u8 ONV coding.
+
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+
+use super::{value_error, Human};
+use crate::retina::synth::PerceptionTask;
+
+type Perception<'py> = (Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<f32>>);
+
+/// Runs a perception synthesis with the GIL released (`jobs` = 0: every core) and returns
+/// (ONV_left, ONV_right, labels).
+fn perception<'py>(human: &Human, py: Python<'py>, task: PerceptionTask, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Perception<'py>> {
+    let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+    let sim = &human.sim;
+    let s = py.detach(|| sim.synth_perception(task, start, n, seed, threads, progress)).map_err(value_error)?;
+    let [left, right] = s.onv;
+    let left = PyArray1::from_vec(py, left).reshape([n, s.onv_len])?;
+    let right = PyArray1::from_vec(py, right).reshape([n, s.onv_len])?;
+    let labels = PyArray1::from_vec(py, s.labels).reshape([n, s.label_dim])?;
+    Ok((left, right, labels))
+}
+
+#[pymethods]
+impl Human {
+    /// synth_foveation(n, seed, start=0, jobs=0, progress=False) -> (onv_left, onv_right, Y):
+    /// samples start … start+n−1 of the foveation set of `seed` (each reproducible on its
+    /// own). ONVs (n, 10800) uint8 = round(255·v); Y (n, 4) float32 = Δθ_L, Δφ_L, Δθ_R, Δφ_R
+    /// (rad) that foveate the ball. The state is unchanged.
+    #[pyo3(signature = (n, seed, start = 0, jobs = 0, progress = false))]
+    fn synth_foveation<'py>(&self, py: Python<'py>, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Perception<'py>> {
+        perception(self, py, PerceptionTask::Foveation, n, seed, start, jobs, progress)
+    }
+    /// synth_limb_perception(n, seed, start=0, jobs=0, progress=False) -> (onv_left,
+    /// onv_right, Y): the ball foveated, the limbs at random angles; Y (n, 12) float32 =
+    /// end effector → ball (m, skull frame: +X left, +Y up, +Z forward) for left_arm,
+    /// right_arm, left_leg, right_leg. The state is unchanged.
+    #[pyo3(signature = (n, seed, start = 0, jobs = 0, progress = false))]
+    fn synth_limb_perception<'py>(&self, py: Python<'py>, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Perception<'py>> {
+        perception(self, py, PerceptionTask::Limbs, n, seed, start, jobs, progress)
+    }
+}

@@ -1,0 +1,339 @@
+//! Training data for the perception networks (thesis §4.3), rendered by the CPU raycaster.
+//!
+//! **Foveation** (§4.3.1): the head at a random orientation over the visual field, the eyes
+//! at random angles in the head, the ball at a random place within
+//! `FOVEATION_ECCENTRICITY_DEG` of the gaze. Label per eye: (Δθ, Δφ) = the eye angles that
+//! put the ball's centre on the optical axis (the line through the eye's centre and pupil)
+//! minus the current ones (rad). One scene gives a sample for each eye.
+//!
+//! **Limb perception** (§4.3.2): the ball at a random place in front of the human
+//! (`LIMB_BALL_BOX`), the head turned toward it (± `HEAD_AIM_NOISE_DEG`), each eye foveating
+//! it (ground truth ± `FOVEATION_NOISE_DEG`), every limb at random joint angles inside the
+//! comfortable ranges of the motor synthesis. Label: for each limb (in `LIMBS` order), the
+//! vector from its end effector to the ball's centre in the **skull frame** (m) — axes +X
+//! toward the human's left, +Y up, +Z forward when the head is level; the world vector is
+//! R_skull · label. Both eyes share the label.
+//!
+//! In both, the other limbs and the head pose vary, the ball's radius varies over
+//! `BALL_RADIUS`, and a draw whose ball centre is hidden from either pupil (inside or behind
+//! the body) is redrawn. Sample `i` of seed `s` uses its own random stream, so any range of
+//! samples is reproducible on its own: the pipeline writes datasets in resumable pieces.
+//! ONVs are stored as u8 (round(255·v), v ∈ [0, 1]).
+
+use super::eye::MAX_EYE_ANGLE;
+use super::layout::SplitMix64;
+use super::onv::render_onv;
+use crate::control::look_at::direction_angles;
+use crate::control::synth::{sample_head_target, ARM_RANGES_DEG, LEG_RANGES_DEG};
+use crate::control::LIMBS;
+use crate::dynamics::kinematics::forward_kinematics;
+use crate::error::{SimError, SimResult};
+use crate::sim::Simulation;
+use crate::spatial::{Mat3, Vec3};
+use crate::world::geometry::Ray;
+
+/// Largest angle between the gaze and the ball in foveation data (deg).
+pub const FOVEATION_ECCENTRICITY_DEG: f64 = 75.0;
+/// Ball distance from the eyes in foveation data (m).
+pub const BALL_DISTANCE: (f64, f64) = (0.5, 4.0);
+/// Ball radius range (m).
+pub const BALL_RADIUS: (f64, f64) = (0.08, 0.12);
+/// Eye-in-head angles of foveation data: |θ|, |φ| ≤ this (deg).
+pub const EYE_RANGE_DEG: f64 = 30.0;
+/// Independent jitter of each eye around the shared angles (deg): vergence.
+pub const VERGENCE_DEG: f64 = 2.0;
+/// Ball positions of limb-perception data (world, m): x, y, z ranges, in front of the human.
+pub const LIMB_BALL_BOX: [(f64, f64); 3] = [(-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)];
+/// Head aim error in limb-perception data: uniform within ± this of looking at the ball (deg).
+pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
+/// Foveation error in limb-perception data: Gaussian σ per angle (deg).
+pub const FOVEATION_NOISE_DEG: f64 = 0.5;
+/// Samples per chunk of parallel work.
+pub const CHUNK: usize = 64;
+
+/// Which perception dataset.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PerceptionTask {
+    /// Labels (n × 4): Δθ_left, Δφ_left, Δθ_right, Δφ_right (rad).
+    Foveation,
+    /// Labels (n × 12): end effector → ball for left_arm, right_arm, left_leg, right_leg,
+    /// each (x, y, z) in the skull frame (m).
+    Limbs,
+}
+
+impl PerceptionTask {
+    /// Values per sample label.
+    pub fn label_dim(self) -> usize {
+        match self {
+            PerceptionTask::Foveation => 4,
+            PerceptionTask::Limbs => 12,
+        }
+    }
+}
+
+/// A perception dataset: both eyes' ONVs (u8, n × onv_len each) and the labels.
+#[derive(Clone, Debug, Default)]
+pub struct PerceptionSamples {
+    /// ONVs of the left and the right eye, row-major n × onv_len, round(255·v).
+    pub onv: [Vec<u8>; 2],
+    /// Row-major n × label_dim labels (see `PerceptionTask`).
+    pub labels: Vec<f32>,
+    /// 3 × photoreceptors.
+    pub onv_len: usize,
+    /// 4 (foveation) or 12 (limbs).
+    pub label_dim: usize,
+}
+
+fn uniform(rng: &mut SplitMix64, lo: f64, hi: f64) -> f64 {
+    lo + (hi - lo) * rng.uniform()
+}
+
+/// The random stream of sample `index` of seed `seed`.
+fn sample_rng(seed: u64, index: u64) -> SplitMix64 {
+    let mut mix = SplitMix64(seed ^ 0x5045_5243_4550_5400);
+    let base = mix.next_u64();
+    SplitMix64(base ^ SplitMix64(index.wrapping_mul(0x9e37_79b9_7f4a_7c15)).next_u64())
+}
+
+/// (θ, φ) with g = (sin θ cos φ, sin φ, cos θ cos φ) along `d` (the eye's convention).
+fn eye_angles_of(d: &Vec3) -> (f64, f64) {
+    (libm::atan2(d.x, d.z), libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()))
+}
+
+impl Simulation {
+    /// Samples `start .. start + n` of the perception dataset `task` for `seed`, rendered at
+    /// the default lighting with the current retinas, on `threads` threads. The state is
+    /// unchanged. Errors on n = 0 or n > 1,000,000 (one call; write big sets in pieces).
+    pub fn synth_perception(&self, task: PerceptionTask, start: u64, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<PerceptionSamples> {
+        if n == 0 || n > 1_000_000 {
+            return Err(SimError::invalid("n", n, "a sample count in 1..=1000000 (write larger sets in pieces)"));
+        }
+        if self.model.eyes.len() != 2 {
+            return Err(SimError { message: format!("perception data needs two eyes, the model has {}", self.model.eyes.len()) });
+        }
+        let mut template = self.clone();
+        template.reset();
+        let onv_len = 3 * template.vision.layouts[0].len();
+        let chunks = n.div_ceil(CHUNK);
+        let label = match task {
+            PerceptionTask::Foveation => "synth foveation",
+            PerceptionTask::Limbs => "synth limb perception",
+        };
+        let run = |k: usize| {
+            let mut sim = template.clone();
+            let first = k * CHUNK;
+            let count = CHUNK.min(n - first);
+            let mut out = PerceptionSamples { onv: [vec![0; count * onv_len], vec![0; count * onv_len]], labels: Vec::with_capacity(count * task.label_dim()), onv_len, label_dim: task.label_dim() };
+            let mut buffer = vec![0.0f32; onv_len];
+            for s in 0..count {
+                let mut rng = sample_rng(seed, start + (first + s) as u64);
+                let labels = sim.draw_perception_scene(task, &mut rng)?;
+                out.labels.extend(labels.iter().map(|&v| v as f32));
+                for eye in 0..2 {
+                    let v = sim.prepare_view(eye);
+                    render_onv(v.scene, v.view, &v.eye_to_world, v.layout, v.ball, &mut buffer);
+                    for (dst, &x) in out.onv[eye][s * onv_len..(s + 1) * onv_len].iter_mut().zip(&buffer) {
+                        *dst = (x.clamp(0.0, 1.0) * 255.0).round() as u8;
+                    }
+                }
+            }
+            Ok(out)
+        };
+        let parts = crate::parallel::run_chunks(chunks, threads, progress.then_some((label, CHUNK, n)), &run)?;
+        let mut out = PerceptionSamples { onv: [Vec::with_capacity(n * onv_len), Vec::with_capacity(n * onv_len)], labels: Vec::with_capacity(n * task.label_dim()), onv_len, label_dim: task.label_dim() };
+        for p in parts {
+            out.onv[0].extend(p.onv[0].iter());
+            out.onv[1].extend(p.onv[1].iter());
+            out.labels.extend(p.labels);
+        }
+        Ok(out)
+    }
+
+    /// Poses the body, the eyes and the ball for one sample of `task` and returns its label.
+    fn draw_perception_scene(&mut self, task: PerceptionTask, rng: &mut SplitMix64) -> SimResult<Vec<f64>> {
+        for _ in 0..100 {
+            self.pose_limbs_randomly(rng)?;
+            let found = match task {
+                PerceptionTask::Foveation => self.draw_foveation(rng)?,
+                PerceptionTask::Limbs => self.draw_limb_scene(rng)?,
+            };
+            if let Some(label) = found {
+                return Ok(label);
+            }
+        }
+        Err(SimError { message: "no visible ball placement found in 100 draws".into() })
+    }
+
+    /// Every limb at uniform random angles inside the comfortable ranges; the neck natural.
+    fn pose_limbs_randomly(&mut self, rng: &mut SplitMix64) -> SimResult<()> {
+        let mut q = self.natural_q.clone();
+        for limb in LIMBS {
+            let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
+            for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(ranges) {
+                q[j] = uniform(rng, lo, hi).to_radians();
+            }
+        }
+        self.set_q(&q)?;
+        self.set_qd(&vec![0.0; self.nv()])
+    }
+
+    /// Turns the head to (θ, φ) by the oracle's head IK (from the current pose).
+    fn turn_head(&mut self, theta: f64, phi: f64) -> SimResult<()> {
+        let q = self.head_ik(theta, phi)?;
+        self.set_q(&q)
+    }
+
+    /// Skull → world rotation and each eye's centre (world), at the current q.
+    fn head_frame(&mut self) -> (Mat3, [Vec3; 2]) {
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        let skull = self.skull();
+        let centers = [0, 1].map(|i| {
+            let e = &self.model.eyes[i];
+            self.data.x_world[e.body].inv_apply_point(&e.center)
+        });
+        (self.data.x_world[skull].rot.transpose(), centers)
+    }
+
+    /// The eye angles (in the skull) that put `point` on eye `i`'s optical axis.
+    fn foveating_angles(&self, head: &Mat3, center: &Vec3, point: &Vec3) -> (f64, f64) {
+        eye_angles_of(&(head.transpose() * (point - center)))
+    }
+
+    /// Whether the ball's centre is the first thing seen from both pupils.
+    fn ball_visible(&mut self) -> bool {
+        (0..2).all(|eye| {
+            let v = self.prepare_view(eye);
+            let Some(ball) = v.ball else { return false };
+            let Some(center) = v.scene.objects.get(ball).and_then(|o| o.bounds).map(|b| b.0) else { return false };
+            let d = center - v.view.origin;
+            let ray = Ray { origin: v.view.origin, dir: d / d.norm() };
+            matches!(v.scene.first_hit(&ray), Some((index, _)) if index == ball)
+        })
+    }
+
+    fn place_ball(&mut self, center: Vec3, rng: &mut SplitMix64) -> SimResult<()> {
+        let radius = uniform(rng, BALL_RADIUS.0, BALL_RADIUS.1);
+        self.set_ball(center.into(), [0.0; 3], radius)
+    }
+
+    fn draw_foveation(&mut self, rng: &mut SplitMix64) -> SimResult<Option<Vec<f64>>> {
+        let (th, ph) = sample_head_target(rng);
+        self.turn_head(th, ph)?;
+        let r = EYE_RANGE_DEG.to_radians();
+        let (te, pe) = (uniform(rng, -r, r), uniform(rng, -r, r));
+        let v = VERGENCE_DEG.to_radians();
+        for eye in 0..2 {
+            let angles = (te + uniform(rng, -v, v), pe + uniform(rng, -v, v));
+            self.vision.eyes[eye].set_angles(angles.0, angles.1)?;
+        }
+        let (head, centers) = self.head_frame();
+        // The ball around the shared gaze, seen from the eyes' midpoint.
+        let mid = (centers[0] + centers[1]) * 0.5;
+        let shared = crate::retina::Eye { theta: te, phi: pe, target_theta: te, target_phi: pe }.rotation();
+        let frame = head * shared; // columns: left, up, gaze (world)
+        let eccentricity = uniform(rng, 0.0, FOVEATION_ECCENTRICITY_DEG.to_radians());
+        let azimuth = uniform(rng, 0.0, std::f64::consts::TAU);
+        let local = Vec3::new(eccentricity.sin() * azimuth.cos(), eccentricity.sin() * azimuth.sin(), eccentricity.cos());
+        let ball = mid + frame * local * uniform(rng, BALL_DISTANCE.0, BALL_DISTANCE.1);
+        if ball.y < BALL_RADIUS.1 {
+            return Ok(None);
+        }
+        self.place_ball(ball, rng)?;
+        if !self.ball_visible() {
+            return Ok(None);
+        }
+        let mut label = Vec::with_capacity(4);
+        for (eye, center) in centers.iter().enumerate() {
+            let (t, p) = self.foveating_angles(&head, center, &ball);
+            let e = self.vision.eyes[eye];
+            label.extend([t - e.theta, p - e.phi]);
+        }
+        Ok(Some(label))
+    }
+
+    fn draw_limb_scene(&mut self, rng: &mut SplitMix64) -> SimResult<Option<Vec<f64>>> {
+        let ball = Vec3::from(LIMB_BALL_BOX.map(|(lo, hi)| uniform(rng, lo, hi)));
+        let (_, centers) = self.head_frame();
+        let (th, ph) = direction_angles(&(ball - (centers[0] + centers[1]) * 0.5));
+        let n = HEAD_AIM_NOISE_DEG.to_radians();
+        let (tl, pl) = crate::control::synth::HEAD_RANGE_DEG;
+        let clamp = |v: f64, l: f64| v.clamp(-l.to_radians(), l.to_radians());
+        self.turn_head(clamp(th + uniform(rng, -n, n), tl), clamp(ph + uniform(rng, -n, n), pl))?;
+        let (head, centers) = self.head_frame();
+        let sigma = FOVEATION_NOISE_DEG.to_radians();
+        for (eye, center) in centers.iter().enumerate() {
+            let (t, p) = self.foveating_angles(&head, center, &ball);
+            let (nt, np) = rng.normal_pair();
+            let (t, p) = (t + sigma * nt, p + sigma * np);
+            if t.abs() > MAX_EYE_ANGLE || p.abs() > MAX_EYE_ANGLE {
+                return Ok(None);
+            }
+            self.vision.eyes[eye].set_angles(t, p)?;
+        }
+        self.place_ball(ball, rng)?;
+        if !self.ball_visible() {
+            return Ok(None);
+        }
+        let mut label = Vec::with_capacity(12);
+        for limb in LIMBS {
+            let p = Vec3::from(self.end_effector(limb)?);
+            label.extend((head.transpose() * (ball - p)).iter());
+        }
+        Ok(Some(label))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn foveation_labels_foveate_the_ball() {
+        let sim = Simulation::new();
+        let data = sim.synth_perception(PerceptionTask::Foveation, 0, 8, 3, 1, false).unwrap();
+        assert_eq!(data.onv[0].len(), 8 * data.onv_len);
+        assert_eq!(data.labels.len(), 8 * 4);
+        // Applying the label centres the ball: re-create sample 5 and turn the eyes.
+        let mut s = sim.clone();
+        s.reset();
+        let mut rng = sample_rng(3, 5);
+        let label = s.draw_perception_scene(PerceptionTask::Foveation, &mut rng).unwrap();
+        for (i, l) in label.iter().enumerate() {
+            assert!((*l as f32 - data.labels[5 * 4 + i]).abs() < 1e-6);
+        }
+        let ball = Vec3::from(s.ball().position);
+        for eye in 0..2 {
+            let e = s.vision.eyes[eye];
+            s.vision.eyes[eye].set_angles(e.theta + label[2 * eye], e.phi + label[2 * eye + 1]).unwrap();
+            let name = if eye == 0 { "left" } else { "right" };
+            let (pupil, gaze) = (Vec3::from(s.pupil(name).unwrap()), Vec3::from(s.gaze(name).unwrap()));
+            let to_ball = (ball - pupil).normalize();
+            assert!(gaze.dot(&to_ball) > (1e-6f64).cos(), "eye {eye}: gaze misses the ball by {} rad", gaze.dot(&to_ball).acos());
+        }
+    }
+
+    #[test]
+    fn any_range_of_samples_is_reproducible() {
+        let sim = Simulation::new();
+        let all = sim.synth_perception(PerceptionTask::Limbs, 0, 6, 9, 2, false).unwrap();
+        let tail = sim.synth_perception(PerceptionTask::Limbs, 4, 2, 9, 1, false).unwrap();
+        assert_eq!(&all.labels[4 * 12..], &tail.labels[..]);
+        assert_eq!(&all.onv[1][4 * all.onv_len..], &tail.onv[1][..]);
+        // The ball is in view: some photoreceptors see its colour.
+        assert!(all.onv[0].iter().any(|&v| v > 0));
+    }
+
+    #[test]
+    fn limb_labels_point_from_the_end_effector_to_the_ball() {
+        let mut s = Simulation::new();
+        let mut rng = sample_rng(1, 0);
+        let label = s.draw_perception_scene(PerceptionTask::Limbs, &mut rng).unwrap();
+        let (head, _) = s.head_frame();
+        let ball = Vec3::from(s.ball().position);
+        for (k, limb) in LIMBS.iter().enumerate() {
+            let world = head * Vec3::new(label[3 * k], label[3 * k + 1], label[3 * k + 2]);
+            let p = Vec3::from(s.end_effector(limb).unwrap());
+            assert!((p + world - ball).norm() < 1e-12);
+        }
+    }
+}
