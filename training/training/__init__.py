@@ -1,5 +1,4 @@
-"""Homunculus training pipeline: data synthesis through `homunculus_sim`, training, ONNX export.
-
-Run inside the project's environment: `npm run train -- all --config tiny --out DIR`
-(the pipeline lands in a later stage; this package holds its shared helpers).
-"""
+"""Homunculus training pipeline: data synthesis through `homunculus_sim`, training of the 15
+networks, ONNX export with a manifest (`python -m training --help`; `npm run train -- ...`
+inside the project's environment). Files: config.py (tiny / full), networks.py (the 15
+specs), synth.py, model.py, train.py, export.py, report.py, sweep.py (thesis 5.2)."""

@@ -1,0 +1,43 @@
+"""Perception training data (thesis 4.3) through the binding: shapes and codings, samples
+addressable by index (so datasets resume in pieces), and bad arguments rejected with the
+value named. (That the labels foveate the ball exactly is checked in Rust: retina::synth.)"""
+
+import numpy as np
+import pytest
+
+import homunculus_sim as hs
+
+
+@pytest.fixture(scope="module")
+def human():
+    return hs.Human(seed=0)
+
+
+def test_foveation_set_shapes_and_coding(human):
+    left, right, y = human.synth_foveation(40, seed=5, jobs=2)
+    assert left.shape == right.shape == (40, 10_800) and left.dtype == np.uint8
+    assert y.shape == (40, 4) and y.dtype == np.float32
+    assert np.all(np.isfinite(y))
+    # The ball lies within 75° of the gaze plus the eyes' vergence jitter.
+    assert np.degrees(np.abs(y)).max() < 110
+    assert not np.array_equal(left, right)  # two eyes, two retinas, two viewpoints
+
+
+def test_samples_are_addressed_by_index(human):
+    _, right, y = human.synth_limb_perception(6, seed=2, jobs=2)
+    _, right_tail, y_tail = human.synth_limb_perception(2, seed=2, start=4, jobs=1)
+    np.testing.assert_array_equal(y[4:], y_tail)
+    np.testing.assert_array_equal(right[4:], right_tail)
+
+
+def test_limb_labels_are_in_reach_range(human):
+    _, _, y = human.synth_limb_perception(30, seed=4, jobs=2)
+    assert y.shape == (30, 12)
+    distances = np.linalg.norm(y.reshape(30, 4, 3), axis=2)
+    assert distances.max() < 3.0 and distances.min() > 0.0
+
+
+@pytest.mark.parametrize("n", [0, 2_000_000])
+def test_bad_sample_counts_are_rejected(human, n):
+    with pytest.raises(ValueError, match=str(n)):
+        human.synth_foveation(n, seed=1)

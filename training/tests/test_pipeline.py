@@ -1,0 +1,125 @@
+"""The training pipeline end to end on the tiny config (`python -m training all --config
+tiny`): 15 ONNX models that pass onnx.checker, match torch in onnxruntime within 1e-5, a
+manifest whose hashes and shapes describe the files, parity fixtures that onnxruntime
+reproduces, loss curves and a report; a rerun resumes instead of redoing; bad options are
+refused with the value named. HOMUNCULUS_TINY_OUT, when set, keeps the output (the test
+layer then runs the onnxruntime-web parity test on it)."""
+
+import base64
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import onnx
+import onnxruntime as ort
+import pytest
+import torch
+
+TRAINING = Path(__file__).resolve().parents[1]
+REPO = TRAINING.parent
+
+
+def run_training(*args, timeout=900):
+    return subprocess.run([sys.executable, "-m", "training", *args], cwd=TRAINING, capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    out = Path(os.environ.get("HOMUNCULUS_TINY_OUT") or tmp_path_factory.mktemp("tiny"))
+    started = time.time()
+    r = run_training("all", "--config", "tiny", "--out", str(out), "--fresh")
+    seconds = time.time() - started
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    print(f"\ntiny pipeline: {seconds:.0f} s")
+    assert seconds < 600, f"the tiny pipeline took {seconds:.0f} s (budget 600 s)"
+    return out, json.loads((out / "manifest.json").read_text()), r
+
+
+def decode(s, rows, cols):
+    return np.frombuffer(base64.b64decode(s), dtype="<f4").reshape(rows, cols)
+
+
+def test_fifteen_models_pass_the_checker_and_match_the_manifest(tiny):
+    out, manifest, _ = tiny
+    assert manifest["format"] == "homunculus-models v1"
+    nets = manifest["networks"]
+    assert sorted(n["number"] for n in nets) == list(range(1, 16))
+    assert len({n["name"] for n in nets}) == 15
+    for n in nets:
+        path = out / n["file"]
+        assert hashlib.sha256(path.read_bytes()).hexdigest() == n["sha256"], n["file"]
+        assert path.stat().st_size == n["bytes"]
+        model = onnx.load(path)
+        onnx.checker.check_model(model, full_check=True)
+        (inp,), (outp,) = model.graph.input, model.graph.output
+        assert inp.name == n["input"]["name"] and outp.name == n["output"]["name"]
+        assert inp.type.tensor_type.shape.dim[1].dim_value == n["input"]["shape"][1]
+        assert outp.type.tensor_type.shape.dim[1].dim_value == n["output"]["shape"][1]
+        assert (out / n["training"]["loss_curve"]).stat().st_size > 1000
+        assert np.isfinite(n["training"]["validation_loss"])
+    assert "| 15 | motor_right_leg |" in (out / "report.md").read_text()
+
+
+def test_onnxruntime_matches_torch_checkpoints(tiny):
+    """Independently of the exporter's own check: rebuild each torch model from its
+    checkpoint and compare with onnxruntime on random inputs in the input's range."""
+    from training.config import get_config
+    from training.networks import network_specs
+    from training.train import build_model
+
+    out, manifest, _ = tiny
+    rng = np.random.default_rng(0)
+    worst = 0.0
+    for n in manifest["networks"]:
+        ckpt = torch.load(out / "work" / "checkpoints" / f"{n['name']}.pt", weights_only=False)
+        from training.networks import NetworkSpec
+
+        spec = NetworkSpec(**{**ckpt["spec"], "label_columns": tuple(ckpt["spec"]["label_columns"])})
+        config = get_config("tiny")
+        model = build_model(spec, config)
+        model.load_state_dict(ckpt["model"])
+        model.eval()
+        x = rng.uniform(0, 1, size=(8, spec.n_in)).astype(np.float32)
+        with torch.no_grad():
+            expected = model(torch.from_numpy(x)).numpy()
+        session = ort.InferenceSession(str(out / n["file"]), providers=["CPUExecutionProvider"])
+        got = session.run(None, {spec.input_name: x})[0]
+        worst = max(worst, float(np.abs(got - expected).max()))
+    print(f"\nworst |onnxruntime − torch| over 15 nets: {worst:.2g}")
+    assert worst <= 1e-5
+
+
+def test_parity_fixture_is_reproduced_by_onnxruntime(tiny):
+    out, manifest, _ = tiny
+    fixture = json.loads((out / "parity_fixture.json").read_text())
+    assert len(fixture["networks"]) == 15
+    for f in fixture["networks"]:
+        entry = next(n for n in manifest["networks"] if n["name"] == f["name"])
+        x, y = decode(f["x"], f["rows"], f["n_in"]), decode(f["y"], f["rows"], f["n_out"])
+        session = ort.InferenceSession(str(out / entry["file"]), providers=["CPUExecutionProvider"])
+        np.testing.assert_allclose(session.run(None, {f["input"]: x})[0], y, atol=1e-6)
+
+
+def test_a_rerun_resumes_from_the_work_directory(tiny):
+    out, _, _ = tiny
+    started = time.time()
+    r = run_training("train", "--config", "tiny", "--out", str(out))
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.count("kept") == 15, r.stdout
+    assert time.time() - started < 120
+
+
+def test_the_tiny_config_never_writes_over_the_shipped_models():
+    r = run_training("export", "--config", "tiny", "--out", str(REPO / "public" / "models"))
+    assert r.returncode != 0 and "shipped models" in r.stderr
+
+
+@pytest.mark.parametrize("args, named", [(["all", "--config", "nope"], "nope"), (["all", "--jobs", "-3"], "-3"), (["all", "--seed", "-1"], "-1")])
+def test_bad_options_are_refused_with_the_value_named(args, named):
+    r = run_training(*args)
+    assert r.returncode != 0 and named in r.stderr

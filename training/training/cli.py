@@ -1,0 +1,96 @@
+"""`python -m training {synth,train,export,all,sweep} --config {tiny,full}`: the pipeline.
+
+    python -m training all --config tiny                 # ≈ minutes; writes to a fresh temp dir
+    python -m training all --config full --jobs 2        # the shipped controllers → public/models
+    python -m training sweep                             # thesis 5.2 experiments → training/sweep
+
+Steps resume: datasets are written in pieces and checkpoints after every epoch under
+--work; a finished dataset or network is kept unless --fresh.
+"""
+
+import argparse
+import dataclasses
+import os
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+SHIPPED = REPO / "public" / "models"
+CACHE = Path(os.environ.get("HOMUNCULUS_CACHE", Path.home() / ".cache" / "homunculus"))
+
+
+def parse(argv):
+    p = argparse.ArgumentParser(prog="python -m training", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
+    p.add_argument("step", choices=["synth", "train", "export", "all", "sweep"])
+    p.add_argument("--config", default="tiny", help="tiny or full (default tiny)")
+    p.add_argument("--out", type=Path, help="where the models, manifest and report go "
+                   "(default: full → public/models; tiny → a new temporary directory)")
+    p.add_argument("--work", type=Path, help="datasets and checkpoints (default: full → "
+                   "~/.cache/homunculus/training/full; tiny → OUT/work)")
+    p.add_argument("--jobs", type=int, default=0, help="threads for synthesis and training (0 = every core)")
+    p.add_argument("--seed", type=int, help="the datasets' seed (default: the config's)")
+    p.add_argument("--fresh", action="store_true", help="discard this config's datasets and checkpoints first")
+    p.add_argument("--ship", action="store_true", help="allow a tiny run to write over public/models")
+    return p.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse(sys.argv[1:] if argv is None else argv)
+    from .config import get_config
+
+    try:
+        config = get_config(args.config)
+    except ValueError as e:
+        sys.exit(f"error: {e}")
+    if args.seed is not None:
+        if args.seed < 0:
+            sys.exit(f"error: --seed must be ≥ 0, got {args.seed}")
+        config = dataclasses.replace(config, seed=args.seed)
+    if args.jobs < 0:
+        sys.exit(f"error: --jobs must be ≥ 0, got {args.jobs}")
+    jobs = args.jobs or os.cpu_count() or 1
+
+    if args.step == "sweep":
+        from .sweep import run_sweep
+        run_sweep(jobs=jobs, work=args.work or CACHE / "training" / "sweep", out=args.out or REPO / "training" / "sweep")
+        return 0
+
+    if args.out is None:
+        out = SHIPPED if config.name == "full" else Path(tempfile.mkdtemp(prefix=f"homunculus-{config.name}-"))
+    else:
+        out = args.out.resolve()
+    if out == SHIPPED.resolve() and config.name != "full" and not args.ship:
+        sys.exit(f"error: the {config.name} config would write over the shipped models in {SHIPPED}; pass --ship if you mean it")
+    work = (args.work or (CACHE / "training" / config.name if config.name == "full" else out / "work")).resolve()
+    if args.fresh and work.exists():
+        shutil.rmtree(work)
+    print(f"homunculus training: step {args.step}, config {config.name}, out {out}, work {work}, {jobs} jobs", flush=True)
+
+    import torch
+    import homunculus_sim as hs
+    from .export import export_all
+    from .networks import network_specs
+    from .synth import synthesise
+    from .train import train_all
+
+    torch.set_num_threads(jobs)
+    torch.manual_seed(config.seed)
+    human = hs.Human(seed=0)
+    specs = network_specs({k: len(v) for k, v in human.muscle_groups().items()})
+    data_dir, checkpoint_dir = work / "data", work / "checkpoints"
+    started = time.time()
+    if args.step in ("synth", "all"):
+        synthesise(human, config, data_dir, jobs)
+    checkpoints = None
+    if args.step in ("train", "all"):
+        checkpoints = train_all(specs, config, data_dir, checkpoint_dir)
+    if args.step in ("export", "all"):
+        if checkpoints is None:
+            checkpoints = train_all(specs, config, data_dir, checkpoint_dir)  # loads the finished ones
+        export_all(specs, config, checkpoints, data_dir, out)
+    print(f"done in {time.time() - started:.0f} s: {out}", flush=True)
+    return 0

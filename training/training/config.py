@@ -1,0 +1,55 @@
+"""Pipeline configurations: `tiny` (the whole pipeline in minutes, run by the test suite) and
+`full` (the shipped controllers). A config is a frozen dataclass; checkpoints store it."""
+
+from dataclasses import asdict, dataclass, field
+
+
+@dataclass(frozen=True)
+class Config:
+    name: str
+    seed: int = 1
+    # Dataset sizes (samples). Perception sets give one sample per eye (and per limb) each.
+    neck_samples: int = 500_000
+    limb_samples: int = 300_000  # per limb
+    foveation_samples: int = 200_000
+    limb_perception_samples: int = 200_000
+    piece: int = 10_000  # samples written per resumable piece
+    # Networks (DESIGN.md "The 15 networks"): hidden layer widths.
+    motor_hidden: tuple = (300,) * 6
+    perception_hidden: tuple = (64, 48, 32, 24, 16, 8)
+    # Training: Adam on MSE of normalised outputs, 9:1 split, early stopping.
+    learning_rate: float = 1e-3
+    batch_size: int = 256
+    max_epochs: int = 200
+    patience: int = 10
+    validation_fraction: float = 0.1
+    # Rows used to estimate the input normalisation (mean, std per input).
+    normalisation_rows: int = 20_000
+
+    def as_dict(self):
+        return asdict(self)
+
+
+CONFIGS = {
+    "tiny": Config(
+        name="tiny",
+        neck_samples=3_000,
+        limb_samples=1_500,
+        foveation_samples=2_000,
+        limb_perception_samples=2_000,
+        piece=1_000,
+        motor_hidden=(64,) * 6,
+        perception_hidden=(16, 16, 12, 12, 8, 8),
+        batch_size=128,
+        max_epochs=12,
+        patience=4,
+    ),
+    "full": Config(name="full"),
+}
+
+
+def get_config(name: str) -> Config:
+    try:
+        return CONFIGS[name]
+    except KeyError:
+        raise ValueError(f"unknown config '{name}' (choose from: {', '.join(CONFIGS)})") from None

@@ -1,0 +1,120 @@
+"""Data synthesis through `homunculus_sim` (no physics or rendering in Python).
+
+Motor sets (thesis eq. 3.11): `synth_neck` / `synth_limb` → X = [e, a_c], Y = Δa (float32).
+Perception sets (thesis 4.3): `synth_foveation` / `synth_limb_perception` → ONVs of both eyes
+(uint8 = round(255·v)) and labels (float32); `sim-wasm/src/retina/synth.rs` documents the
+sampling and the label frames.
+
+Each set is a directory of memory-mapped .npy files written in pieces of `config.piece`
+samples; `progress.json` records the pieces done, so an interrupted run resumes where it
+stopped. Piece p of a motor set uses seed (seed, set, p); perception samples are addressed
+by index, so a set is the same however it was cut into pieces.
+"""
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from .networks import LIMBS
+
+MOTOR_SETS = ("neck",) + LIMBS
+PERCEPTION_SETS = ("foveation", "limb_perception")
+
+
+def set_size(config, name: str) -> int:
+    return {
+        "neck": config.neck_samples,
+        "foveation": config.foveation_samples,
+        "limb_perception": config.limb_perception_samples,
+    }.get(name, config.limb_samples)
+
+
+def piece_seed(seed: int, name: str, piece: int) -> int:
+    """A motor piece's seed: distinct per (seed, set, piece), stable across runs."""
+    index = (MOTOR_SETS + PERCEPTION_SETS).index(name)
+    return (seed * 1_000_003 + index * 65_537 + piece) % (2**63)
+
+
+def _arrays(name: str, n: int, dims: dict) -> dict:
+    """Shapes and dtypes of a set's files."""
+    if name in MOTOR_SETS:
+        return {"X": ((n, dims["n_in"]), np.float32), "Y": ((n, dims["n_out"]), np.float32)}
+    return {
+        "onv_left": ((n, dims["onv"]), np.uint8),
+        "onv_right": ((n, dims["onv"]), np.uint8),
+        "labels": ((n, dims["labels"]), np.float32),
+    }
+
+
+def _dims(human, name: str) -> dict:
+    groups = human.muscle_groups()
+    if name == "neck":
+        return {"n_in": 2 + len(groups["neck"]), "n_out": len(groups["neck"])}
+    if name in LIMBS:
+        return {"n_in": 3 + len(groups[name]), "n_out": len(groups[name])}
+    return {"onv": 3 * human.retina_layout("left").shape[0], "labels": 4 if name == "foveation" else 12}
+
+
+def _generate(human, name: str, n: int, seed: int, start: int, piece: int, jobs: int):
+    if name == "neck":
+        return human.synth_neck(n, piece_seed(seed, name, piece), jobs=jobs)
+    if name in LIMBS:
+        return human.synth_limb(name, n, piece_seed(seed, name, piece), jobs=jobs)
+    if name == "foveation":
+        return human.synth_foveation(n, seed, start=start, jobs=jobs)
+    return human.synth_limb_perception(n, seed, start=start, jobs=jobs)
+
+
+def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=print) -> Path:
+    """Writes (or completes) the set `name` under data_dir/name and returns its directory."""
+    n, seed, size = set_size(config, name), config.seed, config.piece
+    out = Path(data_dir) / name
+    out.mkdir(parents=True, exist_ok=True)
+    meta = {"set": name, "samples": n, "seed": seed, "piece": size, "dims": _dims(human, name)}
+    progress_file = out / "progress.json"
+    progress = json.loads(progress_file.read_text()) if progress_file.exists() else None
+    if progress is not None and {k: progress.get(k) for k in meta} != meta:
+        log(f"  {name}: existing data has other settings ({progress_file}); starting it again")
+        progress = None
+    if progress is not None and progress["complete"]:
+        log(f"  {name}: complete ({n} samples), kept")
+        return out
+    shapes = _arrays(name, n, meta["dims"])
+    mode = "r+" if progress is not None else "w+"
+    arrays = {k: np.lib.format.open_memmap(out / f"{k}.npy", mode=mode, dtype=dt, shape=shape) for k, (shape, dt) in shapes.items()}
+    done = set(progress["pieces_done"]) if progress else set()
+    pieces = range((n + size - 1) // size)
+    started = time.time()
+    with tqdm(total=n, desc=f"synth {name}", unit="sample", initial=min(n, len(done) * size), leave=True) as bar:
+        for p in pieces:
+            if p in done:
+                continue
+            start, count = p * size, min(size, n - p * size)
+            parts = _generate(human, name, count, seed, start, p, jobs)
+            for key, part in zip(arrays, parts):
+                arrays[key][start:start + count] = part
+            for a in arrays.values():
+                a.flush()
+            done.add(p)
+            progress_file.write_text(json.dumps({**meta, "pieces_done": sorted(done), "complete": len(done) == len(pieces)}))
+            bar.update(count)
+    log(f"  {name}: {n} samples in {time.time() - started:.1f} s")
+    return out
+
+
+def load_set(data_dir: Path, name: str) -> dict:
+    """The arrays of a complete set, memory-mapped read-only."""
+    d = Path(data_dir) / name
+    progress = d / "progress.json"
+    if not progress.exists() or not json.loads(progress.read_text())["complete"]:
+        raise FileNotFoundError(f"dataset '{name}' under {d} is missing or incomplete: run the synth step first")
+    return {f.stem: np.load(f, mmap_mode="r") for f in sorted(d.glob("*.npy"))}
+
+
+def synthesise(human, config, data_dir: Path, jobs: int, log=print):
+    log(f"synth: {config.name} datasets into {data_dir}")
+    for name in MOTOR_SETS + PERCEPTION_SETS:
+        synthesise_set(human, config, name, data_dir, jobs, log)

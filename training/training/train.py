@@ -1,0 +1,172 @@
+"""Training (thesis 4.1): Adam on the MSE of normalised outputs, a 9:1 train/validation split,
+early stopping on the validation loss with patience. One checkpoint per network under
+<work>/checkpoints; it stores the config and the spec, is written after every epoch, and a
+finished one is kept, so `train` resumes and skips what is done.
+
+    python -m training train --config tiny --out /tmp/models     # after synth
+"""
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from .model import MLP
+from .synth import load_set
+
+
+class Examples:
+    """A network's inputs and targets over a dataset (memory-mapped; ONVs stay uint8 on disk)."""
+
+    def __init__(self, spec, arrays):
+        self.spec = spec
+        if spec.kind == "motor":
+            self.x, self.y, self.onv = arrays["X"], arrays["Y"], False
+        else:
+            self.x, self.y, self.onv = arrays[f"onv_{spec.eye}"], arrays["labels"][:, list(spec.label_columns)], True
+        self.n = self.x.shape[0]
+
+    def batch(self, index):
+        index = np.sort(index)
+        x = np.asarray(self.x[index], dtype=np.float32)
+        if self.onv:
+            x *= 1.0 / 255.0
+        return torch.from_numpy(x), torch.from_numpy(np.asarray(self.y[index], dtype=np.float32))
+
+
+def split(n: int, fraction: float, seed: int):
+    order = np.random.default_rng(seed).permutation(n)
+    n_val = max(1, int(round(n * fraction)))
+    return order[n_val:], order[:n_val]
+
+
+def normalisation(examples, rows, config):
+    """Per-input and per-output mean and std of the training rows. The stds are floored so
+    near-constant columns (photoreceptors that always see the wall, muscles the oracle
+    never recruits) do not turn rare values into huge normalised ones."""
+    pick = rows[: config.normalisation_rows]
+    x, y = examples.batch(pick)
+    floor_x = 0.02 if examples.onv else 1e-2
+    floor_y = 1e-2 if examples.spec.kind == "motor" else 1e-3
+    return x.mean(0), x.std(0).clamp_min(floor_x), y.mean(0), y.std(0).clamp_min(floor_y)
+
+
+def hidden_widths(spec, config):
+    return config.motor_hidden if spec.kind == "motor" else config.perception_hidden
+
+
+def build_model(spec, config, hidden=None, activation="relu"):
+    return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation)
+
+
+def evaluate(model, examples, rows, batch_size):
+    model.eval()
+    total, count = 0.0, 0
+    with torch.no_grad():
+        for k in range(0, len(rows), 4 * batch_size):
+            x, y = examples.batch(rows[k:k + 4 * batch_size])
+            pred = model.normalised((x - model.in_mean) / model.in_std)
+            total += torch.nn.functional.mse_loss(pred, (y - model.out_mean) / model.out_std, reduction="sum").item()
+            count += y.numel()
+    return total / count
+
+
+def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, max_epochs=None, checkpoint=None, state=None, log=print, label=""):
+    """Trains `model` with early stopping; returns the history. With `checkpoint`, saves the
+    progress after each epoch (and resumes from `state`, a loaded checkpoint)."""
+    lr = learning_rate or config.learning_rate
+    epochs = max_epochs or config.max_epochs
+    optimiser = torch.optim.Adam(model.parameters(), lr=lr)
+    history = {"train_loss": [], "validation_loss": [], "epoch_seconds": []}
+    best, best_state, since_best, epoch = float("inf"), None, 0, 0
+    if state is not None:
+        model.load_state_dict(state["model"])
+        optimiser.load_state_dict(state["optimiser"])
+        history, best, since_best, epoch = state["history"], state["best"], state["since_best"], state["epoch"]
+        best_state = state["best_model"]
+    rng = np.random.default_rng(config.seed + epoch)
+    while epoch < epochs and since_best < config.patience:
+        started = time.time()
+        model.train()
+        order = rng.permutation(train_rows)
+        total, count = 0.0, 0
+        for k in range(0, len(order), config.batch_size):
+            x, y = examples.batch(order[k:k + config.batch_size])
+            pred = model.normalised((x - model.in_mean) / model.in_std)
+            loss = torch.nn.functional.mse_loss(pred, (y - model.out_mean) / model.out_std)
+            optimiser.zero_grad(set_to_none=True)
+            loss.backward()
+            optimiser.step()
+            total += loss.item() * y.shape[0]
+            count += y.shape[0]
+        val = evaluate(model, examples, val_rows, config.batch_size)
+        epoch += 1
+        history["train_loss"].append(total / count)
+        history["validation_loss"].append(val)
+        history["epoch_seconds"].append(time.time() - started)
+        if val < best:
+            best, since_best = val, 0
+            best_state = {k: v.detach().clone() for k, v in model.state_dict().items()}
+        else:
+            since_best += 1
+        log(f"  {label} epoch {epoch:3d}: train {total / count:.4g}  validation {val:.4g}  ({history['epoch_seconds'][-1]:.1f} s)")
+        if checkpoint is not None:
+            torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict(), "history": history, "best": best,
+                        "since_best": since_best, "epoch": epoch, "best_model": best_state, "done": False,
+                        "config": config.as_dict()}, checkpoint)
+    model.load_state_dict(best_state)
+    history["stopped"] = "early stopping" if since_best >= config.patience else "epoch limit"
+    return history
+
+
+def physical_rmse(model, examples, rows, batch_size):
+    """Validation RMSE per output in the output's own units (rad or m)."""
+    model.eval()
+    se = torch.zeros(examples.spec.n_out, dtype=torch.float64)
+    with torch.no_grad():
+        for k in range(0, len(rows), 4 * batch_size):
+            x, y = examples.batch(rows[k:k + 4 * batch_size])
+            se += ((model(x) - y).double() ** 2).sum(0)
+    return (se / len(rows)).sqrt().tolist()
+
+
+def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
+    """Trains one network (or resumes / keeps it) and returns its finished checkpoint."""
+    checkpoint = Path(checkpoint_dir) / f"{spec.name}.pt"
+    state = None
+    if checkpoint.exists():
+        state = torch.load(checkpoint, weights_only=False)
+        if state.get("config") != config.as_dict():
+            log(f"  {spec.name}: checkpoint from other settings, training again")
+            state = None
+        elif state["done"]:
+            log(f"  {spec.name}: trained ({len(state['history']['validation_loss'])} epochs), kept")
+            return state
+    examples = Examples(spec, load_set(data_dir, spec.dataset))
+    train_rows, val_rows = split(examples.n, config.validation_fraction, config.seed)
+    model = build_model(spec, config)
+    model.set_normalisation(*normalisation(examples, train_rows, config))
+    started = time.time()
+    history = fit(model, examples, train_rows, val_rows, config, checkpoint=checkpoint,
+                  state=state if state and not state["done"] else None, log=log, label=spec.name)
+    result = {
+        "model": model.state_dict(), "done": True, "config": config.as_dict(), "spec": spec.as_dict(),
+        "history": history, "hidden": list(hidden_widths(spec, config)),
+        "samples": examples.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
+        "validation_loss": min(history["validation_loss"]),
+        "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),
+        "train_seconds": time.time() - started, "weights": model.weight_count(),
+        "validation_rows": val_rows[:16].tolist(),
+    }
+    torch.save(result, checkpoint)
+    log(f"  {spec.name}: validation loss {result['validation_loss']:.4g}, RMSE {['%.3g' % v for v in result['validation_rmse']]}, "
+        f"{len(history['validation_loss'])} epochs ({history['stopped']}), {result['train_seconds']:.0f} s")
+    return result
+
+
+def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
+    Path(checkpoint_dir).mkdir(parents=True, exist_ok=True)
+    log(f"train: {len(specs)} networks ({config.name}), checkpoints in {checkpoint_dir}")
+    return {spec.name: train_network(spec, config, data_dir, checkpoint_dir, log) for spec in specs}
