@@ -31,7 +31,15 @@ layer_vitest() { build_wasm && npx tsc -p . && npx vitest run; }
 layer_playwright() { build_wasm && npx vite build --logLevel warn && CI=1 npx playwright test; }
 layer_pytest() {
   build_python || return 1
-  (cd training && "$VENV/bin/python" -m pytest -q)
+  # The tiny training pipeline runs inside pytest (test_pipeline.py) into $tiny; the browser's
+  # onnxruntime-web must then reproduce Python onnxruntime on those fresh models.
+  local tiny
+  tiny=$(mktemp -d -t homunculus-tiny-XXXXXX)
+  (cd training && HOMUNCULUS_TINY_OUT=$tiny "$VENV/bin/python" -m pytest -q -s -p no:cacheprovider) || { rm -rf "$tiny"; return 1; }
+  HOMUNCULUS_MODELS_DIR=$tiny npx vitest run tests/unit/model_parity.test.ts
+  local rc=$?
+  rm -rf "$tiny"
+  return $rc
 }
 
 for layer in "${layers[@]}"; do
