@@ -11,7 +11,7 @@ use crate::sim::Simulation;
 use crate::spatial::Vec3;
 
 /// Refinements of the eye midpoint against the predicted head pose (each one head IK).
-const REFINEMENTS: usize = 0;
+const REFINEMENTS: usize = 3;
 /// Closest a look-at point may be to the eye midpoint (m): nearer, the direction is undefined.
 pub const MIN_LOOK_DISTANCE: f64 = 0.01;
 
