@@ -1,0 +1,109 @@
+//! The web loader against the Python exporter: the 15 networks loaded through the real
+//! loadModels() (manifest checks, sha256, onnxruntime-web wasm sessions, shape checks) and
+//! run on parity_fixture.json's inputs agree with Python onnxruntime's outputs to within
+//! 1e-5 per value. Also prints the load time and per-network latency (one row, one thread)
+//! for the bench. Models: HOMUNCULUS_MODELS_DIR, else public/models (skips when neither).
+import { readFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { type LoadProgress, loadModels } from '../../web/src/control/model_loader';
+import { NETWORK_NAMES } from '../../web/src/control/model_manifest';
+import type { NetworkSet } from '../../web/src/control/network_set';
+import { ortThreads } from '../../web/src/control/ort_runtime';
+import { decodeFloats, diskFetch, directoryUrl, findModelsDir, median } from './model_support';
+
+interface FixtureNetwork {
+  name: string;
+  input: string;
+  output: string;
+  rows: number;
+  n_in: number;
+  n_out: number;
+  x: string;
+  y: string;
+}
+
+const TOLERANCE = 1e-5;
+const found = findModelsDir();
+if (found.dir === null) console.warn(`model_parity: SKIPPED — ${found.reason}`);
+
+describe.skipIf(found.dir === null)('models from the exporter, in onnxruntime-web', () => {
+  const { dir, from } = found as { dir: string; from: string };
+  let networks: NetworkSet;
+  let loadMs = 0;
+  const progress: LoadProgress[] = [];
+
+  beforeAll(async () => {
+    const start = performance.now();
+    networks = await loadModels(directoryUrl(dir), { fetch: diskFetch, onProgress: (p) => progress.push(p) });
+    loadMs = performance.now() - start;
+    console.log(`model_parity: ${dir} (${from}): 15 networks loaded in ${loadMs.toFixed(0)} ms (first load: includes starting the ORT wasm runtime), ${ortThreads()} thread(s)`);
+  }, 120_000);
+  afterAll(() => networks?.release());
+
+  it('loads all 15, reporting byte progress up to the manifest sizes', () => {
+    expect(networks.names).toEqual(NETWORK_NAMES);
+    for (const entry of networks.manifest.networks) {
+      const last = progress.filter((p) => p.file === entry.file).at(-1);
+      expect(last, entry.file).toMatchObject({ loaded: entry.bytes, total: entry.bytes });
+    }
+    const overall = progress.map((p) => p.overall);
+    expect(overall.every((value, i) => i === 0 || value >= overall[i - 1])).toBe(true);
+    expect(overall.at(-1)).toBeCloseTo(1, 12);
+  });
+
+  it(`matches Python onnxruntime on the fixture (max |Δ| ≤ ${TOLERANCE})`, async () => {
+    const fixture = JSON.parse(readFileSync(`${dir}/parity_fixture.json`, 'utf8')) as { networks: FixtureNetwork[] };
+    expect(fixture.networks.map((n) => n.name).sort()).toEqual([...NETWORK_NAMES].sort());
+    const worst: { name: string; delta: number }[] = [];
+    for (const net of fixture.networks) {
+      const entry = networks.entry(net.name);
+      expect([entry.input.name, entry.output.name, entry.input.shape[1], entry.output.shape[1]]).toEqual([
+        net.input,
+        net.output,
+        net.n_in,
+        net.n_out,
+      ]);
+      const x = decodeFloats(net.x);
+      const y = decodeFloats(net.y);
+      expect([x.length, y.length]).toEqual([net.rows * net.n_in, net.rows * net.n_out]);
+      const got = await networks.run(net.name, x, net.rows);
+      expect(got.length).toBe(y.length);
+      let delta = 0;
+      for (let i = 0; i < y.length; i++) delta = Math.max(delta, Math.abs(got[i] - y[i]));
+      worst.push({ name: net.name, delta });
+    }
+    worst.sort((a, b) => b.delta - a.delta);
+    console.log(`model_parity: worst |Δ| ${worst[0].delta.toExponential(2)} (${worst[0].name}); per network: ${worst.map((w) => `${w.name} ${w.delta.toExponential(1)}`).join(', ')}`);
+    for (const { name, delta } of worst) expect(delta, name).toBeLessThanOrEqual(TOLERANCE);
+  });
+
+  it('times one row per network kind (median of 50 runs, for the bench)', async () => {
+    const timings: string[] = [];
+    for (const name of ['foveation_left', 'perception_left_eye_left_arm', 'motor_neck', 'motor_left_arm']) {
+      const input = new Float32Array(networks.inputWidth(name)).fill(0.25);
+      for (let i = 0; i < 5; i++) await networks.run(name, input);
+      const times: number[] = [];
+      for (let i = 0; i < 50; i++) {
+        const start = performance.now();
+        await networks.run(name, input);
+        times.push(performance.now() - start);
+      }
+      timings.push(`${name} ${median(times).toFixed(3)} ms`);
+    }
+    console.log(`model_parity: one-row latency (${ortThreads()} thread): ${timings.join(', ')}`);
+  });
+
+  it('refuses a wrong input length or a non-finite input, naming the network', async () => {
+    await expect(networks.run('motor_neck', new Float32Array(217))).rejects.toThrow(
+      "motor_neck: input 'error_activations' has 217 values, expected 218",
+    );
+    await expect(networks.run('motor_left_arm', new Float32Array(32 * 2), 3)).rejects.toThrow('expected 3 rows × 32 = 96');
+    const onv = new Float32Array(10800);
+    onv[3601] = Number.NaN;
+    await expect(networks.run('foveation_right', onv)).rejects.toThrow('foveation_right: input[3601] is NaN (row 0, column 3601)');
+    onv[3601] = Number.POSITIVE_INFINITY;
+    await expect(networks.run('foveation_right', onv)).rejects.toThrow('input[3601] is Infinity');
+    await expect(networks.run('motor_torso', new Float32Array(3))).rejects.toThrow("Unknown network 'motor_torso'");
+    await expect(networks.run('motor_neck', [0, 1] as unknown as Float32Array)).rejects.toThrow('must be a Float32Array, got Array');
+  });
+});
