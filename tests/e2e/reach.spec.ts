@@ -49,7 +49,11 @@ test('dragging the target turns the head to it and brings the right hand to it',
   const box = (await page.locator('#view').boundingBox())!;
   await page.mouse.move(box.x + marker[0], box.y + marker[1]);
   await page.mouse.down();
-  await page.mouse.move(box.x + marker[0] + DRAG[0], box.y + marker[1] + DRAG[1], { steps: 6 });
+  await page.mouse.move(box.x + marker[0] + DRAG[0] / 2, box.y + marker[1] + DRAG[1] / 2, { steps: 3 });
+  const midway = (await state(page)).target;
+  expect(distance(midway.position, settled.target), 'the target follows while dragging (m)').toBeGreaterThan(0.04);
+  expect(midway.headTarget.phi, 'and so does the head target').toBeGreaterThan(start.target.headTarget.phi);
+  await page.mouse.move(box.x + marker[0] + DRAG[0], box.y + marker[1] + DRAG[1], { steps: 3 });
   await page.mouse.up();
 
   const before = await errors(page);
