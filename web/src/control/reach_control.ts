@@ -158,9 +158,9 @@ export class ReachControl {
   }
 
   /**
-   * Push everything to the simulation: the controller (choosing it again restarts its
-   * control-tick phase, so a reset replays exactly), the head target toward the target
-   * point and the limb targets. Target moves push only the targets, so dragging does not
+   * Push everything to the simulation: the controller (choosing the oracle again restarts
+   * its control ticks at this step, so after a reset they fall on the same steps as at the
+   * start), the head target toward the target point and the limb targets. Target moves push only the targets, so dragging does not
    * disturb the fixed control rate.
    */
   apply(): void {
