@@ -34,6 +34,7 @@ fn with_and_without_ball(sim: &mut Simulation, eye: &str, pos: Vec3, r: f64) -> 
 #[test]
 fn ball_on_the_optical_axis_stimulates_the_central_rings_only() {
     let mut sim = Simulation::new();
+    sim.set_ball_color([1.0; 3]).unwrap(); // the thesis's white ball (4.3.1)
     // Looking straight up, so that the ball's shadow on the floor (which the periphery would
     // rightly see) falls outside the field of view.
     sim.set_eye_angles("left", 0.0, std::f64::consts::FRAC_PI_2).unwrap();
@@ -254,6 +255,20 @@ pub fn golden_onv_scene() -> Simulation {
     sim.set_eye_target("right", -0.1, -0.2).unwrap();
     sim.step(300).unwrap();
     sim
+}
+
+#[test]
+fn ball_color_is_validated_and_seen() {
+    let mut sim = Simulation::new();
+    let err = sim.set_ball_color([0.5, 1.5, 0.0]).unwrap_err().to_string();
+    assert!(err.contains("ball color[1]") && err.contains("1.5"), "{err}");
+    assert_eq!(sim.ball().color, homunculus_sim::world::ball::DEFAULT_BALL_COLOR);
+    // Straight ahead, the centre of the retina sees the red ball as red.
+    let (pupil, gaze) = (v(sim.pupil("left").unwrap()), v(sim.gaze("left").unwrap()));
+    let (_, b) = with_and_without_ball(&mut sim, "left", pupil + gaze * 1.5, 0.1);
+    assert!(b[0] > 3.0 * b[1] && b[0] > 3.0 * b[2], "centre RGB {:?}", &b[..3]);
+    sim.reset();
+    assert_eq!(sim.ball().color, homunculus_sim::world::ball::DEFAULT_BALL_COLOR);
 }
 
 #[test]

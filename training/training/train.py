@@ -48,9 +48,14 @@ def normalisation(examples, rows, config):
     never recruits) do not turn rare values into huge normalised ones."""
     pick = rows[: config.normalisation_rows]
     x, y = examples.batch(pick)
-    floor_x = 0.02 if examples.onv else 1e-2
+    if examples.onv:
+        # One scale for all photoreceptors: per-receptor stds would blow up the ones that
+        # almost always see the same wall, and the first layer's ReLUs would die.
+        x_std = x.std().clamp_min(1e-3).expand(x.shape[1])
+    else:
+        x_std = x.std(0).clamp_min(0.05)  # activations in [0, 1]; errors in rad or m
     floor_y = 1e-2 if examples.spec.kind == "motor" else 1e-3
-    return x.mean(0), x.std(0).clamp_min(floor_x), y.mean(0), y.std(0).clamp_min(floor_y)
+    return x.mean(0), x_std.contiguous(), y.mean(0), y.std(0).clamp_min(floor_y)
 
 
 def hidden_widths(spec, config):

@@ -33,6 +33,16 @@ impl Human {
     fn ball_radius(&self) -> f64 {
         self.sim.ball().radius
     }
+    /// Ball colour (r, g, b), each in [0, 1] (default red); kept across set_ball and reset.
+    #[getter]
+    fn ball_color(&self) -> [f64; 3] {
+        self.sim.ball().color
+    }
+    #[setter]
+    fn set_ball_color(&mut self, rgb: Vec<f64>) -> PyResult<()> {
+        let c = triple("ball color", &rgb)?;
+        self.sim.set_ball_color(c).map_err(value_error)
+    }
     /// eye_angles(eye) -> (theta, phi) (rad): theta toward the human's left, phi up.
     fn eye_angles(&self, eye: &str) -> PyResult<(f64, f64)> {
         self.sim.eye_angles(eye).map_err(value_error)

@@ -32,7 +32,7 @@ pub struct Material {
 }
 
 impl Material {
-    /// The white ball (thesis 4.3.1): bright, slightly glossy.
+    /// The ball's surface: bright, slightly glossy; white here, the scene uses the ball's own colour.
     pub const BALL: Material = Material { color: [1.0, 1.0, 1.0], ambient: 1.0, diffuse: 1.0, specular: 0.3, shininess: 20.0, reflectivity: 0.0 };
     /// The body's bone-white capsules (the page's 0xeee6d6).
     pub const BODY: Material = Material { color: [0.933, 0.902, 0.839], ambient: 1.0, diffuse: 1.0, specular: 0.1, shininess: 10.0, reflectivity: 0.0 };

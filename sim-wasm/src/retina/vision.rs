@@ -89,10 +89,10 @@ impl Vision {
         self.eyes.iter_mut().for_each(|e| e.advance(dt));
     }
 
-    /// Eyes straight ahead, the default ball; retinas and slopes are kept.
+    /// Eyes straight ahead, the default ball; retinas, slopes and the ball's colour are kept.
     pub fn reset(&mut self) {
         self.eyes.iter_mut().for_each(|e| *e = Eye::default());
-        self.world.ball = Ball::default();
+        self.world.ball = Ball { color: self.world.ball.color, ..Ball::default() };
     }
 
     /// The scene being rendered (lights, reflection depth): read access.
@@ -115,8 +115,16 @@ impl Simulation {
         &self.vision.world.ball
     }
     /// Places the ball: position (m), velocity (m/s), radius (m, ≥ 0; 0 = no ball).
+    /// The colour is kept.
     pub fn set_ball(&mut self, position: [f64; 3], velocity: [f64; 3], radius: f64) -> SimResult<()> {
-        self.vision.world.ball = Ball::new(position, velocity, radius)?;
+        let color = self.vision.world.ball.color;
+        self.vision.world.ball = Ball { color, ..Ball::new(position, velocity, radius)? };
+        Ok(())
+    }
+    /// Sets the ball's colour (RGB, each in [0, 1]; default `DEFAULT_BALL_COLOR`, red).
+    pub fn set_ball_color(&mut self, color: [f64; 3]) -> SimResult<()> {
+        Ball::check_color(color)?;
+        self.vision.world.ball.color = color;
         Ok(())
     }
     /// The world (ball, slopes), mutable: e.g. `world_mut().add_slope(..)`.
@@ -219,7 +227,7 @@ impl Simulation {
             scene.push(*slope, Material::SLOPE);
         }
         let ball = &self.vision.world.ball;
-        self.vision.ball_index = (ball.radius > 0.0).then(|| scene.push(Shape::Sphere { center: ball.position, radius: ball.radius }, Material::BALL));
+        self.vision.ball_index = (ball.radius > 0.0).then(|| scene.push(Shape::Sphere { center: ball.position, radius: ball.radius }, Material { color: ball.color, ..Material::BALL }));
     }
 
     /// Builds the scene for the current pose and eye `i`'s viewpoint: the inputs of both raycasters.

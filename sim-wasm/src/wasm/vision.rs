@@ -22,6 +22,14 @@ impl Simulation {
         let b = self.core.ball();
         vec![b.position.x, b.position.y, b.position.z, b.velocity.x, b.velocity.y, b.velocity.z, b.radius]
     }
+    /// Sets the ball's colour [r, g, b] (each in [0, 1]); kept across set_ball and reset.
+    pub fn set_ball_color(&mut self, rgb: &[f64]) -> Result<(), JsError> {
+        self.core.set_ball_color(triple("ball color", rgb)?).map_err(js_error)
+    }
+    /// The ball's colour [r, g, b] in [0, 1].
+    pub fn ball_color(&self) -> Vec<f64> {
+        self.core.ball().color.to_vec()
+    }
     /// [θ, φ] (rad) of `eye`: θ toward the human's left, φ up.
     pub fn eye_angles(&self, eye: &str) -> Result<Vec<f64>, JsError> {
         self.core.eye_angles(eye).map(|(t, p)| vec![t, p]).map_err(js_error)

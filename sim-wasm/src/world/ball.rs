@@ -4,8 +4,12 @@
 use crate::error::{SimError, SimResult};
 use crate::spatial::Vec3;
 
-/// Default ball radius (m): the thesis's white ball.
+/// Default ball radius (m).
 pub const DEFAULT_BALL_RADIUS: f64 = 0.1;
+/// Default ball colour (linear RGB in [0, 1], the page shows it as sRGB 0xe61f14): the thesis's
+/// red ball (4.3.2). Against the bone-white body and the grey room a white ball (4.3.1) lights
+/// only a few peripheral photoreceptors faintly; the red one stands out in every channel.
+pub const DEFAULT_BALL_COLOR: [f64; 3] = [0.9, 0.12, 0.08];
 
 /// A kinematic sphere.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,12 +20,14 @@ pub struct Ball {
     pub velocity: Vec3,
     /// Radius (m); 0 means no ball.
     pub radius: f64,
+    /// Surface colour (RGB in [0, 1]) that the retina sees.
+    pub color: [f64; 3],
 }
 
 impl Default for Ball {
     /// At rest 2 m in front of the human, a little below eye level.
     fn default() -> Self {
-        Self { position: Vec3::new(0.0, 1.1, 2.0), velocity: Vec3::zeros(), radius: DEFAULT_BALL_RADIUS }
+        Self { position: Vec3::new(0.0, 1.1, 2.0), velocity: Vec3::zeros(), radius: DEFAULT_BALL_RADIUS, color: DEFAULT_BALL_COLOR }
     }
 }
 
@@ -37,7 +43,15 @@ impl Ball {
         if !(radius.is_finite() && radius >= 0.0) {
             return Err(SimError::invalid("ball radius", radius, "a finite number of metres ≥ 0"));
         }
-        Ok(Ball { position: Vec3::from(position), velocity: Vec3::from(velocity), radius })
+        Ok(Ball { position: Vec3::from(position), velocity: Vec3::from(velocity), radius, color: DEFAULT_BALL_COLOR })
+    }
+
+    /// Checks a colour: three finite components in [0, 1]. The error names the bad one.
+    pub fn check_color(color: [f64; 3]) -> SimResult<()> {
+        match color.iter().enumerate().find(|(_, c)| !(c.is_finite() && (0.0..=1.0).contains(*c))) {
+            Some((i, c)) => Err(SimError::invalid(&format!("ball color[{i}]"), c, "a number in [0, 1]")),
+            None => Ok(()),
+        }
     }
 
     /// Moves the ball by velocity·dt (dt in s).

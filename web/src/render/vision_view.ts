@@ -72,6 +72,8 @@ export class VisionView {
     const ball = sim.ball();
     this.ball.visible = ball.radius > 0;
     this.ball.position.set(ball.pos[0], ball.pos[1], ball.pos[2]);
+    const [r, g, b] = sim.ballColor(); // the colour the retina sees, shown as sRGB like the body's
+    (this.ball.material as THREE.MeshStandardMaterial).color.setRGB(r, g, b, THREE.SRGBColorSpace);
     this.ball.scale.setScalar(Math.max(ball.radius, 1e-6));
     if (!this.rays.visible && !this.gaze.visible) return;
 

@@ -337,6 +337,15 @@ export class Simulation {
     const b = guard(() => this.live().ball());
     return { pos: [b[0], b[1], b[2]], vel: [b[3], b[4], b[5]], radius: b[6] };
   }
+  /** The ball's colour [r, g, b] in [0, 1], as the retina sees it (default red). */
+  ballColor(): [number, number, number] {
+    const c = guard(() => this.live().ball_color());
+    return [c[0], c[1], c[2]];
+  }
+  /** Set the ball's colour [r, g, b], each in [0, 1]; throws naming a bad component. */
+  setBallColor(rgb: readonly number[]): void {
+    guard(() => this.live().set_ball_color(Float64Array.from(rgb)));
+  }
   /** [θ, φ] of an eye, rad: θ toward the human's left, φ up (0, 0 = straight ahead). */
   eyeAngles(eye: string): [number, number] {
     const [theta, phi] = guard(() => this.live().eye_angles(checkedString('eye', eye)));
