@@ -77,11 +77,22 @@ describe.skipIf(found.dir === null)('models from the exporter, in onnxruntime-we
     for (const { name, delta } of worst) expect(delta, name).toBeLessThanOrEqual(TOLERANCE);
   });
 
-  it('times one row per network kind (median of 50 runs, for the bench)', async () => {
+  it('times one row per network and a whole tick (medians after warm-up, for the bench)', async () => {
+    const inputs = networks.names.map((name) => new Float32Array(networks.inputWidth(name)).fill(0.25));
+    const tick = async () => {
+      for (const [i, name] of networks.names.entries()) await networks.run(name, inputs[i]);
+    };
+    // The runtime's wasm starts on V8's baseline compiler and is tiered up while it runs:
+    // the first ~2 s of ticks cost ~20× the steady state. Time the steady state.
+    const warmStart = performance.now();
+    let warmTicks = 0;
+    while (performance.now() - warmStart < 2000 && warmTicks < 300) {
+      await tick();
+      warmTicks++;
+    }
     const timings: string[] = [];
     for (const name of ['foveation_left', 'perception_left_eye_left_arm', 'motor_neck', 'motor_left_arm']) {
-      const input = new Float32Array(networks.inputWidth(name)).fill(0.25);
-      for (let i = 0; i < 5; i++) await networks.run(name, input);
+      const input = inputs[networks.names.indexOf(name as never)];
       const times: number[] = [];
       for (let i = 0; i < 50; i++) {
         const start = performance.now();
@@ -90,7 +101,19 @@ describe.skipIf(found.dir === null)('models from the exporter, in onnxruntime-we
       }
       timings.push(`${name} ${median(times).toFixed(3)} ms`);
     }
-    console.log(`model_parity: one-row latency (${ortThreads()} thread): ${timings.join(', ')}`);
+    // Wall time and this process's CPU time (the machine may be shared) per tick.
+    const wall: number[] = [];
+    const cpu: number[] = [];
+    for (let round = 0; round < 50; round++) {
+      const cpuStart = process.cpuUsage();
+      const start = performance.now();
+      await tick();
+      wall.push(performance.now() - start);
+      const used = process.cpuUsage(cpuStart);
+      cpu.push((used.user + used.system) / 1000);
+    }
+    timings.push(`all 15 in turn ${median(wall).toFixed(3)} ms wall, ${median(cpu).toFixed(3)} ms CPU`);
+    console.log(`model_parity: one-row latency (${ortThreads()} thread, after ${warmTicks} warm-up ticks): ${timings.join(', ')}`);
   });
 
   it('refuses a wrong input length or a non-finite input, naming the network', async () => {

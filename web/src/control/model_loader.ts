@@ -2,7 +2,8 @@
  * Loads the 15 controller networks: manifest.json (checked by model_manifest.ts), then
  * every `<name>.onnx` beside it, fetched in parallel with byte-level progress, checked
  * against the manifest (byte count, sha256), opened as an onnxruntime-web session and
- * checked once more against the manifest (input/output names, dtype, shape [batch, n]).
+ * checked once more against the manifest (input/output names, dtype, shape [batch, n]) and
+ * by a trial run on one all-zero row.
  *
  * Any failure is a ModelLoadError naming the file; the sessions opened so far are
  * released and the other downloads cancelled, so a failed load leaves nothing behind.
@@ -109,6 +110,7 @@ async function loadNetwork(entry: NetworkEntry, context: NetworkLoadContext): Pr
   }
   context.opened.push(session);
   checkSession(session, entry);
+  await trialRun(session, entry, context.ort);
   return { entry, session };
 }
 
@@ -192,6 +194,28 @@ function checkSession(session: OrtSession, entry: NetworkEntry): void {
       );
     }
   }
+}
+
+/**
+ * One all-zero row through the model: it must run and give the manifest's width of finite
+ * values. This also warms the session: its first run costs tens of ms (buffers, weight
+ * prepacking), which would otherwise land on the first control tick.
+ */
+async function trialRun(session: OrtSession, entry: NetworkEntry, ort: OrtRuntime): Promise<void> {
+  const [nIn, nOut] = [entry.input.shape[1], entry.output.shape[1]];
+  let values: unknown;
+  try {
+    const feeds = { [entry.input.name]: new ort.Tensor('float32', new Float32Array(nIn), [1, nIn]) };
+    values = (await session.run(feeds))[entry.output.name]?.data;
+  } catch (cause) {
+    throw new ModelLoadError(entry.file, `fails a trial run on one all-zero row (${messageOf(cause)})`, { cause });
+  }
+  if (!(values instanceof Float32Array) || values.length !== nOut) {
+    const got = values instanceof Float32Array ? `${values.length} values` : 'no float32 output';
+    throw new ModelLoadError(entry.file, `a trial run on one row gave ${got}, manifest says ${nOut}`);
+  }
+  const bad = values.findIndex((value) => !Number.isFinite(value));
+  if (bad >= 0) throw new ModelLoadError(entry.file, `a trial run on an all-zero row gave output[${bad}] = ${values[bad]}`);
 }
 
 /** `baseUrl` as an absolute directory URL (trailing slash), relative ones against the page. */
