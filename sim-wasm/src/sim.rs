@@ -368,6 +368,9 @@ impl Simulation {
         self.tau.iter_mut().for_each(|v| *v = 0.0);
         self.time = 0.0;
         self.data.active_contacts = 0;
+        // The oracle's first tick reads the last step's contact torques: a reset must not
+        // carry them over, or two runs from reset() differ.
+        self.data.contact_torque.iter_mut().for_each(|t| *t = 0.0);
         self.refresh_muscles();
         self.vision.reset();
     }
