@@ -24,7 +24,8 @@ from .networks import network_specs  # noqa: E402
 from .synth import load_set, synthesise_set  # noqa: E402
 from .train import Examples, build_model, fit, normalisation, physical_rmse, split  # noqa: E402
 
-SWEEP_SAMPLES = 20_000
+SWEEP_SAMPLES = 40_000
+SWEEP_EPOCHS, SWEEP_PATIENCE = 10, 3
 BASE = (64, 48, 32, 24, 16, 8)  # the shipped taper (config.full.perception_hidden)
 
 EXPERIMENTS = {
@@ -47,8 +48,8 @@ EXPERIMENTS = {
         "×1 (64…8)": {"hidden": BASE},
         "×2 (128…16)": {"hidden": (128, 96, 64, 48, 32, 16)},
     },
-    "learning_rate": {f"{lr:g}": {"learning_rate": lr} for lr in (1e-2, 1e-3, 1e-4, 1e-5)},
-    "activation": {a: {"activation": a} for a in ("relu", "tanh", "softsign", "sigmoid", "linear")},
+    "learning_rate": {f"{lr:g}": {"learning_rate": lr} for lr in (1e-2, 1e-3, 1e-4)},
+    "activation": {a: {"activation": a} for a in ("relu", "tanh", "softsign", "linear")},
 }
 
 
@@ -111,7 +112,7 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print):
 
     torch.set_num_threads(jobs)
     config = dataclasses.replace(get_config("full"), name="sweep", foveation_samples=SWEEP_SAMPLES, piece=5_000,
-                                 max_epochs=30, patience=5)
+                                 max_epochs=SWEEP_EPOCHS, patience=SWEEP_PATIENCE)
     human = hs.Human(seed=0)
     spec = next(s for s in network_specs({k: len(v) for k, v in human.muscle_groups().items()}) if s.name == "foveation_left")
     data_dir = Path(work) / "data"
@@ -128,8 +129,8 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print):
         for label, settings in variants.items():
             key = json.dumps({k: list(v) if isinstance(v, tuple) else v for k, v in sorted(settings.items())})
             if key not in cache:  # identical settings across experiments train once
-                log(f"sweep {name}: {label}")
-                cache[key] = run_one(examples, train_rows, val_rows, config, settings, log=lambda *_: None)
+                log(f"sweep {name}: {label}", flush=True)
+                cache[key] = run_one(examples, train_rows, val_rows, config, settings, log=log)
                 cache_file.write_text(json.dumps(cache))
             results[name][label] = cache[key]
         plot(name, results[name], out / f"{name}.png")
