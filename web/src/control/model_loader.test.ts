@@ -193,10 +193,14 @@ describe('loadModels (stand-in runtime and server)', () => {
   it('names the URL of a 404 or a failed fetch', async () => {
     let set = fakeSet();
     set.files.delete('perception_right_eye_right_leg.onnx');
-    expect((await loadError(set)).message).toBe(`perception_right_eye_right_leg.onnx: HTTP 404 Not Found for ${BASE}perception_right_eye_right_leg.onnx`);
+    let error: unknown = await loadError(set);
+    expect((error as Error).message).toBe(`perception_right_eye_right_leg.onnx: HTTP 404 Not Found for ${BASE}perception_right_eye_right_leg.onnx`);
+    const fallback = () => Promise.resolve(new Response('<!doctype html>', { headers: { 'content-type': 'text/html; charset=utf-8' } }));
+    error = await loadModels(BASE, { fetch: fallback, ort: set.ort }).catch((e: Error) => e);
+    expect((error as Error).message).toBe(`manifest.json: the server sent an HTML page for ${BASE}manifest.json, not the file (is it missing?)`);
     set = fakeSet();
     const offline = () => Promise.reject(new TypeError('Failed to fetch'));
-    const error = await loadModels(BASE, { fetch: offline, ort: set.ort }).catch((e: Error) => e);
+    error = await loadModels(BASE, { fetch: offline, ort: set.ort }).catch((e: Error) => e);
     expect((error as Error).message).toBe(`manifest.json: could not fetch ${BASE}manifest.json (Failed to fetch)`);
   });
 

@@ -130,6 +130,11 @@ async function get(
   if (!response.ok) {
     throw new ModelLoadError(file, `HTTP ${response.status}${response.statusText ? ` ${response.statusText}` : ''} for ${url.href}`);
   }
+  // Single-page-app fallbacks (vite dev among them) answer a missing file with index.html.
+  if (/^text\/html\b/i.test(response.headers.get('content-type') ?? '')) {
+    await response.body?.cancel();
+    throw new ModelLoadError(file, `the server sent an HTML page for ${url.href}, not the file (is it missing?)`);
+  }
   return response;
 }
 
