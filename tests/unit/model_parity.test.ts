@@ -52,7 +52,12 @@ describe.skipIf(found.dir === null)('models from the exporter, in onnxruntime-we
   });
 
   it(`matches Python onnxruntime on the fixture (max |Δ| ≤ ${TOLERANCE})`, async () => {
-    const fixture = JSON.parse(readFileSync(`${dir}/parity_fixture.json`, 'utf8')) as { networks: FixtureNetwork[] };
+    const fixture = JSON.parse(readFileSync(`${dir}/parity_fixture.json`, 'utf8')) as {
+      format: string;
+      encoding: string;
+      networks: FixtureNetwork[];
+    };
+    expect([fixture.format, fixture.encoding]).toEqual(['homunculus-parity v1', 'base64 little-endian float32, row-major']);
     expect(fixture.networks.map((n) => n.name).sort()).toEqual([...NETWORK_NAMES].sort());
     const worst: { name: string; delta: number }[] = [];
     for (const net of fixture.networks) {
