@@ -204,6 +204,25 @@ describe('loadModels (stand-in runtime and server)', () => {
     expect((error as Error).message).toBe(`manifest.json: could not fetch ${BASE}manifest.json (Failed to fetch)`);
   });
 
+  it('names a download that breaks off', async () => {
+    const set = fakeSet();
+    const flaky: NonNullable<LoadOptions['fetch']> = async (url, init) => {
+      if (!url.endsWith('/motor_left_leg.onnx')) return set.fetch(url, init);
+      let sent = false;
+      const body = new ReadableStream<Uint8Array>({
+        pull(controller) {
+          if (sent) return controller.error(new TypeError('network error'));
+          controller.enqueue(new Uint8Array(1000));
+          sent = true;
+        },
+      });
+      return new Response(body);
+    };
+    const error = await loadModels(BASE, { fetch: flaky, ort: set.ort }).catch((e: Error) => e);
+    expect((error as Error).message).toBe('motor_left_leg.onnx: download broke off after 1,000 bytes (network error)');
+    expect(set.openSessions()).toBe(0);
+  });
+
   it('needs an absolute base URL where there is no page to resolve against', async () => {
     const set = fakeSet();
     expect((await loadError(set, 'models/')).message).toMatch(/^manifest\.json: model directory 'models\/' is not a URL/);

@@ -44,7 +44,10 @@ export async function loadModels(baseUrl: string | URL, options: LoadOptions = {
   const base = directoryUrl(baseUrl);
 
   const manifestResponse = await get(fetchFile, new URL(MANIFEST_FILE, base), MANIFEST_FILE);
-  const manifest = parseManifest(await manifestResponse.text());
+  const manifestText = await manifestResponse.text().catch((cause: unknown) => {
+    throw new ModelLoadError(MANIFEST_FILE, `download broke off (${messageOf(cause)})`, { cause });
+  });
+  const manifest = parseManifest(manifestText);
 
   const totalBytes = manifest.networks.reduce((sum, entry) => sum + entry.bytes, 0);
   const loadedBytes = new Map<string, number>();
@@ -153,7 +156,13 @@ async function readBody(response: Response, entry: NetworkEntry, progress: (load
   const reader = response.body.getReader();
   let loaded = 0;
   for (;;) {
-    const { done, value } = await reader.read();
+    let chunk: ReadableStreamReadResult<Uint8Array>;
+    try {
+      chunk = await reader.read();
+    } catch (cause) {
+      throw new ModelLoadError(entry.file, `download broke off after ${loaded.toLocaleString('en')} bytes (${messageOf(cause)})`, { cause });
+    }
+    const { done, value } = chunk;
     if (done) break;
     if (loaded + value.length <= expected) bytes.set(value, loaded);
     loaded += value.length;
