@@ -50,8 +50,10 @@ function fakeSet(edit: (name: string, model: FakeModel, entry: NetworkEntry) => 
   const manifest = { format: MANIFEST_FORMAT, networks: entries };
 
   const requested: string[] = [];
-  const fetch: NonNullable<LoadOptions['fetch']> = async (url) => {
+  const caches = new Set<string | undefined>();
+  const fetch: NonNullable<LoadOptions['fetch']> = async (url, init) => {
     requested.push(url);
+    caches.add(init?.cache);
     const name = url.slice(BASE.length);
     if (name === 'manifest.json') return new Response(JSON.stringify(manifest));
     const bytes = files.get(name);
@@ -99,7 +101,7 @@ function fakeSet(edit: (name: string, model: FakeModel, entry: NetworkEntry) => 
       },
     },
   } as unknown as OrtRuntime;
-  return { manifest, files, fetch, ort, requested, openSessions: () => open };
+  return { manifest, files, fetch, ort, requested, caches, openSessions: () => open };
 }
 
 async function loadError(set: ReturnType<typeof fakeSet>, base = BASE): Promise<ModelLoadError> {
@@ -123,6 +125,7 @@ describe('loadModels (stand-in runtime and server)', () => {
     });
     expect(networks.names).toEqual(NETWORK_NAMES);
     expect(set.requested[0]).toBe(`${BASE}manifest.json`);
+    expect([...set.caches]).toEqual(['no-cache']); // never a stale model beside a new manifest
     const total = set.manifest.networks.reduce((sum, e) => sum + e.bytes, 0);
     for (const entry of set.manifest.networks) {
       const mine = progress.filter((p) => p.file === entry.file);

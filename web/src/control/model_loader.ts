@@ -28,7 +28,7 @@ export interface LoadProgress {
 
 export interface LoadOptions {
   /** The fetch to use (default: globalThis.fetch); tests pass one that reads files from disk. */
-  fetch?: (url: string, init?: { signal?: AbortSignal }) => Promise<Response>;
+  fetch?: (url: string, init?: { signal?: AbortSignal; cache?: RequestCache }) => Promise<Response>;
   onProgress?: (progress: LoadProgress) => void;
   /** The runtime (default: onnxruntime-web as ort_runtime.ts configures it). */
   ort?: OrtRuntime;
@@ -126,7 +126,9 @@ async function get(
 ): Promise<Response> {
   let response: Response;
   try {
-    response = await fetchFile(url.href, { signal });
+    // Revalidate (a 304 costs one round trip): after a retrain the page must not pair a new
+    // manifest with a stale cached model, or the other way round.
+    response = await fetchFile(url.href, { signal, cache: 'no-cache' });
   } catch (cause) {
     throw new ModelLoadError(file, `could not fetch ${url.href} (${messageOf(cause)})`, { cause });
   }
