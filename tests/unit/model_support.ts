@@ -3,8 +3,9 @@
  * networks are, and a fetch that serves files from disk the way a static server would.
  *
  * The models directory is HOMUNCULUS_MODELS_DIR (e.g. a freshly exported tiny set), else
- * the shipped public/models/; tests that need real networks skip, saying why, when neither
- * has a manifest.json.
+ * the shipped public/models/. Tests that need real networks skip, saying why, when the
+ * variable is unset and public/models/ has no manifest.json; a HOMUNCULUS_MODELS_DIR without
+ * one is an error, not a skip (the test layer sets it to a set it just exported).
  */
 import { existsSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
@@ -19,7 +20,7 @@ export function findModelsDir(): { dir: string; from: string } | { dir: null; re
   if (fromEnv) {
     const dir = resolve(fromEnv);
     if (existsSync(`${dir}/manifest.json`)) return { dir, from: 'HOMUNCULUS_MODELS_DIR' };
-    return { dir: null, reason: `HOMUNCULUS_MODELS_DIR=${fromEnv} has no manifest.json` };
+    throw new Error(`HOMUNCULUS_MODELS_DIR=${fromEnv} has no manifest.json (did the export fail?)`);
   }
   if (existsSync(`${SHIPPED}manifest.json`)) return { dir: SHIPPED, from: 'public/models' };
   return {
