@@ -27,6 +27,7 @@ from .train import Examples, build_model
 MANIFEST_FORMAT = "homunculus-models v1"
 PARITY_TOLERANCE = 1e-5
 PARITY_ROWS = 16
+FIXTURE_ROWS = 2  # rows per network in parity_fixture.json (an ONV row is 43 kB)
 
 
 def _b64(a: np.ndarray) -> str:
@@ -80,8 +81,8 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
         "parity_onnxruntime_vs_torch": parity,
         "closed_loop": None,  # filled in by `npm run eval` figures (issue: full training)
     }
-    fixture = {"name": spec.name, "input": spec.input_name, "output": spec.output_name, "rows": int(x.shape[0]),
-               "n_in": spec.n_in, "n_out": spec.n_out, "x": _b64(x.numpy()), "y": _b64(got)}
+    fixture = {"name": spec.name, "input": spec.input_name, "output": spec.output_name, "rows": FIXTURE_ROWS,
+               "n_in": spec.n_in, "n_out": spec.n_out, "x": _b64(x.numpy()[:FIXTURE_ROWS]), "y": _b64(got[:FIXTURE_ROWS])}
     return entry, fixture
 
 
