@@ -9,7 +9,7 @@
 // discriminant r² − |oc − (oc·d)d|²; the ball's angle δ is atan2(|d × u|, d·u) in the eye
 // frame, not acos(d·u); the covered fraction uses the segment form r²/2·(θ − sin θ) with a
 // series for small θ, not the f64 lens formula, whose terms cancel when the aperture is far
-// smaller than the ball.
+// smaller than the ball; sin and cos are polynomials, not the built-ins (2^-11 allowed).
 
 struct Params {
     eye_to_world: mat3x3<f32>, // columns: left, up, gaze (world)
@@ -294,13 +294,32 @@ fn atan2_precise(y: f32, x: f32) -> f32 {
     return select(b, -b, y < 0.0);
 }
 
+// (sin x, cos x) to ~1 ulp for |x| ≤ 2π (Cephes' sinf/cosf polynomials on |r| ≤ π/4 after
+// removing quarter turns, π/2 split in two for the reduction). WGSL's built-ins may be off by
+// 2^-11 absolute, and SwiftShader's are: enough to move the ray aimed just inside a grazed
+// ball's silhouette off it, and the photoreceptor would lose the ball.
+fn sin_cos_precise(x: f32) -> vec2<f32> {
+    let k = round(x * (2.0 / PI));
+    let r = (x - k * 1.5707963705062866) + k * 4.371139000186243e-8;
+    let r2 = r * r;
+    let s = r + r * r2 * (-1.6666654611e-1 + r2 * (8.3321608736e-3 + r2 * -1.9515295891e-4));
+    let c = 1.0 - 0.5 * r2 + r2 * r2 * (4.166664568298827e-2 + r2 * (-1.388731625493765e-3 + r2 * 2.443315711809948e-5));
+    let quadrant = ((i32(k) % 4) + 4) % 4;
+    switch quadrant {
+        case 0: { return vec2<f32>(s, c); }
+        case 1: { return vec2<f32>(c, -s); }
+        case 2: { return vec2<f32>(-s, -c); }
+        default: { return vec2<f32>(-c, s); }
+    }
+}
+
 // x − sin x, with its series where the difference cancels (x < 0.5).
 fn x_minus_sin(x: f32) -> f32 {
     if (x < 0.5) {
         let x2 = x * x;
         return x * x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0)));
     }
-    return x - sin(x);
+    return x - sin_cos_precise(x).x;
 }
 
 // `covered_fraction` (onv.rs): the share of the aperture disc (radius a) covered by the
@@ -356,7 +375,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
                 let side_len = length(side);
                 var toward = d_eye;
                 if (side_len > 1e-12) {
-                    toward = d_eye * cos(gamma) + side * (sin(gamma) / side_len);
+                    let sc = sin_cos_precise(gamma);
+                    toward = d_eye * sc.y + side * (sc.x / side_len);
                 }
                 let on_ball = trace_primary(params.eye_to_world * toward, NONE);
                 if (w >= 1.0) {
