@@ -24,8 +24,9 @@ pub mod world;
 
 #[cfg(feature = "python")]
 mod python;
+/// The JavaScript-facing classes (wasm32 only); public so that browser tests call them as JS does.
 #[cfg(target_arch = "wasm32")]
-mod wasm;
+pub mod wasm;
 
 pub use error::{SimError, SimResult};
 pub use sim::Simulation;

@@ -2,7 +2,7 @@
 //! lighting with and without floor reflections, and a large retina of 102,400 photoreceptors,
 //! every ONV value of the GPU path lies within 1e-3 of the CPU's. Without an adapter the
 //! tests print why and pass, unless `HOMUNCULUS_REQUIRE_GPU=1` (then they fail).
-#![cfg(feature = "gpu")]
+#![cfg(all(feature = "gpu", not(target_arch = "wasm32")))]
 
 use homunculus_sim::retina::gpu::{render_onv_gpu_blocking, GpuRetina};
 use homunculus_sim::retina::layout::{RetinaLayout, RetinaParams};

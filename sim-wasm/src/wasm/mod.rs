@@ -1,7 +1,10 @@
 //! wasm-bindgen glue for the browser: a thin `Simulation` class over the core. Every
 //! argument from JavaScript is validated by the core; errors become JS `Error`s whose
-//! message names the bad value, and the simulation keeps its state.
+//! message names the bad value, and the simulation keeps its state. With the `gpu` feature,
+//! `gpu.rs` adds the WebGPU retina as Promise-returning methods.
 
+#[cfg(feature = "gpu")]
+mod gpu;
 mod vision;
 
 use wasm_bindgen::prelude::*;

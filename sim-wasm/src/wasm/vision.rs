@@ -5,6 +5,7 @@ use wasm_bindgen::prelude::*;
 
 use super::{js_error, Simulation};
 use crate::error::SimError;
+use crate::retina::RetinaParams;
 
 fn triple(name: &str, v: &[f64]) -> Result<[f64; 3], JsError> {
     <[f64; 3]>::try_from(v).map_err(|_| js_error(SimError::invalid(&format!("{name} length"), v.len(), "3")))
@@ -37,6 +38,13 @@ impl Simulation {
     /// Retinal positions of `eye`'s photoreceptors, 2 per photoreceptor (normalised: 1 = edge of the field of view).
     pub fn retina_layout(&self, eye: &str) -> Result<Vec<f64>, JsError> {
         Ok(self.core.retina_layout(eye).map_err(js_error)?.positions.iter().flatten().copied().collect())
+    }
+    /// Redraws both retinas with `rings` × `angles` photoreceptors (default 40 × 90; e.g.
+    /// 320 × 320 for the GPU path) from the current seed; throws on < 2 rings, < 3 angles or
+    /// more than 4,000,000 in all, keeping the old retinas.
+    pub fn set_retina(&mut self, rings: usize, angles: usize) -> Result<(), JsError> {
+        let seed = self.core.vision.seed;
+        self.core.set_retina(RetinaParams::with_counts(rings, angles), seed).map_err(js_error)
     }
     /// Optic Nerve Vector of `eye`: Float32Array of RGB per photoreceptor (10,800), ring-major.
     pub fn onv(&mut self, eye: &str) -> Result<Vec<f32>, JsError> {

@@ -13,9 +13,13 @@
 //! the aperture is far smaller than the ball); sphere, capsule and cylinder tests use the
 //! stable discriminant r² − |q|² (q: closest approach), since the f64 form b² − a·c cancels
 //! at silhouettes and would move them by ~1e-4 rad, flipping a few rays per 10⁵ between body,
-//! ball and floor. What remains at a silhouette or shadow edge is ~1e-7 rad, so a ray flips
-//! only when it grazes an edge that closely: none of the 10⁵-photoreceptor frames tested
-//! does. Measured (`tests/retina_gpu.rs`, lavapipe): max |Δ| ≈ 1e-5 per value.
+//! ball and floor. sin and cos are polynomials too: WGSL allows its built-ins 2^-11 absolute
+//! error, and SwiftShader's are that loose, which moved the ray aimed just inside a grazed
+//! ball's silhouette off the ball (|Δ| 1.6e-3 in Chrome before). What remains at a silhouette
+//! or shadow edge is ~1e-7 rad, so a ray flips only when it grazes an edge that closely: none
+//! of the 10⁵-photoreceptor frames tested does. Measured max |Δ| per value: ≈ 2e-5 on
+//! lavapipe (`tests/retina_gpu.rs`), ≈ 2e-5 on Chrome's WebGPU over SwiftShader
+//! (`tests/wasm_gpu.rs`).
 
 pub mod choice;
 pub mod upload;
@@ -68,6 +72,13 @@ impl GpuRetina {
     /// Opens the first adapter (Vulkan natively, WebGPU in wasm) and builds the pipeline;
     /// the error says why there is none.
     pub async fn new() -> Result<Self, String> {
+        // Checked first: wgpu panics where there is no `navigator.gpu` to ask (Node, a worklet).
+        #[cfg(target_arch = "wasm32")]
+        if !wgpu::util::is_browser_webgpu_supported().await {
+            return Err("no WebGPU adapter: navigator.gpu is missing or requestAdapter() gave none (a browser without WebGPU, \
+                        a page that is not a secure context, or Node); the CPU raycaster (onv) still works"
+                .to_string());
+        }
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = if cfg!(target_arch = "wasm32") { wgpu::Backends::BROWSER_WEBGPU } else { wgpu::Backends::VULKAN };
         let instance = wgpu::Instance::new(desc);
@@ -86,7 +97,7 @@ impl GpuRetina {
             compilation_options: Default::default(),
             cache: None,
         });
-        Ok(Self { device, queue, pipeline, adapter: format!("{} ({:?}, {:?})", info.name, info.device_type, info.backend), software: info.device_type == wgpu::DeviceType::Cpu, buffers: None })
+        Ok(Self { device, queue, pipeline, adapter: format!("{} ({:?}, {:?})", if info.name.is_empty() { "unnamed" } else { &info.name }, info.device_type, info.backend), software: info.device_type == wgpu::DeviceType::Cpu, buffers: None })
     }
 
     /// `new`, blocking (native only).
@@ -95,7 +106,8 @@ impl GpuRetina {
         pollster::block_on(Self::new())
     }
 
-    /// The adapter's name, type and backend, e.g. "llvmpipe (LLVM 19.1.7, 256 bits) (Cpu, Vulkan)".
+    /// The adapter's name, type and backend, e.g. "llvmpipe (LLVM 19.1.7, 256 bits) (Cpu, Vulkan)";
+    /// browsers may withhold the name: "unnamed (Cpu, BrowserWebGpu)" for Chrome's SwiftShader.
     pub fn adapter(&self) -> &str {
         &self.adapter
     }
