@@ -26,7 +26,13 @@ layer_cargo() {
   # The wgpu retina against the CPU one, on Mesa's lavapipe (a CPU Vulkan driver).
   HOMUNCULUS_REQUIRE_GPU=1 cargo test --release -p sim-wasm --features gpu --test retina_gpu
 }
-layer_wasm() { wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" --release sim-wasm --test wasm; }
+layer_wasm() {
+  wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" --release sim-wasm --test wasm || return 1
+  # The WebGPU retina against the CPU one in Chromium, on SwiftShader (flags: sim-wasm/webdriver.json).
+  # Its own target directory: the crate's cdylib output is not named by features, so one shared
+  # with the build above would recompile the crate (minutes) at every switch.
+  CARGO_TARGET_DIR="$CARGO_TARGET_DIR/webgpu" HOMUNCULUS_REQUIRE_GPU=1 WASM_BINDGEN_TEST_TIMEOUT=120 wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" --release sim-wasm --features gpu --test wasm_gpu
+}
 layer_vitest() { build_wasm && npx tsc -p . && npx vitest run; }
 layer_playwright() { build_wasm && npx vite build --logLevel warn && CI=1 npx playwright test; }
 layer_pytest() {
