@@ -14,6 +14,7 @@ use crate::error::SimError;
 use crate::sim::Simulation as Core;
 
 mod control;
+mod cycle;
 mod muscles;
 
 pub(crate) fn js_error(e: SimError) -> JsError {

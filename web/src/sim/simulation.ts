@@ -277,7 +277,7 @@ export class Simulation {
     this.cacheMuscleNames();
   }
 
-  // ---- Controllers (thesis 3.3: the oracle; the DNN controller comes later) ----
+  // ---- Controllers (thesis 3.3: the oracle; 'external' is the DNN controller's) ----
 
   /** The active controller: 'none' (activations as set), 'oracle' or 'external'. */
   get controller(): string {
@@ -321,6 +321,38 @@ export class Simulation {
   /** Clear a limb's target: under the oracle it returns to its natural posture. */
   clearLimbTarget(limb: string): void {
     guard(() => this.live().clear_limb_target(checkedString('limb', limb)));
+  }
+
+  // ---- The sensorimotor cycle (thesis Fig. 4.13; control/sensorimotor_cycle.ts) ----
+
+  /**
+   * Skull → world rotation now, row-major 3 × 3 (9 numbers): a skull-frame vector v (+X
+   * toward the human's left, +Y up, +Z forward when the head is level) is R·v in the world.
+   */
+  skullRotation(): Float64Array {
+    return guard(() => Float64Array.from(this.live().skull_rotation()));
+  }
+  /**
+   * The eye angles [θ, φ] (rad, in the skull, clamped to ±π/2) that put world point p (m)
+   * on `eye`'s optical axis through its centre: what the foveation labels are defined by.
+   * Throws naming a bad eye or point.
+   */
+  foveatingAngles(eye: string, p: readonly number[]): [number, number] {
+    const [theta, phi] = guard(() => this.live().foveating_angles(checkedString('eye', eye), Float64Array.from(p)));
+    return [theta, phi];
+  }
+  /** World position (m) of a limb's end effector at its natural (rest) posture. Throws naming a bad limb. */
+  restEndEffector(limb: string): [number, number, number] {
+    const [x, y, z] = guard(() => this.live().rest_end_effector(checkedString('limb', limb)));
+    return [x, y, z];
+  }
+  /**
+   * Voluntary activations of one muscle group (its muscles in muscleGroupIds() order),
+   * clipped to [0, 1], with a reflex of gain `reflexGain` (≥ 0; 0 = off) around the current
+   * pose (eqs. 3.8–3.10). Throws naming a bad group, length, NaN or gain; nothing changes then.
+   */
+  setGroupVoluntary(group: string, activations: Float64Array | number[], reflexGain: number): void {
+    guard(() => this.live().set_group_voluntary(checkedString('group', group), Float64Array.from(activations), reflexGain));
   }
 
   // ---- World and eyes (thesis 4.2) ----

@@ -1,0 +1,31 @@
+//! JavaScript API of the sensorimotor cycle (web/src/control/sensorimotor_cycle.ts): the
+//! skull's orientation, foveating eye angles, rest end effectors and one group's voluntary
+//! activations. Bad arguments throw an `Error` naming the value; the state is kept.
+
+use wasm_bindgen::prelude::*;
+
+use super::{js_error, Simulation};
+
+#[wasm_bindgen]
+impl Simulation {
+    /// Skull → world rotation, row-major 3 × 3 (9 numbers): world = R · skull-frame vector.
+    pub fn skull_rotation(&mut self) -> Vec<f64> {
+        self.core.skull_rotation().to_vec()
+    }
+    /// The [θ, φ] (rad, in the skull, clamped to ±π/2) that put world point `xyz` (m, 3
+    /// numbers) on `eye`'s optical axis through its centre (the foveation labels' definition).
+    pub fn foveating_angles(&mut self, eye: &str, xyz: &[f64]) -> Result<Vec<f64>, JsError> {
+        let point = <[f64; 3]>::try_from(xyz).map_err(|_| JsError::new(&format!("foveation point must have 3 entries (x, y, z), got {}", xyz.len())))?;
+        let (t, p) = self.core.eye_angles_toward(eye, point).map_err(js_error)?;
+        Ok(vec![t, p])
+    }
+    /// World position (m) of `limb`'s end effector at its natural (rest) posture.
+    pub fn rest_end_effector(&mut self, limb: &str) -> Result<Vec<f64>, JsError> {
+        self.core.rest_end_effector(limb).map(|p| p.to_vec()).map_err(js_error)
+    }
+    /// Voluntary activations of one muscle group (its muscles in `muscle_group_ids` order),
+    /// clipped to [0, 1], with a reflex of gain `reflex_gain` (≥ 0) around the current pose.
+    pub fn set_group_voluntary(&mut self, group: &str, activations: &[f64], reflex_gain: f64) -> Result<(), JsError> {
+        self.core.set_group_voluntary(group, activations, reflex_gain).map_err(js_error)
+    }
+}
