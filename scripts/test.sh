@@ -24,7 +24,8 @@ run_layer() {
 layer_cargo() {
   cargo test --release -p sim-wasm || return 1
   # The wgpu retina against the CPU one, on Mesa's lavapipe (a CPU Vulkan driver).
-  HOMUNCULUS_REQUIRE_GPU=1 cargo test --release -p sim-wasm --features gpu --test retina_gpu
+  # Its own build directory: switching one directory between feature sets rebuilds the crate each run.
+  CARGO_TARGET_DIR="$CARGO_TARGET_DIR/gpu" HOMUNCULUS_REQUIRE_GPU=1 cargo test --release -p sim-wasm --features gpu --test retina_gpu
 }
 layer_wasm() {
   wasm-pack test --headless --chrome --chromedriver "$CHROMEDRIVER" --release sim-wasm --test wasm || return 1
