@@ -1,0 +1,131 @@
+//! The sensorimotor cycle (web/src/control/sensorimotor_cycle.ts) under the DNN controller,
+//! with the real wasm module and the shipped networks (public/models, or
+//! HOMUNCULUS_MODELS_DIR): 200 control ticks with a ball in view keep every network output
+//! finite, every activation in [0, 1] and the eyes within their ±90°, at the fixed control
+//! rate; 'dnn' is refused, naming why, without networks. Prints one tick's cost (both
+//! raycasts + the 15 nets) and how far the eyes end from foveating the ball.
+import { readFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { loadModels } from '../../web/src/control/model_loader';
+import type { NetworkSet } from '../../web/src/control/network_set';
+import { SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
+import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
+import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
+
+const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
+const found = findModelsDir();
+if (found.dir === null) console.warn(`cycle_dnn: SKIPPED — ${found.reason}`);
+
+/** Seeded ball positions in front of the face (m): a small LCG, so every run is the same. */
+function ballPositions(seed: number, n: number): [number, number, number][] {
+  let s = seed >>> 0;
+  const next = () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  return Array.from({ length: n }, () => [-0.4 + 0.8 * next(), 0.9 + 0.6 * next(), 0.6 + 0.6 * next()]);
+}
+
+/** Angle (deg) between an eye's gaze and the direction from its pupil to p. */
+function gazeMissDeg(sim: Simulation, eye: string, p: readonly number[]): number {
+  const pupil = sim.pupil(eye);
+  const g = sim.gaze(eye);
+  const d = [p[0] - pupil[0], p[1] - pupil[1], p[2] - pupil[2]];
+  const cos = (g[0] * d[0] + g[1] * d[1] + g[2] * d[2]) / Math.hypot(d[0], d[1], d[2]);
+  return (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI;
+}
+
+describe('sensorimotor cycle without networks', () => {
+  it("refuses 'dnn', naming why, and keeps the mode", async () => {
+    const sim = await Simulation.load(bytes);
+    const cycle = new SensorimotorCycle(sim, null);
+    expect(() => cycle.setMode('dnn')).toThrow("Controller 'dnn' is not available: the controller networks are not loaded");
+    expect(cycle.mode).toBe('none');
+    expect(() => cycle.setMode('Oracle' as never)).toThrow("Unknown cycle mode 'Oracle'");
+    expect(() => new SensorimotorCycle(sim, null, { controlRateHz: 0 })).toThrow('controlRateHz');
+    sim.free();
+  });
+});
+
+describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller', () => {
+  const { dir } = found as { dir: string };
+  let networks: NetworkSet;
+  let sim: Simulation;
+
+  beforeAll(async () => {
+    [networks, sim] = await Promise.all([loadModels(directoryUrl(dir), { fetch: diskFetch }), Simulation.load(bytes)]);
+  }, 120_000);
+  afterAll(async () => {
+    await networks?.release();
+    sim?.free();
+  });
+
+  it('runs 200 ticks: outputs finite, activations in [0, 1], eyes within ±90°', async () => {
+    restInHoldingPose(sim);
+    const cycle = new SensorimotorCycle(sim, networks);
+    cycle.setMode('dnn');
+    expect(sim.controller).toBe('external');
+    const period = cycle.periodSteps;
+    expect(period).toBe(Math.round(1 / (50 * sim.dt)));
+    const balls = ballPositions(8, 4);
+    const tickMs: number[] = [];
+    let ticks = 0;
+    const misses: number[] = [];
+    const startMiss: number[] = [];
+    for (let t = 0; t < 200; t++) {
+      if (t % 50 === 0) {
+        const ball = balls[t / 50];
+        sim.setBall(ball, [0, 0, 0], 0.1);
+        startMiss.push(...EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball)));
+      }
+      const time = sim.time;
+      const start = performance.now();
+      await cycle.advance(period); // one tick, then one period of physics
+      tickMs.push(performance.now() - start);
+      const report = cycle.last!;
+      expect(report.mode).toBe('dnn');
+      expect(report.time).toBeCloseTo(time, 12);
+      ticks++;
+      expect(Object.keys(report.outputs)).toHaveLength(15);
+      for (const [name, out] of Object.entries(report.outputs)) {
+        for (const v of out) expect(Number.isFinite(v), `${name} output`).toBe(true);
+      }
+      for (const a of sim.activations()) expect(a >= 0 && a <= 1).toBe(true);
+      for (const a of sim.effectiveActivations()) expect(a >= 0 && a <= 1).toBe(true);
+      for (const eye of EYE_NAMES) {
+        const [theta, phi] = sim.eyeAngles(eye);
+        expect(Math.abs(theta)).toBeLessThanOrEqual(Math.PI / 2 + 1e-12);
+        expect(Math.abs(phi)).toBeLessThanOrEqual(Math.PI / 2 + 1e-12);
+      }
+      if (t % 50 === 49) misses.push(...EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, balls[(t - 49) / 50])));
+    }
+    expect(ticks).toBe(200);
+    expect(sim.time).toBeCloseTo(200 * period * sim.dt, 9);
+    expect(sim.warnings).toBe(0);
+    expect(sim.q().every(Number.isFinite)).toBe(true);
+    console.log(
+      `cycle_dnn (${networks.manifest.config ?? '?'} models): one DNN control tick + ${period} physics steps, median ${median(tickMs).toFixed(2)} ms;` +
+        ` gaze → ball, deg, at each ball's first tick [${startMiss.map((m) => m.toFixed(1)).join(', ')}], after 1 s [${misses.map((m) => m.toFixed(1)).join(', ')}] (left, right per ball)`,
+    );
+  }, 120_000);
+
+  it('times one tick alone: both raycasts and the 15 nets', async () => {
+    restInHoldingPose(sim);
+    sim.setBall([0.1, 1.2, 0.9], [0, 0, 0], 0.1);
+    const cycle = new SensorimotorCycle(sim, networks);
+    cycle.setMode('dnn');
+    const raycast: number[] = [];
+    const tick: number[] = [];
+    for (let i = 0; i < 30; i++) {
+      sim.step(1); // a new state, so nothing cached is reused
+      let start = performance.now();
+      sim.onv('left');
+      sim.onv('right');
+      raycast.push(performance.now() - start);
+      sim.step(1);
+      start = performance.now();
+      await cycle.tick();
+      tick.push(performance.now() - start);
+    }
+    console.log(`cycle_dnn: one DNN tick (2 raycasts + 15 nets + proprioception) median ${median(tick).toFixed(2)} ms, of which both raycasts ${median(raycast).toFixed(2)} ms`);
+    expect(median(tick)).toBeGreaterThan(0);
+  }, 60_000);
+});

@@ -1,0 +1,388 @@
+/**
+ * The sensorimotor cycle (thesis Fig. 4.13; DESIGN.md "Data flow of one control tick"): one
+ * control tick of the controller, at a fixed rate in whole physics steps, never wall-clock.
+ * No DOM: the page drives it (cycle_stepper.ts) and so can a headless Node runner.
+ *
+ * Modes:
+ * - 'dnn': the 15 networks (the sim's controller is 'external'). One tick:
+ *     1. raycast both retinas → ONV_L, ONV_R (10,800 values each);
+ *     2. foveation nets 1 (left) / 6 (right) → (Δθ, Δφ) per eye; saccade target of each eye
+ *        = its current angles + Δ, clamped to ±90°;
+ *     3. neck net 11 on [mean of the two eyes' (Δθ, Δφ), a_neck] → a_neck ← clamp(a + Δa, 0, 1);
+ *     4. limb perception nets, right eye 2–5 and left eye 7–10 → end effector → ball per limb
+ *        in the SKULL frame; the two eyes' answers are averaged per limb and turned into the
+ *        world frame with the skull's rotation (world = R_skull · v);
+ *     5. the limb choice (below) picks the reaching limb: its error is the perceived vector;
+ *        every other limb's error is rest end effector − current end effector (both known
+ *        proprioceptively), so it returns to its rest posture;
+ *     6. limb motor nets 12–15 on [Δ world, a_limb] → a_limb ← clamp(a + Δa, 0, 1).
+ *   The activations go to the muscles with the reflex (eqs. 3.8–3.10) around the pose at the
+ *   tick (`reflexGain`, default the oracle's 0.2: the DNN gives no joint-space target for
+ *   the setpoint method); the Rust step runs the reflex, the muscles and the dynamics.
+ * - 'oracle': the eyes foveate the ball exactly (the Rust foveating angles), the head target
+ *   is the look-at toward the ball, the chosen limb's target is the ball (the others'
+ *   cleared: natural posture); the Rust oracle (thesis 3.3) does the rest at the same rate.
+ * - 'none': nothing; activations stay as set.
+ *
+ * The limb choice, from the PERCEIVED end effector → ball vectors (the true ones under the
+ * oracle), so it never peeks at the ball under the DNN:
+ *   - ball height estimate h = mean over the four limbs of (end effector + vector).y;
+ *   - candidates: the arms when h ≥ `legHeight` (default 0.6 m, about the seated knees),
+ *     else the legs;
+ *   - the candidate with the smallest perceived distance reaches, unless it is farther than
+ *     `maxReach` (default 1.5 m: a hanging hand is up to about that far from a ball it can still
+ *     reach): then no limb reaches (all rest);
+ *   - hysteresis: the limb reaching keeps reaching while its distance is within
+ *     `switchMargin` (default 0.05 m) of the best candidate's, so the choice does not flicker.
+ *
+ * Units: SI (m, rad, s); world frame +Y up, the human faces +Z.
+ */
+import { EYE_NAMES, LIMBS, type EyeName, type Limb, type Simulation } from '../sim/simulation';
+import type { NetworkSet } from './network_set';
+
+export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
+export type CycleMode = (typeof CYCLE_MODES)[number];
+
+/** Largest eye angle, |θ|, |φ| (rad): the eye's limit in the Rust model. */
+export const MAX_EYE_ANGLE = Math.PI / 2;
+/** Default control rate (Hz), as the Rust oracle's CONTROL_RATE_HZ. */
+export const DEFAULT_CONTROL_RATE_HZ = 50;
+/** Default reflex gain s under the DNN (the oracle's ORACLE_REFLEX_GAIN). */
+export const DEFAULT_REFLEX_GAIN = 0.2;
+
+/** Foveation and limb-perception network names per eye (DESIGN.md table). */
+const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 'foveation_right' };
+const perceptionNet = (eye: EyeName, limb: Limb): string => `perception_${eye}_eye_${limb}`;
+const motorNet = (group: 'neck' | Limb): string => `motor_${group}`;
+
+type Vec3 = [number, number, number];
+
+export interface CycleOptions {
+  /** Control ticks per second (default 50); the period is round(1 / (rate · dt)) ≥ 1 steps. */
+  controlRateHz?: number;
+  /** Reflex gain s under the DNN (≥ 0, default 0.2). */
+  reflexGain?: number;
+  /** Limb choice: balls estimated below this height (m) go to the legs (default 0.6). */
+  legHeight?: number;
+  /** Limb choice: no limb reaches for a ball perceived farther than this (m, default 1.5). */
+  maxReach?: number;
+  /** Limb choice hysteresis (m, default 0.05). */
+  switchMargin?: number;
+  /**
+   * What advances the physics (default the sim itself): the page passes its ScenePlayer,
+   * so a scene's timeline still runs at its own simulated times.
+   */
+  stepper?: { step(n: number): void };
+}
+
+/** What the last control tick saw and decided (for tests, the runner and the UI). */
+export interface TickReport {
+  mode: CycleMode;
+  /** Simulated time of the tick (s). */
+  time: number;
+  /** Foveation outputs per eye [Δθ, Δφ] (rad): the nets' under the DNN, the exact ones under the oracle. */
+  foveation: Record<EyeName, [number, number]>;
+  /** Saccade targets set per eye [θ, φ] (rad). */
+  eyeTargets: Record<EyeName, [number, number]>;
+  /** Perceived end effector → ball per limb, world frame (m) (the true ones under the oracle). */
+  limbToBall: Record<Limb, Vec3>;
+  /** The limb reaching for the ball, or null (all rest). */
+  reachingLimb: Limb | null;
+  /** The error given to each limb's motor net (m, world), DNN only. */
+  limbError: Partial<Record<Limb, Vec3>>;
+  /** Raw outputs of every network run this tick, by name (DNN only). */
+  outputs: Record<string, Float32Array>;
+}
+
+export class SensorimotorCycle {
+  private current: CycleMode = 'none';
+  /** Physics steps since the mode was chosen (or the last reset): ticks fall on multiples of the period. */
+  private steps = 0;
+  /** Bumped by reset and setMode, so a tick in flight does not apply to a new state. */
+  private epoch = 0;
+  private reaching: Limb | null = null;
+  private readonly groupMuscles: Record<'neck' | Limb, number[]>;
+  private readonly opts: Required<Omit<CycleOptions, 'stepper'>>;
+  private readonly stepper: { step(n: number): void };
+  /** The last tick's report, or null before the first. */
+  last: TickReport | null = null;
+
+  constructor(
+    private readonly sim: Simulation,
+    private networks: NetworkSet | null,
+    options: CycleOptions = {},
+  ) {
+    this.opts = {
+      controlRateHz: options.controlRateHz ?? DEFAULT_CONTROL_RATE_HZ,
+      reflexGain: options.reflexGain ?? DEFAULT_REFLEX_GAIN,
+      legHeight: options.legHeight ?? 0.6,
+      maxReach: options.maxReach ?? 1.5,
+      switchMargin: options.switchMargin ?? 0.05,
+    };
+    const { controlRateHz, reflexGain } = this.opts;
+    if (!(Number.isFinite(controlRateHz) && controlRateHz > 0)) {
+      throw new RangeError(`controlRateHz must be a finite number of Hz > 0, got ${String(controlRateHz)}`);
+    }
+    if (!(Number.isFinite(reflexGain) && reflexGain >= 0)) {
+      throw new RangeError(`reflexGain must be a finite number ≥ 0, got ${String(reflexGain)}`);
+    }
+    this.stepper = options.stepper ?? sim;
+    const names = sim.muscleGroupNames();
+    const ids = sim.muscleGroupIds();
+    const of = (group: string): number[] => {
+      const g = names.indexOf(group);
+      if (g < 0) throw new Error(`The muscle set has no group '${group}' (it has ${names.join(', ')})`);
+      return [...ids.keys()].filter((i) => ids[i] === g);
+    };
+    this.groupMuscles = { neck: of('neck'), left_arm: of('left_arm'), right_arm: of('right_arm'), left_leg: of('left_leg'), right_leg: of('right_leg') };
+  }
+
+  /** The running mode. */
+  get mode(): CycleMode {
+    return this.current;
+  }
+  /** Physics steps per control tick: round(1 / (rate · dt)), at least 1. */
+  get periodSteps(): number {
+    return Math.max(1, Math.round(1 / (this.opts.controlRateHz * this.sim.dt)));
+  }
+  /** Why 'dnn' cannot run (no networks), or null when it can. */
+  get dnnUnavailable(): string | null {
+    return this.networks === null ? 'the controller networks are not loaded' : null;
+  }
+  /** The limb reaching for the ball now, or null. */
+  get reachingLimb(): Limb | null {
+    return this.reaching;
+  }
+
+  /** Give (or take away, null) the networks; 'dnn' falls back to 'none' without them. */
+  setNetworks(networks: NetworkSet | null): void {
+    this.networks = networks;
+    if (networks === null && this.current === 'dnn') this.setMode('none');
+  }
+
+  /**
+   * Choose the mode; the sim's controller follows ('dnn' → 'external', 'oracle' → 'oracle',
+   * 'none' → 'none'; not re-set when it is already right, so a scene's holding pattern under
+   * 'none' keeps its reflex — except the oracle, whose ticks restart with this mode's).
+   * Ticks then fall every periodSteps from here. Throws naming a bad mode or, for 'dnn',
+   * why it is not available; the mode is kept then.
+   */
+  setMode(mode: CycleMode): void {
+    if (!(CYCLE_MODES as readonly unknown[]).includes(mode)) {
+      const shown = typeof mode === 'string' ? `'${mode}'` : `${String(mode)} (${typeof mode})`;
+      throw new Error(`Unknown cycle mode ${shown}: expected one of ${CYCLE_MODES.join(', ')}`);
+    }
+    if (mode === 'dnn' && this.dnnUnavailable !== null) {
+      throw new Error(`Controller 'dnn' is not available: ${this.dnnUnavailable}`);
+    }
+    const simName = mode === 'dnn' ? 'external' : mode;
+    if (mode === 'oracle' || this.sim.controller !== simName) this.sim.setController(simName);
+    this.current = mode;
+    this.reaching = null;
+    this.restartTicks();
+  }
+
+  /** Restart the tick count (after a sim reset: ticks fall on the same steps as at the start). */
+  restartTicks(): void {
+    this.steps = 0;
+    this.epoch++;
+  }
+
+  /**
+   * Advance exactly n physics steps (integer ≥ 1) through the stepper, running a control
+   * tick before every step whose index since the mode was chosen is a multiple of the
+   * period (as the Rust oracle does). Resolves when done; under 'none' and 'oracle' all the
+   * work is synchronous and done before the promise is returned.
+   */
+  async advance(n: number): Promise<void> {
+    if (!Number.isInteger(n) || n < 1) throw new RangeError(`advance: n must be an integer ≥ 1, got ${String(n)}`);
+    if (this.current === 'none') {
+      this.stepper.step(n);
+      this.steps += n;
+      return;
+    }
+    let left = n;
+    while (left > 0) {
+      const period = this.periodSteps;
+      if (this.steps % period === 0) {
+        const epoch = this.epoch;
+        if (this.current === 'dnn') await this.tickDnn();
+        else this.tickOracle();
+        if (epoch !== this.epoch) return; // reset or a new mode meanwhile: the rest is void
+      }
+      const chunk = Math.min(left, period - (this.steps % period));
+      this.stepper.step(chunk);
+      this.steps += chunk;
+      left -= chunk;
+    }
+  }
+
+  /** One control tick now, in the current mode (without stepping). */
+  async tick(): Promise<TickReport | null> {
+    if (this.current === 'dnn') return this.tickDnn();
+    if (this.current === 'oracle') return this.tickOracle();
+    return null;
+  }
+
+  // ---- DNN ----
+
+  private async tickDnn(): Promise<TickReport> {
+    const nets = this.networks;
+    if (nets === null) throw new Error(`Controller 'dnn' is not available: ${this.dnnUnavailable}`);
+    const sim = this.sim;
+    const epoch = this.epoch;
+    const time = sim.time;
+    const onv = { left: sim.onv('left'), right: sim.onv('right') } as Record<EyeName, Float32Array>;
+    const outputs: Record<string, Float32Array> = {};
+    const run = async (name: string, input: Float32Array): Promise<Float32Array> => {
+      const out = await nets.run(name, input);
+      outputs[name] = out;
+      return out;
+    };
+    // Runs one after another: onnxruntime-web's wasm backend does one run at a time anyway.
+    const foveation = {} as Record<EyeName, [number, number]>;
+    for (const eye of EYE_NAMES) {
+      const d = await run(FOVEATION_NET[eye], onv[eye]);
+      foveation[eye] = [d[0], d[1]];
+    }
+    const skull: Record<Limb, Vec3> = {} as Record<Limb, Vec3>;
+    for (const limb of LIMBS) {
+      const sum: Vec3 = [0, 0, 0];
+      for (const eye of EYE_NAMES) {
+        const v = await run(perceptionNet(eye, limb), onv[eye]);
+        for (let c = 0; c < 3; c++) sum[c] += v[c] / EYE_NAMES.length;
+      }
+      skull[limb] = sum;
+    }
+    const neckInput = this.motorInput('neck', [
+      (foveation.left[0] + foveation.right[0]) / 2,
+      (foveation.left[1] + foveation.right[1]) / 2,
+    ]);
+    const neckDelta = await run(motorNet('neck'), neckInput.input);
+
+    // Proprioception and the limb errors, then the limb nets.
+    const r = sim.skullRotation();
+    const limbToBall = {} as Record<Limb, Vec3>;
+    const effector = {} as Record<Limb, Vec3>;
+    for (const limb of LIMBS) {
+      const v = skull[limb];
+      limbToBall[limb] = [0, 1, 2].map((i) => r[3 * i] * v[0] + r[3 * i + 1] * v[1] + r[3 * i + 2] * v[2]) as Vec3;
+      effector[limb] = sim.endEffector(limb);
+    }
+    const reaching = this.chooseLimb(limbToBall, effector);
+    const limbError: Partial<Record<Limb, Vec3>> = {};
+    const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
+    for (const limb of LIMBS) {
+      const error = limb === reaching ? limbToBall[limb] : sub(sim.restEndEffector(limb), effector[limb]);
+      limbError[limb] = error;
+      const input = this.motorInput(limb, error);
+      limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
+    }
+    if (epoch !== this.epoch) return this.report('dnn', time, foveation, foveation, limbToBall, reaching, limbError, outputs);
+
+    // Apply: saccade targets, then every group's activations with the reflex.
+    const eyeTargets = {} as Record<EyeName, [number, number]>;
+    for (const eye of EYE_NAMES) {
+      const [theta, phi] = sim.eyeAngles(eye);
+      const target: [number, number] = [clampAngle(theta + foveation[eye][0]), clampAngle(phi + foveation[eye][1])];
+      sim.setEyeTarget(eye, target[0], target[1]);
+      eyeTargets[eye] = target;
+    }
+    sim.setGroupVoluntary('neck', addClamped(neckInput.activations, neckDelta), this.opts.reflexGain);
+    for (const [limb, input, delta] of limbResults) {
+      sim.setGroupVoluntary(limb, addClamped(input.activations, delta), this.opts.reflexGain);
+    }
+    this.reaching = reaching;
+    return this.report('dnn', time, foveation, eyeTargets, limbToBall, reaching, limbError, outputs);
+  }
+
+  /** A motor net's input row [error…, a_group…] and the group's current activations. */
+  private motorInput(group: 'neck' | Limb, error: readonly number[]): { input: Float32Array; activations: Float64Array } {
+    const muscles = this.groupMuscles[group];
+    const all = this.sim.activations();
+    const activations = Float64Array.from(muscles, (i) => all[i]);
+    const input = new Float32Array(error.length + muscles.length);
+    input.set(error);
+    input.set(activations, error.length);
+    return { input, activations };
+  }
+
+  // ---- Oracle ----
+
+  private tickOracle(): TickReport {
+    const sim = this.sim;
+    const ball = sim.ball();
+    const foveation = {} as Record<EyeName, [number, number]>;
+    const eyeTargets = {} as Record<EyeName, [number, number]>;
+    const limbToBall = {} as Record<Limb, Vec3>;
+    const effector = {} as Record<Limb, Vec3>;
+    for (const limb of LIMBS) {
+      effector[limb] = sim.endEffector(limb);
+      limbToBall[limb] = sub(ball.pos, effector[limb]);
+    }
+    let reaching: Limb | null = null;
+    if (ball.radius > 0) {
+      for (const eye of EYE_NAMES) {
+        const [theta, phi] = sim.eyeAngles(eye);
+        const target = sim.foveatingAngles(eye, ball.pos);
+        sim.setEyeTarget(eye, target[0], target[1]);
+        foveation[eye] = [target[0] - theta, target[1] - phi];
+        eyeTargets[eye] = target;
+      }
+      try {
+        sim.setHeadTargetToward(ball.pos);
+      } catch {
+        // The ball at the eyes: no direction to look in; keep the last head target.
+      }
+      reaching = this.chooseLimb(limbToBall, effector);
+    }
+    for (const limb of LIMBS) {
+      if (limb === reaching) sim.setLimbTarget(limb, ball.pos);
+      else sim.clearLimbTarget(limb);
+    }
+    this.reaching = reaching;
+    return this.report('oracle', sim.time, foveation, eyeTargets, limbToBall, reaching, {}, {});
+  }
+
+  // ---- The limb choice (see the module header) ----
+
+  private chooseLimb(toBall: Record<Limb, Vec3>, effector: Record<Limb, Vec3>): Limb | null {
+    const { legHeight, maxReach, switchMargin } = this.opts;
+    const height = LIMBS.reduce((sum, limb) => sum + effector[limb][1] + toBall[limb][1], 0) / LIMBS.length;
+    const candidates: Limb[] = height >= legHeight ? ['left_arm', 'right_arm'] : ['left_leg', 'right_leg'];
+    const distance = (limb: Limb): number => Math.hypot(...toBall[limb]);
+    let best = candidates[0];
+    for (const limb of candidates) if (distance(limb) < distance(best)) best = limb;
+    if (!(distance(best) <= maxReach)) return null;
+    const kept = this.reaching;
+    if (kept !== null && candidates.includes(kept) && distance(kept) <= distance(best) + switchMargin) return kept;
+    return best;
+  }
+
+  private report(
+    mode: CycleMode,
+    time: number,
+    foveation: Record<EyeName, [number, number]>,
+    eyeTargets: Record<EyeName, [number, number]>,
+    limbToBall: Record<Limb, Vec3>,
+    reachingLimb: Limb | null,
+    limbError: Partial<Record<Limb, Vec3>>,
+    outputs: Record<string, Float32Array>,
+  ): TickReport {
+    this.last = { mode, time, foveation, eyeTargets, limbToBall, reachingLimb, limbError, outputs };
+    return this.last;
+  }
+}
+
+function clampAngle(x: number): number {
+  return Math.min(MAX_EYE_ANGLE, Math.max(-MAX_EYE_ANGLE, x));
+}
+
+function sub(a: readonly number[], b: readonly number[]): Vec3 {
+  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+}
+
+/** clamp(a + Δa, 0, 1) per muscle. */
+function addClamped(a: Float64Array, delta: Float32Array): Float64Array {
+  return Float64Array.from(a, (v, i) => Math.min(1, Math.max(0, v + delta[i])));
+}
