@@ -1,6 +1,6 @@
 //! Scene "reach" (thesis 3.3, the oracle controller): dragging the orange target with real
 //! pointer events on the canvas turns the head toward it (the Rust look-at) and brings the
-//! right hand to it, without orbiting the camera; 'dnn' is refused by name, from the page
+//! right hand to it, without orbiting the camera; a bad controller is refused by name, from the page
 //! API and from the GUI, and the oracle keeps running. Stepped paused with step(n) (fixed
 //! dt), so the outcome does not depend on the frame rate.
 import type { Page } from '@playwright/test';
@@ -81,31 +81,28 @@ test('dragging the target turns the head to it and brings the right hand to it',
   expect(end.warnings).toEqual([]);
 });
 
-test("setController('dnn') is refused by name, on screen too, and the oracle keeps running", async ({ page }) => {
+test('a bad controller or target is refused by name, on screen too, and the oracle keeps running', async ({ page }) => {
   await openApp(page, './?scene=reach');
   await page.evaluate(() => window.homunculus.pause());
   const messages = await thrownMessages(page, [
-    () => window.homunculus.setController('dnn'),
     () => window.homunculus.setController('Oracle' as 'oracle'),
     () => window.homunculus.setTarget([0, Number.NaN, 0.4]),
     () => window.homunculus.setTarget([0, 1, 0.4], { limb: 'tail' as 'none' }),
   ]);
-  expect(messages[0]).toContain("'dnn' is not available yet");
+  expect(messages[0]).toContain("'Oracle'");
   expect(messages[0]).toContain("keeping 'oracle'");
-  expect(messages[1]).toContain("'Oracle'");
-  expect(messages[2]).toContain('NaN');
-  expect(messages[3]).toContain("'tail'");
-  await expect(page.locator('#status')).toContainText("'dnn' is not available yet");
+  expect(messages[1]).toContain('NaN');
+  expect(messages[2]).toContain("'tail'");
+  await expect(page.locator('#status')).toContainText("Unknown controller 'Oracle'");
   let s = await state(page);
   expect(s.controller).toBe('oracle');
   expect(s.target.visible).toBe(true);
 
-  // The GUI's controller dropdown: 'dnn' is refused the same way and the choice snaps back.
+  // The GUI's controller dropdown (a refused 'dnn' is tested in dnn.spec.ts).
   const controller = page.locator('#gui .lil-controller', { hasText: 'controller' }).locator('select');
-  await controller.selectOption({ label: 'dnn (not yet)' });
-  await expect(controller).toHaveValue(/./);
-  await expect.poll(async () => controller.evaluate((el: HTMLSelectElement) => el.options[el.selectedIndex].text)).toBe('oracle');
-  expect((await state(page)).controller).toBe('oracle');
+  await controller.selectOption({ label: 'dnn (networks)' });
+  expect((await state(page)).controller).toBe('dnn');
+  expect((await state(page)).target.visible, 'the marker hides without the oracle').toBe(false);
   await controller.selectOption({ label: 'none' });
   s = await state(page);
   expect(s.controller).toBe('none');

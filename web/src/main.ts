@@ -3,7 +3,11 @@
  * then hands the frame function to `renderer.setAnimationLoop`. No logic lives here.
  */
 import './ui/style.css';
+import { CycleStepper } from './control/cycle_stepper';
+import { loadModels } from './control/model_loader';
+import type { NetworkSet } from './control/network_set';
 import { ReachControl } from './control/reach_control';
+import { SensorimotorCycle } from './control/sensorimotor_cycle';
 import { Emitter } from './events';
 import { SimulationLoop } from './loop';
 import { createPageApi } from './page_api';
@@ -28,8 +32,13 @@ import { ViewController } from './view_controller';
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 
+/** Where the controller networks are, relative to the page (public/models/ in the source). */
+const MODELS_URL = 'models/';
+const MODELS_LABEL = 'Loading the controller networks';
+
 const emitter = new Emitter();
-const reporter = new Reporter(emitter, new StatusLine(byId('status')));
+const statusLine = new StatusLine(byId('status'));
+const reporter = new Reporter(emitter, statusLine);
 const pageApi = createPageApi(emitter);
 window.homunculus = pageApi.api;
 window.addEventListener('error', (event) => reporter.error(event.error ?? event.message));
@@ -39,6 +48,13 @@ async function start(): Promise<void> {
   reporter.progress('Loading physics…');
   const { params, problems } = parseParams(location.search, SCENE_NAMES);
   problems.forEach((problem) => reporter.warn(problem));
+
+  // The networks download beside the physics; the page runs without them meanwhile.
+  statusLine.setProgress(MODELS_LABEL, 0);
+  const networks: Promise<NetworkSet> = loadModels(MODELS_URL, {
+    onProgress: (p) => statusLine.setProgress(MODELS_LABEL, p.overall),
+  });
+  networks.catch(() => {}); // handled below, once the page is wired
 
   const canvas = byId<HTMLCanvasElement>('view');
   const [{ renderer, backend, notice }, sim] = await Promise.all([
@@ -51,14 +67,21 @@ async function start(): Promise<void> {
   const sceneInfo = SCENES[params.scene]({ scene: stage.scene, sim });
   reporter.caption(sceneInfo.caption ?? null);
   if (sceneInfo.view) stage.setView(sceneInfo.view.position, sceneInfo.view.target);
-  const reach = new ReachControl(sim, (message) => reporter.warn(message));
+  // The cycle steps through the scene player, so the scene's timeline keeps its times.
+  const cycle = new SensorimotorCycle(sim, null, { stepper: { step: (n) => player.step(n) } });
+  const reach = new ReachControl(sim, (message) => reporter.warn(message), cycle);
+  reach.setDnnAvailability('the controller networks are still loading');
   if (sceneInfo.control) reach.preset(sceneInfo.control);
   const player = new ScenePlayer(sim, sceneInfo.script ?? null, () => reach.apply());
+  const stepper = new CycleStepper(player, cycle, (error) => {
+    reporter.error(error);
+    reach.setDnnAvailability(`a control tick failed (${error instanceof Error ? error.message : String(error)})`);
+  });
   const simView = new SimView(sim);
   stage.scene.add(simView.root, new TargetMarker(reach).root);
   const targetDrag = new TargetDrag(canvas, stage, reach);
 
-  const loop = new SimulationLoop(player);
+  const loop = new SimulationLoop(stepper);
   const divergence = new DivergenceMonitor(sim, (message) => reporter.warn(message));
   const view = new ViewController({
     sim,
@@ -116,6 +139,22 @@ async function start(): Promise<void> {
     }
   };
 
+  const models = { state: 'loading' as 'loading' | 'ready' | 'failed', error: null as string | null, config: null as string | null };
+  const modelsSettled = networks.then(
+    (set) => {
+      cycle.setNetworks(set);
+      reach.setDnnAvailability(null);
+      Object.assign(models, { state: 'ready', config: typeof set.manifest.config === 'string' ? set.manifest.config : null });
+    },
+    (error: unknown) => {
+      const message = error instanceof Error ? error.message : String(error);
+      reach.setDnnAvailability(`the controller networks failed to load (${message})`);
+      Object.assign(models, { state: 'failed', error: message });
+      reporter.warn(`The DNN controller is unavailable — ${message}. The oracle and 'none' controllers still work.`);
+    },
+  );
+  modelsSettled.finally(() => statusLine.setProgress(null));
+
   reporter.progress(null);
   pageApi.attach({
     sim,
@@ -126,10 +165,12 @@ async function start(): Promise<void> {
     phase: () => player.phase(),
     view,
     reach,
+    models: () => ({ ...models }),
+    stepExactly: (n) => stepper.stepExactly(n),
     targetOnCanvas: () => targetDrag.markerOnCanvas(),
     redraw: () => view.redraw(true),
     setView: (position, target) => stage.setView(position, target),
-  });
+  }, modelsSettled);
   renderer.setAnimationLoop(frame);
 }
 

@@ -20,8 +20,10 @@ export interface HomunculusState {
   /** Physics step, s (an extension of API.md: lets scripts reason in whole steps). */
   dt: number;
   paused: boolean;
-  /** The running controller ('dnn' is named by setController but not available yet). */
+  /** The running controller. */
   controller: AvailableController;
+  /** The controller networks (an extension): loading, ready (with the manifest's config) or failed (with the message naming the file). */
+  models: ModelsState;
   renderer: ActiveBackend;
   /** Contact points touching the seat or the floor after the last step. */
   contacts: number;
@@ -46,6 +48,15 @@ export interface HomunculusState {
   selectedMuscle: string | null;
 }
 
+/** Where the DNN controller's networks stand. */
+export interface ModelsState {
+  state: 'loading' | 'ready' | 'failed';
+  /** The ModelLoadError message ('<file>: <problem>') when failed, else null. */
+  error: string | null;
+  /** The manifest's config (e.g. 'tiny', 'full') once ready, else null. */
+  config: string | null;
+}
+
 /** A point or direction in the world frame, m: [x, y, z]. */
 export type Vec3 = [number, number, number];
 
@@ -62,13 +73,20 @@ export interface TargetState {
 }
 
 export interface HomunculusApi {
-  /** Resolves when the wasm is loaded and the first frame can draw; rejects on failure. */
+  /**
+   * Resolves when the wasm is loaded, the first frame can draw and the controller networks
+   * have loaded or failed to (state().models says which); rejects when the app cannot start.
+   */
   readonly ready: Promise<void>;
   state(): HomunculusState;
   pause(): void;
   resume(): void;
-  /** Advance exactly n physics steps (default 1) and redraw. Bad n throws naming it; state kept. */
-  step(n?: number): void;
+  /**
+   * Advance exactly n physics steps (default 1) and redraw. Bad n throws naming it; state
+   * kept. Under 'oracle' and 'none' the steps have run on return; under 'dnn' (whose
+   * networks answer asynchronously) await the returned promise.
+   */
+  step(n?: number): Promise<void>;
   reset(): void;
   /** Subscribe to 'contact' | 'miss' | 'warning' | 'error'; returns an unsubscribe function. */
   on(event: string, callback: Listener): () => void;
@@ -109,9 +127,11 @@ export interface HomunculusApi {
 
   // Controllers (thesis 3.3) and the reach target
   /**
-   * Choose the controller: 'oracle' (IK + inverse dynamics + muscle optimisation) or 'none'
-   * (activations as set). 'dnn' is not available yet: it, or any other value, is shown in
-   * the status line and thrown as an Error naming it, and the current controller is kept.
+   * Choose the controller: 'dnn' (the 15 networks: the eyes foveate what they see, the
+   * head and limbs follow; thesis Fig. 4.13), 'oracle' (IK + inverse dynamics + muscle
+   * optimisation, toward the reach target) or 'none' (activations as set). 'dnn' before
+   * the networks have loaded, or after they failed to (the reason is named), or any other
+   * value, is shown in the status line and thrown as an Error; the current one is kept.
    */
   setController(name: 'oracle' | 'none' | 'dnn'): void;
   /**
@@ -144,6 +164,10 @@ export interface AttachedApp {
   view: ViewController;
   /** The controller choice and the reach target. */
   reach: ReachControl;
+  /** Where the controller networks stand (default: ready, none needed). */
+  models?(): ModelsState;
+  /** Exactly n steps through the controller, resolving once run (default: loop.step). */
+  stepExactly?(n: number): Promise<void>;
   /** The target marker's canvas pixel, or null (TargetDrag.markerOnCanvas). */
   targetOnCanvas(): [number, number] | null;
   /** Sync meshes to the sim and draw one frame now (retina panels included). */
@@ -154,7 +178,8 @@ export interface AttachedApp {
 
 export interface PageApiHandle {
   api: HomunculusApi;
-  attach(app: AttachedApp): void;
+  /** The app is wired; `ready` resolves once `settled` (the networks' load) has too. */
+  attach(app: AttachedApp, settled?: Promise<unknown>): void;
   fail(error: Error): void;
 }
 
@@ -190,6 +215,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         dt: sim.dt,
         paused: loop.isPaused,
         controller: attached().reach.controller,
+        models: attached().models?.() ?? { state: 'ready', error: null, config: null },
         renderer: backend,
         contacts: sim.contacts,
         jointSpeed: sim.maxJointSpeed(),
@@ -208,8 +234,14 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
     resume: () => attached().loop.resume(),
     step(n = 1) {
       const current = attached();
-      current.loop.step(n);
-      current.redraw();
+      if (current.stepExactly === undefined) {
+        current.loop.step(n);
+        current.redraw();
+        return Promise.resolve();
+      }
+      const done = current.stepExactly(n); // throws at once for a bad n
+      current.redraw(); // the steps that already ran (all of them under 'oracle' and 'none')
+      return done.then(() => current.redraw());
     },
     reset() {
       const current = attached();
@@ -288,9 +320,12 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
 
   return {
     api,
-    attach(started) {
+    attach(started, settled = Promise.resolve()) {
       app = started;
-      resolveReady();
+      settled.then(
+        () => resolveReady(),
+        () => resolveReady(), // a failed network load leaves the other controllers: still ready
+      );
     },
     fail: (error) => rejectReady(error),
   };

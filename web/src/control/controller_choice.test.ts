@@ -2,15 +2,17 @@ import { describe, expect, it } from 'vitest';
 import { CONTROLLER_CHOICES, checkControllerChoice } from './controller_choice';
 
 describe('checkControllerChoice', () => {
-  it('accepts the available controllers', () => {
+  it('accepts the controllers', () => {
     expect(checkControllerChoice('oracle', 'none')).toBe('oracle');
     expect(checkControllerChoice('none', 'oracle')).toBe('none');
-    expect(CONTROLLER_CHOICES).toEqual(['oracle', 'none', 'dnn']);
+    expect(checkControllerChoice('dnn', 'oracle', null)).toBe('dnn');
+    expect(CONTROLLER_CHOICES).toEqual(['dnn', 'oracle', 'none']);
   });
 
-  it("refuses 'dnn' for now, saying so and naming the controller kept", () => {
-    expect(() => checkControllerChoice('dnn', 'oracle')).toThrow("Controller 'dnn' is not available yet");
-    expect(() => checkControllerChoice('dnn', 'oracle')).toThrow("keeping 'oracle'");
+  it("refuses 'dnn' while the networks are unavailable, saying why and naming the controller kept", () => {
+    const refuse = () => checkControllerChoice('dnn', 'oracle', 'motor_neck.onnx: HTTP 404 Not Found');
+    expect(refuse).toThrow("Controller 'dnn' is not available: motor_neck.onnx: HTTP 404 Not Found");
+    expect(refuse).toThrow("keeping 'oracle'");
   });
 
   it('names an unknown or mistyped value', () => {

@@ -3,12 +3,15 @@
  * binds (lil-gui), the page API and the target drag drive. The target is a world point:
  * the head looks at it (the Rust look-at, from the eye midpoint) and the chosen limb's
  * end effector reaches for it, under the oracle (thesis 3.3). Everything is pushed to the
- * simulation at once; `apply()` pushes it again after a reset.
+ * simulation at once; `apply()` pushes it again after a reset. Under 'dnn' the sensorimotor
+ * cycle (sensorimotor_cycle.ts) drives the body from what the eyes see instead; the target
+ * is kept for when the oracle comes back.
  *
  * Units: metres, radians; world frame +Y up, the human faces +Z.
  */
 import { LIMBS, type Simulation } from '../sim/simulation';
 import { checkControllerChoice, type AvailableController, type ControllerChoice } from './controller_choice';
+import type { SensorimotorCycle } from './sensorimotor_cycle';
 
 type Vec3 = [number, number, number];
 
@@ -24,7 +27,7 @@ export const DEFAULT_TARGET: Vec3 = [-0.2, 0.95, 0.35];
 
 /** The GUI's params object (lil-gui reads and writes these fields). */
 export interface ControlParams {
-  /** What the GUI shows; 'dnn' only for the moment before it is rejected. */
+  /** What the GUI shows (a refused choice only for the moment before it is reverted). */
   controller: ControllerChoice;
   /** The limb that reaches for the target. */
   limb: TargetLimb;
@@ -60,12 +63,35 @@ export class ReachControl {
   private point: Vec3 = [...DEFAULT_TARGET];
   private headAngles: [number, number] = [0, 0];
   private readonly listeners: Array<() => void> = [];
+  /** Why 'dnn' cannot run (still loading, or the file that failed), or null when it can. */
+  private dnnReason: string | null = 'the controller networks are not loaded';
 
-  /** `warn` shows a message to the user (the status line) — a rejected controller choice. */
+  /**
+   * `warn` shows a message to the user (the status line) — a rejected controller choice.
+   * `cycle` runs the 'dnn' controller (none: 'dnn' is never available).
+   */
   constructor(
     private readonly sim: Simulation,
     private readonly warn: (message: string) => void = () => {},
+    private readonly cycle: SensorimotorCycle | null = null,
   ) {}
+
+  /** Why 'dnn' cannot be chosen now, or null when it can. */
+  get dnnUnavailable(): string | null {
+    return this.cycle === null ? 'this page has no sensorimotor cycle' : this.dnnReason;
+  }
+
+  /**
+   * Say whether 'dnn' can be chosen: null once the networks are loaded, else the reason
+   * (shown when someone chooses it). Taking it away while 'dnn' runs falls back to 'none'.
+   */
+  setDnnAvailability(reason: string | null): void {
+    this.dnnReason = reason;
+    if (reason !== null && this.active === 'dnn') {
+      this.active = 'none';
+      this.apply();
+    }
+  }
 
   /** The target (world, m; a copy). */
   get target(): Vec3 {
@@ -94,18 +120,19 @@ export class ReachControl {
     if (preset.limb !== undefined) this.params.limb = checkTargetLimb(preset.limb);
     if (preset.showTarget !== undefined) this.params.showTarget = preset.showTarget;
     if (preset.target !== undefined) this.point = clampTarget(preset.target);
-    if (preset.controller !== undefined) this.active = checkControllerChoice(preset.controller, this.active);
+    if (preset.controller !== undefined) this.active = checkControllerChoice(preset.controller, this.active, this.dnnUnavailable);
     this.apply();
   }
 
   /**
-   * Choose the controller ('oracle' | 'none' | 'dnn'). 'dnn' (not available yet) or an
-   * unknown name is shown to the user and thrown, naming it; the current one is kept.
+   * Choose the controller ('dnn' | 'oracle' | 'none'). 'dnn' before the networks have
+   * loaded (or after they failed) or an unknown name is shown to the user and thrown,
+   * naming it and why; the current one is kept.
    */
   setController(name: unknown): void {
     let choice: AvailableController;
     try {
-      choice = checkControllerChoice(name, this.active);
+      choice = checkControllerChoice(name, this.active, this.dnnUnavailable);
     } catch (error) {
       this.params.controller = this.active; // the GUI had already written the rejected choice
       this.warn((error as Error).message);
@@ -158,15 +185,21 @@ export class ReachControl {
   }
 
   /**
-   * Push everything to the simulation: the controller (choosing the oracle again restarts
-   * its control ticks at this step, so after a reset they fall on the same steps as at the
+   * Push everything to the simulation: the controller (choosing the oracle or the DNN again
+   * restarts its control ticks at this step, so after a reset they fall on the same steps as at the
    * start), the head target toward the target point and the limb targets. Target moves push only the targets, so dragging does not
    * disturb the fixed control rate.
    */
   apply(): void {
     this.params.controller = this.active;
-    // Choosing 'none' again would also zero the reflex gains of a scene's holding pattern.
-    if (this.active === 'oracle' || this.sim.controller !== this.active) this.sim.setController(this.active);
+    if (this.active === 'dnn') {
+      // The cycle sets the sim's controller ('external') and restarts its ticks here.
+      this.cycle!.setMode('dnn');
+    } else {
+      if (this.cycle !== null && this.cycle.mode !== 'none') this.cycle.setMode('none');
+      // Choosing 'none' again would also zero the reflex gains of a scene's holding pattern.
+      if (this.active === 'oracle' || this.sim.controller !== this.active) this.sim.setController(this.active);
+    }
     this.headAngles = this.sim.setHeadTargetToward(this.point);
     this.pushLimbTargets();
     this.notify();

@@ -1,6 +1,7 @@
 /**
  * The settings panel (lil-gui), bound to the params objects of ViewController and
- * ReachControl: the controller (oracle / none / dnn, which is refused for now), the limb
+ * ReachControl: the controller (dnn / oracle / none; dnn is refused, with the reason in the
+ * status line, until the networks have loaded or when they failed to), the limb
  * that reaches for the target and a "show target" toggle; display toggles (muscles,
  * photoreceptor rays, gaze lines, retina panels) and a checkbox per muscle group (on /
  * deactivated). Controllers `listen()`, so changes made by keys, the page API or a scene's
@@ -13,7 +14,7 @@ import type { DisplayParams } from '../display';
 
 export interface GuiBindings {
   control: ControlParams;
-  /** A new controller choice (the binding refuses 'dnn' with a message and reverts the field). */
+  /** A new controller choice (a refused one is shown in the status line and the field reverts). */
   onControllerChange(name: string): void;
   onLimbChange(limb: TargetLimb): void;
   onShowTargetChange(show: boolean): void;
@@ -26,9 +27,9 @@ export interface GuiBindings {
 
 /** Dropdown labels of the controllers. */
 const CONTROLLER_LABELS: Record<(typeof CONTROLLER_CHOICES)[number], string> = {
+  dnn: 'dnn (networks)',
   oracle: 'oracle',
   none: 'none',
-  dnn: 'dnn (not yet)',
 };
 
 const DISPLAY_LABELS: Record<keyof DisplayParams, string> = {

@@ -1,6 +1,7 @@
 /**
- * The status line under the view: the scene's caption, loading progress, warnings (bad
- * URL parameters, divergence resets) and errors. Never leaves the user with a silent blank page.
+ * The status line under the view: the scene's caption, loading progress (text, and a bar
+ * for downloads such as the controller networks), warnings (bad URL parameters, divergence
+ * resets, a network file that failed to load) and errors. Never leaves the user with a silent blank page.
  */
 export type StatusLevel = 'info' | 'caption' | 'warning' | 'error';
 
@@ -10,6 +11,7 @@ const MAX_LINES = 5;
 export class StatusLine {
   private info: string | null = null;
   private caption: string | null = null;
+  private download: { label: string; fraction: number } | null = null;
   private readonly lines: { level: StatusLevel; text: string }[] = [];
 
   constructor(private readonly element: HTMLElement) {}
@@ -17,6 +19,15 @@ export class StatusLine {
   /** Replace the transient progress text (e.g. "Loading physics…"); null clears it. */
   setInfo(text: string | null): void {
     this.info = text;
+    this.render();
+  }
+
+  /**
+   * A download's progress bar: `label` (e.g. "Loading the controller networks") and the
+   * fraction received (0…1); null removes it.
+   */
+  setProgress(label: string | null, fraction = 0): void {
+    this.download = label === null ? null : { label, fraction: Math.min(1, Math.max(0, fraction)) };
     this.render();
   }
 
@@ -52,6 +63,7 @@ export class StatusLine {
       rows.unshift(div);
     }
     if (this.info !== null) rows.push(row('info', this.info));
+    if (this.download !== null) rows.push(progressRow(this.download.label, this.download.fraction));
     this.element.replaceChildren(...rows);
     this.element.hidden = rows.length === 0;
   }
@@ -78,5 +90,16 @@ function row(level: StatusLevel, text: string): HTMLElement {
   const prefix = level === 'error' ? 'Error: ' : level === 'warning' ? 'Warning: ' : '';
   message.textContent = `${prefix}${text}`;
   div.append(message);
+  return div;
+}
+
+function progressRow(label: string, fraction: number): HTMLElement {
+  const div = row('info', `${label}… ${Math.round(100 * fraction)}%`);
+  div.classList.add('status-progress');
+  const bar = document.createElement('progress');
+  bar.max = 1;
+  bar.value = fraction;
+  bar.setAttribute('aria-label', label);
+  div.append(bar);
   return div;
 }

@@ -1,0 +1,82 @@
+//! The DNN controller on the page: the 15 networks load at start-up from the page's own
+//! origin (every request is recorded), setController('dnn') then runs the sensorimotor
+//! cycle (the eyes move, the activations stay in range, simulated time is exact), and a
+//! missing model file is named in the status line while the oracle stays available.
+import { expect, openApp, state, test, thrownMessages } from './fixtures';
+
+test("the networks load from the page's origin and 'dnn' runs the sensorimotor cycle", async ({ page }, testInfo) => {
+  const requests: string[] = [];
+  page.on('request', (request) => requests.push(request.url()));
+  await openApp(page, './?scene=ball-tracking');
+  const origin = new URL(page.url()).origin;
+  let s = await state(page);
+  expect(s.models.state, s.models.error ?? '').toBe('ready');
+  expect(requests.filter((url) => url.endsWith('.onnx'))).toHaveLength(15);
+  expect(requests.some((url) => url.endsWith('/models/manifest.json'))).toBe(true);
+  const foreign = requests.filter((url) => !url.startsWith('data:') && !url.startsWith('blob:') && new URL(url).origin !== origin);
+  expect(foreign, 'requests to other origins').toEqual([]);
+
+  await page.evaluate(() => window.homunculus.pause());
+  await page.evaluate(() => window.homunculus.setController('dnn'));
+  s = await state(page);
+  expect(s.controller).toBe('dnn');
+  const start = { time: s.time, eyes: s.eyes };
+  const wallStart = Date.now();
+  await page.evaluate(() => window.homunculus.step(500)); // 0.5 s: 25 control ticks
+  const wallMs = Date.now() - wallStart;
+  s = await state(page);
+  expect(s.time).toBeCloseTo(start.time + 500 * s.dt, 9);
+  expect(s.controller).toBe('dnn');
+  const moved = Math.max(
+    ...(['left', 'right'] as const).flatMap((eye) => [Math.abs(s.eyes[eye].theta - start.eyes[eye].theta), Math.abs(s.eyes[eye].phi - start.eyes[eye].phi)]),
+  );
+  expect(moved, 'the eyes move under the DNN (rad)').toBeGreaterThan(1e-3);
+  for (const eye of ['left', 'right'] as const) {
+    expect(Math.abs(s.eyes[eye].theta)).toBeLessThanOrEqual(Math.PI / 2 + 1e-9);
+    expect(Math.abs(s.eyes[eye].phi)).toBeLessThanOrEqual(Math.PI / 2 + 1e-9);
+  }
+  const range = await page.evaluate(() => {
+    const names = window.homunculus.muscleNames();
+    const a = names.map((name) => window.homunculus.muscleInfo(name).activation);
+    return [Math.min(...a), Math.max(...a)];
+  });
+  expect(range[0]).toBeGreaterThanOrEqual(0);
+  expect(range[1]).toBeLessThanOrEqual(1);
+  expect(s.warnings).toEqual([]);
+  console.log(`dnn (${testInfo.project.name}, ${s.models.config} models): 500 steps (25 DNN ticks) in ${wallMs} ms wall; eyes moved up to ${moved.toFixed(3)} rad`);
+
+  // Running on the clock too, and back to the oracle.
+  await page.evaluate(() => window.homunculus.resume());
+  const t = (await state(page)).time;
+  await expect.poll(async () => (await state(page)).time, { timeout: 10_000 }).toBeGreaterThan(t + 0.1);
+  await page.evaluate(() => window.homunculus.setController('oracle'));
+  expect((await state(page)).controller).toBe('oracle');
+});
+
+test('a missing model file is named in the status line; dnn is refused and the oracle stays', async ({ page, pageErrors }) => {
+  await page.route('**/models/motor_neck.onnx', (route) => route.fulfill({ status: 404, body: 'gone' }));
+  await openApp(page);
+  const s = await state(page);
+  expect(s.models.state).toBe('failed');
+  expect(s.models.error).toContain('motor_neck.onnx');
+  expect(s.models.error).toContain('404');
+  await expect(page.locator('#status')).toContainText('motor_neck.onnx');
+  expect(s.warnings.some((w) => w.includes('motor_neck.onnx'))).toBe(true);
+
+  const [message] = await thrownMessages(page, [() => window.homunculus.setController('dnn')]);
+  expect(message).toContain("Controller 'dnn' is not available");
+  expect(message).toContain('motor_neck.onnx');
+  expect((await state(page)).controller).toBe('none');
+  await page.evaluate(() => window.homunculus.setController('oracle'));
+  expect((await state(page)).controller).toBe('oracle');
+
+  // The GUI: choosing dnn snaps back, the oracle is still there to pick.
+  const controller = page.locator('#gui .lil-controller', { hasText: 'controller' }).locator('select');
+  await controller.selectOption({ label: 'dnn (networks)' });
+  await expect.poll(async () => controller.evaluate((el: HTMLSelectElement) => el.options[el.selectedIndex].text)).toBe('oracle');
+  expect((await state(page)).controller).toBe('oracle');
+
+  // The 404 was the point of the test.
+  expect(pageErrors.every((line) => /404/.test(line)), pageErrors.join('\n')).toBe(true);
+  pageErrors.length = 0;
+});
