@@ -3,7 +3,8 @@
 //! HOMUNCULUS_MODELS_DIR): 200 control ticks with a ball in view keep every network output
 //! finite, every activation in [0, 1] and the eyes within their ±90°, at the fixed control
 //! rate; 'dnn' is refused, naming why, without networks. Prints one tick's cost (both
-//! raycasts + the 15 nets) and how far the eyes end from foveating the ball.
+//! raycasts + the 15 nets), how far the eyes end from foveating the ball, and the
+//! foveation nets' open-loop skill (figures only: the code must not depend on the set shipped).
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { loadModels } from '../../web/src/control/model_loader';
@@ -70,6 +71,10 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     let ticks = 0;
     const misses: number[] = [];
     const startMiss: number[] = [];
+    // How the foveation nets' answers compare with the exact (Δθ, Δφ) at each tick.
+    let sameSign = 0;
+    let compared = 0;
+    let squared = 0;
     for (let t = 0; t < 200; t++) {
       if (t % 50 === 0) {
         const ball = balls[t / 50];
@@ -77,6 +82,11 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
         startMiss.push(...EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball)));
       }
       const time = sim.time;
+      const exact = EYE_NAMES.map((eye) => {
+        const [theta, phi] = sim.eyeAngles(eye);
+        const [thetaBall, phiBall] = sim.foveatingAngles(eye, balls[Math.floor(t / 50)]);
+        return [thetaBall - theta, phiBall - phi];
+      });
       const start = performance.now();
       await cycle.advance(period); // one tick, then one period of physics
       tickMs.push(performance.now() - start);
@@ -84,6 +94,16 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       expect(report.mode).toBe('dnn');
       expect(report.time).toBeCloseTo(time, 12);
       ticks++;
+      EYE_NAMES.forEach((eye, k) => {
+        for (let c = 0; c < 2; c++) {
+          const [net, truth] = [report.foveation[eye][c], exact[k][c]];
+          if (Math.abs(truth) > 0.02) {
+            compared++;
+            if (Math.sign(net) === Math.sign(truth)) sameSign++;
+          }
+          squared += (net - truth) ** 2;
+        }
+      });
       expect(Object.keys(report.outputs)).toHaveLength(15);
       for (const [name, out] of Object.entries(report.outputs)) {
         for (const v of out) expect(Number.isFinite(v), `${name} output`).toBe(true);
@@ -103,9 +123,35 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(sim.q().every(Number.isFinite)).toBe(true);
     console.log(
       `cycle_dnn (${networks.manifest.config ?? '?'} models): one DNN control tick + ${period} physics steps, median ${median(tickMs).toFixed(2)} ms;` +
+        ` foveation nets vs exact Δ: same sign ${sameSign}/${compared}, RMS error ${((Math.sqrt(squared / (4 * ticks)) * 180) / Math.PI).toFixed(1)}°;` +
         ` gaze → ball, deg, at each ball's first tick [${startMiss.map((m) => m.toFixed(1)).join(', ')}], after 1 s [${misses.map((m) => m.toFixed(1)).join(', ')}] (left, right per ball)`,
     );
   }, 120_000);
+
+  it('measures the foveation nets open loop: eyes straight ahead, seeded balls in view', async () => {
+    restInHoldingPose(sim);
+    let same = 0;
+    let n = 0;
+    let squared = 0;
+    let squaredZero = 0;
+    for (const ball of ballPositions(12345, 40)) {
+      sim.setBall(ball, [0, 0, 0], 0.1);
+      for (const eye of EYE_NAMES) {
+        sim.setEyeAngles(eye, 0, 0);
+        const exact = sim.foveatingAngles(eye, ball);
+        const out = await networks.run(`foveation_${eye}`, sim.onv(eye));
+        for (let c = 0; c < 2; c++) {
+          n++;
+          if (Math.sign(out[c]) === Math.sign(exact[c])) same++;
+          squared += (out[c] - exact[c]) ** 2;
+          squaredZero += exact[c] ** 2;
+        }
+      }
+    }
+    const deg = (x: number) => ((Math.sqrt(x / n) * 180) / Math.PI).toFixed(1);
+    console.log(`cycle_dnn: foveation nets open loop: right direction ${same}/${n}, RMS error ${deg(squared)}° (answering 0 would give ${deg(squaredZero)}°)`);
+    expect(n).toBe(160);
+  }, 60_000);
 
   it('times one tick alone: both raycasts and the 15 nets', async () => {
     restInHoldingPose(sim);
