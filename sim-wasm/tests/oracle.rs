@@ -1,8 +1,7 @@
 //! The oracle controller (thesis §3.3) in closed loop, with fixed seeds: the muscle QP meets
 //! its constraints and reproduces feasible torques; the head reaches random targets over the
-//! visual field and holds them in gravity; the hands reach random reachable points; the head
-//! is lifted back after a deactivation. (The feet's reaching rate, below the 90 %
-//! so far, is measured by `cargo run --release --example oracle_eval`.)
+//! visual field and holds them in gravity; the hands and the feet reach random reachable
+//! points; the head is lifted back after a deactivation.
 //! Targets run on both cores (each from a fresh copy of one settled template).
 
 use homunculus_sim::control::synth::sample_head_target;
@@ -71,19 +70,35 @@ fn head_reaches_and_holds_random_targets() {
     assert!(rate >= 0.95, "head success rate {rate}");
 }
 
+/// The fraction of 100 reachable targets (`sample_limb_target`, seeds `seed`..`seed` + 100)
+/// that `limb`'s end effector reaches within 1 cm after 1 s under the oracle.
+fn reach_rate(base: &Simulation, limb: &str, seed: u64) -> f64 {
+    success_rate(100, |k| {
+        let mut sim = base.clone();
+        sim.set_oracle_groups(&[limb]).unwrap();
+        let target = sim.sample_limb_target(limb, &mut SplitMix64(seed + k)).unwrap();
+        sim.set_limb_target(limb, Some(target)).unwrap();
+        sim.step(1000).unwrap();
+        let p = sim.end_effector(limb).unwrap();
+        ((p[0] - target[0]).powi(2) + (p[1] - target[1]).powi(2) + (p[2] - target[2]).powi(2)).sqrt() <= 0.01
+    })
+}
+
 #[test]
 fn hands_reach_random_reachable_points() {
     let base = template();
     for limb in ["left_arm", "right_arm"] {
-        let rate = success_rate(100, |k| {
-            let mut sim = base.clone();
-            sim.set_oracle_groups(&[limb]).unwrap();
-            let target = sim.sample_limb_target(limb, &mut SplitMix64(2000 + k)).unwrap();
-            sim.set_limb_target(limb, Some(target)).unwrap();
-            sim.step(1000).unwrap();
-            let p = sim.end_effector(limb).unwrap();
-            ((p[0] - target[0]).powi(2) + (p[1] - target[1]).powi(2) + (p[2] - target[2]).powi(2)).sqrt() <= 0.01
-        });
+        let rate = reach_rate(&base, limb, 2000);
+        println!("{limb}: {:.0}% of 100 reachable points within 1 cm after 1 s", 100.0 * rate);
+        assert!(rate >= 0.9, "{limb} success rate {rate}");
+    }
+}
+
+#[test]
+fn feet_reach_random_reachable_points() {
+    let base = template();
+    for limb in ["left_leg", "right_leg"] {
+        let rate = reach_rate(&base, limb, 3000);
         println!("{limb}: {:.0}% of 100 reachable points within 1 cm after 1 s", 100.0 * rate);
         assert!(rate >= 0.9, "{limb} success rate {rate}");
     }

@@ -58,6 +58,9 @@ pub struct Controller {
     pub steps: u64,
     /// Joint-space targets q* of the last tick (rad, len nv).
     pub q_target: Vec<f64>,
+    /// Per group (in `muscle::GROUPS` order): whether `q_target` holds an oracle solution
+    /// for that group's joints, which seeds the next tick's inverse kinematics.
+    pub q_target_set: [bool; 5],
     /// Last error message of the oracle (e.g. a solver failure), if any.
     pub last_error: Option<String>,
     /// Which muscle groups (in `muscle::GROUPS` order) the oracle drives; the others keep
@@ -78,6 +81,7 @@ impl Controller {
             period_steps: 20,
             steps: 0,
             q_target: vec![0.0; nv],
+            q_target_set: [false; 5],
             last_error: None,
             groups: [true; 5],
         }

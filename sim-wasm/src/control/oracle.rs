@@ -1,11 +1,13 @@
 //! The oracle controller (thesis §3.3): every control tick, for each body part,
 //!   1. inverse kinematics (damped least squares) for the joint-space target q* — the head's
-//!      egocentric orientation target, a limb's end-effector target, or the natural posture;
+//!      egocentric orientation target, a limb's end-effector target (seeded with the last
+//!      tick's q*), or the natural posture;
 //!   2. desired accelerations by the PD law q̈* = kp(q* − q) + kd(q̇* − q̇)   (eq. 3.12),
 //!      kp = 2(1 − γ)/h², kd = 2/h, h = γ = 0.1, q̇* = 0;
 //!   3. inverse dynamics (RNEA, gravity included) for the required joint torques, minus the
 //!      passive joint and muscle forces and the last step's contact torques (seat, floor);
-//!   4. muscle optimisation (`muscle::optimisation`): the least activations producing them;
+//!   4. muscle optimisation (`muscle::optimisation`): the least activations producing them,
+//!      planned with the muscles' isometric force (the activations are held for a tick);
 //!   5. reflex setpoints: the muscle strains at q* (the setpoint method, §3.2.3).
 //! It is exact but expensive, generates the motor training data (`synth`) and stays in the
 //! product as a baseline the app can switch to.
@@ -37,6 +39,8 @@ pub const ORACLE_REFLEX_GAIN: f64 = 0.2;
 /// Largest head target: |θ| ≤ 80°, |φ| ≤ 60° (rad).
 pub const HEAD_TARGET_LIMITS: (f64, f64) = (80.0 * std::f64::consts::PI / 180.0, 60.0 * std::f64::consts::PI / 180.0);
 const IK_ITERATIONS: usize = 15;
+/// End-effector error (m) below which the seeded limb inverse kinematics is accepted.
+const IK_SEED_TOLERANCE: f64 = 1e-3;
 
 impl Simulation {
     /// Chooses the controller: "none", "oracle" or "external".
@@ -133,27 +137,57 @@ impl Simulation {
         Ok(q)
     }
 
-    /// Joint-space target bringing `limb`'s end effector to `target` (world, m).
+    /// Joint-space target bringing `limb`'s end effector to `target` (world, m), by damped
+    /// least squares from the current pose.
     pub fn limb_ik(&mut self, limb: &str, target: [f64; 3]) -> SimResult<Vec<f64>> {
-        let group = limb;
-        let joints = self.group_joints(group)?;
+        let q = self.q.clone();
+        Ok(self.limb_ik_from(limb, target, q)?.0)
+    }
+
+    /// Damped least squares for `limb` from the pose `q` (len nv): the joint-space target and
+    /// its remaining end-effector error (m).
+    fn limb_ik_from(&mut self, limb: &str, target: [f64; 3], mut q: Vec<f64>) -> SimResult<(Vec<f64>, f64)> {
+        let joints = self.group_joints(limb)?;
         let e = self.model.end_effector(limb).ok_or_else(|| SimError::invalid("limb", format!("'{limb}'"), "a limb with an end effector"))?;
         let (body, point) = (e.body, e.point);
         let n = self.nv();
         let goal = Vec3::from(target);
-        let mut q = self.q.clone();
         let (mut rows, mut scratch) = ([vec![0.0; n], vec![0.0; n], vec![0.0; n]], vec![Vec3::zeros(); n]);
+        let mut error = f64::INFINITY;
         for _ in 0..IK_ITERATIONS * 2 {
             forward_kinematics(&self.model, &mut self.data, &q);
             let p = end_effector_jacobian(&self.model, &self.data, body, &point, &mut rows, &mut scratch);
             let err = goal - p;
-            if err.norm() < 1e-5 {
+            error = err.norm();
+            if error < 1e-5 {
                 break;
             }
             let dq = dls_step(&joints, &rows, err.as_slice(), &q, &self.natural_q);
             self.apply_clamped(&joints, &dq, &mut q);
         }
-        Ok(q)
+        Ok((q, error))
+    }
+
+    /// The oracle's limb target: inverse kinematics seeded with the last tick's solution, so
+    /// successive ticks pursue one configuration of the redundant limb instead of flipping
+    /// between solutions found from the moving pose; from the current pose on the first tick,
+    /// or when the seeded solve ends farther than `IK_SEED_TOLERANCE` from the target.
+    fn limb_ik_seeded(&mut self, limb: &str, target: [f64; 3]) -> SimResult<Vec<f64>> {
+        let g = crate::muscle::GROUPS.iter().position(|x| *x == limb).expect("limb is a group");
+        let current = self.q.clone();
+        if self.controller.q_target_set[g] {
+            let mut seed = current.clone();
+            for j in self.group_joints(limb)? {
+                seed[j] = self.controller.q_target[j];
+            }
+            let (q, error) = self.limb_ik_from(limb, target, seed)?;
+            if error <= IK_SEED_TOLERANCE {
+                return Ok(q);
+            }
+            let (fresh, fresh_error) = self.limb_ik_from(limb, target, current)?;
+            return Ok(if fresh_error < error { fresh } else { q });
+        }
+        Ok(self.limb_ik_from(limb, target, current)?.0)
     }
 
     fn apply_clamped(&self, joints: &[usize], dq: &[f64], q: &mut [f64]) {
@@ -187,7 +221,12 @@ impl Simulation {
         for (c, &i) in muscles.iter().enumerate() {
             let p = &self.muscles.params[i];
             let (l, v) = (self.muscles.length[i], self.muscles.velocity[i]);
-            let (active, passive) = (p.force_length(l) * p.force_velocity(v), p.passive(l, v));
+            // The activations are held for a whole control period, over which the speeds
+            // change: planning with the force-velocity factor F_v of this instant would boost
+            // the shortening muscles, whose force then overshoots as they slow down — a
+            // sustained oscillation of light segments such as the foot about its long axis.
+            // So the plan uses the isometric force a·F_l, and F_v acts as intrinsic damping.
+            let (active, passive) = (p.force_length(l), p.passive(l, v));
             for (&j, &arm) in self.muscles.paths[i].joints.iter().zip(&self.muscles.moment_arms[i]) {
                 let r = joints.binary_search(&j).expect("group joint");
                 a[r * cols + c] = arm * active;
@@ -207,7 +246,7 @@ impl Simulation {
             limb => {
                 let k = LIMBS.iter().position(|l| *l == limb).ok_or_else(|| SimError::invalid("muscle group", format!("'{limb}'"), "a muscle group"))?;
                 match self.controller.limb_targets[k] {
-                    Some(t) => self.limb_ik(limb, t.into()),
+                    Some(t) => self.limb_ik_seeded(limb, t.into()),
                     None => {
                         let mut q = self.q.clone();
                         for j in self.group_joints(limb)? {
@@ -235,6 +274,8 @@ impl Simulation {
         for j in self.group_joints(group)? {
             self.controller.q_target[j] = q_target[j];
         }
+        let g = crate::muscle::GROUPS.iter().position(|x| *x == group).expect("group exists");
+        self.controller.q_target_set[g] = true;
         Ok(())
     }
 

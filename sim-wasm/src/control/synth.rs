@@ -3,7 +3,8 @@
 //! pair — input [e, a_c] (the task error and the current activations), output Δa = a_d − a_c.
 //! Targets are drawn over the visual field (head: yaw within ±45°, pitch within ±35°) or the
 //! comfortable reachable workspace (limbs: forward kinematics of random joint angles inside
-//! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`, kept if the limb can statically hold the pose). Every `EPISODE_TARGETS` targets the part restarts
+//! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`, kept if the limb can statically hold the pose and the
+//! poses on the way to it from rest). Every `EPISODE_TARGETS` targets the part restarts
 //! from a perturbed pose with random activations, so the data cover varied states.
 //! Natively the work is split into fixed chunks run on all cores; the chunking, not the
 //! thread count, fixes the random streams, so a dataset depends only on (n, seed).
@@ -29,6 +30,9 @@ pub const LEG_RANGES_DEG: [(f64, f64); 6] = [(92.0, 112.0), (-10.0, 15.0), (-15.
 
 /// Largest static torque residual (N·m) for a limb target to count as reachable.
 pub const HOLDABLE_RESIDUAL: f64 = 0.5;
+/// Poses checked for holdability on the way from the natural posture to a limb target (the
+/// target included).
+pub const PATH_CHECKS: usize = 8;
 /// Lowest foot target above the floor (m): the ball of the foot clear of it.
 pub const MIN_FOOT_HEIGHT: f64 = 0.08;
 
@@ -57,13 +61,20 @@ pub fn sample_head_target(rng: &mut SplitMix64) -> (f64, f64) {
 
 impl Simulation {
     /// A random reachable target for `limb` (world, m): the end effector at random joint
-    /// angles inside the comfortable ranges, kept only if the limb can also hold it — the
-    /// static muscle optimisation at that pose leaves at most `HOLDABLE_RESIDUAL` N·m — and,
-    /// for a foot, if it is clear of the floor. The state is unchanged.
+    /// angles q_s inside the comfortable ranges, kept only if the limb can get there and stay:
+    /// the static muscle optimisation leaves at most `HOLDABLE_RESIDUAL` N·m at q_s and at
+    /// `PATH_CHECKS` − 1 evenly spaced poses on the joint-space line from the natural posture
+    /// to q_s (a quasi-static route from rest exists; the muscles' holdable set is not convex,
+    /// so a holdable pose may lie beyond poses the limb cannot hold) — and, for a foot, if the
+    /// target is clear of the floor. The state is unchanged.
     pub fn sample_limb_target(&mut self, limb: &str, rng: &mut SplitMix64) -> SimResult<[f64; 3]> {
         let joints = self.group_joints(limb)?;
         let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
         let (saved_q, saved_qd) = (self.q.clone(), self.qd.clone());
+        let mut rest = saved_q.clone();
+        for &j in &joints {
+            rest[j] = self.natural_q[j];
+        }
         let mut result = None;
         for _ in 0..100 {
             let mut q = saved_q.clone();
@@ -74,15 +85,24 @@ impl Simulation {
             self.qd.iter_mut().for_each(|v| *v = 0.0);
             let p = self.end_effector(limb)?;
             let clear = limb.ends_with("arm") || p[1] > MIN_FOOT_HEIGHT;
-            let holdable = clear && self.oracle_activations(limb, &q).is_ok_and(|s| s.residual.iter().all(|r| r.abs() <= HOLDABLE_RESIDUAL));
-            if holdable {
+            // The target first (most draws that fail, fail there), then the route to it.
+            let reachable = clear
+                && (0..PATH_CHECKS).rev().all(|k| {
+                    let f = (k + 1) as f64 / PATH_CHECKS as f64;
+                    for &j in &joints {
+                        self.q[j] = rest[j] + f * (q[j] - rest[j]);
+                    }
+                    let pose = self.q.clone();
+                    self.oracle_activations(limb, &pose).is_ok_and(|s| s.residual.iter().all(|r| r.abs() <= HOLDABLE_RESIDUAL))
+                });
+            if reachable {
                 result = Some(p);
                 break;
             }
         }
         self.q.copy_from_slice(&saved_q);
         self.qd.copy_from_slice(&saved_qd);
-        result.ok_or_else(|| SimError { message: format!("no holdable target found for {limb} in 100 draws") })
+        result.ok_or_else(|| SimError { message: format!("no reachable target found for {limb} in 100 draws") })
     }
 
     /// `n` neck samples (input 2 + 216, output 216) from seed `seed`, on `threads` threads.
