@@ -3,6 +3,7 @@
 //! linearises the muscles' stiffness and damping into the step (K = Σ ∂f/∂l · P Pᵀ,
 //! D = Σ ∂f/∂l̇ · P Pᵀ), so stiff, strongly activated muscles stay stable at Δt = 1 ms.
 
+pub mod dual_newton;
 pub mod hill;
 pub mod optimisation;
 pub mod path;
