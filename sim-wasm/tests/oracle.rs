@@ -1,10 +1,11 @@
 //! The oracle controller (thesis §3.3) in closed loop, with fixed seeds: the muscle QP meets
 //! its constraints and reproduces feasible torques; the head reaches random targets over the
 //! visual field and holds them in gravity; the hands and the feet reach random reachable
-//! points; the head is lifted back after a deactivation.
+//! points; the head is lifted back after a deactivation; a synthesised dataset depends on
+//! (n, seed) only, not on the thread count.
 //! Targets run on both cores (each from a fresh copy of one settled template).
 
-use homunculus_sim::control::synth::sample_head_target;
+use homunculus_sim::control::synth::{sample_head_target, CHUNK};
 use homunculus_sim::muscle::optimisation::optimal_activations;
 use homunculus_sim::retina::layout::SplitMix64;
 use homunculus_sim::Simulation;
@@ -116,4 +117,14 @@ fn oracle_lifts_the_head_back_after_deactivation() {
     sim.step(1500).unwrap();
     let (t, p) = sim.head_orientation();
     assert!(t.to_degrees().abs() < 2.0 && p.to_degrees().abs() < 2.0, "head at ({:.2}°, {:.2}°) 1.5 s after reactivation", t.to_degrees(), p.to_degrees());
+}
+
+#[test]
+fn synthesis_does_not_depend_on_the_thread_count() {
+    let sim = Simulation::new();
+    let n = 2 * CHUNK + 50; // three chunks of random streams, the last one short
+    let one = sim.synth_neck(n, 5, 1, false).unwrap();
+    let two = sim.synth_neck(n, 5, 2, false).unwrap();
+    assert_eq!(one.inputs.len(), n * one.input_dim);
+    assert!(one.inputs == two.inputs && one.outputs == two.outputs, "datasets differ between 1 and 2 threads");
 }
