@@ -65,12 +65,17 @@ impl Simulation {
     /// the static muscle optimisation leaves at most `HOLDABLE_RESIDUAL` N·m at q_s and at
     /// `PATH_CHECKS` − 1 evenly spaced poses on the joint-space line from the natural posture
     /// to q_s (a quasi-static route from rest exists; the muscles' holdable set is not convex,
-    /// so a holdable pose may lie beyond poses the limb cannot hold) — and, for a foot, if the
-    /// target is clear of the floor. The state is unchanged.
+    /// so a holdable pose may lie beyond poses the limb cannot hold), by the muscles alone (no
+    /// seat or floor support) — and, for a foot, if the target is clear of the floor. The
+    /// state is unchanged.
     pub fn sample_limb_target(&mut self, limb: &str, rng: &mut SplitMix64) -> SimResult<[f64; 3]> {
         let joints = self.group_joints(limb)?;
         let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
         let (saved_q, saved_qd) = (self.q.clone(), self.qd.clone());
+        // Held by the muscles alone: the last step's seat and floor torques belong to the
+        // current pose, not to the poses checked here.
+        let zeros = vec![0.0; self.nv()];
+        let saved_contact = std::mem::replace(&mut self.data.contact_torque, zeros);
         let mut rest = saved_q.clone();
         for &j in &joints {
             rest[j] = self.natural_q[j];
@@ -102,6 +107,7 @@ impl Simulation {
         }
         self.q.copy_from_slice(&saved_q);
         self.qd.copy_from_slice(&saved_qd);
+        self.data.contact_torque = saved_contact;
         result.ok_or_else(|| SimError { message: format!("no reachable target found for {limb} in 100 draws") })
     }
 
