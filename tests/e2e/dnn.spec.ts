@@ -1,8 +1,10 @@
 //! The DNN controller on the page: the 15 networks load at start-up from the page's own
 //! origin (every request is recorded), setController('dnn') then runs the sensorimotor
-//! cycle (the eyes move, the activations stay in range, simulated time is exact), and a
-//! missing model file is named in the status line while the oracle stays available.
+//! cycle (the eyes move, the activations stay in range, simulated time is exact), the built
+//! site loads them from its sub-path, and a missing model file is named in the status line
+//! while the oracle stays available.
 import { expect, openApp, state, test, thrownMessages } from './fixtures';
+import { DIST_URL } from './servers';
 
 test("the networks load from the page's origin and 'dnn' runs the sensorimotor cycle", async ({ page }, testInfo) => {
   const requests: string[] = [];
@@ -79,4 +81,18 @@ test('a missing model file is named in the status line; dnn is refused and the o
   // The 404 was the point of the test.
   expect(pageErrors.every((line) => /404/.test(line)), pageErrors.join('\n')).toBe(true);
   pageErrors.length = 0;
+});
+
+test('the built site (dist/, from a sub-path) loads the networks beside it', async ({ page }) => {
+  const requests: string[] = [];
+  page.on('request', (request) => requests.push(request.url()));
+  await openApp(page, DIST_URL);
+  const s = await state(page);
+  expect(s.models.state, s.models.error ?? '').toBe('ready');
+  const onnx = requests.filter((url) => url.endsWith('.onnx'));
+  expect(onnx).toHaveLength(15);
+  expect(onnx.every((url) => url.startsWith(`${DIST_URL}models/`)), onnx.join('\n')).toBe(true);
+  await page.evaluate(() => window.homunculus.setController('dnn'));
+  await page.evaluate(() => window.homunculus.step(40));
+  expect((await state(page)).controller).toBe('dnn');
 });
