@@ -55,6 +55,30 @@ test("the networks load from the page's origin and 'dnn' runs the sensorimotor c
   expect((await state(page)).controller).toBe('oracle');
 });
 
+test('the oracle can follow the ball instead of the target: head and nearest arm turn to it', async ({ page }) => {
+  await openApp(page);
+  await page.evaluate(() => window.homunculus.pause());
+  await page.evaluate(() => window.homunculus.setBall([0.45, 1.35, 0.9], [0, 0, 0], 0.1)); // up, to the human's left
+  await page.evaluate(() => window.homunculus.setController('oracle'));
+  await page.evaluate(() => window.homunculus.setOracleFollows('ball'));
+  let s = await state(page);
+  expect(s.target.oracleFollows).toBe('ball');
+  expect(s.target.visible, 'no marker: the oracle follows the ball').toBe(false);
+  await page.evaluate(() => window.homunculus.step(1500));
+  s = await state(page);
+  expect(s.controller).toBe('oracle');
+  expect(s.target.reachingLimb).toBe('left_arm');
+  expect(s.head.theta, 'head turned left toward the ball (rad)').toBeGreaterThan(0.3);
+  expect(s.head.phi).toBeGreaterThan(0);
+  // The head points at the ball, so the eyes end near straight ahead in it, converging.
+  expect(s.eyes.left.theta).toBeLessThan(s.eyes.right.theta);
+  for (const eye of ['left', 'right'] as const) expect(Math.abs(s.eyes[eye].theta)).toBeLessThan(0.15);
+  const [message] = await thrownMessages(page, [() => window.homunculus.setOracleFollows('hand' as 'ball')]);
+  expect(message).toContain("'hand'");
+  await page.evaluate(() => window.homunculus.setOracleFollows('target'));
+  expect((await state(page)).target.visible).toBe(true);
+});
+
 test('a missing model file is named in the status line; dnn is refused and the oracle stays', async ({ page, pageErrors }) => {
   await page.route('**/models/motor_neck.onnx', (route) => route.fulfill({ status: 404, body: 'gone' }));
   await openApp(page);

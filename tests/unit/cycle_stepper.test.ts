@@ -1,5 +1,5 @@
 //! The page's CycleStepper (web/src/control/cycle_stepper.ts) over a fake cycle: synchronous
-//! under 'oracle' / 'none', queued in order under 'dnn' (one batch at a time), the frame
+//! under 'oracle' (through the cycle) / 'none' (straight to the stepper below), queued in order under 'dnn' (one batch at a time), the frame
 //! loop's backlog clamped while stepExactly drops nothing, a bad n thrown at once by the
 //! stepper below, and a failed tick reported with the queue dropped.
 import { describe, expect, it } from 'vitest';
@@ -25,6 +25,12 @@ function fakes(mode: 'dnn' | 'oracle' | 'none') {
   const cycle = {
     mode,
     async advance(n: number) {
+      if (cycle.mode !== 'dnn') {
+        // As the real cycle: without the DNN nothing is awaited, so the steps run on call.
+        batches.push(n);
+        inner.steps += n;
+        return;
+      }
       active++;
       expect(active).toBe(1); // never two at once
       await new Promise((resolve) => setTimeout(resolve, 1));
@@ -40,14 +46,14 @@ function fakes(mode: 'dnn' | 'oracle' | 'none') {
 }
 
 describe('CycleStepper', () => {
-  it("steps at once under 'oracle' and 'none'", async () => {
+  it("steps at once under 'oracle' (through the cycle's oracle path) and 'none' (straight below)", async () => {
     for (const mode of ['oracle', 'none'] as const) {
       const { inner, stepper, batches } = fakes(mode);
       stepper.step(7);
       expect(inner.steps).toBe(7);
       await stepper.stepExactly(3);
       expect(inner.steps).toBe(10);
-      expect(batches).toEqual([]);
+      expect(batches).toEqual(mode === 'oracle' ? [7, 3] : []);
     }
   });
 

@@ -118,6 +118,7 @@ async function start(): Promise<void> {
     control: reach.params,
     onControllerChange: (name) => reach.trySetController(name),
     onLimbChange: (limb) => reach.setLimb(limb),
+    onOracleFollowsChange: (follows) => reach.setOracleFollows(follows),
     onShowTargetChange: (show) => reach.setShowTarget(show),
     display: view.display,
     groups: view.groups,

@@ -3,7 +3,7 @@
  * Installed at once with a pending `ready`; its methods work once the app is attached.
  */
 import type { AvailableController } from './control/controller_choice';
-import type { ReachControl, TargetLimb } from './control/reach_control';
+import type { OracleFollows, ReachControl, TargetLimb } from './control/reach_control';
 import type { DisplayParams } from './display';
 import type { Emitter, Listener } from './events';
 import type { SimulationLoop } from './loop';
@@ -70,6 +70,10 @@ export interface TargetState {
   visible: boolean;
   /** The head target set toward it by the look-at (rad), from the eye midpoint. */
   headTarget: { theta: number; phi: number };
+  /** What the oracle pursues: this target, or the ball (setOracleFollows). */
+  oracleFollows: OracleFollows;
+  /** The limb the sensorimotor cycle sends to the ball (under 'dnn', or the oracle following the ball), or null. */
+  reachingLimb: string | null;
 }
 
 export interface HomunculusApi {
@@ -142,6 +146,12 @@ export interface HomunculusApi {
    * Redraws; returns the new target. Throws naming a bad point or limb; nothing changes.
    */
   setTarget(position: Vec3, options?: { limb?: TargetLimb }): TargetState;
+  /**
+   * What the oracle pursues: 'target' (the draggable target, the default) or 'ball' (the
+   * eyes foveate the ball, the head looks at it, the nearest suitable limb reaches for it).
+   * Throws naming anything else; nothing changes then.
+   */
+  setOracleFollows(follows: OracleFollows): void;
   /** Canvas pixel (CSS px, top-left origin) of the target marker's centre, or null when hidden: where to press to drag it. */
   targetOnCanvas(): [number, number] | null;
 
@@ -308,6 +318,9 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       current.redraw();
       return targetOf(current.reach);
     },
+    setOracleFollows(follows) {
+      attached().reach.setOracleFollows(follows);
+    },
     targetOnCanvas: () => attached().targetOnCanvas(),
     setDisplay(changes) {
       const current = attached();
@@ -338,7 +351,14 @@ function headOf(sim: Simulation): { theta: number; phi: number } {
 
 function targetOf(reach: ReachControl): TargetState {
   const [theta, phi] = reach.headTarget;
-  return { position: reach.target, limb: reach.params.limb, visible: reach.markerVisible, headTarget: { theta, phi } };
+  return {
+    position: reach.target,
+    limb: reach.params.limb,
+    visible: reach.markerVisible,
+    headTarget: { theta, phi },
+    oracleFollows: reach.params.oracleFollows,
+    reachingLimb: reach.reachingLimb,
+  };
 }
 
 /** Accept a finite [x, y, z] (m) or throw naming the bad value. */

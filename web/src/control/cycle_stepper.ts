@@ -1,7 +1,8 @@
 /**
  * The page's Steppable in front of the scene player when the sensorimotor cycle may run
  * the DNN, whose networks answer asynchronously (onnxruntime-web): step(n) is synchronous
- * under 'oracle' and 'none' (as before: the steps have run on return), and under 'dnn'
+ * under 'oracle' and 'none' (as before: the steps have run on return; the cycle's oracle
+ * path ticks without awaiting anything), and under 'dnn'
  * queues the steps and runs them through the cycle one control tick at a time, in order,
  * never two batches at once. Simulated time stays fixed-step; only how soon the steps run
  * depends on the machine.
@@ -42,7 +43,7 @@ export class CycleStepper implements Steppable {
   /** The frame loop's (and the step button's) steps: see the header. */
   step(n: number): void {
     if (!this.queues(n)) {
-      this.inner.step(n);
+      this.stepNow(n);
       return;
     }
     this.owed = Math.max(this.owed, Math.min(this.owed + n, this.maxBacklog));
@@ -52,7 +53,7 @@ export class CycleStepper implements Steppable {
   /** Exactly n steps, none dropped; resolves when they (and any queued before) have run. Bad n throws naming it. */
   stepExactly(n: number): Promise<void> {
     if (!this.queues(n)) {
-      this.inner.step(n);
+      this.stepNow(n);
       return this.whenIdle();
     }
     this.owed += n;
@@ -67,6 +68,19 @@ export class CycleStepper implements Steppable {
   reset(): void {
     this.owed = 0;
     this.inner.reset(); // the scene restarts and the controller is re-applied: a tick in flight is void
+  }
+
+  /**
+   * n steps at once: through the cycle when its oracle path runs (all synchronous: done on
+   * return), else straight to the stepper below, which names a bad n.
+   */
+  private stepNow(n: number): void {
+    const valid = Number.isInteger(n) && n >= 1 && n <= MAX_STEPS;
+    if (valid && this.cycle.mode === 'oracle') {
+      this.cycle.advance(n).catch(this.onError);
+      return;
+    }
+    this.inner.step(n);
   }
 
   /** Whether n steps go through the queue: a valid n, with the DNN running or a batch in flight. */

@@ -5,7 +5,8 @@
  * end effector reaches for it, under the oracle (thesis 3.3). Everything is pushed to the
  * simulation at once; `apply()` pushes it again after a reset. Under 'dnn' the sensorimotor
  * cycle (sensorimotor_cycle.ts) drives the body from what the eyes see instead; the target
- * is kept for when the oracle comes back.
+ * is kept for when the oracle comes back. With `oracleFollows: 'ball'` the oracle pursues the
+ * ball instead (the cycle's oracle path: eyes foveate it, head and nearest limb go to it).
  *
  * Units: metres, radians; world frame +Y up, the human faces +Z.
  */
@@ -25,6 +26,17 @@ export const TARGET_BOUNDS = { min: [-1.2, 0.05, -0.6] as Vec3, max: [1.2, 2.0, 
 /** Start of the target: in front of the chest, to the right, within the right hand's reach. */
 export const DEFAULT_TARGET: Vec3 = [-0.2, 0.95, 0.35];
 
+/** What the oracle pursues: the draggable target, or the ball (through the sensorimotor cycle). */
+export const ORACLE_FOLLOWS = ['target', 'ball'] as const;
+export type OracleFollows = (typeof ORACLE_FOLLOWS)[number];
+
+/** `value` if it is one of ORACLE_FOLLOWS, else an Error naming it. */
+export function checkOracleFollows(value: unknown): OracleFollows {
+  if ((ORACLE_FOLLOWS as readonly unknown[]).includes(value)) return value as OracleFollows;
+  const shown = typeof value === 'string' ? `'${value}'` : `${String(value)} (${typeof value})`;
+  throw new Error(`The oracle can follow ${ORACLE_FOLLOWS.map((f) => `'${f}'`).join(' or ')}, got ${shown}`);
+}
+
 /** The GUI's params object (lil-gui reads and writes these fields). */
 export interface ControlParams {
   /** What the GUI shows (a refused choice only for the moment before it is reverted). */
@@ -33,6 +45,8 @@ export interface ControlParams {
   limb: TargetLimb;
   /** Show (and allow dragging) the target even when the oracle is off. */
   showTarget: boolean;
+  /** What the oracle pursues: the target (default) or the ball. */
+  oracleFollows: OracleFollows;
 }
 
 /** What a scene may preset: the controller, the target and its limb. */
@@ -41,6 +55,7 @@ export interface ControlPreset {
   target?: Vec3;
   limb?: TargetLimb;
   showTarget?: boolean;
+  oracleFollows?: OracleFollows;
 }
 
 /** `p` clamped into TARGET_BOUNDS, component by component. */
@@ -57,7 +72,7 @@ export function checkTargetLimb(value: unknown): TargetLimb {
 }
 
 export class ReachControl {
-  readonly params: ControlParams = { controller: 'none', limb: 'right_arm', showTarget: false };
+  readonly params: ControlParams = { controller: 'none', limb: 'right_arm', showTarget: false, oracleFollows: 'target' };
   /** The controller running (params.controller is what the GUI shows; the same but for a moment). */
   private active: AvailableController = 'none';
   private point: Vec3 = [...DEFAULT_TARGET];
@@ -75,6 +90,11 @@ export class ReachControl {
     private readonly warn: (message: string) => void = () => {},
     private readonly cycle: SensorimotorCycle | null = null,
   ) {}
+
+  /** The limb the cycle sends to the ball now (while it drives), or null. */
+  get reachingLimb(): string | null {
+    return this.cycleDrives ? (this.cycle?.reachingLimb ?? null) : null;
+  }
 
   /** Why 'dnn' cannot be chosen now, or null when it can. */
   get dnnUnavailable(): string | null {
@@ -107,7 +127,16 @@ export class ReachControl {
   }
   /** Whether the marker is drawn and draggable: under the oracle, or when shown explicitly. */
   get markerVisible(): boolean {
-    return this.active === 'oracle' || this.params.showTarget;
+    return this.followsTarget || this.params.showTarget;
+  }
+
+  /** Whether the Rust oracle pursues the target now (not the ball, not another controller). */
+  private get followsTarget(): boolean {
+    return this.active === 'oracle' && this.params.oracleFollows === 'target';
+  }
+  /** Whether the cycle's oracle path pursues the ball now. */
+  private get followsBall(): boolean {
+    return this.active === 'oracle' && this.params.oracleFollows === 'ball' && this.cycle !== null;
   }
 
   /** Called after every change (the marker redraws itself). */
@@ -119,6 +148,7 @@ export class ReachControl {
   preset(preset: ControlPreset): void {
     if (preset.limb !== undefined) this.params.limb = checkTargetLimb(preset.limb);
     if (preset.showTarget !== undefined) this.params.showTarget = preset.showTarget;
+    if (preset.oracleFollows !== undefined) this.params.oracleFollows = checkOracleFollows(preset.oracleFollows);
     if (preset.target !== undefined) this.point = clampTarget(preset.target);
     if (preset.controller !== undefined) this.active = checkControllerChoice(preset.controller, this.active, this.dnnUnavailable);
     this.apply();
@@ -163,8 +193,9 @@ export class ReachControl {
       throw new TypeError(`target must be a finite [x, y, z] in metres, got ${Array.isArray(p) ? `[${p.map(String).join(', ')}]` : String(p)}`);
     }
     const point = clampTarget(p);
-    // The look-at first: it throws (keeping everything) for a point at the eyes.
-    this.headAngles = this.sim.setHeadTargetToward(point);
+    // The look-at first: it throws (keeping everything) for a point at the eyes. While the
+    // cycle drives, it owns the head target: only check the point.
+    this.headAngles = this.cycleDrives ? this.sim.headAnglesToward(point) : this.sim.setHeadTargetToward(point);
     this.point = point;
     this.params.limb = chosen;
     this.pushLimbTargets();
@@ -176,6 +207,12 @@ export class ReachControl {
     this.params.limb = checkTargetLimb(limb);
     this.pushLimbTargets();
     this.notify();
+  }
+
+  /** What the oracle pursues: 'target' or 'ball'. Throws naming anything else; nothing changes then. */
+  setOracleFollows(follows: unknown): void {
+    this.params.oracleFollows = checkOracleFollows(follows);
+    this.apply();
   }
 
   /** Show the marker even without the oracle (a display toggle). */
@@ -192,21 +229,32 @@ export class ReachControl {
    */
   apply(): void {
     this.params.controller = this.active;
-    if (this.active === 'dnn') {
-      // The cycle sets the sim's controller ('external') and restarts its ticks here.
-      this.cycle!.setMode('dnn');
+    if (this.cycleDrives) {
+      // The cycle sets the sim's controller ('external' or 'oracle') and restarts its ticks
+      // here; it sets the head and limb targets itself.
+      this.cycle!.setMode(this.active === 'dnn' ? 'dnn' : 'oracle');
+      this.headAngles = this.sim.headAnglesToward(this.point);
     } else {
       if (this.cycle !== null && this.cycle.mode !== 'none') this.cycle.setMode('none');
       // Choosing 'none' again would also zero the reflex gains of a scene's holding pattern.
       if (this.active === 'oracle' || this.sim.controller !== this.active) this.sim.setController(this.active);
+      this.headAngles = this.sim.setHeadTargetToward(this.point);
     }
-    this.headAngles = this.sim.setHeadTargetToward(this.point);
     this.pushLimbTargets();
     this.notify();
   }
 
-  /** The chosen limb reaches for the target; the others' targets are cleared (natural posture). */
+  /** Whether the sensorimotor cycle drives the targets (the DNN, or the oracle after the ball). */
+  private get cycleDrives(): boolean {
+    return this.active === 'dnn' || this.followsBall;
+  }
+
+  /**
+   * The chosen limb reaches for the target; the others' targets are cleared (natural
+   * posture). Not while the cycle drives: it sets the limb targets every tick.
+   */
   private pushLimbTargets(): void {
+    if (this.cycleDrives) return;
     for (const limb of LIMBS) {
       if (limb === this.params.limb) this.sim.setLimbTarget(limb, this.point);
       else this.sim.clearLimbTarget(limb);

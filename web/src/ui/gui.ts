@@ -1,7 +1,8 @@
 /**
  * The settings panel (lil-gui), bound to the params objects of ViewController and
  * ReachControl: the controller (dnn / oracle / none; dnn is refused, with the reason in the
- * status line, until the networks have loaded or when they failed to), the limb
+ * status line, until the networks have loaded or when they failed to), what the oracle
+ * follows (the target or the ball), the limb
  * that reaches for the target and a "show target" toggle; display toggles (muscles,
  * photoreceptor rays, gaze lines, retina panels) and a checkbox per muscle group (on /
  * deactivated). Controllers `listen()`, so changes made by keys, the page API or a scene's
@@ -9,7 +10,7 @@
  */
 import GUI from 'lil-gui';
 import { CONTROLLER_CHOICES } from '../control/controller_choice';
-import { TARGET_LIMBS, type ControlParams, type TargetLimb } from '../control/reach_control';
+import { ORACLE_FOLLOWS, TARGET_LIMBS, type ControlParams, type OracleFollows, type TargetLimb } from '../control/reach_control';
 import type { DisplayParams } from '../display';
 
 export interface GuiBindings {
@@ -17,6 +18,7 @@ export interface GuiBindings {
   /** A new controller choice (a refused one is shown in the status line and the field reverts). */
   onControllerChange(name: string): void;
   onLimbChange(limb: TargetLimb): void;
+  onOracleFollowsChange(follows: OracleFollows): void;
   onShowTargetChange(show: boolean): void;
   display: DisplayParams;
   groups: Record<string, boolean>;
@@ -55,6 +57,11 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
     .name('controller')
     .listen()
     .onChange((name: string) => guarded(() => bindings.onControllerChange(name)));
+  control
+    .add(bindings.control, 'oracleFollows', [...ORACLE_FOLLOWS])
+    .name('oracle follows')
+    .listen()
+    .onChange((follows: OracleFollows) => guarded(() => bindings.onOracleFollowsChange(follows)));
   control
     .add(bindings.control, 'limb', [...TARGET_LIMBS])
     .name('reaching limb')
