@@ -17,6 +17,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
 from .config import get_config  # noqa: E402
@@ -24,7 +25,8 @@ from .networks import network_specs  # noqa: E402
 from .synth import load_set, synthesise_set  # noqa: E402
 from .train import Examples, build_model, fit, normalisation, physical_rmse, split  # noqa: E402
 
-SWEEP_SAMPLES = 40_000
+SWEEP_SAMPLES = 40_000  # the architecture experiments
+SIZE_SAMPLES = (10_000, 40_000, 160_000)  # the dataset-size experiment (training rows)
 SWEEP_EPOCHS, SWEEP_PATIENCE = 10, 3
 BASE = (64, 48, 32, 24, 16, 8)  # the shipped taper (config.full.perception_hidden)
 
@@ -50,11 +52,14 @@ EXPERIMENTS = {
     },
     "learning_rate": {f"{lr:g}": {"learning_rate": lr} for lr in (1e-2, 1e-3, 1e-4)},
     "activation": {a: {"activation": a} for a in ("relu", "tanh", "softsign", "linear")},
+    # Not in the thesis (it had 1 M samples): how far more data moves the base network.
+    "dataset_size": {f"{n // 1000}k": {"train_samples": n} for n in SIZE_SAMPLES},
 }
 
 
 def run_one(examples, train_rows, val_rows, config, settings, log):
     torch.manual_seed(config.seed)
+    train_rows = train_rows[: settings.get("train_samples", len(train_rows))]
     spec = examples.spec
     model = build_model(spec, config, hidden=settings.get("hidden", BASE), activation=settings.get("activation", "relu"))
     model.set_normalisation(*normalisation(examples, train_rows, config))
@@ -92,6 +97,7 @@ def write_readme(results, out: Path, config):
     lines = [
         "# Thesis 5.2.1 on the CPU: foveation-network experiments", "",
         f"Reproduce: `npm run train -- sweep` (`python -m training sweep`). Dataset: {SWEEP_SAMPLES:,} foveation samples "
+        f"(the size experiment: {', '.join(f'{n:,}' for n in SIZE_SAMPLES)} training rows, the same validation rows) "
         f"(seed {config.seed}), 9:1 split, Adam (lr {config.learning_rate:g} unless varied), batch {config.batch_size}, "
         f"MSE on normalised outputs, early stopping with patience {config.patience}, at most {config.max_epochs} epochs. "
         "Epochs to converge: the first epoch within 5 % of the best validation loss.", "",
@@ -111,14 +117,18 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print):
     import homunculus_sim as hs
 
     torch.set_num_threads(jobs)
-    config = dataclasses.replace(get_config("full"), name="sweep", foveation_samples=SWEEP_SAMPLES, piece=5_000,
+    total = SWEEP_SAMPLES + max(SIZE_SAMPLES)
+    config = dataclasses.replace(get_config("full"), name="sweep", foveation_samples=total, piece=5_000,
                                  max_epochs=SWEEP_EPOCHS, patience=SWEEP_PATIENCE)
     human = hs.Human(seed=0)
     spec = next(s for s in network_specs({k: len(v) for k, v in human.muscle_groups().items()}) if s.name == "foveation_left")
     data_dir = Path(work) / "data"
     synthesise_set(human, config, "foveation", data_dir, jobs, log)
     examples = Examples(spec, load_set(data_dir, "foveation"))
-    train_rows, val_rows = split(examples.n, config.validation_fraction, config.seed)
+    # The architecture runs use the first SWEEP_SAMPLES samples (9:1); the size runs add
+    # training rows from the rest and keep the same validation rows.
+    train_rows, val_rows = split(SWEEP_SAMPLES, config.validation_fraction, config.seed)
+    more_rows = np.concatenate([train_rows, np.arange(SWEEP_SAMPLES, examples.n)])
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cache_file = Path(work) / "runs.json"
@@ -130,7 +140,8 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print):
             key = json.dumps({k: list(v) if isinstance(v, tuple) else v for k, v in sorted(settings.items())})
             if key not in cache:  # identical settings across experiments train once
                 log(f"sweep {name}: {label}", flush=True)
-                cache[key] = run_one(examples, train_rows, val_rows, config, settings, log=log)
+                rows = more_rows if "train_samples" in settings else train_rows
+                cache[key] = run_one(examples, rows, val_rows, config, settings, log=log)
                 cache_file.write_text(json.dumps(cache))
             results[name][label] = cache[key]
         plot(name, results[name], out / f"{name}.png")
