@@ -9,6 +9,7 @@ use crate::dynamics::{Data, Model};
 use crate::error::{SimError, SimResult};
 use crate::muscle::{Muscles, DEFAULT_MUSCLES_JSON, GROUPS};
 use crate::retina::Vision;
+use crate::world::BallDynamics;
 
 /// Default physics step (s).
 pub const DEFAULT_DT: f64 = 0.001;
@@ -36,11 +37,13 @@ pub struct Simulation {
     tau: Vec<f64>,
     good_q: Vec<f64>,
     good_qd: Vec<f64>,
-    time: f64,
+    pub(crate) time: f64,
     pub(crate) dt: f64,
-    warnings: Vec<String>,
+    pub(crate) warnings: Vec<String>,
     /// Eyes, retinas, ball and room (`crate::retina::vision`); never read by the dynamics.
     pub(crate) vision: Vision,
+    /// The ball's contacts, events and body-impulse workspace (`crate::world::ball_dynamics`).
+    pub(crate) ball_dynamics: BallDynamics,
 }
 
 impl Default for Simulation {
@@ -75,6 +78,7 @@ impl Simulation {
             muscles: Muscles::none(),
             controller: crate::control::Controller::new(n),
             vision: Vision::new(model.eyes.len(), 0),
+            ball_dynamics: BallDynamics::new(&model),
             model,
             time: 0.0,
             dt: DEFAULT_DT,
@@ -171,7 +175,8 @@ impl Simulation {
         }
     }
 
-    /// Advances `n` physics steps (1 ≤ n ≤ `MAX_STEPS_PER_CALL`). A step that produces a
+    /// Advances `n` physics steps (1 ≤ n ≤ `MAX_STEPS_PER_CALL`): the body, then the ball and
+    /// its contacts with the body (`world::ball_dynamics`). A step that produces a
     /// non-finite or runaway state is undone: the last good pose is restored at rest and a
     /// warning is recorded.
     pub fn step(&mut self, n: u64) -> SimResult<()> {
@@ -197,6 +202,8 @@ impl Simulation {
             );
             self.time += self.dt;
             self.vision.advance(self.dt);
+            // The ball after the body: its impulses on the body go into q̇ before the health check.
+            self.step_ball();
             let healthy = result.is_ok()
                 && self.q.iter().all(|x| x.is_finite())
                 && self.qd.iter().all(|x| x.is_finite() && x.abs() < MAX_JOINT_SPEED);
@@ -373,6 +380,7 @@ impl Simulation {
         self.data.contact_torque.iter_mut().for_each(|t| *t = 0.0);
         self.refresh_muscles();
         self.vision.reset();
+        self.ball_dynamics.reset();
     }
 
     /// Total mechanical energy (J): kinetic + gravitational + joint-spring potential.

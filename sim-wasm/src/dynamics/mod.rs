@@ -9,6 +9,7 @@ pub mod jacobian;
 pub mod kinematics;
 pub mod ltdl;
 pub mod model;
+pub mod point_impulse;
 pub mod rnea;
 
 pub use contact::{ContactPoint, Support};

@@ -42,6 +42,8 @@ impl Material {
     pub const FLOOR: Material = Material { color: [0.788, 0.8, 0.82], ambient: 1.0, diffuse: 1.0, specular: 0.0, shininess: 1.0, reflectivity: 0.15 };
     /// Sloped planes: a darker grey.
     pub const SLOPE: Material = Material { color: [0.55, 0.57, 0.6], ambient: 1.0, diffuse: 1.0, specular: 0.0, shininess: 1.0, reflectivity: 0.0 };
+    /// The ball cannon: dark gunmetal, glossy (the page's 0x3a3f47).
+    pub const CANNON: Material = Material { color: [0.227, 0.247, 0.278], ambient: 1.0, diffuse: 1.0, specular: 0.4, shininess: 30.0, reflectivity: 0.0 };
 }
 
 /// The scene's lights and the background.

@@ -16,6 +16,7 @@ use crate::sim::Simulation;
 use crate::spatial::{Mat3, Vec3};
 use crate::world::ball::Ball;
 use crate::world::geometry::Shape;
+use crate::world::cannon::Cannon;
 use crate::world::room::{floor, stool, World};
 
 /// Which raycaster renders the ONVs (`retina::gpu::choice` has the rule).
@@ -83,16 +84,18 @@ impl Vision {
         }
     }
 
-    /// One physics step of `dt` s: the ball moves, the eyes saccade toward their targets.
+    /// One physics step of `dt` s: the eyes saccade toward their targets (the ball is stepped
+    /// by `world::ball_dynamics`).
     pub fn advance(&mut self, dt: f64) {
-        self.world.ball.advance(dt);
         self.eyes.iter_mut().for_each(|e| e.advance(dt));
     }
 
-    /// Eyes straight ahead, the default ball; retinas, slopes and the ball's colour are kept.
+    /// Eyes straight ahead, the default ball, the cannon aimed level; retinas, slopes, the
+    /// ball's colour and whether the cannon is present are kept.
     pub fn reset(&mut self) {
         self.eyes.iter_mut().for_each(|e| *e = Eye::default());
         self.world.ball = Ball { color: self.world.ball.color, ..Ball::default() };
+        self.world.cannon = Cannon { present: self.world.cannon.present, ..Cannon::default() };
     }
 
     /// The scene being rendered (lights, reflection depth): read access.
@@ -114,11 +117,13 @@ impl Simulation {
     pub fn ball(&self) -> &Ball {
         &self.vision.world.ball
     }
-    /// Places the ball: position (m), velocity (m/s), radius (m, ≥ 0; 0 = no ball).
-    /// The colour is kept.
+    /// Places the ball: position (m), velocity (m/s), radius (m, ≥ 0; 0 = no ball). From
+    /// there it flies under gravity and bounces (`world::ball_dynamics`); a non-zero velocity
+    /// opens a new shot for the miss rule. The colour is kept.
     pub fn set_ball(&mut self, position: [f64; 3], velocity: [f64; 3], radius: f64) -> SimResult<()> {
         let color = self.vision.world.ball.color;
         self.vision.world.ball = Ball { color, ..Ball::new(position, velocity, radius)? };
+        self.ball_dynamics.placed(velocity.iter().any(|v| *v != 0.0));
         Ok(())
     }
     /// Sets the ball's colour (RGB, each in [0, 1]; default `DEFAULT_BALL_COLOR`, red).
@@ -206,7 +211,7 @@ impl Simulation {
     }
 
     /// Rebuilds the ray-traced scene for the current pose: body capsules, fixed capsules,
-    /// stool, floor, slopes, ball.
+    /// stool, floor, slopes, cannon, ball.
     fn build_scene(&mut self) {
         forward_kinematics(&self.model, &mut self.data, &self.q);
         let scene = &mut self.vision.scene;
@@ -225,6 +230,11 @@ impl Simulation {
         scene.push(floor(), Material::FLOOR);
         for slope in &self.vision.world.slopes {
             scene.push(*slope, Material::SLOPE);
+        }
+        if self.vision.world.cannon.present {
+            for shape in self.vision.world.cannon.shapes() {
+                scene.push(shape, Material::CANNON);
+            }
         }
         let ball = &self.vision.world.ball;
         self.vision.ball_index = (ball.radius > 0.0).then(|| scene.push(Shape::Sphere { center: ball.position, radius: ball.radius }, Material { color: ball.color, ..Material::BALL }));

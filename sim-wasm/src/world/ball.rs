@@ -1,5 +1,7 @@
-//! The ball: a kinematic sphere (position, velocity, radius). It moves in a straight line at
-//! its velocity; ball physics (gravity, bounces, contact with the limbs) comes later.
+//! The ball: a rigid sphere (position, velocity, radius) of `BALL_MASS` under gravity. Free
+//! flight is exact for constant gravity (`fly`); contacts with the room, the cannon and the
+//! body are resolved by impulses in `world::ball_dynamics`. The ball does not spin: it is a
+//! point mass with a radius, so on the floor it slides to rest under friction instead of rolling.
 
 use crate::error::{SimError, SimResult};
 use crate::spatial::Vec3;
@@ -10,8 +12,19 @@ pub const DEFAULT_BALL_RADIUS: f64 = 0.1;
 /// red ball (4.3.2). Against the bone-white body and the grey room a white ball (4.3.1) lights
 /// only a few peripheral photoreceptors faintly; the red one stands out in every channel.
 pub const DEFAULT_BALL_COLOR: [f64; 3] = [0.9, 0.12, 0.08];
+/// Ball mass (kg): a 0.1 m-radius foam-rubber play ball (≈ 48 kg/m³).
+pub const BALL_MASS: f64 = 0.2;
+/// Coefficient of restitution against hard surfaces (floor, stool, slopes, cannon): a rubber
+/// ball dropped on a hard floor returns to ≈ e² = 0.64 of its height.
+pub const HARD_RESTITUTION: f64 = 0.8;
+/// Coefficient of restitution against the body's segments (soft tissue absorbs more).
+pub const BODY_RESTITUTION: f64 = 0.5;
+/// Coulomb friction coefficient of the ball on every surface.
+pub const BALL_FRICTION: f64 = 0.5;
+/// Below this approach speed (m/s) a contact does not bounce (e = 0): resting contact, no chatter.
+pub const BOUNCE_THRESHOLD: f64 = 0.15;
 
-/// A kinematic sphere.
+/// The ball's state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ball {
     /// Centre in the world (m).
@@ -54,8 +67,16 @@ impl Ball {
         }
     }
 
-    /// Moves the ball by velocity·dt (dt in s).
-    pub fn advance(&mut self, dt: f64) {
-        self.position += self.velocity * dt;
+    /// Free flight over `dt` (s) under the constant acceleration `gravity` (m/s²), exact for
+    /// the parabola: x += v·dt + ½g·dt², v += g·dt.
+    #[inline]
+    pub fn fly(&mut self, dt: f64, gravity: &Vec3) {
+        self.position += self.velocity * dt + gravity * (0.5 * dt * dt);
+        self.velocity += gravity * dt;
+    }
+
+    /// Momentum (kg·m/s).
+    pub fn momentum(&self) -> Vec3 {
+        self.velocity * BALL_MASS
     }
 }

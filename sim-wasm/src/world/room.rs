@@ -1,7 +1,8 @@
 //! The room the human sits in: the floor (y = 0), the stool (seat disc + four splayed legs,
-//! on the model's seat support), optional sloped planes, and the ball.
+//! on the model's seat support), optional sloped planes, the ball and the cannon.
 
 use super::ball::Ball;
+use super::cannon::Cannon;
 use super::geometry::Shape;
 use crate::body::skeleton::{SEAT_DISC, SEAT_HEIGHT};
 use crate::error::{SimError, SimResult};
@@ -23,6 +24,8 @@ pub struct World {
     pub ball: Ball,
     /// Extra planes (ramps, walls), each `Shape::Plane`, seen from their front side.
     pub slopes: Vec<Shape>,
+    /// The ball cannon in front of the human.
+    pub cannon: Cannon,
 }
 
 impl World {

@@ -1,0 +1,437 @@
+//! The ball's dynamics, stepped after the body in every physics step: free flight under
+//! gravity, impulsive contacts with the room (floor, stool, slopes), the cannon and the body's
+//! capsules (the ones the retina ray-traces, so what deflects the ball is what is seen), and
+//! the event queue (`contact`, `miss`).
+//!
+//! **Contact model: impulses, not penalty springs.** A 15 m/s ball stopped by a penalty spring
+//! stiff enough to keep penetration to a few mm rings at ≈ 1 kHz, the step rate itself; it would
+//! need sub-stepping of the whole body and would feed that stiffness into the implicit step.
+//! An impact is instead resolved as one impulse p (N·s) with restitution e and Coulomb friction
+//! μ: with the ball's inverse mass 1/m and the body's inverse inertia at the contact point
+//! W = J M⁻¹ Jᵀ (`dynamics::point_impulse`), p solves (I/m + W) p = Δv_rel for the target
+//! relative velocity (normal component −e·v_n, tangential 0), clamped to the friction cone
+//! (sliding along the slip direction when |p_t| > μ p_n). The ball gains p, the body gets −p at
+//! the contact point as Δq̇ = −M⁻¹Jᵀp — exactly the time integral of Jᵀf, so the generalised
+//! momentum the body gains equals the momentum the ball loses, to rounding. Static surfaces
+//! have W = 0. Below `BOUNCE_THRESHOLD` e = 0, so a resting ball sits still (its weight reaches
+//! a supporting thigh as one small impulse per step). Overlap left after a step is removed by
+//! moving the ball alone along the normal, which changes no momentum.
+//!
+//! **No tunnelling.** Contacts are found by overlap (closest points, `sphere_contact`) after
+//! each ball sub-step; the ball travels at most `MAX_SUBSTEP_TRAVEL` (and ¼ of its radius)
+//! per sub-step, the body is held at its end-of-step pose. To pass through a segment the
+//! ball's centre would have to cross the capsule's axis within one sub-step, a relative
+//! travel of 2(r_ball + r_capsule) ≥ 0.216 m for the default ball: at 15 m/s and dt = 1 ms
+//! the ball moves 15 mm per step (two 7.5 mm sub-steps), a punching hand ≲ 10 mm.
+//!
+//! **Miss rule.** A shot opens with `fire_cannon` or `set_ball` with a non-zero velocity and
+//! closes at the first step the ball touches a limb segment (arm or leg: a hit, no event beyond
+//! the contact) or with one `miss` event when, before that, (a) its centre is behind the
+//! human's coronal plane, z < `MISS_PLANE_Z` (behind the back of the trunk), reason "behind";
+//! (b) it leaves the region |x| ≤ `BOUND_HALF_WIDTH`, y ≤ `BOUND_HEIGHT`, z ≤ `BOUND_FAR_Z`,
+//! reason "out_of_bounds"; or (c) it is touching something while slower than `REST_SPEED`,
+//! reason "rest" (e.g. fell on the floor, or on the lap after striking the chest or head).
+
+use super::ball::{Ball, BALL_FRICTION, BALL_MASS, BODY_RESTITUTION, BOUNCE_THRESHOLD, HARD_RESTITUTION};
+use super::ball_event::{BallEvent, BallEventKind, BallEventRecord, Collider, MissReason};
+use super::cannon::{check_shot, CANNON_SHAPE_COUNT};
+use super::geometry::Shape;
+use super::room::{floor, stool};
+use super::sphere_contact::sphere_contact;
+use crate::dynamics::kinematics::forward_kinematics;
+use crate::dynamics::point_impulse::PointImpulse;
+use crate::dynamics::Model;
+use crate::error::SimResult;
+use crate::sim::Simulation;
+use crate::spatial::{Mat3, Vec3};
+
+/// Surfaces closer than this (m) count as touching (a resting ball stays in contact).
+pub const CONTACT_MARGIN: f64 = 1e-3;
+/// Longest ball travel in one sub-step (m); also at most ¼ of the ball's radius.
+pub const MAX_SUBSTEP_TRAVEL: f64 = 0.01;
+/// Most ball sub-steps per physics step.
+pub const MAX_SUBSTEPS: usize = 64;
+/// The miss plane: a ball centre at z below this (m) has passed behind the human.
+pub const MISS_PLANE_Z: f64 = -0.25;
+/// Bounding region of a shot: |x| ≤ this (m) ...
+pub const BOUND_HALF_WIDTH: f64 = 5.0;
+/// ... y ≤ this (m) ...
+pub const BOUND_HEIGHT: f64 = 10.0;
+/// ... z ≤ this (m).
+pub const BOUND_FAR_Z: f64 = 8.0;
+/// A touching ball slower than this (m/s) is at rest.
+pub const REST_SPEED: f64 = 0.05;
+/// Events kept until taken; later ones are dropped and counted.
+pub const EVENT_CAPACITY: usize = 256;
+const TOUCH_CAPACITY: usize = 64;
+
+/// The ball's contact state, its event queue and the body-impulse workspace, kept in `Simulation`.
+#[derive(Clone, Debug)]
+pub struct BallDynamics {
+    impulse: PointImpulse,
+    /// Per chain root: its joint's world origin (m) and the farthest any capsule of the chain reaches from it (m).
+    chains: Vec<(Vec3, f64)>,
+    /// Per body: "left_arm", "right_arm", "left_leg", "right_leg" or "head".
+    part: Vec<&'static str>,
+    touching: Vec<Collider>,
+    touched_before: Vec<Collider>,
+    events: Vec<BallEvent>,
+    dropped: u64,
+    shots: u64,
+    open_shot: bool,
+}
+
+impl BallDynamics {
+    /// The state for `model`: reach bounds per chain, the limb of every body.
+    pub fn new(model: &Model) -> Self {
+        let n = model.nv();
+        let (mut root, mut dist) = (vec![0usize; n], vec![0.0f64; n]);
+        let mut chains: Vec<(usize, Vec3, f64)> = Vec::new();
+        for (i, body) in model.bodies.iter().enumerate() {
+            match body.parent {
+                None => {
+                    root[i] = i;
+                    chains.push((i, body.placement.trans, 0.0));
+                }
+                Some(p) => {
+                    root[i] = root[p];
+                    dist[i] = dist[p] + body.placement.trans.norm();
+                }
+            }
+            let extent = dist[i] + body.shape.map_or(0.0, |c| c.a.norm().max(c.b.norm()) + c.radius);
+            if let Some(chain) = chains.iter_mut().find(|c| c.0 == root[i]) {
+                chain.2 = chain.2.max(extent);
+            }
+        }
+        let mut part = vec!["head"; n];
+        for e in &model.end_effectors {
+            let Some(limb) = Simulation::LIMBS.iter().find(|l| **l == e.limb) else { continue };
+            let mut j = Some(e.body);
+            while let Some(jj) = j {
+                part[jj] = limb;
+                j = model.parent(jj);
+            }
+        }
+        Self {
+            impulse: PointImpulse::new(model),
+            chains: chains.into_iter().map(|(_, o, r)| (o, r)).collect(),
+            part,
+            touching: Vec::with_capacity(TOUCH_CAPACITY),
+            touched_before: Vec::with_capacity(TOUCH_CAPACITY),
+            events: Vec::with_capacity(EVENT_CAPACITY),
+            dropped: 0,
+            shots: 0,
+            open_shot: false,
+        }
+    }
+
+    /// Forgets contacts, events and shots.
+    pub fn reset(&mut self) {
+        self.touching.clear();
+        self.touched_before.clear();
+        self.events.clear();
+        self.shots = 0;
+        self.open_shot = false;
+    }
+
+    /// The ball was placed: contacts start afresh; a moving ball opens a new shot.
+    pub(crate) fn placed(&mut self, moving: bool) {
+        self.touching.clear();
+        self.touched_before.clear();
+        if moving {
+            self.shots += 1;
+            self.open_shot = true;
+        }
+    }
+
+    fn push(&mut self, event: BallEvent) {
+        if self.events.len() < EVENT_CAPACITY {
+            self.events.push(event);
+        } else {
+            self.dropped += 1;
+        }
+    }
+
+    /// Records that the ball touches `collider` this step; a contact new since the last step is queued.
+    fn touch(&mut self, collider: Collider, point: Vec3, speed: f64, impulse: Vec3, time: f64) {
+        if self.touching.contains(&collider) {
+            return;
+        }
+        if self.touching.len() < TOUCH_CAPACITY {
+            self.touching.push(collider);
+        }
+        if !self.touched_before.contains(&collider) {
+            self.push(BallEvent { kind: BallEventKind::Contact(collider), time, point, speed, impulse, shot: self.shots });
+        }
+    }
+
+    fn is_limb(&self, c: &Collider) -> bool {
+        matches!(c, Collider::Body(i) if self.part[*i] != "head")
+    }
+}
+
+/// Impulse (N·s) on the ball at a static surface of normal `n` for the ball velocity `v`.
+fn static_impulse(v: &Vec3, n: &Vec3, restitution: f64) -> Vec3 {
+    let vn = v.dot(n);
+    if vn >= 0.0 {
+        return Vec3::zeros();
+    }
+    let e = if -vn > BOUNCE_THRESHOLD { restitution } else { 0.0 };
+    let dvn = -(1.0 + e) * vn;
+    let vt = v - n * vn;
+    let slip = vt.norm();
+    let dvt = if slip > 0.0 { vt * -(BALL_FRICTION * dvn / slip).min(1.0) } else { Vec3::zeros() };
+    (n * dvn + dvt) * BALL_MASS
+}
+
+/// Impulse (N·s) on the ball against a body of inverse inertia `w` (1/kg) at the contact, for
+/// the relative velocity `v_rel` and the normal `n`: sticking if the friction cone allows.
+fn body_impulse(v_rel: &Vec3, n: &Vec3, w: &Mat3) -> Vec3 {
+    let vn = v_rel.dot(n);
+    if vn >= 0.0 {
+        return Vec3::zeros();
+    }
+    let e = if -vn > BOUNCE_THRESHOLD { BODY_RESTITUTION } else { 0.0 };
+    let dvn = -(1.0 + e) * vn;
+    let vt = v_rel - n * vn;
+    let k = Mat3::identity() / BALL_MASS + w;
+    let Some(k_chol) = k.cholesky() else { return static_impulse(v_rel, n, BODY_RESTITUTION) };
+    let stick = k_chol.solve(&(n * dvn - vt));
+    let pn = stick.dot(n);
+    let pt = stick - n * pn;
+    if pt.norm() <= BALL_FRICTION * pn {
+        return stick;
+    }
+    let slip = vt.norm();
+    let t = if slip > 1e-12 { vt / slip } else { -pt / pt.norm() };
+    let dir = n - t * BALL_FRICTION;
+    let denom = n.dot(&(k * dir));
+    if denom > 0.0 {
+        dir * (dvn / denom)
+    } else {
+        n * (dvn / n.dot(&(k * n)))
+    }
+}
+
+impl Simulation {
+    /// One physics step of the ball (after the body's): sub-steps of free flight, contacts,
+    /// impulses into q̇, events and the miss rule. Allocates nothing.
+    pub(crate) fn step_ball(&mut self) {
+        let bd = &mut self.ball_dynamics;
+        std::mem::swap(&mut bd.touching, &mut bd.touched_before);
+        bd.touching.clear();
+        let mut ball = self.vision.world.ball;
+        if !(ball.radius > 0.0) {
+            return;
+        }
+        let (g, dt, r) = (self.model.gravity, self.dt, ball.radius);
+        let travel = ball.velocity.norm() * dt + 0.5 * g.norm() * dt * dt;
+        let substeps = ((travel / MAX_SUBSTEP_TRAVEL.min(0.25 * r)).ceil() as usize).clamp(1, MAX_SUBSTEPS);
+        let h = dt / substeps as f64;
+        let near = self.ball_dynamics.chains.iter().any(|(o, reach)| (ball.position - o).norm() < reach + r + travel + CONTACT_MARGIN);
+        if near {
+            forward_kinematics(&self.model, &mut self.data, &self.q);
+        }
+        let mut factorised = None;
+        for _ in 0..substeps {
+            ball.fly(h, &g);
+            self.touch_static(&mut ball, Collider::Floor, &floor(), HARD_RESTITUTION);
+            for (k, shape) in stool().iter().enumerate() {
+                self.touch_static(&mut ball, Collider::Stool(k), shape, HARD_RESTITUTION);
+            }
+            for k in 0..self.vision.world.slopes.len() {
+                let slope = self.vision.world.slopes[k];
+                self.touch_static(&mut ball, Collider::Slope(k), &slope, HARD_RESTITUTION);
+            }
+            if self.vision.world.cannon.present {
+                let shapes: [Shape; CANNON_SHAPE_COUNT] = self.vision.world.cannon.shapes();
+                for (k, shape) in shapes.iter().enumerate() {
+                    self.touch_static(&mut ball, Collider::Cannon(k), shape, HARD_RESTITUTION);
+                }
+            }
+            for k in 0..self.model.fixed_shapes.len() {
+                let c = self.model.fixed_shapes[k];
+                self.touch_static(&mut ball, Collider::Torso(k), &Shape::Capsule { a: c.a, b: c.b, radius: c.radius }, BODY_RESTITUTION);
+            }
+            if near {
+                for i in 0..self.model.nv() {
+                    let Some(c) = self.model.bodies[i].shape else { continue };
+                    let x = &self.data.x_world[i];
+                    let shape = Shape::Capsule { a: x.inv_apply_point(&c.a), b: x.inv_apply_point(&c.b), radius: c.radius };
+                    self.touch_body(&mut ball, i, &shape, &mut factorised);
+                }
+            }
+        }
+        if !(ball.position.iter().chain(ball.velocity.iter()).all(|x| x.is_finite())) {
+            self.warnings.push(format!("ball state became non-finite at t = {:.4} s; the ball was reset to rest", self.time));
+            ball = Ball { color: ball.color, radius: ball.radius, ..Ball::default() };
+        }
+        self.vision.world.ball = ball;
+        self.close_shot(&ball);
+    }
+
+    /// Contact of the ball with a static `shape`: push-out, impulse, touch record.
+    fn touch_static(&mut self, ball: &mut Ball, collider: Collider, shape: &Shape, restitution: f64) {
+        if let Some((centre, bound)) = shape.bounds() {
+            let reach = bound + ball.radius + CONTACT_MARGIN;
+            if (ball.position - centre).norm_squared() > reach * reach {
+                return;
+            }
+        }
+        let c = sphere_contact(shape, &ball.position, ball.radius);
+        if c.gap >= CONTACT_MARGIN {
+            return;
+        }
+        if c.gap < 0.0 {
+            ball.position += c.normal * -c.gap;
+        }
+        let speed = -ball.velocity.dot(&c.normal);
+        let p = static_impulse(&ball.velocity, &c.normal, restitution);
+        ball.velocity += p / BALL_MASS;
+        self.ball_dynamics.touch(collider, c.point, speed, p, self.time);
+    }
+
+    /// Contact of the ball with body `i`'s capsule `shape` (world): the impulse enters q̇.
+    /// `factorised` is M(q)'s factorisation status, computed at the first body contact of the step.
+    fn touch_body(&mut self, ball: &mut Ball, i: usize, shape: &Shape, factorised: &mut Option<bool>) {
+        let c = sphere_contact(shape, &ball.position, ball.radius);
+        if c.gap >= CONTACT_MARGIN {
+            return;
+        }
+        if c.gap < 0.0 {
+            ball.position += c.normal * -c.gap;
+        }
+        let ok = *factorised.get_or_insert_with(|| self.ball_dynamics.impulse.factorise(&self.model, &mut self.data, &self.q).is_ok());
+        // A body whose mass matrix cannot be factorised (never for a valid state) acts as a wall.
+        let (v_body, w) = if ok { self.ball_dynamics.impulse.at_point(&self.model, &self.data, i, &c.point, &self.qd) } else { (Vec3::zeros(), Mat3::zeros()) };
+        let v_rel = ball.velocity - v_body;
+        let p = body_impulse(&v_rel, &c.normal, &w);
+        ball.velocity += p / BALL_MASS;
+        if ok {
+            self.ball_dynamics.impulse.apply(&-p, &mut self.qd);
+        }
+        self.ball_dynamics.touch(Collider::Body(i), c.point, -v_rel.dot(&c.normal), p, self.time);
+    }
+
+    /// The miss rule (module docs) at the end of a ball step.
+    fn close_shot(&mut self, ball: &Ball) {
+        let bd = &mut self.ball_dynamics;
+        if !bd.open_shot {
+            return;
+        }
+        if bd.touching.iter().any(|c| bd.is_limb(c)) {
+            bd.open_shot = false;
+            return;
+        }
+        let p = ball.position;
+        let speed = ball.velocity.norm();
+        let reason = if p.z < MISS_PLANE_Z {
+            Some(MissReason::Behind)
+        } else if p.x.abs() > BOUND_HALF_WIDTH || p.y > BOUND_HEIGHT || p.z > BOUND_FAR_Z {
+            Some(MissReason::OutOfBounds)
+        } else if speed < REST_SPEED && !bd.touching.is_empty() {
+            Some(MissReason::Rest)
+        } else {
+            None
+        };
+        if let Some(reason) = reason {
+            bd.open_shot = false;
+            let event = BallEvent { kind: BallEventKind::Miss(reason), time: self.time, point: p, speed, impulse: Vec3::zeros(), shot: bd.shots };
+            bd.push(event);
+        }
+    }
+
+    /// Fires the cannon: turns the barrel to (`yaw`, `pitch`) (rad, see `world::cannon`) and
+    /// launches the ball (its current radius, or the default if there is none) from the muzzle
+    /// at `speed` (m/s, in (0, 30]). Opens a new shot. Errors name the bad value; state kept.
+    pub fn fire_cannon(&mut self, speed: f64, yaw: f64, pitch: f64) -> SimResult<()> {
+        check_shot(speed, yaw, pitch)?;
+        let world = &mut self.vision.world;
+        world.cannon.yaw = yaw;
+        world.cannon.pitch = pitch;
+        let radius = if world.ball.radius > 0.0 { world.ball.radius } else { super::ball::DEFAULT_BALL_RADIUS };
+        world.ball.position = world.cannon.launch_point(radius);
+        world.ball.velocity = super::cannon::direction(yaw, pitch) * speed;
+        world.ball.radius = radius;
+        self.ball_dynamics.placed(true);
+        Ok(())
+    }
+
+    /// The (yaw, pitch) (rad) that sends a ball of the current radius, fired at `speed` (m/s),
+    /// through `point` (world, m) in free flight (the flatter trajectory); turns the barrel
+    /// there without firing. Errors name an unreachable or non-finite point or a bad speed.
+    pub fn aim_cannon_at(&mut self, point: [f64; 3], speed: f64) -> SimResult<(f64, f64)> {
+        let radius = if self.ball().radius > 0.0 { self.ball().radius } else { super::ball::DEFAULT_BALL_RADIUS };
+        let (yaw, pitch) = self.vision.world.cannon.aim_at(point, speed, radius, -self.model.gravity.y)?;
+        self.vision.world.cannon.yaw = yaw;
+        self.vision.world.cannon.pitch = pitch;
+        Ok((yaw, pitch))
+    }
+
+    /// The cannon's pose.
+    pub fn cannon(&self) -> &super::cannon::Cannon {
+        &self.vision.world.cannon
+    }
+
+    /// Puts the cannon in the scene or takes it out (it is then neither seen nor collided with;
+    /// `fire_cannon` still launches from where its muzzle would be).
+    pub fn set_cannon_present(&mut self, present: bool) {
+        self.vision.world.cannon.present = present;
+    }
+
+    /// The cannon's capsules in world coordinates, 7 numbers each: ax, ay, az, bx, by, bz,
+    /// radius (m): two crossed feet, the post, the barrel (last; it turns with the aim).
+    pub fn cannon_capsules(&self) -> Vec<[f64; 7]> {
+        self.vision
+            .world
+            .cannon
+            .shapes()
+            .iter()
+            .filter_map(|s| match *s {
+                Shape::Capsule { a, b, radius } => Some([a.x, a.y, a.z, b.x, b.y, b.z, radius]),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Removes and returns the queued ball events, oldest first, with names resolved.
+    pub fn take_ball_events(&mut self) -> Vec<BallEventRecord> {
+        let events = std::mem::replace(&mut self.ball_dynamics.events, Vec::with_capacity(EVENT_CAPACITY));
+        events.iter().map(|e| self.ball_event_record(e)).collect()
+    }
+
+    /// `take_ball_events` as a JSON array of objects (see `BallEventRecord::to_json`).
+    pub fn take_ball_events_json(&mut self) -> String {
+        let records: Vec<serde_json::Value> = self.take_ball_events().iter().map(|r| r.to_json()).collect();
+        serde_json::Value::Array(records).to_string()
+    }
+
+    /// Events dropped because the queue held `EVENT_CAPACITY` untaken ones.
+    pub fn ball_events_dropped(&self) -> u64 {
+        self.ball_dynamics.dropped
+    }
+
+    /// Number of surfaces and segments the ball touched in the last step.
+    pub fn ball_touching(&self) -> usize {
+        self.ball_dynamics.touching.len()
+    }
+
+    fn ball_event_record(&self, e: &BallEvent) -> BallEventRecord {
+        let (kind, segment, part, reason) = match e.kind {
+            BallEventKind::Contact(c) => {
+                let (segment, part) = match c {
+                    Collider::Body(i) => (self.model.bodies[i].name.clone(), self.ball_dynamics.part[i]),
+                    Collider::Torso(_) => ("torso".to_string(), "torso"),
+                    Collider::Stool(0) => ("stool_seat".to_string(), "stool"),
+                    Collider::Stool(_) => ("stool_leg".to_string(), "stool"),
+                    Collider::Floor => ("floor".to_string(), "floor"),
+                    Collider::Slope(_) => ("slope".to_string(), "slope"),
+                    Collider::Cannon(_) => ("cannon".to_string(), "cannon"),
+                };
+                ("contact", segment, part, "")
+            }
+            BallEventKind::Miss(reason) => ("miss", String::new(), "", reason.as_str()),
+        };
+        BallEventRecord { kind, time: e.time, segment, part, reason, point: e.point.into(), speed: e.speed, impulse: e.impulse.into(), shot: e.shot }
+    }
+}
