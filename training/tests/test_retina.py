@@ -40,12 +40,13 @@ def test_ball_in_front_stimulates_the_central_rings(human):
     assert not seen[26:].any()
 
 
-def test_ball_state_and_kinematic_motion(human):
+def test_ball_state_and_ballistic_motion(human):
     human.set_ball([0.1, 1.0, 2.0], [0.0, 0.0, -1.0], radius=0.05)
     human.step(100)
     pos, vel = human.ball()
-    np.testing.assert_allclose(pos, [0.1, 1.0, 1.9], atol=1e-12)
-    np.testing.assert_array_equal(vel, [0.0, 0.0, -1.0])
+    t, g = 0.1, 9.81
+    np.testing.assert_allclose(pos, [0.1, 1.0 - 0.5 * g * t * t, 1.9], atol=1e-12)
+    np.testing.assert_allclose(vel, [0.0, -g * t, -1.0], atol=1e-12)
     assert human.ball_radius == 0.05
 
 

@@ -14,6 +14,7 @@ use crate::sim::{Simulation, MAX_STEPS_PER_CALL};
 
 mod control;
 mod muscles;
+mod world;
 
 pub(crate) fn value_error(e: SimError) -> PyErr {
     PyValueError::new_err(e.message)

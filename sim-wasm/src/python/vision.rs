@@ -16,7 +16,8 @@ fn triple(name: &str, v: &[f64]) -> PyResult<[f64; 3]> {
 #[pymethods]
 impl Human {
     /// set_ball(pos, vel=(0, 0, 0), radius=0.1): ball centre (m), velocity (m/s), radius (m, ≥ 0;
-    /// 0 = no ball). The ball moves at its velocity each step (kinematic for now).
+    /// 0 = no ball). From there it flies under gravity and bounces off the room,
+    /// the cannon and the body; a non-zero velocity opens a new shot (see take_ball_events).
     #[pyo3(signature = (pos, vel = None, radius = 0.1))]
     fn set_ball(&mut self, pos: Vec<f64>, vel: Option<Vec<f64>>, radius: f64) -> PyResult<()> {
         let p = triple("ball position", &pos)?;

@@ -12,6 +12,7 @@ use crate::sim::Simulation as Core;
 
 mod control;
 mod muscles;
+mod world;
 
 pub(crate) fn js_error(e: SimError) -> JsError {
     JsError::new(&e.message)
