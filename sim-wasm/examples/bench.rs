@@ -1,5 +1,5 @@
 //! Native benchmark of the rigid-body algorithms, the full step on the seated human (with its
-//! 352 muscles, and the skeleton alone) and the retinas' raycast.
+//! 352 muscles, with the ball resting on its lap, and the skeleton alone) and the retinas' raycast.
 //! Prints one JSON object: medians in µs (the raycast in ms). Run: `cargo run --release --example bench`
 //! (`npm run bench` runs it together with the wasm and MuJoCo measurements).
 
@@ -55,6 +55,15 @@ fn main() {
     let step_us = median_us(samples, || {
         sim.step(1).unwrap();
     });
+    // The same step with the ball resting on the lap: forward kinematics, M(q) factorised and
+    // an impulse into q̇ every step (the worst steady case of ball–body contact).
+    let mut lap = Simulation::new();
+    lap.set_ball([0.0, 0.75, 0.3], [0.0; 3], 0.1).unwrap();
+    lap.step(300).unwrap();
+    let ball_contact_step_us = median_us(samples, || {
+        lap.step(1).unwrap();
+    });
+    let lap_touching = lap.ball_touching();
     let mut skeleton = Simulation::from_skeleton(seated_human());
     skeleton.step(300).unwrap();
     let skeleton_us = median_us(samples, || {
@@ -90,7 +99,7 @@ fn main() {
         });
     let control = format!("\"synth_neck_samples_per_s\": {synth_neck_per_s:.1}, \"synth_threads\": {threads}, \"oracle_tick_ms_native\": {oracle_tick_ms:.3}, ");
     println!(
-        "{{{}{control}\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
+        "{{{}{control}\"nv\": {n}, \"muscles\": {}, \"rnea_us\": {rnea_us:.3}, \"crba_us\": {crba_us:.3}, \"aba_us\": {aba_us:.3}, \"step_us_native\": {step_us:.3}, \"step_skeleton_us_native\": {skeleton_us:.3}, \"ball_contact_step_us_native\": {ball_contact_step_us:.3}, \"ball_contact_touching\": {lap_touching}, \"raycast_ms_native\": {raycast_ms:.4}, \"native_warnings\": {}}}",
         gpu_fields(),
         sim.muscles().len(),
         sim.warnings().len() + skeleton.warnings().len()
