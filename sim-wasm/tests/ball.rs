@@ -317,3 +317,29 @@ fn cannon_capsules_follow_the_aim_and_are_seen() {
     let without = sim.onv("left").unwrap();
     assert_ne!(with, without);
 }
+
+/// The cannon scene whose digest native and wasm must share (`tests/wasm.rs`): from the
+/// natural pose, a 9 m/s shot at the right arm.
+pub fn golden_ball_scene() -> Simulation {
+    let mut sim = natural();
+    let (yaw, pitch) = sim.aim_cannon_at([-0.2, 0.8, 0.0], 9.0).unwrap();
+    sim.fire_cannon(9.0, yaw, pitch).unwrap();
+    sim.step(1500).unwrap();
+    sim
+}
+
+/// Body state digest and the ball's position bits, as one hex string.
+pub fn ball_scene_digest(sim: &Simulation) -> String {
+    let p = sim.ball().position;
+    format!("{:016x} {:016x}{:016x}{:016x}", sim.state_digest(), p.x.to_bits(), p.y.to_bits(), p.z.to_bits())
+}
+
+#[test]
+fn golden_ball_digest() {
+    let mut sim = golden_ball_scene();
+    let events = sim.take_ball_events();
+    println!("golden ball scene: {:?}", events.iter().map(|e| (e.kind, e.segment.as_str(), e.time)).collect::<Vec<_>>());
+    assert!(events.iter().any(|e| e.part.ends_with("_arm")), "the shot touches an arm: {events:?}");
+    let golden = include_str!("golden_ball_digest.txt").trim();
+    assert_eq!(ball_scene_digest(&sim), golden, "ball digest changed: ball–body physics is no longer bit-identical to the golden run");
+}

@@ -2,6 +2,7 @@
 //! state after `GOLDEN_STEPS` steps must be bit-identical to the native run, whose digest
 //! `tests/determinism.rs` pins in `golden_digest.txt`. Also checks that bad input through the
 //! JavaScript-facing API is rejected with a message naming the value and the state is kept.
+//! The ONV and the ball–body contact runs are compared with their native goldens too.
 #![cfg(target_arch = "wasm32")]
 
 use homunculus_sim::Simulation;
@@ -44,4 +45,21 @@ fn onv_digest_matches_native() {
     sim.set_eye_target("right", -0.1, -0.2).unwrap();
     sim.step(300).unwrap();
     assert_eq!(format!("{:016x}", sim.onv_digest().unwrap()), GOLDEN_ONV_DIGEST.trim());
+}
+
+const GOLDEN_BALL_DIGEST: &str = include_str!("golden_ball_digest.txt");
+
+/// Ball–body contact in the browser equals the native run (`tests/ball.rs`, `golden_ball_scene`).
+#[wasm_bindgen_test]
+fn ball_digest_matches_native() {
+    let mut sim = Simulation::new();
+    let q = sim.natural_q().to_vec();
+    sim.set_q(&q).unwrap();
+    sim.set_qd(&vec![0.0; sim.nv()]).unwrap();
+    let (yaw, pitch) = sim.aim_cannon_at([-0.2, 0.8, 0.0], 9.0).unwrap();
+    sim.fire_cannon(9.0, yaw, pitch).unwrap();
+    sim.step(1500).unwrap();
+    let p = sim.ball().position;
+    let digest = format!("{:016x} {:016x}{:016x}{:016x}", sim.state_digest(), p.x.to_bits(), p.y.to_bits(), p.z.to_bits());
+    assert_eq!(digest, GOLDEN_BALL_DIGEST.trim());
 }
