@@ -343,3 +343,38 @@ fn golden_ball_digest() {
     let golden = include_str!("golden_ball_digest.txt").trim();
     assert_eq!(ball_scene_digest(&sim), golden, "ball digest changed: ball–body physics is no longer bit-identical to the golden run");
 }
+
+#[test]
+fn a_volley_at_the_body_stays_stable_and_every_shot_resolves() {
+    let mut sim = Simulation::new();
+    let targets = [[0.0, 1.0, 0.15], [0.0, 1.35, 0.1], [-0.25, 0.8, 0.1], [0.25, 0.8, 0.1], [0.1, 0.55, 0.45], [-0.1, 0.3, 0.5], [0.0, 0.6, 0.3]];
+    let mut resolved = 0;
+    for (k, target) in targets.iter().enumerate() {
+        let speed = 6.0 + 1.5 * k as f64;
+        let (yaw, pitch) = sim.aim_cannon_at(*target, speed).unwrap();
+        sim.fire_cannon(speed, yaw, pitch).unwrap();
+        let mut deepest = 0.0f64;
+        for _ in 0..3100 {
+            sim.step(1).unwrap();
+            let p = sim.ball().position;
+            assert!(p.iter().all(|x| x.is_finite()));
+            for i in 0..sim.nv() {
+                if sim.model().bodies[i].shape.is_some() {
+                    let (a, b, r) = capsule(&sim, i);
+                    let s = ((p - a).dot(&(b - a)) / (b - a).norm_squared()).clamp(0.0, 1.0);
+                    deepest = deepest.min((p - (a + (b - a) * s)).norm() - r - 0.1);
+                }
+            }
+        }
+        let events = sim.take_ball_events();
+        let limb = events.iter().find(|e| e.part.ends_with("_arm") || e.part.ends_with("_leg"));
+        let miss = events.iter().find(|e| e.kind == "miss");
+        println!("shot {} at {target:?}, {speed} m/s: first limb contact {:?}, miss {:?}, deepest end-of-step overlap {:.2} mm",
+            k + 1, limb.map(|e| &e.segment), miss.map(|e| e.reason), -1e3 * deepest);
+        assert!(limb.is_some() != miss.is_some(), "shot {}: a hit or a miss, not both or neither: {events:?}", k + 1);
+        assert!(deepest > -0.005, "shot {}: the ball sank {deepest} m into a segment", k + 1);
+        resolved += 1;
+    }
+    assert_eq!(resolved, targets.len());
+    assert!(sim.warnings().is_empty(), "{:?}", sim.warnings());
+}

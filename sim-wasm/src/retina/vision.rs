@@ -123,7 +123,7 @@ impl Simulation {
     pub fn set_ball(&mut self, position: [f64; 3], velocity: [f64; 3], radius: f64) -> SimResult<()> {
         let color = self.vision.world.ball.color;
         self.vision.world.ball = Ball { color, ..Ball::new(position, velocity, radius)? };
-        self.ball_dynamics.placed(velocity.iter().any(|v| *v != 0.0));
+        self.ball_dynamics.placed(velocity.iter().any(|v| *v != 0.0), self.time);
         Ok(())
     }
     /// Sets the ball's colour (RGB, each in [0, 1]; default `DEFAULT_BALL_COLOR`, red).

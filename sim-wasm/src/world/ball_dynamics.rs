@@ -29,8 +29,10 @@
 //! the contact) or with one `miss` event when, before that, (a) its centre is behind the
 //! human's coronal plane, z < `MISS_PLANE_Z` (behind the back of the trunk), reason "behind";
 //! (b) it leaves the region |x| ≤ `BOUND_HALF_WIDTH`, y ≤ `BOUND_HEIGHT`, z ≤ `BOUND_FAR_Z`,
-//! reason "out_of_bounds"; or (c) it is touching something while slower than `REST_SPEED`,
-//! reason "rest" (e.g. fell on the floor, or on the lap after striking the chest or head).
+//! reason "out_of_bounds"; (c) it is touching something while slower than `REST_SPEED`,
+//! reason "rest" (e.g. fell on the floor, or on the lap after striking the chest or head); or
+//! (d) `MAX_SHOT_TIME` has passed since the shot, reason "timeout" (e.g. still bouncing on
+//! the floor after striking the chest). Every shot thus resolves within `MAX_SHOT_TIME`.
 
 use super::ball::{Ball, BALL_FRICTION, BALL_MASS, BODY_RESTITUTION, BOUNCE_THRESHOLD, HARD_RESTITUTION};
 use super::ball_event::{BallEvent, BallEventKind, BallEventRecord, Collider, MissReason};
@@ -61,6 +63,8 @@ pub const BOUND_HEIGHT: f64 = 10.0;
 pub const BOUND_FAR_Z: f64 = 8.0;
 /// A touching ball slower than this (m/s) is at rest.
 pub const REST_SPEED: f64 = 0.05;
+/// A shot not resolved this long (s) after it was fired is a miss ("timeout").
+pub const MAX_SHOT_TIME: f64 = 3.0;
 /// Events kept until taken; later ones are dropped and counted.
 pub const EVENT_CAPACITY: usize = 256;
 const TOUCH_CAPACITY: usize = 64;
@@ -79,6 +83,8 @@ pub struct BallDynamics {
     dropped: u64,
     shots: u64,
     open_shot: bool,
+    /// When the open shot was fired (s).
+    shot_time: f64,
 }
 
 impl BallDynamics {
@@ -122,6 +128,7 @@ impl BallDynamics {
             dropped: 0,
             shots: 0,
             open_shot: false,
+            shot_time: 0.0,
         }
     }
 
@@ -134,13 +141,14 @@ impl BallDynamics {
         self.open_shot = false;
     }
 
-    /// The ball was placed: contacts start afresh; a moving ball opens a new shot.
-    pub(crate) fn placed(&mut self, moving: bool) {
+    /// The ball was placed at `time` (s): contacts start afresh; a moving ball opens a new shot.
+    pub(crate) fn placed(&mut self, moving: bool, time: f64) {
         self.touching.clear();
         self.touched_before.clear();
         if moving {
             self.shots += 1;
             self.open_shot = true;
+            self.shot_time = time;
         }
     }
 
@@ -331,6 +339,8 @@ impl Simulation {
             Some(MissReason::OutOfBounds)
         } else if speed < REST_SPEED && !bd.touching.is_empty() {
             Some(MissReason::Rest)
+        } else if self.time - bd.shot_time > MAX_SHOT_TIME {
+            Some(MissReason::Timeout)
         } else {
             None
         };
@@ -353,7 +363,7 @@ impl Simulation {
         world.ball.position = world.cannon.launch_point(radius);
         world.ball.velocity = super::cannon::direction(yaw, pitch) * speed;
         world.ball.radius = radius;
-        self.ball_dynamics.placed(true);
+        self.ball_dynamics.placed(true, self.time);
         Ok(())
     }
 

@@ -30,15 +30,18 @@ pub enum MissReason {
     Rest,
     /// The ball left the region around the human and the cannon.
     OutOfBounds,
+    /// The shot was still unresolved `MAX_SHOT_TIME` after it was fired.
+    Timeout,
 }
 
 impl MissReason {
-    /// "behind", "rest" or "out_of_bounds".
+    /// "behind", "rest", "out_of_bounds" or "timeout".
     pub fn as_str(self) -> &'static str {
         match self {
             MissReason::Behind => "behind",
             MissReason::Rest => "rest",
             MissReason::OutOfBounds => "out_of_bounds",
+            MissReason::Timeout => "timeout",
         }
     }
 }
@@ -83,7 +86,7 @@ pub struct BallEventRecord {
     /// Contact: "left_arm", "right_arm", "left_leg", "right_leg", "head", "torso", "stool",
     /// "floor", "slope" or "cannon"; miss: "".
     pub part: &'static str,
-    /// Miss: "behind", "rest" or "out_of_bounds"; contact: "".
+    /// Miss: "behind", "rest", "out_of_bounds" or "timeout"; contact: "".
     pub reason: &'static str,
     /// See `BallEvent::point` (m).
     pub point: [f64; 3],
