@@ -35,15 +35,14 @@
 //! the floor after striking the chest). Every shot thus resolves within `MAX_SHOT_TIME`.
 
 use super::ball::{Ball, BALL_FRICTION, BALL_MASS, BODY_RESTITUTION, BOUNCE_THRESHOLD, HARD_RESTITUTION};
-use super::ball_event::{BallEvent, BallEventKind, BallEventRecord, Collider, MissReason};
-use super::cannon::{check_shot, CANNON_SHAPE_COUNT};
+use super::ball_event::{BallEvent, BallEventKind, Collider, MissReason};
+use super::cannon::CANNON_SHAPE_COUNT;
 use super::geometry::Shape;
 use super::room::{floor, stool};
 use super::sphere_contact::sphere_contact;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::point_impulse::PointImpulse;
 use crate::dynamics::Model;
-use crate::error::SimResult;
 use crate::sim::Simulation;
 use crate::spatial::{Mat3, Vec3};
 
@@ -76,11 +75,11 @@ pub struct BallDynamics {
     /// Per chain root: its joint's world origin (m) and the farthest any capsule of the chain reaches from it (m).
     chains: Vec<(Vec3, f64)>,
     /// Per body: "left_arm", "right_arm", "left_leg", "right_leg" or "head".
-    part: Vec<&'static str>,
-    touching: Vec<Collider>,
+    pub(super) part: Vec<&'static str>,
+    pub(super) touching: Vec<Collider>,
     touched_before: Vec<Collider>,
-    events: Vec<BallEvent>,
-    dropped: u64,
+    pub(super) events: Vec<BallEvent>,
+    pub(super) dropped: u64,
     shots: u64,
     open_shot: bool,
     /// When the open shot was fired (s).
@@ -349,99 +348,5 @@ impl Simulation {
             let event = BallEvent { kind: BallEventKind::Miss(reason), time: self.time, point: p, speed, impulse: Vec3::zeros(), shot: bd.shots };
             bd.push(event);
         }
-    }
-
-    /// Fires the cannon: turns the barrel to (`yaw`, `pitch`) (rad, see `world::cannon`) and
-    /// launches the ball (its current radius, or the default if there is none) from the muzzle
-    /// at `speed` (m/s, in (0, 30]). Opens a new shot. Errors name the bad value; state kept.
-    pub fn fire_cannon(&mut self, speed: f64, yaw: f64, pitch: f64) -> SimResult<()> {
-        check_shot(speed, yaw, pitch)?;
-        let world = &mut self.vision.world;
-        world.cannon.yaw = yaw;
-        world.cannon.pitch = pitch;
-        let radius = if world.ball.radius > 0.0 { world.ball.radius } else { super::ball::DEFAULT_BALL_RADIUS };
-        world.ball.position = world.cannon.launch_point(radius);
-        world.ball.velocity = super::cannon::direction(yaw, pitch) * speed;
-        world.ball.radius = radius;
-        self.ball_dynamics.placed(true, self.time);
-        Ok(())
-    }
-
-    /// The (yaw, pitch) (rad) that sends a ball of the current radius, fired at `speed` (m/s),
-    /// through `point` (world, m) in free flight (the flatter trajectory); turns the barrel
-    /// there without firing. Errors name an unreachable or non-finite point or a bad speed.
-    pub fn aim_cannon_at(&mut self, point: [f64; 3], speed: f64) -> SimResult<(f64, f64)> {
-        let radius = if self.ball().radius > 0.0 { self.ball().radius } else { super::ball::DEFAULT_BALL_RADIUS };
-        let (yaw, pitch) = self.vision.world.cannon.aim_at(point, speed, radius, -self.model.gravity.y)?;
-        self.vision.world.cannon.yaw = yaw;
-        self.vision.world.cannon.pitch = pitch;
-        Ok((yaw, pitch))
-    }
-
-    /// The cannon's pose.
-    pub fn cannon(&self) -> &super::cannon::Cannon {
-        &self.vision.world.cannon
-    }
-
-    /// Puts the cannon in the scene or takes it out (it is then neither seen nor collided with;
-    /// `fire_cannon` still launches from where its muzzle would be).
-    pub fn set_cannon_present(&mut self, present: bool) {
-        self.vision.world.cannon.present = present;
-    }
-
-    /// The cannon's capsules in world coordinates, 7 numbers each: ax, ay, az, bx, by, bz,
-    /// radius (m): two crossed feet, the post, the barrel (last; it turns with the aim).
-    pub fn cannon_capsules(&self) -> Vec<[f64; 7]> {
-        self.vision
-            .world
-            .cannon
-            .shapes()
-            .iter()
-            .filter_map(|s| match *s {
-                Shape::Capsule { a, b, radius } => Some([a.x, a.y, a.z, b.x, b.y, b.z, radius]),
-                _ => None,
-            })
-            .collect()
-    }
-
-    /// Removes and returns the queued ball events, oldest first, with names resolved.
-    pub fn take_ball_events(&mut self) -> Vec<BallEventRecord> {
-        let events = std::mem::replace(&mut self.ball_dynamics.events, Vec::with_capacity(EVENT_CAPACITY));
-        events.iter().map(|e| self.ball_event_record(e)).collect()
-    }
-
-    /// `take_ball_events` as a JSON array of objects (see `BallEventRecord::to_json`).
-    pub fn take_ball_events_json(&mut self) -> String {
-        let records: Vec<serde_json::Value> = self.take_ball_events().iter().map(|r| r.to_json()).collect();
-        serde_json::Value::Array(records).to_string()
-    }
-
-    /// Events dropped because the queue held `EVENT_CAPACITY` untaken ones.
-    pub fn ball_events_dropped(&self) -> u64 {
-        self.ball_dynamics.dropped
-    }
-
-    /// Number of surfaces and segments the ball touched in the last step.
-    pub fn ball_touching(&self) -> usize {
-        self.ball_dynamics.touching.len()
-    }
-
-    fn ball_event_record(&self, e: &BallEvent) -> BallEventRecord {
-        let (kind, segment, part, reason) = match e.kind {
-            BallEventKind::Contact(c) => {
-                let (segment, part) = match c {
-                    Collider::Body(i) => (self.model.bodies[i].name.clone(), self.ball_dynamics.part[i]),
-                    Collider::Torso(_) => ("torso".to_string(), "torso"),
-                    Collider::Stool(0) => ("stool_seat".to_string(), "stool"),
-                    Collider::Stool(_) => ("stool_leg".to_string(), "stool"),
-                    Collider::Floor => ("floor".to_string(), "floor"),
-                    Collider::Slope(_) => ("slope".to_string(), "slope"),
-                    Collider::Cannon(_) => ("cannon".to_string(), "cannon"),
-                };
-                ("contact", segment, part, "")
-            }
-            BallEventKind::Miss(reason) => ("miss", String::new(), "", reason.as_str()),
-        };
-        BallEventRecord { kind, time: e.time, segment, part, reason, point: e.point.into(), speed: e.speed, impulse: e.impulse.into(), shot: e.shot }
     }
 }

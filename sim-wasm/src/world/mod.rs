@@ -1,4 +1,4 @@
-//! The world around the human: the ball and its dynamics, the cannon, the room (floor, stool,
+//! The world around the human: the ball and its dynamics, the cannon and its shots, the room (floor, stool,
 //! optional slopes), the ray–primitive geometry and the sphere–primitive contacts.
 
 pub mod ball;
@@ -7,6 +7,7 @@ pub mod ball_event;
 pub mod cannon;
 pub mod geometry;
 pub mod room;
+pub mod shot;
 pub mod sphere_contact;
 
 pub use ball::Ball;
