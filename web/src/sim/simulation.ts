@@ -41,6 +41,35 @@ export interface BallState {
 /** Where the wasm bytes come from: a URL (browser) or the bytes themselves (Node tests). */
 export type WasmSource = BufferSource | URL | string | Response;
 
+/** One ball event (sim-wasm/src/world/ball_event.rs): a new contact, or the end of a shot without a limb hit. */
+export interface BallEvent {
+  kind: 'contact' | 'miss';
+  /** Simulated time (s). */
+  time: number;
+  /** Body segment (e.g. 'right_forearm', 'skull', 'torso', 'stool_seat', 'floor', 'cannon'); '' for a miss. */
+  segment: string;
+  /** left_arm | right_arm | left_leg | right_leg | head | torso | stool | floor | slope | cannon ('' for a miss). */
+  part: string;
+  /** Why a shot missed: behind | out_of_bounds | rest | timeout ('' for a contact). */
+  reason: string;
+  /** Contact point (m, world). */
+  point: [number, number, number];
+  /** Approach speed (m/s). */
+  speed: number;
+  /** Impulse on the ball (N·s, world). */
+  impulse: [number, number, number];
+  /** Shot number (fire_cannon or set_ball with a velocity opens one). */
+  shot: number;
+}
+
+/** The cannon's pose: base (m), aim (rad), muzzle (m). */
+export interface CannonPose {
+  base: [number, number, number];
+  yaw: number;
+  pitch: number;
+  muzzle: [number, number, number];
+}
+
 let loading: Promise<void> | null = null;
 
 /** Instantiate the wasm module once per page; later calls share the same promise. */
@@ -368,6 +397,43 @@ export class Simulation {
   ball(): BallState {
     const b = guard(() => this.live().ball());
     return { pos: [b[0], b[1], b[2]], vel: [b[3], b[4], b[5]], radius: b[6] };
+  }
+  /**
+   * Fire the cannon (thesis 5.3.2): speed (m/s, in (0, 30]), yaw (rad, + toward the human's
+   * left, |yaw| ≤ π/2), pitch (rad, + up, in [−0.5, 1.3]). The ball leaves the muzzle; a new
+   * shot opens. Throws naming a bad value; the state is kept.
+   */
+  fireCannon(speed: number, yaw: number, pitch: number): void {
+    guard(() => this.live().fire_cannon(speed, yaw, pitch));
+  }
+  /** Aim (not fire) the cannon so a ball at `speed` (m/s) passes through `point` (m): [yaw, pitch] (rad). Throws if out of range. */
+  aimCannonAt(point: readonly number[], speed: number): [number, number] {
+    const a = guard(() => this.live().aim_cannon_at(Float64Array.from(point), speed));
+    return [a[0], a[1]];
+  }
+  /** The cannon's capsules, SHAPE_STRIDE (= 7: a, b, radius) numbers each, barrel last (m, world). */
+  cannonShapes(): Float64Array {
+    return guard(() => this.live().cannon_shapes());
+  }
+  /** The cannon's base, aim and muzzle. */
+  cannonPose(): CannonPose {
+    const p = guard(() => this.live().cannon_pose());
+    return { base: [p[0], p[1], p[2]], yaw: p[3], pitch: p[4], muzzle: [p[5], p[6], p[7]] };
+  }
+  /** Whether the cannon stands in the scene (the retina sees it, the ball bounces off it). */
+  get cannonPresent(): boolean {
+    return guard(() => this.live().cannon_present);
+  }
+  set cannonPresent(present: boolean) {
+    guard(() => (this.live().cannon_present = present));
+  }
+  /** The ball events since the last call (oldest first); the queue holds 256 (see ballEventsDropped). */
+  takeBallEvents(): BallEvent[] {
+    return guard(() => this.live().take_ball_events()) as BallEvent[];
+  }
+  /** Events lost because nobody took them in time. */
+  ballEventsDropped(): number {
+    return guard(() => this.live().ball_events_dropped);
   }
   /** The ball's colour [r, g, b] in [0, 1], as the retina sees it (default red). */
   ballColor(): [number, number, number] {
