@@ -18,5 +18,7 @@ if (all.mujoco_step_us) console.log(`${'MuJoCo step, same model + muscles'.padEn
 if (all.oracle_tick_ms_native) console.log(`${'oracle control tick (all groups)'.padEnd(34)}${fmt(all.oracle_tick_ms_native)}${fmt(all.oracle_tick_ms_wasm)}  ms`);
 if (all.synth_neck_samples_per_s) console.log(`${'neck synthesis'.padEnd(34)}${fmt(all.synth_neck_samples_per_s)}${''.padStart(10)}  samples/s (${all.synth_threads} threads)`);
 if (all.gpu_rays_per_s) console.log(`${'GPU retina rays/s'.padEnd(34)}${(all.gpu_rays_per_s / 1e6).toFixed(2).padStart(10)}${''.padStart(10)}  M rays/s (${all.gpu_adapter}, 2 × 102,400 rays)`);
+if (all.nets_ms_wasm !== undefined) console.log(`${'15 networks, one control tick'.padEnd(34)}${''.padStart(10)}${fmt(all.nets_ms_wasm)}  ms  (${all.nets_config} set, ${all.nets_total_mb.toFixed(1)} MB, onnxruntime-web 1 thread)`);
+if (all.ball_contact_step_us_native) console.log(`${'full step, ball on the body'.padEnd(34)}${fmt(all.ball_contact_step_us_native)}${''.padStart(10)}  µs`);
 console.log('');
 if (json === '1') console.log(JSON.stringify(all));
