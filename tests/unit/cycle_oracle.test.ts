@@ -1,5 +1,5 @@
 //! The sensorimotor cycle's oracle path (web/src/control/sensorimotor_cycle.ts) with the real
-//! wasm module: the eyes foveate a static ball to within 1°, the head turns toward it, the
+//! wasm module: the eyes foveate a ball held still to within 1°, the head turns toward it, the
 //! limb choice sends an arm to a high ball and a leg to a low one, and 'none' leaves the
 //! activations as set. Seeded: fixed ball positions, deterministic physics.
 import { readFileSync } from 'node:fs';
@@ -30,7 +30,11 @@ describe('sensorimotor cycle, oracle path', () => {
     expect(sim.controller).toBe('oracle');
     const head0 = sim.headOrientation();
     const wanted = sim.headAnglesToward(ball);
-    await cycle.advance(1500); // 1.5 s: 75 control ticks
+    // The ball has gravity now: hold it in place (re-placed at rest every control period).
+    for (let k = 0; k < 75; k++) {
+      sim.setBall(ball, [0, 0, 0], 0.1);
+      await cycle.advance(cycle.periodSteps); // 1.5 s in all: 75 control ticks
+    }
     const head = sim.headOrientation();
     const misses = EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball));
     console.log(`cycle_oracle: gaze → ball ${misses.map((m) => m.toFixed(3)).join(', ')} deg; head (${head.map((a) => a.toFixed(3))}) rad from (${head0.map((a) => a.toFixed(3))}), look-at (${wanted.map((a) => a.toFixed(3))})`);
