@@ -1,0 +1,400 @@
+/**
+ * The closed-loop evaluation behind `npm run eval` (API.md "Command line"): cannon shots at
+ * the seated human, the sensorimotor cycle (sensorimotor_cycle.ts, the same module the page
+ * runs) in control, no rendering. Node-compatible, no DOM: the caller gives it a Simulation
+ * and, for 'dnn', the loaded networks (scripts/eval.mjs reads both from disk).
+ *
+ * One shot, independent of the others:
+ *   1. `restInHoldingPose` (sim.reset(), arms hanging, every group holding that pose), the
+ *      ball hidden (radius 0), the controller chosen (`cycle.setMode`), then `SETTLE_S` of
+ *      control with no ball so the body is in the controller's own posture when the shot comes;
+ *   2. an aim point and a speed drawn from the seeded stream (below), `aimCannonAt` then
+ *      `fireCannon` (the ball gets the default radius, 0.1 m);
+ *   3. the cycle advances one physics step at a time until the shot closes: the first ball
+ *      contact with an arm or a leg (deflected, by that limb), or the sim's `miss` event
+ *      (behind / out_of_bounds / rest / timeout; the sim closes every shot within 3 s), or
+ *      `SHOT_CAP_S` after firing as a backstop (reason 'cap').
+ *
+ * The shot distribution (seeded, mulberry32 from `--seed`, the same sequence for every
+ * controller): the aim point is uniform over the box x ∈ [−0.4, 0.4] m (the human's right …
+ * left), y ∈ [0.3, 1.4] m (shins … top of the head), at z = 0.45 m (the knees' plane, about
+ * the front of the hands' and feet's reach: shoulders at y = 1.0 m and hips at y = 0.52 m
+ * stand at z ≈ 0); the speed is uniform in [6, 8] m/s. (Below ≈ 5.7 m/s the cannon, 3.5 m
+ * away, cannot reach the upper box on the flat trajectory; a draw it cannot reach is
+ * replaced by the next one.) The ball keeps flying past the aim point toward the body, so
+ * the box says where shots cross the reach of the limbs, not where they are stopped.
+ *
+ * Measures (per shot, then aggregated):
+ *   - foveation error (deg): the mean over the two eyes of the angle between the eye's gaze
+ *     and the direction from its pupil to the ball's centre, `FOVEATION_SAMPLE_S` after
+ *     firing, or when the shot closes if that is earlier;
+ *   - time to foveate (s): the first step after firing at which both eyes are within
+ *     `FOVEATED_DEG` of the ball (shots that never get there are counted, not averaged);
+ *   - closest approach (m): the least distance between any hand or foot and the ball's centre
+ *     during the shot (why a shot was missed: the limb not there in time, or not at all);
+ *   - realtime_factor: simulated seconds over wall seconds spent in `cycle.advance` (the
+ *     closed loop itself; the runner's own measurements are excluded), and
+ *     realtime_factor_total over the whole run, measurements and resets included.
+ */
+import { restInHoldingPose } from '../scenes/holding_pose';
+import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
+import type { NetworkSet } from './network_set';
+import { SensorimotorCycle, type CycleMode } from './sensorimotor_cycle';
+
+type Vec3 = [number, number, number];
+
+export const EVAL_SCENARIOS = ['cannon'] as const;
+export type EvalScenario = (typeof EVAL_SCENARIOS)[number];
+/** 'none' is an extra baseline: what the passive, holding body deflects by itself. */
+export const EVAL_CONTROLLERS = ['dnn', 'oracle', 'none'] as const;
+export type EvalController = (typeof EVAL_CONTROLLERS)[number];
+
+/** Aim box (m): x and y ranges, the plane z. */
+export const AIM_BOX = { x: [-0.4, 0.4], y: [0.3, 1.4], z: 0.45 } as const;
+/** Cannon speed range (m/s). */
+export const SPEED_RANGE = [6, 8] as const;
+/** Control with no ball before each shot (s). */
+export const SETTLE_S = 0.2;
+/** Backstop on one shot (s after firing); the sim's own timeout is 3 s. */
+export const SHOT_CAP_S = 3.05;
+/** When the foveation error is sampled (s after firing). */
+export const FOVEATION_SAMPLE_S = 0.3;
+/** Both eyes within this of the ball (deg) = foveated. */
+export const FOVEATED_DEG = 2;
+/** Most shots accepted on the command line. */
+export const MAX_SHOTS = 100_000;
+
+export interface EvalArgs {
+  scenario: EvalScenario;
+  shots: number;
+  seed: number;
+  controller: EvalController;
+  /** Models directory (for 'dnn'). */
+  models: string;
+  help: boolean;
+}
+
+export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: 20, seed: 1, controller: 'dnn', models: 'public/models' };
+
+export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR]
+  --scenario    the only scenario is 'cannon' (default)
+  --shots       number of cannon shots, an integer in 1…${MAX_SHOTS} (default ${EVAL_DEFAULTS.shots})
+  --seed        seed of the shot sequence, an integer in 0…4294967295 (default ${EVAL_DEFAULTS.seed})
+  --controller  dnn (the 15 networks, default), oracle (the IK/ID/QP solver), none (passive baseline)
+  --models      directory with manifest.json and the 15 .onnx files (default ${EVAL_DEFAULTS.models})
+Prints progress on stderr and one JSON object last on stdout.`;
+
+/** A bad command line; the message names the bad value. */
+export class EvalArgumentError extends Error {
+  override name = 'EvalArgumentError';
+}
+
+/** Parse the eval command line (the arguments after `--`): `--key value` or `--key=value`. Pure; throws EvalArgumentError. */
+export function parseEvalArgs(argv: readonly string[]): EvalArgs {
+  const args: EvalArgs = { ...EVAL_DEFAULTS, help: false };
+  for (let i = 0; i < argv.length; i++) {
+    const arg = argv[i];
+    if (arg === '--help' || arg === '-h') {
+      args.help = true;
+      continue;
+    }
+    const match = /^--(scenario|shots|seed|controller|models)(?:=(.*))?$/s.exec(arg);
+    if (match === null) throw new EvalArgumentError(`unknown argument '${arg}' (expected --scenario, --shots, --seed, --controller, --models or --help)`);
+    const key = match[1];
+    let value = match[2];
+    if (value === undefined) {
+      if (i + 1 >= argv.length) throw new EvalArgumentError(`--${key} needs a value`);
+      value = argv[++i];
+    }
+    switch (key) {
+      case 'scenario':
+        if (!(EVAL_SCENARIOS as readonly string[]).includes(value)) {
+          throw new EvalArgumentError(`unknown scenario '${value}' (the only scenario is ${EVAL_SCENARIOS.join(', ')})`);
+        }
+        args.scenario = value as EvalScenario;
+        break;
+      case 'shots':
+        args.shots = integerArg('--shots', value, 1, MAX_SHOTS);
+        break;
+      case 'seed':
+        args.seed = integerArg('--seed', value, 0, 2 ** 32 - 1);
+        break;
+      case 'controller':
+        if (!(EVAL_CONTROLLERS as readonly string[]).includes(value)) {
+          throw new EvalArgumentError(`unknown controller '${value}' (expected one of ${EVAL_CONTROLLERS.join(', ')})`);
+        }
+        args.controller = value as EvalController;
+        break;
+      case 'models':
+        if (value === '') throw new EvalArgumentError("--models needs a directory, got ''");
+        args.models = value;
+        break;
+    }
+  }
+  return args;
+}
+
+function integerArg(flag: string, value: string, min: number, max: number): number {
+  const n = /^\s*[+-]?\d+\s*$/.test(value) ? Number(value) : Number.NaN;
+  if (!(Number.isSafeInteger(n) && n >= min && n <= max)) {
+    throw new EvalArgumentError(`${flag} must be an integer in ${min}…${max}, got '${value}'`);
+  }
+  return n;
+}
+
+/** mulberry32: a small seeded uniform generator on [0, 1). */
+export function seededRandom(seed: number): () => number {
+  let s = seed >>> 0;
+  return () => {
+    s = (s + 0x6d2b79f5) >>> 0;
+    let t = s;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 2 ** 32;
+  };
+}
+
+/** The next draw of the shot distribution (module header): aim point (m) and speed (m/s). */
+export function drawShot(random: () => number): { aim: Vec3; speed: number } {
+  const lerp = (range: readonly [number, number]) => range[0] + (range[1] - range[0]) * random();
+  const x = lerp(AIM_BOX.x);
+  const y = lerp(AIM_BOX.y);
+  return { aim: [x, y, AIM_BOX.z], speed: lerp(SPEED_RANGE) };
+}
+
+/** One shot's outcome. */
+export interface ShotRecord {
+  index: number;
+  aim: Vec3;
+  speed: number;
+  yaw: number;
+  pitch: number;
+  /** The limb that deflected the ball, or null. */
+  limb: Limb | null;
+  /** 'deflected' or the miss reason (behind | out_of_bounds | rest | timeout | cap). */
+  reason: string;
+  /** Seconds from firing to the close. */
+  duration: number;
+  /** The first non-limb part the ball touched (head, torso, stool, floor, …), or null. */
+  firstContact: string | null;
+  foveationErrorDeg: number;
+  /** Seconds from firing until both eyes were within FOVEATED_DEG, or null. */
+  timeToFoveate: number | null;
+  /** Least hand/foot → ball-centre distance during the shot (m). */
+  closestApproach: number;
+  /** The limbs the cycle sent toward the ball during the shot. */
+  reached: Limb[];
+}
+
+/** The figures printed as the last line (API.md keys first). */
+export interface EvalResult {
+  shots: number;
+  deflected: number;
+  rate: number;
+  by_limb: Record<Limb, number>;
+  foveation_error_deg: number;
+  time_to_foveate_s: number | null;
+  realtime_factor: number;
+  scenario: EvalScenario;
+  controller: EvalController;
+  seed: number;
+  by_reason: Record<string, number>;
+  first_contact_of_misses: Record<string, number>;
+  foveated_shots: number;
+  foveation_error_deg_median: number;
+  closest_approach_m_median_of_misses: number | null;
+  simulated_s: number;
+  wall_s: number;
+  realtime_factor_total: number;
+  sim_warnings: number;
+  aim_box_m: typeof AIM_BOX;
+  speed_range_m_s: typeof SPEED_RANGE;
+}
+
+export interface EvalHooks {
+  /** Called after every shot (progress). */
+  onShot?: (shot: ShotRecord, done: number, total: number) => void;
+  /** Wall clock in ms (default performance.now). */
+  now?: () => number;
+}
+
+/**
+ * Run `shots` cannon shots under `controller` (networks needed for 'dnn') from `seed`, and
+ * return the figures. The sim is reset before every shot; it is left after the last one.
+ */
+export async function runCannonEval(
+  sim: Simulation,
+  networks: NetworkSet | null,
+  options: { shots: number; seed: number; controller: EvalController },
+  hooks: EvalHooks = {},
+): Promise<EvalResult> {
+  const now = hooks.now ?? (() => performance.now());
+  const { shots, seed, controller } = options;
+  const cycle = new SensorimotorCycle(sim, networks);
+  const random = seededRandom(seed);
+  const records: ShotRecord[] = [];
+  let advanceMs = 0;
+  let simulated = 0;
+  const start = now();
+  const advance = async (n: number) => {
+    const t = now();
+    await cycle.advance(n);
+    advanceMs += now() - t;
+    simulated += n * sim.dt;
+  };
+  const warnings0 = sim.warnings;
+
+  for (let index = 0; index < shots; index++) {
+    restInHoldingPose(sim);
+    sim.setBall([0, 1.1, 2], [0, 0, 0], 0); // no ball while settling
+    cycle.setMode(controller as CycleMode);
+    await advance(Math.max(1, Math.round(SETTLE_S / sim.dt)));
+    sim.takeBallEvents();
+
+    let draw = drawShot(random);
+    let aim: [number, number] | null = null;
+    for (let tries = 0; aim === null; tries++) {
+      try {
+        aim = sim.aimCannonAt(draw.aim, draw.speed);
+      } catch (error) {
+        if (tries >= 1000) throw error;
+        draw = drawShot(random);
+      }
+    }
+    const [yaw, pitch] = aim;
+    sim.fireCannon(draw.speed, yaw, pitch);
+    const fired = sim.time;
+
+    let limb: Limb | null = null;
+    let reason = '';
+    let firstContact: string | null = null;
+    let foveationErrorDeg = Number.NaN;
+    let timeToFoveate: number | null = null;
+    let closestApproach = Infinity;
+    const reached = new Set<Limb>();
+    while (reason === '') {
+      await advance(1);
+      const elapsed = sim.time - fired;
+      const ball = sim.ball().pos;
+      for (const l of LIMBS) closestApproach = Math.min(closestApproach, distance(sim.endEffector(l), ball));
+      if (cycle.reachingLimb !== null) reached.add(cycle.reachingLimb);
+      for (const event of sim.takeBallEvents()) {
+        if (reason !== '') break;
+        if (event.kind === 'contact') {
+          if ((LIMBS as readonly string[]).includes(event.part)) {
+            limb = event.part as Limb;
+            reason = 'deflected';
+          } else if (firstContact === null) {
+            firstContact = event.part;
+          }
+        } else {
+          reason = event.reason || 'miss';
+        }
+      }
+      if (reason === '' && elapsed >= SHOT_CAP_S) reason = 'cap';
+      const misses = EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball));
+      if (timeToFoveate === null && misses.every((m) => m <= FOVEATED_DEG)) timeToFoveate = elapsed;
+      if (Number.isNaN(foveationErrorDeg) && (elapsed >= FOVEATION_SAMPLE_S - 1e-9 || reason !== '')) {
+        foveationErrorDeg = (misses[0] + misses[1]) / 2;
+      }
+    }
+    const record: ShotRecord = {
+      index,
+      aim: draw.aim,
+      speed: draw.speed,
+      yaw,
+      pitch,
+      limb,
+      reason,
+      duration: sim.time - fired,
+      firstContact,
+      foveationErrorDeg,
+      timeToFoveate,
+      closestApproach,
+      reached: [...reached],
+    };
+    records.push(record);
+    hooks.onShot?.(record, index + 1, shots);
+  }
+  const wall = (now() - start) / 1000;
+  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, wall, warnings: sim.warnings - warnings0 });
+}
+
+/** The figures of a run from its shot records. */
+export function summarise(
+  records: readonly ShotRecord[],
+  run: { scenario: EvalScenario; controller: EvalController; seed: number; simulated: number; advanceS: number; wall: number; warnings: number },
+): EvalResult {
+  const byLimb = Object.fromEntries(LIMBS.map((l) => [l, 0])) as Record<Limb, number>;
+  const byReason: Record<string, number> = {};
+  const firstContact: Record<string, number> = {};
+  const foveated: number[] = [];
+  const closest: number[] = [];
+  for (const r of records) {
+    byReason[r.reason] = (byReason[r.reason] ?? 0) + 1;
+    if (r.limb !== null) byLimb[r.limb]++;
+    else {
+      const part = r.firstContact ?? 'nothing';
+      firstContact[part] = (firstContact[part] ?? 0) + 1;
+      closest.push(r.closestApproach);
+    }
+    if (r.timeToFoveate !== null) foveated.push(r.timeToFoveate);
+  }
+  const deflected = records.length - records.filter((r) => r.limb === null).length;
+  const errors = records.map((r) => r.foveationErrorDeg);
+  return {
+    shots: records.length,
+    deflected,
+    rate: records.length > 0 ? deflected / records.length : 0,
+    by_limb: byLimb,
+    foveation_error_deg: mean(errors),
+    time_to_foveate_s: foveated.length > 0 ? mean(foveated) : null,
+    realtime_factor: run.advanceS > 0 ? run.simulated / run.advanceS : 0,
+    scenario: run.scenario,
+    controller: run.controller,
+    seed: run.seed,
+    by_reason: byReason,
+    first_contact_of_misses: firstContact,
+    foveated_shots: foveated.length,
+    foveation_error_deg_median: median(errors),
+    closest_approach_m_median_of_misses: closest.length > 0 ? median(closest) : null,
+    simulated_s: run.simulated,
+    wall_s: run.wall,
+    realtime_factor_total: run.wall > 0 ? run.simulated / run.wall : 0,
+    sim_warnings: run.warnings,
+    aim_box_m: AIM_BOX,
+    speed_range_m_s: SPEED_RANGE,
+  };
+}
+
+/** One line of progress for a shot. */
+export function describeShot(r: ShotRecord, done: number, total: number): string {
+  const aim = r.aim.map((v) => v.toFixed(2)).join(', ');
+  const outcome = r.limb !== null ? `deflected by ${r.limb}` : `missed (${r.reason}${r.firstContact ? `, hit ${r.firstContact}` : ''}; closest limb ${r.closestApproach.toFixed(2)} m)`;
+  const fovea = r.timeToFoveate !== null ? `foveated at ${r.timeToFoveate.toFixed(3)} s` : 'never foveated';
+  return `shot ${done}/${total}: aim (${aim}) m at ${r.speed.toFixed(2)} m/s → ${outcome} after ${r.duration.toFixed(3)} s; gaze error ${r.foveationErrorDeg.toFixed(1)}°, ${fovea}; reached with ${r.reached.join('+') || 'no limb'}`;
+}
+
+/** Angle (deg) between an eye's gaze and the direction from its pupil to p. */
+export function gazeMissDeg(sim: Simulation, eye: string, p: readonly number[]): number {
+  const pupil = sim.pupil(eye);
+  const g = sim.gaze(eye);
+  const d = [p[0] - pupil[0], p[1] - pupil[1], p[2] - pupil[2]];
+  const cos = (g[0] * d[0] + g[1] * d[1] + g[2] * d[2]) / Math.hypot(d[0], d[1], d[2]);
+  return (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI;
+}
+
+function distance(a: readonly number[], b: readonly number[]): number {
+  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+function mean(values: readonly number[]): number {
+  return values.length > 0 ? values.reduce((s, v) => s + v, 0) / values.length : Number.NaN;
+}
+
+function median(values: readonly number[]): number {
+  if (values.length === 0) return Number.NaN;
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+}
