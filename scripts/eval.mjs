@@ -41,7 +41,7 @@ try {
   if (args?.help) process.stdout.write(`${evalRunner.EVAL_USAGE}\n`);
   else if (args) {
     const { Simulation } = await runner.import('/web/src/sim/simulation.ts');
-    const sim = await Simulation.load(await readFile(resolve(root, 'sim-wasm/pkg/homunculus_sim_bg.wasm')));
+    const wasm = await readFile(resolve(root, 'sim-wasm/pkg/homunculus_sim_bg.wasm'));
     let networks = null;
     if (args.controller === 'dnn') {
       const dir = resolve(process.cwd(), args.models);
@@ -52,11 +52,10 @@ try {
       log(`loaded ${networks.manifest.networks.length} networks (config ${networks.manifest.config ?? '?'})`);
     }
     log(`${args.shots} cannon shots, seed ${args.seed}, controller ${args.controller}`);
-    const result = await evalRunner.runCannonEval(sim, networks, args, {
+    const result = await evalRunner.runCannonEval(() => Simulation.load(wasm), networks, args, {
       onShot: (shot, done, total) => log(evalRunner.describeShot(shot, done, total)),
     });
     await networks?.release();
-    sim.free();
     process.stdout.write(`${JSON.stringify(result)}\n`);
   }
 } catch (error) {

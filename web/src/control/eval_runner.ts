@@ -5,7 +5,10 @@
  * and, for 'dnn', the loaded networks (scripts/eval.mjs reads both from disk).
  *
  * One shot, independent of the others:
- *   1. `restInHoldingPose` (sim.reset(), arms hanging, every group holding that pose), the
+ *   1. a fresh Simulation from `newSimulation()` (a few ms once the wasm is loaded), not a
+ *      reset: sim.reset() keeps the Rust oracle's IK seed (the last tick's joint targets) and
+ *      head target, so after a reset a shot's outcome would depend on the shots before it;
+ *      then `restInHoldingPose` (arms hanging, every group holding that pose), the
  *      ball hidden (radius 0), the controller chosen (`cycle.setMode`), then `SETTLE_S` of
  *      control with no ball so the body is in the controller's own posture when the shot comes;
  *   2. an aim point and a speed drawn from the seeded stream (below), `aimCannonAt` then
@@ -39,7 +42,7 @@
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
 import type { NetworkSet } from './network_set';
-import { SensorimotorCycle, type CycleMode } from './sensorimotor_cycle';
+import { SensorimotorCycle, type CycleMode, type CycleOptions } from './sensorimotor_cycle';
 
 type Vec3 = [number, number, number];
 
@@ -220,104 +223,123 @@ export interface EvalHooks {
 
 /**
  * Run `shots` cannon shots under `controller` (networks needed for 'dnn') from `seed`, and
- * return the figures. The sim is reset before every shot; it is left after the last one.
+ * return the figures; `cycle` passes options to the SensorimotorCycle (default its defaults). The sim is reset before every shot; it is left after the last one.
  */
 export async function runCannonEval(
-  sim: Simulation,
+  newSimulation: () => Promise<Simulation>,
   networks: NetworkSet | null,
-  options: { shots: number; seed: number; controller: EvalController },
+  options: { shots: number; seed: number; controller: EvalController; cycle?: CycleOptions },
   hooks: EvalHooks = {},
 ): Promise<EvalResult> {
   const now = hooks.now ?? (() => performance.now());
   const { shots, seed, controller } = options;
-  const cycle = new SensorimotorCycle(sim, networks);
   const random = seededRandom(seed);
   const records: ShotRecord[] = [];
   let advanceMs = 0;
   let simulated = 0;
+  let warnings = 0;
   const start = now();
-  const advance = async (n: number) => {
-    const t = now();
-    await cycle.advance(n);
-    advanceMs += now() - t;
-    simulated += n * sim.dt;
-  };
-  const warnings0 = sim.warnings;
 
   for (let index = 0; index < shots; index++) {
-    restInHoldingPose(sim);
-    sim.setBall([0, 1.1, 2], [0, 0, 0], 0); // no ball while settling
-    cycle.setMode(controller as CycleMode);
-    await advance(Math.max(1, Math.round(SETTLE_S / sim.dt)));
-    sim.takeBallEvents();
-
-    let draw = drawShot(random);
-    let aim: [number, number] | null = null;
-    for (let tries = 0; aim === null; tries++) {
-      try {
-        aim = sim.aimCannonAt(draw.aim, draw.speed);
-      } catch (error) {
-        if (tries >= 1000) throw error;
-        draw = drawShot(random);
-      }
+    const sim = await newSimulation();
+    try {
+      const cycle = new SensorimotorCycle(sim, networks, options.cycle);
+      const advance = async (n: number) => {
+        const t = now();
+        await cycle.advance(n);
+        advanceMs += now() - t;
+        simulated += n * sim.dt;
+      };
+      const record = await runShot(sim, cycle, controller, index, random, advance);
+      warnings += sim.warnings;
+      records.push(record);
+      hooks.onShot?.(record, index + 1, shots);
+    } finally {
+      sim.free();
     }
-    const [yaw, pitch] = aim;
-    sim.fireCannon(draw.speed, yaw, pitch);
-    const fired = sim.time;
-
-    let limb: Limb | null = null;
-    let reason = '';
-    let firstContact: string | null = null;
-    let foveationErrorDeg = Number.NaN;
-    let timeToFoveate: number | null = null;
-    let closestApproach = Infinity;
-    const reached = new Set<Limb>();
-    while (reason === '') {
-      await advance(1);
-      const elapsed = sim.time - fired;
-      const ball = sim.ball().pos;
-      for (const l of LIMBS) closestApproach = Math.min(closestApproach, distance(sim.endEffector(l), ball));
-      if (cycle.reachingLimb !== null) reached.add(cycle.reachingLimb);
-      for (const event of sim.takeBallEvents()) {
-        if (reason !== '') break;
-        if (event.kind === 'contact') {
-          if ((LIMBS as readonly string[]).includes(event.part)) {
-            limb = event.part as Limb;
-            reason = 'deflected';
-          } else if (firstContact === null) {
-            firstContact = event.part;
-          }
-        } else {
-          reason = event.reason || 'miss';
-        }
-      }
-      if (reason === '' && elapsed >= SHOT_CAP_S) reason = 'cap';
-      const misses = EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball));
-      if (timeToFoveate === null && misses.every((m) => m <= FOVEATED_DEG)) timeToFoveate = elapsed;
-      if (Number.isNaN(foveationErrorDeg) && (elapsed >= FOVEATION_SAMPLE_S - 1e-9 || reason !== '')) {
-        foveationErrorDeg = (misses[0] + misses[1]) / 2;
-      }
-    }
-    const record: ShotRecord = {
-      index,
-      aim: draw.aim,
-      speed: draw.speed,
-      yaw,
-      pitch,
-      limb,
-      reason,
-      duration: sim.time - fired,
-      firstContact,
-      foveationErrorDeg,
-      timeToFoveate,
-      closestApproach,
-      reached: [...reached],
-    };
-    records.push(record);
-    hooks.onShot?.(record, index + 1, shots);
   }
   const wall = (now() - start) / 1000;
-  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, wall, warnings: sim.warnings - warnings0 });
+  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, wall, warnings });
+}
+
+/** One shot on a fresh simulation (module header, steps 1–3). */
+async function runShot(
+  sim: Simulation,
+  cycle: SensorimotorCycle,
+  controller: EvalController,
+  index: number,
+  random: () => number,
+  advance: (n: number) => Promise<void>,
+): Promise<ShotRecord> {
+  restInHoldingPose(sim);
+  sim.setBall([0, 1.1, 2], [0, 0, 0], 0); // no ball while settling
+  cycle.setMode(controller as CycleMode);
+  await advance(Math.max(1, Math.round(SETTLE_S / sim.dt)));
+  sim.takeBallEvents();
+
+  let draw = drawShot(random);
+  let aim: [number, number] | null = null;
+  for (let tries = 0; aim === null; tries++) {
+    try {
+      aim = sim.aimCannonAt(draw.aim, draw.speed);
+    } catch (error) {
+      if (tries >= 1000) throw error;
+      draw = drawShot(random);
+    }
+  }
+  const [yaw, pitch] = aim;
+  sim.fireCannon(draw.speed, yaw, pitch);
+  const fired = sim.time;
+
+  let limb: Limb | null = null;
+  let reason = '';
+  let firstContact: string | null = null;
+  let foveationErrorDeg = Number.NaN;
+  let timeToFoveate: number | null = null;
+  let closestApproach = Infinity;
+  const reached = new Set<Limb>();
+  while (reason === '') {
+    await advance(1);
+    const elapsed = sim.time - fired;
+    const ball = sim.ball().pos;
+    for (const l of LIMBS) closestApproach = Math.min(closestApproach, distance(sim.endEffector(l), ball));
+    if (cycle.reachingLimb !== null) reached.add(cycle.reachingLimb);
+    for (const event of sim.takeBallEvents()) {
+      if (reason !== '') break;
+      if (event.kind === 'contact') {
+        if ((LIMBS as readonly string[]).includes(event.part)) {
+          limb = event.part as Limb;
+          reason = 'deflected';
+        } else if (firstContact === null) {
+          firstContact = event.part;
+        }
+      } else {
+        reason = event.reason || 'miss';
+      }
+    }
+    if (reason === '' && elapsed >= SHOT_CAP_S) reason = 'cap';
+    const misses = EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball));
+    if (timeToFoveate === null && misses.every((m) => m <= FOVEATED_DEG)) timeToFoveate = elapsed;
+    if (Number.isNaN(foveationErrorDeg) && (elapsed >= FOVEATION_SAMPLE_S - 1e-9 || reason !== '')) {
+      foveationErrorDeg = (misses[0] + misses[1]) / 2;
+    }
+  }
+  const record: ShotRecord = {
+    index,
+    aim: draw.aim,
+    speed: draw.speed,
+    yaw,
+    pitch,
+    limb,
+    reason,
+    duration: sim.time - fired,
+    firstContact,
+    foveationErrorDeg,
+    timeToFoveate,
+    closestApproach,
+    reached: [...reached],
+  };
+  return record;
 }
 
 /** The figures of a run from its shot records. */

@@ -1,0 +1,140 @@
+//! The closed-loop cannon evaluation (web/src/control/eval_runner.ts, behind `npm run eval`)
+//! with the real wasm module: the command-line parser as a pure function (defaults, both
+//! spellings, every bad value rejected naming it); the seeded shot sequence; under the oracle
+//! a handful of seeded shots deflect at no less than the rate measured when this was written
+//! minus a margin; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop
+//! runs and every figure is finite.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import {
+  AIM_BOX,
+  EVAL_DEFAULTS,
+  SPEED_RANGE,
+  drawShot,
+  parseEvalArgs,
+  runCannonEval,
+  seededRandom,
+  type EvalResult,
+  type ShotRecord,
+} from '../../web/src/control/eval_runner';
+import { loadModels } from '../../web/src/control/model_loader';
+import { LIMBS, Simulation } from '../../web/src/sim/simulation';
+import { diskFetch, directoryUrl, findModelsDir } from './model_support';
+
+const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
+const newSim = () => Simulation.load(bytes);
+const found = findModelsDir();
+if (found.dir === null) console.warn(`cycle_eval (dnn): SKIPPED — ${found.reason}`);
+
+/**
+ * The oracle on seed 1, 8 shots: 4 of 8 (0.5) deflected when measured (2026-12-13, the shot
+ * box and speeds of eval_runner.ts, a fresh sim per shot). The test asserts ≥ 3 of 8: that
+ * measurement less one shot, so a small change in the physics does not fail it, a broken
+ * loop does. (The passive body, controller 'none', deflects about 0.38 of these shots.)
+ */
+const ORACLE_SHOTS = 8;
+const ORACLE_MIN_DEFLECTED = 3;
+
+describe('eval command line', () => {
+  it('has the defaults of API.md and takes both --key value and --key=value', () => {
+    expect(parseEvalArgs([])).toEqual({ ...EVAL_DEFAULTS, help: false });
+    expect(parseEvalArgs(['--scenario', 'cannon', '--shots', '50', '--seed=7', '--controller', 'oracle', '--models=/tmp/m'])).toEqual({
+      scenario: 'cannon',
+      shots: 50,
+      seed: 7,
+      controller: 'oracle',
+      models: '/tmp/m',
+      help: false,
+    });
+    expect(parseEvalArgs(['--controller=dnn']).controller).toBe('dnn');
+    expect(parseEvalArgs(['--help']).help).toBe(true);
+  });
+
+  it('rejects every bad value, naming it', () => {
+    const bad: Array<[string[], string]> = [
+      [['--scenario', 'volley'], "unknown scenario 'volley'"],
+      [['--controller', 'Oracle'], "unknown controller 'Oracle'"],
+      [['--controller='], "unknown controller ''"],
+      [['--shots', '0'], "--shots must be an integer in 1…100000, got '0'"],
+      [['--shots', '2.5'], "got '2.5'"],
+      [['--shots', 'ten'], "got 'ten'"],
+      [['--shots', '1e3'], "got '1e3'"],
+      [['--seed', '-1'], "--seed must be an integer in 0…4294967295, got '-1'"],
+      [['--seed', '4294967296'], "got '4294967296'"],
+      [['--shots'], '--shots needs a value'],
+      [['--models', ''], "--models needs a directory, got ''"],
+      [['--shot', '3'], "unknown argument '--shot'"],
+      [['cannon'], "unknown argument 'cannon'"],
+    ];
+    for (const [argv, message] of bad) expect(() => parseEvalArgs(argv), argv.join(' ')).toThrow(message);
+    try {
+      parseEvalArgs(['--scenario', 'volley']);
+    } catch (error) {
+      expect((error as Error).name).toBe('EvalArgumentError');
+    }
+  });
+});
+
+describe('eval shot sequence', () => {
+  it('is seeded and stays in the documented box and speed range', () => {
+    const a = seededRandom(1);
+    const b = seededRandom(1);
+    const c = seededRandom(2);
+    const first = Array.from({ length: 200 }, () => drawShot(a));
+    expect(Array.from({ length: 200 }, () => drawShot(b))).toEqual(first);
+    expect(drawShot(c)).not.toEqual(first[0]);
+    for (const { aim, speed } of first) {
+      expect(aim[0]).toBeGreaterThanOrEqual(AIM_BOX.x[0]);
+      expect(aim[0]).toBeLessThanOrEqual(AIM_BOX.x[1]);
+      expect(aim[1]).toBeGreaterThanOrEqual(AIM_BOX.y[0]);
+      expect(aim[1]).toBeLessThanOrEqual(AIM_BOX.y[1]);
+      expect(aim[2]).toBe(AIM_BOX.z);
+      expect(speed).toBeGreaterThanOrEqual(SPEED_RANGE[0]);
+      expect(speed).toBeLessThanOrEqual(SPEED_RANGE[1]);
+    }
+  });
+});
+
+function expectFiniteFigures(result: EvalResult, shots: number): void {
+  expect(result.shots).toBe(shots);
+  expect(result.deflected).toBe(LIMBS.reduce((sum, limb) => sum + result.by_limb[limb], 0));
+  expect(result.rate).toBeCloseTo(result.deflected / shots, 12);
+  expect(Object.values(result.by_reason).reduce((s, n) => s + n, 0)).toBe(shots);
+  for (const key of ['foveation_error_deg', 'realtime_factor', 'realtime_factor_total', 'simulated_s', 'wall_s'] as const) {
+    expect(Number.isFinite(result[key]), key).toBe(true);
+  }
+  expect(result.time_to_foveate_s === null || Number.isFinite(result.time_to_foveate_s)).toBe(true);
+  expect(result.realtime_factor).toBeGreaterThan(0);
+  expect(result.sim_warnings).toBe(0);
+  expect(() => JSON.parse(JSON.stringify(result))).not.toThrow();
+}
+
+describe('eval closed loop', () => {
+  it(`oracle, seed 1: at least ${ORACLE_MIN_DEFLECTED} of ${ORACLE_SHOTS} shots deflected`, async () => {
+    const shots: ShotRecord[] = [];
+    const result = await runCannonEval(newSim, null, { shots: ORACLE_SHOTS, seed: 1, controller: 'oracle' }, { onShot: (s) => shots.push(s) });
+    console.log(`cycle_eval oracle: ${JSON.stringify(result)}`);
+    expectFiniteFigures(result, ORACLE_SHOTS);
+    expect(result.deflected).toBeGreaterThanOrEqual(ORACLE_MIN_DEFLECTED);
+    // The oracle's eyes foveate the ball exactly at each tick: every shot gets within 2°.
+    expect(result.foveated_shots).toBe(ORACLE_SHOTS);
+    // Deterministic and shot by shot independent (a fresh sim each): the first 2 shots again
+    // give the same records.
+    const again: ShotRecord[] = [];
+    await runCannonEval(newSim, null, { shots: 2, seed: 1, controller: 'oracle' }, { onShot: (s) => again.push(s) });
+    expect(again).toEqual(shots.slice(0, 2));
+  }, 120_000);
+
+  it.skipIf(found.dir === null)('dnn: the loop runs and returns finite figures', async () => {
+    const { dir } = found as { dir: string };
+    const networks = await loadModels(directoryUrl(dir), { fetch: diskFetch });
+    const result = await runCannonEval(newSim, networks, { shots: 2, seed: 1, controller: 'dnn' });
+    console.log(`cycle_eval dnn (${networks.manifest.config ?? '?'} models): ${JSON.stringify(result)}`);
+    expectFiniteFigures(result, 2);
+    await networks.release();
+  }, 120_000);
+
+  it('refuses dnn without networks, naming why', async () => {
+    await expect(runCannonEval(newSim, null, { shots: 1, seed: 1, controller: 'dnn' })).rejects.toThrow("Controller 'dnn' is not available");
+  });
+});
