@@ -1,6 +1,10 @@
-/** A minimal typed event emitter for the page API's `on(event, callback)`. */
+/**
+ * A minimal typed event emitter for the page API's `on(event, callback)`, and the drain that
+ * turns the simulation's queued ball events (sim.takeBallEvents()) into 'contact' / 'miss'.
+ */
+import type { BallEvent } from './sim/simulation';
 
-/** Events a page can subscribe to (API.md). 'contact' and 'miss' fire once balls exist. */
+/** Events a page can subscribe to (API.md). 'contact' and 'miss' carry a BallEvent. */
 export const EVENT_NAMES = ['contact', 'miss', 'warning', 'error'] as const;
 export type EventName = (typeof EVENT_NAMES)[number];
 export type Listener = (detail: unknown) => void;
@@ -35,4 +39,21 @@ export class Emitter {
       }
     }
   }
+}
+
+/** Where ball events come from (the Simulation; a fake in tests). */
+export interface BallEventSource {
+  takeBallEvents(): BallEvent[];
+}
+
+/**
+ * Take every queued ball event from `source` and emit it, oldest first, as 'contact' or
+ * 'miss' (the BallEvent object itself is the detail). Returns how many were emitted. Called
+ * after every frame's steps and after the page API's step(n), so subscribers hear of a hit
+ * in the frame it happened (the Rust queue holds 256; nothing is lost between frames).
+ */
+export function forwardBallEvents(source: BallEventSource, emitter: Emitter): number {
+  const events = source.takeBallEvents();
+  for (const event of events) emitter.emit(event.kind === 'miss' ? 'miss' : 'contact', event);
+  return events.length;
 }

@@ -3,12 +3,13 @@
  * then hands the frame function to `renderer.setAnimationLoop`. No logic lives here.
  */
 import './ui/style.css';
+import { CannonControl } from './control/cannon_control';
 import { CycleStepper } from './control/cycle_stepper';
 import { loadModels } from './control/model_loader';
 import type { NetworkSet } from './control/network_set';
 import { ReachControl } from './control/reach_control';
 import { SensorimotorCycle } from './control/sensorimotor_cycle';
-import { Emitter } from './events';
+import { Emitter, forwardBallEvents } from './events';
 import { SimulationLoop } from './loop';
 import { createPageApi } from './page_api';
 import { parseParams } from './params';
@@ -28,6 +29,7 @@ import { MuscleInfoPanel } from './ui/muscle_info_panel';
 import { RetinaPanels } from './ui/retina_panels';
 import { StatusLine } from './ui/status_line';
 import { TargetDrag } from './ui/target_drag';
+import { ThrowDrag } from './ui/throw_drag';
 import { ViewController } from './view_controller';
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -68,18 +70,26 @@ async function start(): Promise<void> {
   reporter.caption(sceneInfo.caption ?? null);
   if (sceneInfo.view) stage.setView(sceneInfo.view.position, sceneInfo.view.target);
   // The cycle steps through the scene player, so the scene's timeline keeps its times.
-  const cycle = new SensorimotorCycle(sim, null, { stepper: { step: (n) => player.step(n) } });
+  // The cannon's auto-fire sits in front of the player, so shots fall on exact simulated times.
+  const cycle = new SensorimotorCycle(sim, null, { stepper: { step: (n) => cannon.step(n) } });
   const reach = new ReachControl(sim, (message) => reporter.warn(message), cycle);
   reach.setDnnAvailability('the controller networks are still loading');
   if (sceneInfo.control) reach.preset(sceneInfo.control);
   const player = new ScenePlayer(sim, sceneInfo.script ?? null, () => reach.apply());
-  const stepper = new CycleStepper(player, cycle, (error) => {
+  const cannon = new CannonControl(sim, player, (message) => reporter.warn(message));
+  if (sceneInfo.cannon?.speed !== undefined) cannon.params.speed = sceneInfo.cannon.speed;
+  if (sceneInfo.cannon?.autoFire) cannon.setAutoFire(true, sceneInfo.cannon.interval);
+  const drainEvents = () => void forwardBallEvents(sim, emitter);
+  const stepper = new CycleStepper(cannon, cycle, (error) => {
     reporter.error(error);
     reach.setDnnAvailability(`a control tick failed (${error instanceof Error ? error.message : String(error)})`);
   });
   const simView = new SimView(sim);
   stage.scene.add(simView.root, new TargetMarker(reach).root);
   const targetDrag = new TargetDrag(canvas, stage, reach);
+  const onError = (error: unknown) => reporter.error(error);
+  const throwDrag = new ThrowDrag(canvas, stage, () => cannon.params.throwMode, (thrown) => cannon.throwBall(thrown), onError);
+  stage.scene.add(throwDrag.preview);
 
   const loop = new SimulationLoop(stepper);
   const divergence = new DivergenceMonitor(sim, (message) => reporter.warn(message));
@@ -98,7 +108,6 @@ async function start(): Promise<void> {
   const pauseButton = byId<HTMLButtonElement>('pause');
   const hud = new Hud({ time: byId('sim-time'), fps: byId('fps'), renderer: byId('renderer-label'), pauseButton });
   hud.setRenderer(backend);
-  const onError = (error: unknown) => reporter.error(error);
   bindControls(
     { canvas, pauseButton, stepButton: byId('step'), resetButton: byId('reset') },
     {
@@ -124,12 +133,19 @@ async function start(): Promise<void> {
     groups: view.groups,
     onDisplayChange: () => view.applyDisplay(),
     onGroupChange: (group, active) => view.setGroupActive(group, active),
+    cannon: {
+      params: cannon.params,
+      fire: () => cannon.fireFromParams(),
+      aimAtHuman: () => void cannon.aimAtHuman(),
+      onAutoFireChange: (enabled, interval) => cannon.setAutoFire(enabled, interval),
+    },
     onError,
   });
 
   const frame = (nowMs: number): void => {
     try {
       loop.tick(nowMs);
+      drainEvents();
       view.redraw();
       hud.update(nowMs, sim.time, loop.isPaused);
     } catch (error) {
@@ -171,6 +187,8 @@ async function start(): Promise<void> {
     targetOnCanvas: () => targetDrag.markerOnCanvas(),
     redraw: () => view.redraw(true),
     setView: (position, target) => stage.setView(position, target),
+    cannon,
+    drainEvents,
   }, modelsSettled);
   renderer.setAnimationLoop(frame);
 }

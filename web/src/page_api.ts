@@ -2,12 +2,14 @@
  * `window.homunculus`: the scripting surface of the app page (shared/API.md).
  * Installed at once with a pending `ready`; its methods work once the app is attached.
  */
+import type { CannonControl, FireOptions, ThrowOptions } from './control/cannon_control';
 import type { AvailableController } from './control/controller_choice';
 import type { OracleFollows, ReachControl, TargetLimb } from './control/reach_control';
 import type { DisplayParams } from './display';
 import type { Emitter, Listener } from './events';
 import type { SimulationLoop } from './loop';
 import type { ActiveBackend } from './render/renderer';
+import { gazeError } from './render/vision_view';
 import type { ScenePhase } from './scenes/index';
 import type { MuscleInfo } from './sim/muscle_info';
 import { describeMuscle } from './sim/muscle_info';
@@ -38,6 +40,10 @@ export interface HomunculusState {
   ball: BallState;
   /** Eye angles (rad): θ toward the human's left, φ up. */
   eyes: Record<'left' | 'right', { theta: number; phi: number }>;
+  /** (An extension) Per eye, the angle (rad) between its optical axis and the line to the ball's centre; null without a ball. */
+  gazeError: Record<'left' | 'right', number | null>;
+  /** (An extension) The cannon: aim (rad), muzzle (m), the GUI's speed (m/s) and auto-fire. */
+  cannon: CannonState;
   /** The head's egocentric orientation now (rad): θ toward the human's left, φ up. */
   head: { theta: number; phi: number };
   /** The reach target (see setTarget). */
@@ -46,6 +52,22 @@ export interface HomunculusState {
   display: DisplayParams;
   /** The picked muscle's name, or null. */
   selectedMuscle: string | null;
+}
+
+/** The cannon's state (thesis 5.3.2). */
+export interface CannonState {
+  /** Barrel aim (rad): yaw + toward the human's left, pitch + up. */
+  yaw: number;
+  pitch: number;
+  /** Centre of the muzzle (m, world). */
+  muzzle: Vec3;
+  /** Speed of the next shot unless fireCannon names one (m/s). */
+  speed: number;
+  /** Whether a shot leaves every `interval` s of simulated time. */
+  autoFire: boolean;
+  interval: number;
+  /** Simulated time of the next auto-fired shot (s), or null. */
+  nextShotTime: number | null;
 }
 
 /** Where the DNN controller's networks stand. */
@@ -129,6 +151,29 @@ export interface HomunculusApi {
   /** Turn an eye ('left' | 'right') to (θ, φ), rad within ±π/2; redraws. */
   setEyeAngles(eye: string, theta: number, phi: number): void;
 
+  // Shots (thesis 5.3.2): the ball's flights end in 'contact' and 'miss' events (on())
+  /**
+   * Fire the cannon: speed (m/s, in [0.5, 30]; default the Cannon folder's), yaw (rad, |yaw|
+   * ≤ π/2, + toward the human's left) and pitch (rad, in [−0.5, 1.3], + up) default to the
+   * current aim. The ball leaves the muzzle; a shot opens. Throws naming a bad value; nothing
+   * changes then. Redraws; returns the shot fired.
+   */
+  fireCannon(options?: FireOptions): Required<FireOptions>;
+  /**
+   * Throw the ball by hand: from [x, y, z] (m), velocity [vx, vy, vz] (m/s), radius (m, in
+   * (0, 0.5]; default the current ball's). A shot opens as for the cannon. Throws naming a
+   * bad value; nothing changes then. Redraws.
+   */
+  throwBall(options: ThrowOptions): void;
+  /**
+   * (An extension) Turn the barrel, without firing, so a ball at `speed` m/s (default the
+   * Cannon folder's) passes through `point` (m); returns {yaw, pitch} (rad). Throws naming an
+   * unreachable point or a bad speed.
+   */
+  aimCannonAt(point: Vec3, speed?: number): { yaw: number; pitch: number };
+  /** (An extension) Switch auto-fire on or off, optionally with a new interval (s of simulated time, in [0.2, 30]). */
+  setAutoFire(enabled: boolean, interval?: number): CannonState;
+
   // Controllers (thesis 3.3) and the reach target
   /**
    * Choose the controller: 'dnn' (the 15 networks: the eyes foveate what they see, the
@@ -184,6 +229,10 @@ export interface AttachedApp {
   redraw(): void;
   /** Move the camera (validated points, m). */
   setView(position: Vec3, target: Vec3): void;
+  /** The cannon and its auto-fire (none: fireCannon and throwBall throw). */
+  cannon?: CannonControl;
+  /** Deliver the queued ball events to on('contact' | 'miss') subscribers (after steps). */
+  drainEvents?(): void;
 }
 
 export interface PageApiHandle {
@@ -234,6 +283,8 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         scenePhase: attached().phase()?.id ?? null,
         ball: sim.ball(),
         eyes,
+        gazeError: Object.fromEntries(EYE_NAMES.map((eye) => [eye, gazeError(sim.pupil(eye), sim.gaze(eye), sim.ball())])) as HomunculusState['gazeError'],
+        cannon: cannonOf(attached()),
         head: headOf(sim),
         target: targetOf(attached().reach),
         display: { ...view.display },
@@ -244,14 +295,20 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
     resume: () => attached().loop.resume(),
     step(n = 1) {
       const current = attached();
+      const drain = () => current.drainEvents?.();
       if (current.stepExactly === undefined) {
         current.loop.step(n);
+        drain();
         current.redraw();
         return Promise.resolve();
       }
       const done = current.stepExactly(n); // throws at once for a bad n
+      drain();
       current.redraw(); // the steps that already ran (all of them under 'oracle' and 'none')
-      return done.then(() => current.redraw());
+      return done.then(() => {
+        drain();
+        current.redraw();
+      });
     },
     reset() {
       const current = attached();
@@ -306,6 +363,28 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       current.sim.setEyeAngles(eye, theta, phi);
       current.redraw();
     },
+    fireCannon(options) {
+      const current = attached();
+      const shot = cannonControl(current).fire(options);
+      current.redraw();
+      return shot;
+    },
+    throwBall(options) {
+      const current = attached();
+      cannonControl(current).throwBall(options);
+      current.redraw();
+    },
+    aimCannonAt(point, speed) {
+      const current = attached();
+      const [yaw, pitch] = cannonControl(current).aimAt(vec3('aim point', point), speed);
+      current.redraw();
+      return { yaw, pitch };
+    },
+    setAutoFire(enabled, interval) {
+      const current = attached();
+      cannonControl(current).setAutoFire(enabled, interval);
+      return cannonOf(current);
+    },
     setController(name) {
       attached().reach.setController(name);
     },
@@ -347,6 +426,25 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
 function headOf(sim: Simulation): { theta: number; phi: number } {
   const [theta, phi] = sim.headOrientation();
   return { theta, phi };
+}
+
+function cannonControl(app: AttachedApp): CannonControl {
+  if (app.cannon === undefined) throw new Error('this page has no cannon control');
+  return app.cannon;
+}
+
+function cannonOf(app: AttachedApp): CannonState {
+  const pose = app.sim.cannonPose();
+  const params = app.cannon?.params;
+  return {
+    yaw: pose.yaw,
+    pitch: pose.pitch,
+    muzzle: pose.muzzle,
+    speed: params?.speed ?? 0,
+    autoFire: params?.autoFire ?? false,
+    interval: params?.interval ?? 0,
+    nextShotTime: app.cannon?.nextShotTime ?? null,
+  };
 }
 
 function targetOf(reach: ReachControl): TargetState {

@@ -1,11 +1,12 @@
 /**
- * What the eyes see, drawn in 3-D: the ball, thin blue photoreceptor rays from each pupil
+ * What the eyes see, drawn in 3-D: the ball, the cannon (cannon_view.ts), thin blue photoreceptor rays from each pupil
  * (every RAY_STRIDE-th photoreceptor, RAY_LENGTH long) and a red gaze line per eye, ending
  * on the ball when the eye looks at it, else GAZE_LENGTH along the optical axis.
  * Read from the sim on every sync into preallocated buffers. Units: metres.
  */
 import * as THREE from 'three/webgpu';
 import { EYE_NAMES, type BallState, type Simulation } from '../sim/simulation';
+import { CannonView } from './cannon_view';
 
 /** Draw every RAY_STRIDE-th photoreceptor's ray (3,600 / 20 = 180 per eye). */
 export const RAY_STRIDE = 20;
@@ -30,6 +31,19 @@ export function gazeEnd(pupil: Vec3, direction: Vec3, ball: BallState, fallback 
   return [pupil[0] + t * direction[0], pupil[1] + t * direction[1], pupil[2] + t * direction[2]];
 }
 
+/**
+ * The gaze error of an eye (rad): the angle between its optical axis (unit `direction`
+ * from `pupil`) and the line from the pupil to the ball's centre; 0 when it foveates the
+ * ball. Null without a ball (radius 0) or with the ball at the pupil.
+ */
+export function gazeError(pupil: Vec3, direction: Vec3, ball: BallState): number | null {
+  const d = [ball.pos[0] - pupil[0], ball.pos[1] - pupil[1], ball.pos[2] - pupil[2]];
+  const length = Math.hypot(d[0], d[1], d[2]);
+  if (!(ball.radius > 0) || !(length > 1e-9)) return null;
+  const cos = (d[0] * direction[0] + d[1] * direction[1] + d[2] * direction[2]) / length;
+  return Math.acos(Math.min(1, Math.max(-1, cos)));
+}
+
 /** A LineSegments with a preallocated, dynamic position buffer of `segments` segments. */
 function lineMesh(name: string, segments: number, material: THREE.LineBasicMaterial): THREE.LineSegments {
   const geometry = new THREE.BufferGeometry();
@@ -46,6 +60,7 @@ export class VisionView {
   readonly ball: THREE.Mesh;
   readonly rays: THREE.LineSegments;
   readonly gaze: THREE.LineSegments;
+  readonly cannon: CannonView;
   private readonly raysPerEye: number;
 
   constructor(sim: Simulation) {
@@ -63,7 +78,8 @@ export class VisionView {
       new THREE.LineBasicMaterial({ color: 0x2f6bff, transparent: true, opacity: 0.55, depthWrite: false }),
     );
     this.gaze = lineMesh('gaze_lines', EYE_NAMES.length, new THREE.LineBasicMaterial({ color: 0xff1a1a }));
-    this.root.add(this.ball, this.rays, this.gaze);
+    this.cannon = new CannonView(sim);
+    this.root.add(this.ball, this.rays, this.gaze, this.cannon.root);
     this.sync(sim);
   }
 
@@ -75,6 +91,7 @@ export class VisionView {
     const [r, g, b] = sim.ballColor(); // the colour the retina sees, shown as sRGB like the body's
     (this.ball.material as THREE.MeshStandardMaterial).color.setRGB(r, g, b, THREE.SRGBColorSpace);
     this.ball.scale.setScalar(Math.max(ball.radius, 1e-6));
+    this.cannon.sync(sim);
     if (!this.rays.visible && !this.gaze.visible) return;
 
     const rays = this.rays.geometry.getAttribute('position') as THREE.BufferAttribute;
@@ -105,6 +122,7 @@ export class VisionView {
   }
 
   dispose(): void {
+    this.cannon.dispose();
     this.root.traverse((object) => {
       if (object instanceof THREE.Mesh || object instanceof THREE.LineSegments) {
         object.geometry.dispose();

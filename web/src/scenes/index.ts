@@ -7,6 +7,7 @@ import type { ControlPreset } from '../control/reach_control';
 import type { Simulation } from '../sim/simulation';
 import { buildArmWithoutMusclesScene } from './arm_without_muscles';
 import { buildBallTrackingScene } from './ball_tracking';
+import { buildCannonScene } from './cannon';
 import { buildDefaultScene } from './default';
 import { buildMuscleDeactivationScene } from './muscle_deactivation';
 import { buildReachScene } from './reach';
@@ -70,6 +71,8 @@ export interface SceneInfo {
   script?: SceneScript;
   /** Controller and reach target to start with (re-applied after every reset). */
   control?: ControlPreset;
+  /** The cannon's auto-fire to start with (interval in simulated s). */
+  cannon?: { autoFire?: boolean; interval?: number; speed?: number };
 }
 
 /** Populates a scene; runs once after the simulation is loaded, before the body is drawn. */
@@ -82,6 +85,7 @@ export const SCENES: Readonly<Record<string, SceneBuilder>> = {
   'muscle-deactivation': buildMuscleDeactivationScene, // thesis 5.1.1, Fig. 5.2
   'ball-tracking': buildBallTrackingScene, // thesis 4.2, Figs. 4.8–4.10
   reach: buildReachScene, // thesis 3.3: the oracle follows a dragged target
+  cannon: buildCannonScene, // thesis 5.3.2: the cannon fires balls at the human
 };
 
 export const SCENE_NAMES: readonly string[] = Object.keys(SCENES);

@@ -5,10 +5,12 @@
  * follows (the target or the ball), the limb
  * that reaches for the target and a "show target" toggle; display toggles (muscles,
  * photoreceptor rays, gaze lines, retina panels) and a checkbox per muscle group (on /
- * deactivated). Controllers `listen()`, so changes made by keys, the page API or a scene's
+ * deactivated); a Cannon folder (thesis 5.3.2: yaw and pitch in degrees, speed, fire, auto-fire
+ * every so many SIMULATED seconds, "aim at the human", "throw by dragging"). Controllers `listen()`, so changes made by keys, the page API or a scene's
  * timeline show up here too.
  */
 import GUI from 'lil-gui';
+import { CANNON_LIMITS, type CannonParams } from '../control/cannon_control';
 import { CONTROLLER_CHOICES } from '../control/controller_choice';
 import { ORACLE_FOLLOWS, TARGET_LIMBS, type ControlParams, type OracleFollows, type TargetLimb } from '../control/reach_control';
 import type { DisplayParams } from '../display';
@@ -24,8 +26,17 @@ export interface GuiBindings {
   groups: Record<string, boolean>;
   onDisplayChange(): void;
   onGroupChange(group: string, active: boolean): void;
+  /** The cannon's params (angles in degrees) and its actions; none: no Cannon folder. */
+  cannon?: {
+    params: CannonParams;
+    fire(): void;
+    aimAtHuman(): void;
+    onAutoFireChange(enabled: boolean, interval: number): void;
+  };
   onError(error: unknown): void;
 }
+
+const DEG = 180 / Math.PI;
 
 /** Dropdown labels of the controllers. */
 const CONTROLLER_LABELS: Record<(typeof CONTROLLER_CHOICES)[number], string> = {
@@ -79,6 +90,7 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
       .listen()
       .onChange(() => guarded(() => bindings.onDisplayChange()));
   }
+  if (bindings.cannon) addCannonFolder(gui, bindings.cannon, guarded);
   const groups = gui.addFolder('Muscle groups (on / off)');
   for (const group of Object.keys(bindings.groups)) {
     groups
@@ -89,4 +101,20 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
   }
   groups.close();
   return gui;
+}
+
+function addCannonFolder(gui: GUI, cannon: NonNullable<GuiBindings['cannon']>, guarded: (action: () => void) => void): void {
+  const folder = gui.addFolder('Cannon');
+  const p = cannon.params;
+  folder.add(p, 'yawDeg', CANNON_LIMITS.yaw[0] * DEG, CANNON_LIMITS.yaw[1] * DEG, 0.5).name('yaw (°)').listen();
+  folder.add(p, 'pitchDeg', CANNON_LIMITS.pitch[0] * DEG, CANNON_LIMITS.pitch[1] * DEG, 0.5).name('pitch (°)').listen();
+  folder.add(p, 'speed', CANNON_LIMITS.speed[0], CANNON_LIMITS.speed[1], 0.5).name('speed (m/s)').listen();
+  const actions = { fire: () => guarded(() => cannon.fire()), aimAtHuman: () => guarded(() => cannon.aimAtHuman()) };
+  folder.add(actions, 'fire').name('fire');
+  folder.add(actions, 'aimAtHuman').name('aim at the human');
+  const autoFire = () => guarded(() => cannon.onAutoFireChange(p.autoFire, p.interval));
+  folder.add(p, 'autoFire').name('auto-fire').listen().onChange(autoFire);
+  folder.add(p, 'interval', CANNON_LIMITS.interval[0], 10, 0.1).name('every (s, simulated)').listen().onFinishChange(autoFire);
+  folder.add(p, 'autoAim').name('auto-fire aims at human').listen();
+  folder.add(p, 'throwMode').name('throw by dragging (or Shift-drag)').listen();
 }
