@@ -119,7 +119,8 @@ test('throwBall and a Shift-drag throw the ball; bad arguments are named and cha
   let s = await state(page);
   expect(s.ball).toEqual({ pos: [0.1, 1.1, 1.5], vel: [0, 1.5, -6], radius: 0.08 });
 
-  // Shift + drag from beside the human toward its chest: the ball starts near the camera and flies at it.
+  // Shift + drag from beside the human toward its chest, seen from the front: the ball starts near the camera and flies at it.
+  await page.evaluate(() => window.homunculus.setView([0.9, 1.35, 2.6], [0, 0.9, 0.2]));
   const box = (await page.locator('#view').boundingBox())!;
   const chest = (await page.evaluate(() => window.homunculus.projectToCanvas([0, 0.95, 0.15])))!;
   const cameraBefore = await page.evaluate(() => window.homunculus.projectToCanvas([0, 0.62, 0.15]));

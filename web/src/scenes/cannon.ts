@@ -22,7 +22,7 @@ export function buildCannonScene({ scene, sim }: SceneContext): SceneInfo {
   scene.add(createRoom(parseSupports(sim.supports())));
   return {
     caption: CANNON_CAPTION,
-    view: { position: [3.3, 1.7, 2.6], target: [0, 0.8, 1.5] }, // from the side: the human, the cannon and the flight
+    view: { position: [-5.0, 2.0, 1.6], target: [0, 0.9, 2.3] }, // from the human's right side: the human, the flight, the cannon
     display: { muscles: true, photoreceptorRays: false, gazeLines: true, retinaPanels: false },
     control: { controller: 'oracle', oracleFollows: 'ball', showTarget: false },
     cannon: { autoFire: true, interval: DEFAULT_INTERVAL },

@@ -106,9 +106,9 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
 function addCannonFolder(gui: GUI, cannon: NonNullable<GuiBindings['cannon']>, guarded: (action: () => void) => void): void {
   const folder = gui.addFolder('Cannon');
   const p = cannon.params;
-  folder.add(p, 'yawDeg', CANNON_LIMITS.yaw[0] * DEG, CANNON_LIMITS.yaw[1] * DEG, 0.5).name('yaw (°)').listen();
-  folder.add(p, 'pitchDeg', CANNON_LIMITS.pitch[0] * DEG, CANNON_LIMITS.pitch[1] * DEG, 0.5).name('pitch (°)').listen();
-  folder.add(p, 'speed', CANNON_LIMITS.speed[0], CANNON_LIMITS.speed[1], 0.5).name('speed (m/s)').listen();
+  folder.add(p, 'yawDeg', CANNON_LIMITS.yaw[0] * DEG, CANNON_LIMITS.yaw[1] * DEG, 0.5).name('yaw (°)').decimals(1).listen();
+  folder.add(p, 'pitchDeg', CANNON_LIMITS.pitch[0] * DEG, CANNON_LIMITS.pitch[1] * DEG, 0.5).name('pitch (°)').decimals(1).listen();
+  folder.add(p, 'speed', CANNON_LIMITS.speed[0], CANNON_LIMITS.speed[1], 0.5).name('speed (m/s)').decimals(1).listen();
   const actions = { fire: () => guarded(() => cannon.fire()), aimAtHuman: () => guarded(() => cannon.aimAtHuman()) };
   folder.add(actions, 'fire').name('fire');
   folder.add(actions, 'aimAtHuman').name('aim at the human');
