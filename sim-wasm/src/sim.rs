@@ -378,6 +378,10 @@ impl Simulation {
         // The oracle's first tick reads the last step's contact torques: a reset must not
         // carry them over, or two runs from reset() differ.
         self.data.contact_torque.iter_mut().for_each(|t| *t = 0.0);
+        // Likewise the oracle's tick phase and its inverse-kinematics seeds (the targets the
+        // user set are kept, as are activations and reflex settings).
+        self.controller.steps = 0;
+        self.controller.q_target_set = [false; 5];
         self.refresh_muscles();
         self.vision.reset();
         self.ball_dynamics.reset();

@@ -29,6 +29,23 @@ fn same_inputs_same_bits() {
 }
 
 #[test]
+fn runs_from_reset_replay_bit_for_bit_under_the_oracle() {
+    // reset() must clear everything a run leaves behind that the next run reads: the last
+    // step's contact torques, the oracle's tick phase and its IK seeds.
+    let mut sim = Simulation::new();
+    sim.set_controller("oracle").unwrap();
+    sim.set_head_target(0.3, -0.1).unwrap();
+    sim.set_limb_target("right_arm", Some([-0.25, 1.05, 0.35])).unwrap();
+    let mut digests = Vec::new();
+    for _ in 0..2 {
+        sim.reset();
+        sim.step(400).unwrap();
+        digests.push(sim.state_digest());
+    }
+    assert_eq!(digests[0], digests[1]);
+}
+
+#[test]
 fn bad_dt_is_rejected_and_state_kept() {
     let mut sim = Simulation::new();
     sim.step(10).unwrap();
