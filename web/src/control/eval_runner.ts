@@ -222,13 +222,14 @@ export interface EvalHooks {
 }
 
 /**
- * Run `shots` cannon shots under `controller` (networks needed for 'dnn') from `seed`, and
- * return the figures; `cycle` passes options to the SensorimotorCycle (default its defaults). The sim is reset before every shot; it is left after the last one.
+ * Run `shots` cannon shots under `controller` (networks needed for 'dnn') from `seed`, each on
+ * its own simulation from `newSimulation` (freed after the shot), and return the figures;
+ * `cycle(sim)` gives the SensorimotorCycle's options for a shot's sim (default its defaults).
  */
 export async function runCannonEval(
   newSimulation: () => Promise<Simulation>,
   networks: NetworkSet | null,
-  options: { shots: number; seed: number; controller: EvalController; cycle?: CycleOptions },
+  options: { shots: number; seed: number; controller: EvalController; cycle?: (sim: Simulation) => CycleOptions },
   hooks: EvalHooks = {},
 ): Promise<EvalResult> {
   const now = hooks.now ?? (() => performance.now());
@@ -243,7 +244,7 @@ export async function runCannonEval(
   for (let index = 0; index < shots; index++) {
     const sim = await newSimulation();
     try {
-      const cycle = new SensorimotorCycle(sim, networks, options.cycle);
+      const cycle = new SensorimotorCycle(sim, networks, options.cycle?.(sim));
       const advance = async (n: number) => {
         const t = now();
         await cycle.advance(n);
@@ -290,6 +291,7 @@ async function runShot(
   const [yaw, pitch] = aim;
   sim.fireCannon(draw.speed, yaw, pitch);
   const fired = sim.time;
+  let stepsSinceFired = 0; // the cap counts steps, so it holds whatever a stepper does to sim.time
 
   let limb: Limb | null = null;
   let reason = '';
@@ -300,7 +302,8 @@ async function runShot(
   const reached = new Set<Limb>();
   while (reason === '') {
     await advance(1);
-    const elapsed = sim.time - fired;
+    stepsSinceFired++;
+    const elapsed = stepsSinceFired * sim.dt;
     const ball = sim.ball().pos;
     for (const l of LIMBS) closestApproach = Math.min(closestApproach, distance(sim.endEffector(l), ball));
     if (cycle.reachingLimb !== null) reached.add(cycle.reachingLimb);
