@@ -37,7 +37,10 @@
  *     during the shot (why a shot was missed: the limb not there in time, or not at all);
  *   - realtime_factor: simulated seconds over wall seconds spent in `cycle.advance` (the
  *     closed loop itself; the runner's own measurements are excluded), and
- *     realtime_factor_total over the whole run, measurements and resets included.
+ *     realtime_factor_total over the whole run, measurements and resets included, and
+ *     realtime_factor_cpu: simulated seconds over the process's CPU seconds for the whole run
+ *     (what one dedicated core would give: on shared cores the wall-clock figures fall with
+ *     other load, this one does not; onnxruntime runs one thread in Node).
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
@@ -209,6 +212,10 @@ export interface EvalResult {
   simulated_s: number;
   wall_s: number;
   realtime_factor_total: number;
+  /** CPU seconds of the process over the run (NaN where unknown; null in the JSON). */
+  cpu_s: number;
+  /** Simulated seconds per CPU second of the whole run: the rate on one dedicated core, unaffected by other load on shared cores. */
+  realtime_factor_cpu: number;
   sim_warnings: number;
   aim_box_m: typeof AIM_BOX;
   speed_range_m_s: typeof SPEED_RANGE;
@@ -219,6 +226,14 @@ export interface EvalHooks {
   onShot?: (shot: ShotRecord, done: number, total: number) => void;
   /** Wall clock in ms (default performance.now). */
   now?: () => number;
+  /** CPU seconds this process has used (default Node's process.cpuUsage, user + system; NaN elsewhere). */
+  cpuSeconds?: () => number;
+}
+
+function processCpuSeconds(): number {
+  if (typeof process === 'undefined' || typeof process.cpuUsage !== 'function') return Number.NaN;
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1e6;
 }
 
 /**
@@ -233,6 +248,7 @@ export async function runCannonEval(
   hooks: EvalHooks = {},
 ): Promise<EvalResult> {
   const now = hooks.now ?? (() => performance.now());
+  const cpuSeconds = hooks.cpuSeconds ?? processCpuSeconds;
   const { shots, seed, controller } = options;
   const random = seededRandom(seed);
   const records: ShotRecord[] = [];
@@ -240,6 +256,7 @@ export async function runCannonEval(
   let simulated = 0;
   let warnings = 0;
   const start = now();
+  const cpuStart = cpuSeconds();
 
   for (let index = 0; index < shots; index++) {
     const sim = await newSimulation();
@@ -260,7 +277,8 @@ export async function runCannonEval(
     }
   }
   const wall = (now() - start) / 1000;
-  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, wall, warnings });
+  const cpu = cpuSeconds() - cpuStart;
+  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, wall, cpu, warnings });
 }
 
 /** One shot on a fresh simulation (module header, steps 1–3). */
@@ -348,7 +366,7 @@ async function runShot(
 /** The figures of a run from its shot records. */
 export function summarise(
   records: readonly ShotRecord[],
-  run: { scenario: EvalScenario; controller: EvalController; seed: number; simulated: number; advanceS: number; wall: number; warnings: number },
+  run: { scenario: EvalScenario; controller: EvalController; seed: number; simulated: number; advanceS: number; wall: number; cpu: number; warnings: number },
 ): EvalResult {
   const byLimb = Object.fromEntries(LIMBS.map((l) => [l, 0])) as Record<Limb, number>;
   const byReason: Record<string, number> = {};
@@ -386,6 +404,8 @@ export function summarise(
     simulated_s: run.simulated,
     wall_s: run.wall,
     realtime_factor_total: run.wall > 0 ? run.simulated / run.wall : 0,
+    cpu_s: run.cpu,
+    realtime_factor_cpu: run.cpu > 0 ? run.simulated / run.cpu : Number.NaN,
     sim_warnings: run.warnings,
     aim_box_m: AIM_BOX,
     speed_range_m_s: SPEED_RANGE,
