@@ -38,9 +38,10 @@
  *   - realtime_factor: simulated seconds over wall seconds spent in `cycle.advance` (the
  *     closed loop itself; the runner's own measurements are excluded), and
  *     realtime_factor_total over the whole run, measurements and resets included, and
- *     realtime_factor_cpu: simulated seconds over the process's CPU seconds for the whole run
+ *     realtime_factor_cpu: simulated seconds over the process's CPU seconds in `cycle.advance`
  *     (what one dedicated core would give: on shared cores the wall-clock figures fall with
- *     other load, this one does not; onnxruntime runs one thread in Node).
+ *     other load, this one does not; onnxruntime runs one thread in Node); cpu_s is the
+ *     process's CPU time for the whole run.
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
@@ -214,7 +215,7 @@ export interface EvalResult {
   realtime_factor_total: number;
   /** CPU seconds of the process over the run (NaN where unknown; null in the JSON). */
   cpu_s: number;
-  /** Simulated seconds per CPU second of the whole run: the rate on one dedicated core, unaffected by other load on shared cores. */
+  /** Simulated seconds per CPU second spent in cycle.advance: the closed loop's rate on one dedicated core, unaffected by other load on shared cores. */
   realtime_factor_cpu: number;
   sim_warnings: number;
   aim_box_m: typeof AIM_BOX;
@@ -253,6 +254,7 @@ export async function runCannonEval(
   const random = seededRandom(seed);
   const records: ShotRecord[] = [];
   let advanceMs = 0;
+  let advanceCpu = 0;
   let simulated = 0;
   let warnings = 0;
   const start = now();
@@ -263,9 +265,10 @@ export async function runCannonEval(
     try {
       const cycle = new SensorimotorCycle(sim, networks, options.cycle?.(sim));
       const advance = async (n: number) => {
-        const t = now();
+        const [t, c] = [now(), cpuSeconds()];
         await cycle.advance(n);
         advanceMs += now() - t;
+        advanceCpu += cpuSeconds() - c;
         simulated += n * sim.dt;
       };
       const record = await runShot(sim, cycle, controller, index, random, advance);
@@ -278,7 +281,7 @@ export async function runCannonEval(
   }
   const wall = (now() - start) / 1000;
   const cpu = cpuSeconds() - cpuStart;
-  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, wall, cpu, warnings });
+  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, advanceCpu, wall, cpu, warnings });
 }
 
 /** One shot on a fresh simulation (module header, steps 1–3). */
@@ -366,7 +369,7 @@ async function runShot(
 /** The figures of a run from its shot records. */
 export function summarise(
   records: readonly ShotRecord[],
-  run: { scenario: EvalScenario; controller: EvalController; seed: number; simulated: number; advanceS: number; wall: number; cpu: number; warnings: number },
+  run: { scenario: EvalScenario; controller: EvalController; seed: number; simulated: number; advanceS: number; advanceCpu: number; wall: number; cpu: number; warnings: number },
 ): EvalResult {
   const byLimb = Object.fromEntries(LIMBS.map((l) => [l, 0])) as Record<Limb, number>;
   const byReason: Record<string, number> = {};
@@ -405,7 +408,7 @@ export function summarise(
     wall_s: run.wall,
     realtime_factor_total: run.wall > 0 ? run.simulated / run.wall : 0,
     cpu_s: run.cpu,
-    realtime_factor_cpu: run.cpu > 0 ? run.simulated / run.cpu : Number.NaN,
+    realtime_factor_cpu: run.advanceCpu > 0 ? run.simulated / run.advanceCpu : Number.NaN,
     sim_warnings: run.warnings,
     aim_box_m: AIM_BOX,
     speed_range_m_s: SPEED_RANGE,
