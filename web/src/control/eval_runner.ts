@@ -6,8 +6,9 @@
  *
  * One shot, independent of the others:
  *   1. a fresh Simulation from `newSimulation()` (a few ms once the wasm is loaded), not a
- *      reset: sim.reset() keeps the Rust oracle's IK seed (the last tick's joint targets) and
- *      head target, so after a reset a shot's outcome would depend on the shots before it;
+ *      reset: sim.reset() keeps by design what the user set (the head and limb targets,
+ *      activations, reflex settings; before commit e9140a3 also the oracle's IK seeds), and any
+ *      of it would make a shot's outcome depend on the shots before it;
  *      then `restInHoldingPose` (arms hanging, every group holding that pose), the
  *      ball hidden (radius 0), the controller chosen (`cycle.setMode`), then `SETTLE_S` of
  *      control with no ball so the body is in the controller's own posture when the shot comes;
