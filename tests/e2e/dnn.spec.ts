@@ -64,7 +64,13 @@ test('the oracle can follow the ball instead of the target: head and nearest arm
   let s = await state(page);
   expect(s.target.oracleFollows).toBe('ball');
   expect(s.target.visible, 'no marker: the oracle follows the ball').toBe(false);
-  await page.evaluate(() => window.homunculus.step(1500));
+  // The ball has gravity: hold it near its place, re-placed at rest every 0.1 s (it sags 5 cm).
+  await page.evaluate(async () => {
+    for (let k = 0; k < 15; k++) {
+      window.homunculus.setBall([0.45, 1.35, 0.9], [0, 0, 0], 0.1);
+      await window.homunculus.step(100);
+    }
+  });
   s = await state(page);
   expect(s.controller).toBe('oracle');
   expect(s.target.reachingLimb).toBe('left_arm');
