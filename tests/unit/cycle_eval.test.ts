@@ -17,6 +17,7 @@ import {
   type EvalResult,
   type ShotRecord,
 } from '../../web/src/control/eval_runner';
+import { interceptPoint } from '../../web/src/control/sensorimotor_cycle';
 import { loadModels } from '../../web/src/control/model_loader';
 import { LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir } from './model_support';
@@ -27,13 +28,14 @@ const found = findModelsDir();
 if (found.dir === null) console.warn(`cycle_eval (dnn): SKIPPED — ${found.reason}`);
 
 /**
- * The oracle on seed 1, 8 shots: 4 of 8 (0.5) deflected when measured (2026-12-13, the shot
- * box and speeds of eval_runner.ts, a fresh sim per shot). The test asserts ≥ 3 of 8: that
+ * The oracle on seed 1, 8 shots: 7 of 8 deflected when measured (2026-12-13, the shot box and
+ * speeds of eval_runner.ts, a fresh sim per shot, the oracle aiming at the predicted crossing
+ * point; 4 of 8 when it aimed at the ball's current place). The test asserts ≥ 6 of 8: that
  * measurement less one shot, so a small change in the physics does not fail it, a broken
  * loop does. (The passive body, controller 'none', deflects about 0.38 of these shots.)
  */
 const ORACLE_SHOTS = 8;
-const ORACLE_MIN_DEFLECTED = 3;
+const ORACLE_MIN_DEFLECTED = 6;
 
 describe('eval command line', () => {
   it('has the defaults of API.md and takes both --key value and --key=value', () => {
@@ -136,5 +138,19 @@ describe('eval closed loop', () => {
 
   it('refuses dnn without networks, naming why', async () => {
     await expect(runCannonEval(newSim, null, { shots: 1, seed: 1, controller: 'dnn' })).rejects.toThrow("Controller 'dnn' is not available");
+  });
+});
+
+describe('the oracle aims where the ball will cross the body', () => {
+  it('predicts the ballistic crossing of z = 0.3 m, and keeps a still or receding ball', () => {
+    // From 3 m ahead at 1 m height, 6 m/s toward the human, level: 0.45 s to z = 0.3, drop g t²/2.
+    const [x, y, z] = interceptPoint([0.1, 1.0, 3.0], [0, 0, -6], 0.3);
+    const t = 2.7 / 6;
+    expect(x).toBeCloseTo(0.1, 12);
+    expect(y).toBeCloseTo(1.0 - 0.5 * 9.81 * t * t, 12);
+    expect(z).toBe(0.3);
+    expect(interceptPoint([0.1, 1.0, 3.0], [0, 0, 0], 0.3)).toEqual([0.1, 1.0, 3.0]);
+    expect(interceptPoint([0.1, 1.0, 3.0], [0, 0, 6], 0.3)).toEqual([0.1, 1.0, 3.0]);
+    expect(interceptPoint([0.1, 1.0, 0.2], [0, 0, -6], 0.3)).toEqual([0.1, 1.0, 0.2]);
   });
 });

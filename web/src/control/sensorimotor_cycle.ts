@@ -20,8 +20,13 @@
  *   tick (`reflexGain`, default the oracle's 0.2: the DNN gives no joint-space target for
  *   the setpoint method); the Rust step runs the reflex, the muscles and the dynamics.
  * - 'oracle': the eyes foveate the ball exactly (the Rust foveating angles), the head target
- *   is the look-at toward the ball, the chosen limb's target is the ball (the others'
- *   cleared: natural posture); the Rust oracle (thesis 3.3) does the rest at the same rate.
+ *   is the look-at toward the ball, the chosen limb's target is where the ball will be: for a
+ *   ball flying toward the human (faster than 0.5 m/s, v_z < 0), the point where its
+ *   ballistic path (gravity, no bounce) crosses the plane z = `interceptZ` (default 0.3 m, in
+ *   front of the knees and the chest), re-predicted every tick; else the ball itself (the
+ *   others' targets cleared: natural posture). The Rust oracle (thesis 3.3) does the rest at
+ *   the same rate. Aiming at the ball's current place leaves a limb ~0.2 s to move once the
+ *   ball is within reach at 6–8 m/s, which the oracle cannot do (eval: 58 % → see README).
  * - 'none': nothing; activations stay as set.
  *
  * The limb choice, from the PERCEIVED end effector → ball vectors (the true ones under the
@@ -68,6 +73,8 @@ export interface CycleOptions {
   maxReach?: number;
   /** Limb choice hysteresis (m, default 0.05). */
   switchMargin?: number;
+  /** Oracle: the plane z (m, world) where it intercepts an incoming ball (default 0.3). */
+  interceptZ?: number;
   /**
    * What advances the physics (default the sim itself): the page passes its ScenePlayer,
    * so a scene's timeline still runs at its own simulated times.
@@ -118,6 +125,7 @@ export class SensorimotorCycle {
       legHeight: options.legHeight ?? 0.6,
       maxReach: options.maxReach ?? 1.5,
       switchMargin: options.switchMargin ?? 0.05,
+      interceptZ: options.interceptZ ?? 0.3,
     };
     const { controlRateHz, reflexGain } = this.opts;
     if (!(Number.isFinite(controlRateHz) && controlRateHz > 0)) {
@@ -316,9 +324,10 @@ export class SensorimotorCycle {
     const eyeTargets = {} as Record<EyeName, [number, number]>;
     const limbToBall = {} as Record<Limb, Vec3>;
     const effector = {} as Record<Limb, Vec3>;
+    const aim = interceptPoint(ball.pos, ball.vel, this.opts.interceptZ);
     for (const limb of LIMBS) {
       effector[limb] = sim.endEffector(limb);
-      limbToBall[limb] = sub(ball.pos, effector[limb]);
+      limbToBall[limb] = sub(aim, effector[limb]);
     }
     let reaching: Limb | null = null;
     if (ball.radius > 0) {
@@ -337,7 +346,7 @@ export class SensorimotorCycle {
       reaching = this.chooseLimb(limbToBall, effector);
     }
     for (const limb of LIMBS) {
-      if (limb === reaching) sim.setLimbTarget(limb, ball.pos);
+      if (limb === reaching) sim.setLimbTarget(limb, aim);
       else sim.clearLimbTarget(limb);
     }
     this.reaching = reaching;
@@ -345,6 +354,7 @@ export class SensorimotorCycle {
   }
 
   // ---- The limb choice (see the module header) ----
+
 
   private chooseLimb(toBall: Record<Limb, Vec3>, effector: Record<Limb, Vec3>): Limb | null {
     const { legHeight, maxReach, switchMargin } = this.opts;
@@ -385,4 +395,19 @@ function sub(a: readonly number[], b: readonly number[]): Vec3 {
 /** clamp(a + Δa, 0, 1) per muscle. */
 function addClamped(a: Float64Array, delta: Float32Array): Float64Array {
   return Float64Array.from(a, (v, i) => Math.min(1, Math.max(0, v + delta[i])));
+}
+
+/** Gravity (m/s², −Y), as the model's (sim-wasm/src/dynamics/model.rs) that the ball falls under. */
+const GRAVITY = 9.81;
+
+/**
+ * Where a ball at `pos` (m) with velocity `vel` (m/s) crosses the plane z = `planeZ` on its
+ * ballistic path (no drag, no bounce) — or `pos` itself when it is slower than 0.5 m/s, not
+ * coming toward the human (v_z ≥ 0) or already past the plane.
+ */
+export function interceptPoint(pos: readonly number[], vel: readonly number[], planeZ: number): Vec3 {
+  const here: Vec3 = [pos[0], pos[1], pos[2]];
+  if (!(Math.hypot(vel[0], vel[1], vel[2]) > 0.5 && vel[2] < 0 && pos[2] > planeZ)) return here;
+  const t = (planeZ - pos[2]) / vel[2];
+  return [pos[0] + vel[0] * t, Math.max(0, pos[1] + vel[1] * t - 0.5 * GRAVITY * t * t), planeZ];
 }
