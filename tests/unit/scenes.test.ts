@@ -21,7 +21,7 @@ afterAll(() => sim.free());
 
 describe('scenes', () => {
   it('lists default first, then the thesis scenes', () => {
-    expect(SCENE_NAMES).toEqual(['default', 'arm-without-muscles', 'muscle-deactivation', 'ball-tracking', 'reach']);
+    expect(SCENE_NAMES).toEqual(['default', 'arm-without-muscles', 'muscle-deactivation', 'ball-tracking', 'reach', 'cannon']);
   });
 
   it.each(SCENE_NAMES)('%s adds the stool with its seat at the simulated seat height', (name) => {
