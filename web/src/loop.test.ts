@@ -94,4 +94,17 @@ describe('SimulationLoop', () => {
     loop.reset();
     expect(sim.steps).toBe(0);
   });
+
+  it('runs as many fixed steps per wall second as the time scale says', () => {
+    const sim = new FakeSim();
+    const loop = new SimulationLoop(sim);
+    loop.timeScale = 0.5;
+    loop.tick(0);
+    for (let frame = 1; frame <= 60; frame++) loop.tick((frame * 1000) / 60);
+    expect(sim.steps).toBe(500); // 1 wall s at 0.5× of 1 ms steps
+    expect(loop.timeScale).toBe(0.5);
+    expect(() => (loop.timeScale = 3)).toThrow('3');
+    expect(() => (loop.timeScale = Number.NaN)).toThrow('NaN');
+    expect(loop.timeScale).toBe(0.5);
+  });
 });

@@ -27,6 +27,9 @@ export interface ClockOptions {
 
 export const DEFAULT_CLOCK: ClockOptions = { maxStepsPerFrame: 200, maxLagSeconds: 0.1, timeScale: 1 };
 
+/** Allowed time scales (simulated s per wall s): the GUI slider's range and ?speed='s. */
+export const TIME_SCALE_LIMITS = [0.1, 2] as const;
+
 /** Tolerance (in steps) for float round-off, so 16 ms / 1 ms gives 16 steps, not 15. */
 const STEP_EPSILON = 1e-6;
 
@@ -77,6 +80,20 @@ export class SimulationLoop {
 
   get isPaused(): boolean {
     return this.paused;
+  }
+
+  /** Simulated seconds per wall-clock second: scales how many fixed steps a frame runs. */
+  get timeScale(): number {
+    return this.clock.options.timeScale;
+  }
+
+  /** Throws naming a scale outside TIME_SCALE_LIMITS (or not a number); the scale is kept then. */
+  set timeScale(scale: number) {
+    const [min, max] = TIME_SCALE_LIMITS;
+    if (!(typeof scale === 'number' && scale >= min && scale <= max)) {
+      throw new RangeError(`time scale must be a number in [${min}, ${max}], got ${String(scale)}`);
+    }
+    this.clock.options.timeScale = scale;
   }
 
   /**

@@ -26,6 +26,7 @@ import { bindControls } from './ui/controls';
 import { createGui } from './ui/gui';
 import { Hud } from './ui/hud';
 import { MuscleInfoPanel } from './ui/muscle_info_panel';
+import { PlotPanel } from './ui/plots';
 import { RetinaPanels } from './ui/retina_panels';
 import { StatusLine } from './ui/status_line';
 import { TargetDrag } from './ui/target_drag';
@@ -37,6 +38,8 @@ const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) 
 /** Where the controller networks are, relative to the page (public/models/ in the source). */
 const MODELS_URL = 'models/';
 const MODELS_LABEL = 'Loading the controller networks';
+/** Below this page width (CSS px) the plots start hidden, leaving the view to the body. */
+const PLOTS_MIN_WIDTH_PX = 900;
 
 const emitter = new Emitter();
 const statusLine = new StatusLine(byId('status'));
@@ -92,6 +95,9 @@ async function start(): Promise<void> {
   stage.scene.add(throwDrag.preview);
 
   const loop = new SimulationLoop(stepper);
+  loop.timeScale = params.speed;
+  const plots = new PlotPanel(byId('plots'), sim);
+  plots.shown = window.innerWidth >= PLOTS_MIN_WIDTH_PX;
   const divergence = new DivergenceMonitor(sim, (message) => reporter.warn(message));
   const view = new ViewController({
     sim,
@@ -119,6 +125,7 @@ async function start(): Promise<void> {
       reset: () => loop.reset(),
       toggleMuscles: () => view.toggle('muscles'),
       toggleRays: () => view.toggle('photoreceptorRays'),
+      togglePlots: () => (plots.shown = !plots.shown),
       pick: (x, y) => view.pickAt(x, y),
       onError,
     },
@@ -139,6 +146,8 @@ async function start(): Promise<void> {
       aimAtHuman: () => void cannon.aimAtHuman(),
       onAutoFireChange: (enabled, interval) => cannon.setAutoFire(enabled, interval),
     },
+    clock: loop,
+    plots,
     onError,
   });
 
@@ -147,6 +156,7 @@ async function start(): Promise<void> {
       loop.tick(nowMs);
       drainEvents();
       view.redraw();
+      plots.sample();
       hud.update(nowMs, sim.time, loop.isPaused);
     } catch (error) {
       // A bug, not bad input: stop rather than repeat the error every frame.

@@ -22,6 +22,8 @@ export interface HomunculusState {
   /** Physics step, s (an extension of API.md: lets scripts reason in whole steps). */
   dt: number;
   paused: boolean;
+  /** (An extension) Simulated s per wall-clock s: the GUI's "time scale", ?speed= (0.1–2, default 1). */
+  timeScale: number;
   /** The running controller. */
   controller: AvailableController;
   /** The controller networks (an extension): loading, ready (with the manifest's config) or failed (with the message naming the file). */
@@ -273,6 +275,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         time: sim.time,
         dt: sim.dt,
         paused: loop.isPaused,
+        timeScale: loop.timeScale,
         controller: attached().reach.controller,
         models: attached().models?.() ?? { state: 'ready', error: null, config: null },
         renderer: backend,

@@ -6,7 +6,7 @@ const scenes = ['default', 'cannon'];
 describe('parseParams', () => {
   it('gives the defaults for an empty query', () => {
     expect(parseParams('', scenes)).toEqual({
-      params: { renderer: 'auto', scene: 'default' },
+      params: { renderer: 'auto', scene: 'default', speed: 1 },
       problems: [],
     });
   });
@@ -32,7 +32,7 @@ describe('parseParams', () => {
 
   it('falls back and names the bad scene value, keeping other params', () => {
     const { params, problems } = parseParams('?scene=moon&renderer=webgl2', scenes);
-    expect(params).toEqual({ renderer: 'webgl2', scene: 'default' });
+    expect(params).toEqual({ renderer: 'webgl2', scene: 'default', speed: 1 });
     expect(problems[0]).toContain('"moon"');
   });
 
@@ -43,6 +43,20 @@ describe('parseParams', () => {
 
   it('reports every bad parameter', () => {
     expect(parseParams('?renderer=x&scene=y', scenes).problems).toHaveLength(2);
+  });
+
+  it('accepts a speed within [0.1, 2]', () => {
+    expect(parseParams('?speed=0.5', scenes)).toMatchObject({ params: { speed: 0.5 }, problems: [] });
+    expect(parseParams('?speed=0.1', scenes).params.speed).toBe(0.1);
+    expect(parseParams('?speed=2', scenes).params.speed).toBe(2);
+  });
+
+  it.each(['abc', '9', '0.05', '', 'NaN', 'Infinity', '-1'])('falls back to 1× and names the bad speed %j', (raw) => {
+    const { params, problems } = parseParams(`?speed=${raw}`, scenes);
+    expect(params.speed).toBe(1);
+    expect(problems).toHaveLength(1);
+    expect(problems[0]).toContain(JSON.stringify(raw));
+    expect(problems[0]).toContain('0.1');
   });
 
   it('ignores unrelated parameters of an embedding page', () => {

@@ -10,6 +10,7 @@ describe('keyAction', () => {
     expect(keyAction('m')).toBe('toggleMuscles');
     expect(keyAction('M')).toBe('toggleMuscles');
     expect(keyAction('y')).toBe('toggleRays');
+    expect(keyAction('p')).toBe('togglePlots');
   });
 
   it('ignores every other key', () => {

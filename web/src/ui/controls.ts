@@ -6,6 +6,7 @@
  *   r              reset to the initial pose
  *   m              muscles shown / hidden
  *   y              photoreceptor rays shown / hidden
+ *   p              live plots shown / hidden
  * A click (press and release without dragging the orbit camera) picks the muscle under it.
  */
 
@@ -16,6 +17,7 @@ export interface Commands {
   reset(): void;
   toggleMuscles(): void;
   toggleRays(): void;
+  togglePlots(): void;
   /** Pick at canvas point (x, y), CSS px from its top-left corner. */
   pick(x: number, y: number): void;
   onError(error: unknown): void;
@@ -65,7 +67,7 @@ export function bindControls(elements: ControlElements, commands: Commands): voi
   });
 }
 
-type KeyCommand = 'togglePause' | 'stepOnce' | 'reset' | 'toggleMuscles' | 'toggleRays';
+type KeyCommand = 'togglePause' | 'stepOnce' | 'reset' | 'toggleMuscles' | 'toggleRays' | 'togglePlots';
 
 /** Which command a key triggers, or null. Exported for tests. */
 export function keyAction(key: string): KeyCommand | null {
@@ -84,6 +86,9 @@ export function keyAction(key: string): KeyCommand | null {
     case 'y':
     case 'Y':
       return 'toggleRays';
+    case 'p':
+    case 'P':
+      return 'togglePlots';
     default:
       return null;
   }

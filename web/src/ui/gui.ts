@@ -6,7 +6,8 @@
  * that reaches for the target and a "show target" toggle; display toggles (muscles,
  * photoreceptor rays, gaze lines, retina panels) and a checkbox per muscle group (on /
  * deactivated); a Cannon folder (thesis 5.3.2: yaw and pitch in degrees, speed, fire, auto-fire
- * every so many SIMULATED seconds, "aim at the human", "throw by dragging"). Controllers `listen()`, so changes made by keys, the page API or a scene's
+ * every so many SIMULATED seconds, "aim at the human", "throw by dragging"); the time scale
+ * (simulated s per wall s) and the live plots toggle. Controllers `listen()`, so changes made by keys, the page API or a scene's
  * timeline show up here too.
  */
 import GUI from 'lil-gui';
@@ -14,6 +15,7 @@ import { CANNON_LIMITS, type CannonParams } from '../control/cannon_control';
 import { CONTROLLER_CHOICES } from '../control/controller_choice';
 import { ORACLE_FOLLOWS, TARGET_LIMBS, type ControlParams, type OracleFollows, type TargetLimb } from '../control/reach_control';
 import type { DisplayParams } from '../display';
+import { TIME_SCALE_LIMITS } from '../loop';
 
 export interface GuiBindings {
   control: ControlParams;
@@ -33,6 +35,10 @@ export interface GuiBindings {
     aimAtHuman(): void;
     onAutoFireChange(enabled: boolean, interval: number): void;
   };
+  /** The loop's time scale (SimulationLoop: simulated s per wall s, in TIME_SCALE_LIMITS). */
+  clock: { timeScale: number };
+  /** The live plots panel (PlotPanel). */
+  plots: { shown: boolean };
   onError(error: unknown): void;
 }
 
@@ -61,6 +67,8 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
       bindings.onError(error);
     }
   };
+  gui.add(bindings.clock, 'timeScale', TIME_SCALE_LIMITS[0], TIME_SCALE_LIMITS[1], 0.05).name('time scale (×)').decimals(2).listen();
+  gui.add(bindings.plots, 'shown').name('plots (p)').listen();
   const control = gui.addFolder('Control');
   const controllerOptions = Object.fromEntries(CONTROLLER_CHOICES.map((name) => [CONTROLLER_LABELS[name], name]));
   control
