@@ -108,3 +108,20 @@ test('buttons pause, step and reset', async ({ page }) => {
   await page.locator('#reset').click();
   expect((await state(page)).time).toBe(0);
 });
+
+test('the settings panel opens another scene and has pause / step / reset', async ({ page }) => {
+  await openApp(page);
+  const gui = page.locator('#gui');
+  await gui.getByRole('button', { name: 'pause / resume (space)' }).click();
+  const paused = await state(page);
+  expect(paused.paused).toBe(true);
+  await gui.getByRole('button', { name: 'step (→)' }).click();
+  expect((await state(page)).time).toBeCloseTo(paused.time + paused.dt, 9);
+  await gui.getByRole('button', { name: 'reset (r)' }).click();
+  expect((await state(page)).time).toBe(0);
+  await gui.locator('select').first().selectOption('reach');
+  await page.waitForURL(/scene=reach/);
+  await page.waitForFunction(() => window.homunculus !== undefined);
+  await page.evaluate(() => window.homunculus.ready);
+  expect((await state(page)).controller).toBe('oracle');
+});

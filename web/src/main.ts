@@ -114,15 +114,18 @@ async function start(): Promise<void> {
   const pauseButton = byId<HTMLButtonElement>('pause');
   const hud = new Hud({ time: byId('sim-time'), fps: byId('fps'), renderer: byId('renderer-label'), pauseButton });
   hud.setRenderer(backend);
+  const commands = {
+    togglePause: () => loop.togglePause(),
+    stepOnce: () => {
+      loop.pause();
+      loop.step(1);
+    },
+    reset: () => loop.reset(),
+  };
   bindControls(
     { canvas, pauseButton, stepButton: byId('step'), resetButton: byId('reset') },
     {
-      togglePause: () => loop.togglePause(),
-      stepOnce: () => {
-        loop.pause();
-        loop.step(1);
-      },
-      reset: () => loop.reset(),
+      ...commands,
       toggleMuscles: () => view.toggle('muscles'),
       toggleRays: () => view.toggle('photoreceptorRays'),
       togglePlots: () => (plots.shown = !plots.shown),
@@ -131,6 +134,16 @@ async function start(): Promise<void> {
     },
   );
   createGui(byId('gui'), {
+    scene: {
+      name: params.scene,
+      names: SCENE_NAMES,
+      open: (name) => {
+        const url = new URL(window.location.href);
+        url.searchParams.set('scene', name);
+        window.location.assign(url);
+      },
+    },
+    commands,
     control: reach.params,
     onControllerChange: (name) => reach.trySetController(name),
     onLimbChange: (limb) => reach.setLimb(limb),

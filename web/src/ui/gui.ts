@@ -1,6 +1,7 @@
 /**
  * The settings panel (lil-gui), bound to the params objects of ViewController and
- * ReachControl: the controller (dnn / oracle / none; dnn is refused, with the reason in the
+ * ReachControl: the scene (choosing one reloads the page with ?scene=), pause / step / reset
+ * (as the toolbar), the controller (dnn / oracle / none; dnn is refused, with the reason in the
  * status line, until the networks have loaded or when they failed to), what the oracle
  * follows (the target or the ball), the limb
  * that reaches for the target and a "show target" toggle; display toggles (muscles,
@@ -18,6 +19,10 @@ import type { DisplayParams } from '../display';
 import { TIME_SCALE_LIMITS } from '../loop';
 
 export interface GuiBindings {
+  /** The scene now and how to open another (the page reloads with ?scene=). */
+  scene: { name: string; names: readonly string[]; open(name: string): void };
+  /** The toolbar's commands, also in the panel. */
+  commands: { togglePause(): void; stepOnce(): void; reset(): void };
   control: ControlParams;
   /** A new controller choice (a refused one is shown in the status line and the field reverts). */
   onControllerChange(name: string): void;
@@ -67,6 +72,14 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
       bindings.onError(error);
     }
   };
+  const scene = { scene: bindings.scene.name };
+  gui.add(scene, 'scene', [...bindings.scene.names]).name('scene').onChange((name: string) => guarded(() => bindings.scene.open(name)));
+  const commands = {
+    'pause / resume (space)': () => guarded(() => bindings.commands.togglePause()),
+    'step (→)': () => guarded(() => bindings.commands.stepOnce()),
+    'reset (r)': () => guarded(() => bindings.commands.reset()),
+  };
+  for (const name of Object.keys(commands) as (keyof typeof commands)[]) gui.add(commands, name);
   gui.add(bindings.clock, 'timeScale', TIME_SCALE_LIMITS[0], TIME_SCALE_LIMITS[1], 0.05).name('time scale (×)').decimals(2).listen();
   gui.add(bindings.plots, 'shown').name('plots (p)').listen();
   const control = gui.addFolder('Control');
