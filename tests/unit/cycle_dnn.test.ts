@@ -13,6 +13,7 @@ import { SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
+import { gazeMissDeg } from '../../web/src/control/eval_runner';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
 const found = findModelsDir();
@@ -25,14 +26,6 @@ function ballPositions(seed: number, n: number): [number, number, number][] {
   return Array.from({ length: n }, () => [-0.4 + 0.8 * next(), 0.9 + 0.6 * next(), 0.6 + 0.6 * next()]);
 }
 
-/** Angle (deg) between an eye's gaze and the direction from its pupil to p. */
-function gazeMissDeg(sim: Simulation, eye: string, p: readonly number[]): number {
-  const pupil = sim.pupil(eye);
-  const g = sim.gaze(eye);
-  const d = [p[0] - pupil[0], p[1] - pupil[1], p[2] - pupil[2]];
-  const cos = (g[0] * d[0] + g[1] * d[1] + g[2] * d[2]) / Math.hypot(d[0], d[1], d[2]);
-  return (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI;
-}
 
 describe('sensorimotor cycle without networks', () => {
   it("refuses 'dnn', naming why, and keeps the mode", async () => {

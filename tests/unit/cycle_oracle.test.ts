@@ -7,17 +7,10 @@ import { describe, expect, it } from 'vitest';
 import { SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
+import { gazeMissDeg } from '../../web/src/control/eval_runner';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
 
-/** Angle (deg) between an eye's gaze and the direction from its pupil to p. */
-function gazeMissDeg(sim: Simulation, eye: string, p: readonly number[]): number {
-  const pupil = sim.pupil(eye);
-  const g = sim.gaze(eye);
-  const d = [p[0] - pupil[0], p[1] - pupil[1], p[2] - pupil[2]];
-  const cos = (g[0] * d[0] + g[1] * d[1] + g[2] * d[2]) / Math.hypot(d[0], d[1], d[2]);
-  return (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI;
-}
 
 describe('sensorimotor cycle, oracle path', () => {
   it('foveates a static ball to within 1° and turns the head toward it', async () => {

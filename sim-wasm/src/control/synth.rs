@@ -140,7 +140,8 @@ impl Simulation {
         let input_dim = if group == "neck" { 2 } else { 3 } + m;
         let chunks = n.div_ceil(CHUNK);
         let run = |k: usize| synth_chunk(&template, group, CHUNK.min(n - k * CHUNK), seed.wrapping_mul(0x9e37_79b9).wrapping_add(k as u64));
-        let results = run_chunks(chunks, threads, progress, group, n, &run)?;
+        let label = format!("synth {group}");
+        let results = crate::parallel::run_chunks(chunks, threads, progress.then_some((label.as_str(), CHUNK, n)), &run)?;
         let mut out = MotorSamples { inputs: Vec::with_capacity(n * input_dim), outputs: Vec::with_capacity(n * m), input_dim, output_dim: m };
         for (x, y) in results {
             out.inputs.extend(x);
@@ -151,44 +152,6 @@ impl Simulation {
 }
 
 type Chunk = (Vec<f32>, Vec<f32>);
-
-#[cfg(not(target_arch = "wasm32"))]
-fn run_chunks(chunks: usize, threads: usize, progress: bool, group: &str, n: usize, run: &(dyn Fn(usize) -> SimResult<Chunk> + Sync)) -> SimResult<Vec<Chunk>> {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    use std::sync::Mutex;
-    let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
-    let slots: Mutex<Vec<Option<SimResult<Chunk>>>> = Mutex::new((0..chunks).map(|_| None).collect());
-    let start = std::time::Instant::now();
-    let threads = threads.clamp(1, 64);
-    std::thread::scope(|scope| {
-        for _ in 0..threads {
-            scope.spawn(|| loop {
-                let k = next.fetch_add(1, Ordering::SeqCst);
-                if k >= chunks {
-                    break;
-                }
-                let r = run(k);
-                slots.lock().expect("no panics")[k] = Some(r);
-                let finished = done.fetch_add(1, Ordering::SeqCst) + 1;
-                if progress {
-                    let samples = (finished * CHUNK).min(n);
-                    let rate = samples as f64 / start.elapsed().as_secs_f64();
-                    eprint!("\rsynth {group}: {samples}/{n} samples ({:.0}%), {rate:.0}/s   ", 100.0 * samples as f64 / n as f64);
-                }
-            });
-        }
-    });
-    if progress {
-        eprintln!();
-    }
-    slots.into_inner().expect("no panics").into_iter().map(|s| s.expect("every chunk ran")).collect()
-}
-
-#[cfg(target_arch = "wasm32")]
-fn run_chunks(chunks: usize, _threads: usize, _progress: bool, _group: &str, _n: usize, run: &(dyn Fn(usize) -> SimResult<Chunk> + Sync)) -> SimResult<Vec<Chunk>> {
-    (0..chunks).map(run).collect()
-}
 
 /// One chunk: `count` samples along oracle trajectories from `template`.
 fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64) -> SimResult<Chunk> {

@@ -48,6 +48,7 @@ import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
 import type { NetworkSet } from './network_set';
 import { SensorimotorCycle, type CycleMode, type CycleOptions } from './sensorimotor_cycle';
+import { angleToPoint } from '../sim/gaze';
 
 type Vec3 = [number, number, number];
 
@@ -426,11 +427,7 @@ export function describeShot(r: ShotRecord, done: number, total: number): string
 
 /** Angle (deg) between an eye's gaze and the direction from its pupil to p. */
 export function gazeMissDeg(sim: Simulation, eye: string, p: readonly number[]): number {
-  const pupil = sim.pupil(eye);
-  const g = sim.gaze(eye);
-  const d = [p[0] - pupil[0], p[1] - pupil[1], p[2] - pupil[2]];
-  const cos = (g[0] * d[0] + g[1] * d[1] + g[2] * d[2]) / Math.hypot(d[0], d[1], d[2]);
-  return (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI;
+  return ((angleToPoint(sim.pupil(eye), sim.gaze(eye), p) ?? 0) * 180) / Math.PI;
 }
 
 function distance(a: readonly number[], b: readonly number[]): number {

@@ -7,6 +7,7 @@
 import * as THREE from 'three/webgpu';
 import { EYE_NAMES, type BallState, type Simulation } from '../sim/simulation';
 import { CannonView } from './cannon_view';
+import { angleToPoint } from '../sim/gaze';
 
 /** Draw every RAY_STRIDE-th photoreceptor's ray (3,600 / 20 = 180 per eye). */
 export const RAY_STRIDE = 20;
@@ -37,11 +38,7 @@ export function gazeEnd(pupil: Vec3, direction: Vec3, ball: BallState, fallback 
  * ball. Null without a ball (radius 0) or with the ball at the pupil.
  */
 export function gazeError(pupil: Vec3, direction: Vec3, ball: BallState): number | null {
-  const d = [ball.pos[0] - pupil[0], ball.pos[1] - pupil[1], ball.pos[2] - pupil[2]];
-  const length = Math.hypot(d[0], d[1], d[2]);
-  if (!(ball.radius > 0) || !(length > 1e-9)) return null;
-  const cos = (d[0] * direction[0] + d[1] * direction[1] + d[2] * direction[2]) / length;
-  return Math.acos(Math.min(1, Math.max(-1, cos)));
+  return ball.radius > 0 ? angleToPoint(pupil, direction, ball.pos) : null;
 }
 
 /** A LineSegments with a preallocated, dynamic position buffer of `segments` segments. */
