@@ -3,7 +3,8 @@
 import { expect, test } from './fixtures';
 
 test('a wasm load failure is shown in the status line and rejects ready', async ({ page, pageErrors }) => {
-  await page.route('**/*.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
+  // Only the physics module: onnxruntime's own .wasm must load, or its fallback logs race the test.
+  await page.route('**/homunculus_sim_bg.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
   await page.goto('./');
   const outcome = await page.evaluate(() =>
     window.homunculus.ready.then(

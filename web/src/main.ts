@@ -208,7 +208,7 @@ async function start(): Promise<void> {
     models: () => ({ ...models }),
     stepExactly: (n) => stepper.stepExactly(n),
     targetOnCanvas: () => targetDrag.markerOnCanvas(),
-    redraw: () => view.redraw(true),
+    redraw: () => view.sync(true), // the next animation frame draws it
     setView: (position, target) => stage.setView(position, target),
     cannon,
     drainEvents,

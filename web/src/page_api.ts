@@ -227,7 +227,7 @@ export interface AttachedApp {
   stepExactly?(n: number): Promise<void>;
   /** The target marker's canvas pixel, or null (TargetDrag.markerOnCanvas). */
   targetOnCanvas(): [number, number] | null;
-  /** Sync meshes to the sim and draw one frame now (retina panels included). */
+  /** Sync meshes and the retina panels to the sim now; the next animation frame draws the view. */
   redraw(): void;
   /** Move the camera (validated points, m). */
   setView(position: Vec3, target: Vec3): void;

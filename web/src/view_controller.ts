@@ -114,9 +114,21 @@ export class ViewController {
     return Number.isFinite(x) ? [x, y] : null;
   }
 
-  /** Sync everything to the sim and draw one frame; `force` redraws the retina panels now. */
+  /** The animation frame's work: sync to the sim, then draw the 3D view. */
   redraw(force = false): void {
-    const { sim, simView, panels, stage } = this.parts;
+    this.sync(force);
+    this.parts.stage.render();
+  }
+
+  /**
+   * Sync everything to the sim without drawing the 3D view (the next animation frame draws
+   * it); `force` redraws the retina panels now. Page-API calls use this, so a script's
+   * many step() / setBall() calls cost no 3-D frames of their own: Chromium does not hold
+   * back WebGPU submissions for a slow GPU, and on a software one (SwiftShader, ~1 s a
+   * frame) they would pile up.
+   */
+  sync(force = false): void {
+    const { sim, simView, panels } = this.parts;
     this.parts.beforeSync?.();
     for (const group of Object.keys(this.groups)) this.groups[group] = sim.isGroupActive(group);
     const phase = this.parts.phase();
@@ -127,6 +139,5 @@ export class ViewController {
     simView.sync(sim);
     panels.sync(sim, force);
     if (this.selectedName !== null) this.parts.muscleCard.show(describeMuscle(sim, this.selectedName));
-    stage.render();
   }
 }

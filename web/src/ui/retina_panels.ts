@@ -97,7 +97,12 @@ export class RetinaPanels {
 }
 
 function context2d(canvas: HTMLCanvasElement): CanvasRenderingContext2D {
-  const context = canvas.getContext('2d');
+  // willReadFrequently keeps the canvas in CPU memory, drawn on the CPU: a panel is 3,600
+  // dots per eye, and on a GPU-rasterised canvas each forced redraw (the page API draws
+  // after every step() and setBall()) queues GPU raster work. On a software GPU
+  // (SwiftShader) that queue outran the page — 2 frames/s — and a closed page's backlog
+  // held up the next page in the same browser for 10–25 s (the e2e flake of 2026-12-13).
+  const context = canvas.getContext('2d', { willReadFrequently: true });
   if (!context) throw new Error('This browser cannot draw 2-D canvases (needed for the retina panels)');
   return context;
 }
