@@ -1,5 +1,7 @@
-// npm run eval (scripts/eval.sh): the closed-loop cannon evaluation headless, in Node.
-// The TypeScript (web/src/control/eval_runner.ts and what it imports) runs through vite's
+// npm run eval (scripts/eval.sh): the closed-loop evaluation headless, in Node: the cannon,
+// foveation, neck and reach scenarios (web/src/control/eval_runner.ts parses the command
+// line and runs the cannon; eval_scenarios.ts runs the others and dispatches).
+// The TypeScript (those modules and what they import) runs through vite's
 // module runner, the same transform the unit tests get from vitest, so `?url` imports and
 // the wasm package resolve as they do there; no extra dependency. The physics wasm and the
 // models are read from disk; the models go through the real loader (manifest, sha256, ort).
@@ -51,10 +53,10 @@ try {
       networks = await loadModels(pathToFileURL(`${dir}/`).href, { fetch: diskFetch });
       log(`loaded ${networks.manifest.networks.length} networks (config ${networks.manifest.config ?? '?'})`);
     }
-    log(`${args.shots} cannon shots, seed ${args.seed}, controller ${args.controller}`);
-    const result = await evalRunner.runCannonEval(() => Simulation.load(wasm), networks, args, {
-      onShot: (shot, done, total) => log(evalRunner.describeShot(shot, done, total)),
-    });
+    const { runEvalScenario } = await runner.import('/web/src/control/eval_scenarios.ts');
+    const unit = { cannon: 'cannon shots', foveation: 'foveation placements', neck: 'neck trials', reach: 'reach trials' }[args.scenario];
+    log(`${args.shots} ${unit}, seed ${args.seed}, controller ${args.controller}`);
+    const result = await runEvalScenario(args.scenario, () => Simulation.load(wasm), networks, args, log);
     await networks?.release();
     process.stdout.write(`${JSON.stringify(result)}\n`);
   }

@@ -1,6 +1,7 @@
 //! The closed-loop cannon evaluation (web/src/control/eval_runner.ts, behind `npm run eval`)
-//! with the real wasm module: the command-line parser as a pure function (defaults, both
-//! spellings, every bad value rejected naming it); the seeded shot sequence; under the oracle
+//! with the real wasm module: the command-line parser of every scenario as a pure function
+//! (defaults, both spellings, the scenario names and their trial counts, every bad value
+//! rejected naming it); the seeded shot sequence; under the oracle
 //! a handful of seeded shots deflect at no less than the rate measured when this was written
 //! minus a margin; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop
 //! runs and every figure is finite.
@@ -8,7 +9,10 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   AIM_BOX,
+  DEFAULT_SHOTS,
   EVAL_DEFAULTS,
+  EVAL_SCENARIOS,
+  EVAL_USAGE,
   SPEED_RANGE,
   drawShot,
   parseEvalArgs,
@@ -52,9 +56,23 @@ describe('eval command line', () => {
     expect(parseEvalArgs(['--help']).help).toBe(true);
   });
 
+  it('takes every scenario by name; --shots counts its trials, with a default per scenario', () => {
+    expect(EVAL_SCENARIOS).toEqual(['cannon', 'foveation', 'neck', 'reach']);
+    for (const scenario of EVAL_SCENARIOS) {
+      expect(parseEvalArgs(['--scenario', scenario])).toEqual({ ...EVAL_DEFAULTS, scenario, shots: DEFAULT_SHOTS[scenario], help: false });
+      expect(parseEvalArgs([`--scenario=${scenario}`, '--shots', '7']).shots).toBe(7);
+      expect(parseEvalArgs(['--shots', '7', '--scenario', scenario]).shots).toBe(7);
+    }
+    expect(DEFAULT_SHOTS).toEqual({ cannon: 20, foveation: 100, neck: 5, reach: 20 });
+    expect(EVAL_USAGE).toContain('cannon|foveation|neck|reach');
+  });
+
   it('rejects every bad value, naming it', () => {
     const bad: Array<[string[], string]> = [
-      [['--scenario', 'volley'], "unknown scenario 'volley'"],
+      [['--scenario', 'volley'], "unknown scenario 'volley' (expected one of cannon, foveation, neck, reach)"],
+      [['--scenario', 'Foveation'], "unknown scenario 'Foveation'"],
+      [['--scenario='], "unknown scenario ''"],
+      [['--scenario'], '--scenario needs a value'],
       [['--controller', 'Oracle'], "unknown controller 'Oracle'"],
       [['--controller='], "unknown controller ''"],
       [['--shots', '0'], "--shots must be an integer in 1…100000, got '0'"],

@@ -1,8 +1,10 @@
 /**
- * The closed-loop evaluation behind `npm run eval` (API.md "Command line"): cannon shots at
- * the seated human, the sensorimotor cycle (sensorimotor_cycle.ts, the same module the page
- * runs) in control, no rendering. Node-compatible, no DOM: the caller gives it a Simulation
- * and, for 'dnn', the loaded networks (scripts/eval.mjs reads both from disk).
+ * The closed-loop evaluation behind `npm run eval` (API.md "Command line"): the command line
+ * of every scenario, and the `cannon` scenario: cannon shots at the seated human, the
+ * sensorimotor cycle (sensorimotor_cycle.ts, the same module the page runs) in control, no
+ * rendering. The `foveation`, `neck` and `reach` scenarios and the dispatch are in
+ * eval_scenarios.ts. Node-compatible, no DOM: the caller gives it a Simulation and, for
+ * 'dnn', the loaded networks (scripts/eval.mjs reads both from disk).
  *
  * One shot, independent of the others:
  *   1. a fresh Simulation from `newSimulation()` (a few ms once the wasm is loaded), not a
@@ -52,8 +54,10 @@ import { angleToPoint } from '../sim/gaze';
 
 type Vec3 = [number, number, number];
 
-export const EVAL_SCENARIOS = ['cannon'] as const;
+export const EVAL_SCENARIOS = ['cannon', 'foveation', 'neck', 'reach'] as const;
 export type EvalScenario = (typeof EVAL_SCENARIOS)[number];
+/** `--shots` when the command line gives none: shots, placements or trials (a neck trial is 10 s). */
+export const DEFAULT_SHOTS: Record<EvalScenario, number> = { cannon: 20, foveation: 100, neck: 5, reach: 20 };
 /** 'none' is an extra baseline: what the passive, holding body deflects by itself. */
 export const EVAL_CONTROLLERS = ['dnn', 'oracle', 'none'] as const;
 export type EvalController = (typeof EVAL_CONTROLLERS)[number];
@@ -83,15 +87,19 @@ export interface EvalArgs {
   help: boolean;
 }
 
-export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: 20, seed: 1, controller: 'dnn', models: 'public/models' };
+export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: DEFAULT_SHOTS.cannon, seed: 1, controller: 'dnn', models: 'public/models' };
 
-export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR]
-  --scenario    the only scenario is 'cannon' (default)
-  --shots       number of cannon shots, an integer in 1…${MAX_SHOTS} (default ${EVAL_DEFAULTS.shots})
-  --seed        seed of the shot sequence, an integer in 0…4294967295 (default ${EVAL_DEFAULTS.seed})
+export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR]
+  --scenario    cannon (default): cannon shots to deflect; foveation: a static ball within 60° of the gaze,
+                two saccades; neck: the head follows a slowly moving ball for 10 s; reach: a hand to a
+                static ball in front of the chest within 1 s (web/src/control/eval_scenarios.ts)
+  --shots       number of trials, an integer in 1…${MAX_SHOTS}: cannon shots, foveation placements, neck or
+                reach trials (default ${DEFAULT_SHOTS.cannon} shots, ${DEFAULT_SHOTS.foveation} placements, ${DEFAULT_SHOTS.neck} neck trials, ${DEFAULT_SHOTS.reach} reach trials)
+  --seed        seed of the trial sequence, an integer in 0…4294967295 (default ${EVAL_DEFAULTS.seed})
   --controller  dnn (the 15 networks, default), oracle (the IK/ID/QP solver), none (passive baseline)
   --models      directory with manifest.json and the 15 .onnx files (default ${EVAL_DEFAULTS.models})
-Prints progress on stderr and one JSON object last on stdout.`;
+Prints progress on stderr and one JSON object last on stdout: scenario, controller, seed and the figures
+(foveation, neck and reach add pass and thresholds).`;
 
 /** A bad command line; the message names the bad value. */
 export class EvalArgumentError extends Error {
@@ -101,6 +109,7 @@ export class EvalArgumentError extends Error {
 /** Parse the eval command line (the arguments after `--`): `--key value` or `--key=value`. Pure; throws EvalArgumentError. */
 export function parseEvalArgs(argv: readonly string[]): EvalArgs {
   const args: EvalArgs = { ...EVAL_DEFAULTS, help: false };
+  let shotsGiven = false;
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     if (arg === '--help' || arg === '-h') {
@@ -118,12 +127,13 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
     switch (key) {
       case 'scenario':
         if (!(EVAL_SCENARIOS as readonly string[]).includes(value)) {
-          throw new EvalArgumentError(`unknown scenario '${value}' (the only scenario is ${EVAL_SCENARIOS.join(', ')})`);
+          throw new EvalArgumentError(`unknown scenario '${value}' (expected one of ${EVAL_SCENARIOS.join(', ')})`);
         }
         args.scenario = value as EvalScenario;
         break;
       case 'shots':
         args.shots = integerArg('--shots', value, 1, MAX_SHOTS);
+        shotsGiven = true;
         break;
       case 'seed':
         args.seed = integerArg('--seed', value, 0, 2 ** 32 - 1);
@@ -140,6 +150,7 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
         break;
     }
   }
+  if (!shotsGiven) args.shots = DEFAULT_SHOTS[args.scenario];
   return args;
 }
 
@@ -233,7 +244,8 @@ export interface EvalHooks {
   cpuSeconds?: () => number;
 }
 
-function processCpuSeconds(): number {
+/** CPU seconds this process has used (user + system; NaN outside Node). */
+export function processCpuSeconds(): number {
   if (typeof process === 'undefined' || typeof process.cpuUsage !== 'function') return Number.NaN;
   const { user, system } = process.cpuUsage();
   return (user + system) / 1e6;
@@ -430,15 +442,18 @@ export function gazeMissDeg(sim: Simulation, eye: string, p: readonly number[]):
   return ((angleToPoint(sim.pupil(eye), sim.gaze(eye), p) ?? 0) * 180) / Math.PI;
 }
 
-function distance(a: readonly number[], b: readonly number[]): number {
+/** Euclidean distance between two points (m). */
+export function distance(a: readonly number[], b: readonly number[]): number {
   return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
 
-function mean(values: readonly number[]): number {
+/** Arithmetic mean; NaN for no values. */
+export function mean(values: readonly number[]): number {
   return values.length > 0 ? values.reduce((s, v) => s + v, 0) / values.length : Number.NaN;
 }
 
-function median(values: readonly number[]): number {
+/** Median (the mean of the middle two for an even count); NaN for no values. */
+export function median(values: readonly number[]): number {
   if (values.length === 0) return Number.NaN;
   const sorted = [...values].sort((a, b) => a - b);
   const mid = sorted.length >> 1;
