@@ -128,3 +128,16 @@ fn synthesis_does_not_depend_on_the_thread_count() {
     assert_eq!(one.inputs.len(), n * one.input_dim);
     assert!(one.inputs == two.inputs && one.outputs == two.outputs, "datasets differ between 1 and 2 threads");
 }
+
+/// A hard state must not abort a long synthesis: this seed (the tiny config's left_leg piece 0
+/// with `--seed 3`) reaches a tick whose muscle QP does not converge ("muscle optimisation did
+/// not converge (MaxIterations)" aborted the whole `python -m training synth` before); the
+/// episode now ends there and the chunk carries on, producing every sample asked for.
+#[test]
+fn synthesis_survives_an_oracle_failure() {
+    let sim = Simulation::new();
+    let data = sim.synth_limb("left_leg", 1000, 3_196_620, 2, false).unwrap();
+    assert_eq!(data.inputs.len(), 1000 * data.input_dim);
+    assert_eq!(data.outputs.len(), 1000 * data.output_dim);
+    assert!(data.inputs.iter().chain(&data.outputs).all(|v| v.is_finite()));
+}

@@ -65,10 +65,30 @@ def test_fifteen_models_pass_the_checker_and_match_the_manifest(tiny):
     assert "| 15 | motor_right_leg |" in (out / "report.md").read_text()
 
 
+def test_weights_are_stored_as_float16_at_a_measured_small_cost(tiny):
+    """config weights_dtype float16: every layer weight is a float16 initializer behind a Cast
+    (inputs, outputs, biases and normalisation stay float32), and the rounding changes each
+    network's validation RMSE by under 1 % (measured on up to 4,096 validation rows)."""
+    out, manifest, _ = tiny
+    for n in manifest["networks"]:
+        assert n["weights_dtype"] == "float16"
+        graph = onnx.load(out / n["file"]).graph
+        dtypes = {i.name: i.data_type for i in graph.initializer}
+        weights = [node.input[1] for node in graph.node if node.op_type == "Gemm"]
+        assert len(weights) == len(n["hidden"]) + 1
+        casts = {node.output[0]: node.input[0] for node in graph.node if node.op_type == "Cast"}
+        for w in weights:
+            assert dtypes[casts[w]] == onnx.TensorProto.FLOAT16, (n["name"], w)
+        assert graph.input[0].type.tensor_type.elem_type == onnx.TensorProto.FLOAT
+        cost = n["weights_rounding_cost"]
+        assert cost["rows"] > 0 and cost["worst_relative_change"] < 0.01, (n["name"], cost)
+
+
 def test_onnxruntime_matches_torch_checkpoints(tiny):
     """Independently of the exporter's own check: rebuild each torch model from its
     checkpoint and compare with onnxruntime on random inputs in the input's range."""
     from training.config import get_config
+    from training.export import round_weights_to_half
     from training.networks import network_specs
     from training.train import build_model
 
@@ -84,6 +104,9 @@ def test_onnxruntime_matches_torch_checkpoints(tiny):
         model = build_model(spec, config)
         model.load_state_dict(ckpt["model"])
         model.eval()
+        assert n["weights_dtype"] == config.weights_dtype
+        if n["weights_dtype"] == "float16":
+            round_weights_to_half(model)  # what the file stores
         x = rng.uniform(0, 1, size=(8, spec.n_in)).astype(np.float32)
         with torch.no_grad():
             expected = model(torch.from_numpy(x)).numpy()

@@ -25,6 +25,10 @@ class Config:
     validation_fraction: float = 0.1
     # Rows used to estimate the input normalisation (mean, std per input).
     normalisation_rows: int = 20_000
+    # How the exported ONNX stores the layer weights: "float16" halves the page weight (the
+    # model still computes in float32: each weight goes through a Cast that onnxruntime folds
+    # at load); "float32" keeps them as trained. Biases and normalisation stay float32.
+    weights_dtype: str = "float16"
 
     def as_dict(self):
         return asdict(self)

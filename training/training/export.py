@@ -1,7 +1,10 @@
 """Export (thesis 4.4 in the browser): one ONNX file per network with named inputs and
-outputs and the normalisation inside → `onnx.checker` → onnxruntime parity with torch
-(≤ 1e-5) → manifest.json (the contract the web loader checks), parity fixtures for the
-onnxruntime-web test, a loss-curve PNG per network and a markdown report.
+outputs and the normalisation inside → layer weights stored as float16 (config
+`weights_dtype`; a Cast back to float32 per weight, folded by onnxruntime at load) →
+`onnx.checker` → onnxruntime parity with torch (≤ 1e-5, against the torch model with the
+same rounded weights) → the accuracy cost of the rounding on validation rows → manifest.json
+(the contract the web loader checks), parity fixtures for the onnxruntime-web test, a
+loss-curve PNG per network and a markdown report.
 
     python -m training export --config tiny --out /tmp/models     # after train
 """
@@ -17,16 +20,18 @@ from pathlib import Path
 
 import numpy as np
 import onnx
+from onnx import helper, numpy_helper
 import onnxruntime as ort
 import torch
 
 from .report import write_loss_curve, write_report
 from .synth import load_set
-from .train import Examples, build_model
+from .train import Examples, build_model, split
 
 MANIFEST_FORMAT = "homunculus-models v1"
 PARITY_TOLERANCE = 1e-5
 PARITY_ROWS = 16
+COST_ROWS = 4096  # validation rows on which the float16 rounding's accuracy cost is measured
 FIXTURE_ROWS = 2  # rows per network in parity_fixture.json (an ONV row is 43 kB)
 
 
@@ -38,10 +43,52 @@ def sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def gemm_weights_to_half(model_proto: onnx.ModelProto) -> int:
+    """Stores every Gemm/MatMul weight initializer as float16 behind a Cast to float32, in
+    place; returns how many were converted. The graph's inputs, outputs and arithmetic stay
+    float32 (onnxruntime folds the Casts into float32 constants when the session opens)."""
+    graph = model_proto.graph
+    initializers = {i.name: i for i in graph.initializer}
+    casts, converted = [], set()
+    for node in graph.node:
+        if node.op_type not in ("Gemm", "MatMul") or len(node.input) < 2:
+            continue
+        name = node.input[1]
+        init = initializers.get(name)
+        if init is None or init.data_type != onnx.TensorProto.FLOAT or name in converted:
+            continue
+        half = numpy_helper.from_array(numpy_helper.to_array(init).astype(np.float16), f"{name}.f16")
+        graph.initializer.remove(init)
+        graph.initializer.append(half)
+        casts.append(helper.make_node("Cast", [half.name], [name], to=onnx.TensorProto.FLOAT, name=f"{name}.cast"))
+        converted.add(name)
+    for k, cast in enumerate(casts):
+        graph.node.insert(k, cast)
+    return len(converted)
+
+
+def round_weights_to_half(model: torch.nn.Module) -> torch.nn.Module:
+    """The torch model as the float16 export computes it: Linear weights rounded to float16."""
+    with torch.no_grad():
+        for layer in model.modules():
+            if isinstance(layer, torch.nn.Linear):
+                layer.weight.copy_(layer.weight.half().float())
+    return model
+
+
+def _physical_rmse(predict, x, y) -> list:
+    return np.sqrt(((predict(x) - y) ** 2).mean(0)).tolist()
+
+
 def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, log=print) -> dict:
+    if config.weights_dtype not in ("float16", "float32"):
+        raise ValueError(f"weights_dtype must be 'float16' or 'float32', got {config.weights_dtype!r}")
     model = build_model(spec, config)
     model.load_state_dict(checkpoint["model"])
     model.eval()
+    trained = build_model(spec, config)  # the float32 model as trained, for the rounding's cost
+    trained.load_state_dict(checkpoint["model"])
+    trained.eval()
     path = Path(out) / f"{spec.name}.onnx"
     example = torch.zeros(2, spec.n_in)
     logging.getLogger("torch.onnx").setLevel(logging.ERROR)  # torchvision-missing notices
@@ -51,6 +98,11 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             model, (example,), path, input_names=[spec.input_name], output_names=[spec.output_name],
             dynamic_shapes=({0: torch.export.Dim("batch", min=1, max=4096)},), dynamo=True, external_data=False,
         )
+    if config.weights_dtype == "float16":
+        proto = onnx.load(path)
+        gemm_weights_to_half(proto)
+        onnx.save(proto, path)
+        round_weights_to_half(model)
     onnx.checker.check_model(onnx.load(path), full_check=True)
     # Parity on real validation rows.
     examples = Examples(spec, load_set(data_dir, spec.dataset))
@@ -62,14 +114,25 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
     parity = float(np.abs(got - expected).max())
     if not parity <= PARITY_TOLERANCE:
         raise RuntimeError(f"{path.name}: onnxruntime differs from torch by {parity:.3g} (> {PARITY_TOLERANCE})")
+    # What the float16 rounding costs: validation RMSE (output units) of the exported model
+    # and of the float32 one on the same validation rows.
+    _, val_rows = split(examples.n, config.validation_fraction, config.seed)
+    xv, yv = examples.batch(val_rows[:COST_ROWS])
+    with torch.no_grad():
+        rmse_f32 = _physical_rmse(lambda a: trained(a).numpy(), xv, yv.numpy())
+    rmse_onnx = _physical_rmse(lambda a: session.run([spec.output_name], {spec.input_name: a.numpy()})[0], xv, yv.numpy())
+    cost = {"rows": len(xv), "validation_rmse_float32": rmse_f32, "validation_rmse_exported": rmse_onnx,
+            "worst_relative_change": max(abs(a - b) / b if b > 0 else 0.0 for a, b in zip(rmse_onnx, rmse_f32))}
     plot = write_loss_curve(spec, checkpoint, Path(out) / "loss_curves" / f"{spec.name}.png")
-    log(f"  {path.name}: {path.stat().st_size / 1e6:.2f} MB, checker ok, onnxruntime vs torch {parity:.2g}")
+    log(f"  {path.name}: {path.stat().st_size / 1e6:.2f} MB ({config.weights_dtype} weights, validation RMSE change "
+        f"{100 * cost['worst_relative_change']:.2g} %), checker ok, onnxruntime vs torch {parity:.2g}")
     entry = {
         "name": spec.name, "number": spec.number, "kind": spec.kind, "file": path.name,
         "sha256": sha256(path), "bytes": path.stat().st_size,
         "input": {"name": spec.input_name, "shape": [None, spec.n_in], "dtype": "float32", "layout": spec.input_layout},
         "output": {"name": spec.output_name, "shape": [None, spec.n_out], "dtype": "float32", "layout": spec.output_layout},
         "hidden": list(checkpoint["hidden"]), "activation": "relu", "weights": checkpoint["weights"],
+        "weights_dtype": config.weights_dtype, "weights_rounding_cost": cost,
         "normalisation": "inside the model: y = net((x − μx)/σx)·σy + μy, from the training split",
         "training": {
             "config": config.name, "samples": checkpoint["samples"], "train_samples": checkpoint["train_samples"],

@@ -41,13 +41,18 @@ def write_report(manifest: dict, path: Path):
         f"# Training report — config `{manifest['config']}`", "",
         f"Created {manifest['created']} with torch {manifest['torch']}, onnxruntime {manifest['onnxruntime']}; "
         f"{len(manifest['networks'])} networks, {manifest['total_bytes'] / 1e6:.1f} MB in all.", "",
-        "| # | network | hidden | weights | samples | epochs | validation MSE | validation RMSE | ORT vs torch |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| # | network | hidden | weights | MB | samples | epochs | validation MSE | validation RMSE | float16 cost | ORT vs torch |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for e in manifest["networks"]:
         t = e["training"]
-        lines.append(f"| {e['number']} | {e['name']} | {'×'.join(map(str, e['hidden']))} | {e['weights']:,} | {t['samples']:,} | "
-                     f"{t['epochs']} ({t['stopped']}) | {t['validation_loss']:.4g} | {_rmse_text(e)} | {e['parity_onnxruntime_vs_torch']:.1g} |")
-    lines += ["", "Validation MSE is on normalised outputs (1.0 = predicting the mean). Loss curves:", ""]
+        cost = e.get("weights_rounding_cost")
+        cost_text = f"{100 * cost['worst_relative_change']:.2g} %" if cost and e.get("weights_dtype") == "float16" else "—"
+        lines.append(f"| {e['number']} | {e['name']} | {'×'.join(map(str, e['hidden']))} | {e['weights']:,} | {e['bytes'] / 1e6:.2f} | "
+                     f"{t['samples']:,} | {t['epochs']} ({t['stopped']}) | {t['validation_loss']:.4g} | {_rmse_text(e)} | {cost_text} | "
+                     f"{e['parity_onnxruntime_vs_torch']:.1g} |")
+    lines += ["", "Validation MSE is on normalised outputs (1.0 = predicting the mean). float16 cost: the largest "
+              "relative change of a validation RMSE (any output) when the weights are stored as float16, "
+              "measured on up to 4,096 validation rows. Loss curves:", ""]
     lines += [f"![{e['name']}]({e['training']['loss_curve']})" for e in manifest["networks"]]
     Path(path).write_text("\n".join(lines) + "\n")

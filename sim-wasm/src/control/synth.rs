@@ -8,6 +8,10 @@
 //! from a perturbed pose with random activations, so the data cover varied states.
 //! Natively the work is split into fixed chunks run on all cores; the chunking, not the
 //! thread count, fixes the random streams, so a dataset depends only on (n, seed).
+//! A tick whose oracle fails (the muscle QP not converging, no reachable target found) ends
+//! its episode: the pairs before it stand, nothing is recorded for it, and a new episode
+//! starts from the same random stream — so one hard state never aborts a long synthesis.
+//! More than `MAX_FAILED_EPISODES_PER_CHUNK` such failures in one chunk is an error.
 
 use super::{ControllerKind, LIMBS};
 use crate::error::{SimError, SimResult};
@@ -20,6 +24,8 @@ pub const TICKS_PER_TARGET: usize = 20;
 pub const EPISODE_TARGETS: usize = 4;
 /// Samples per chunk of work (the unit of parallelism and of the random streams).
 pub const CHUNK: usize = 200;
+/// Failed oracle ticks tolerated per chunk (each ends its episode) before synthesis fails.
+pub const MAX_FAILED_EPISODES_PER_CHUNK: usize = 20;
 /// Head targets: |yaw| ≤ 45°, |pitch| ≤ 35° (deg).
 pub const HEAD_RANGE_DEG: (f64, f64) = (45.0, 35.0);
 /// Comfortable arm ranges (deg) in joint order: shoulder flexion, abduction, rotation, elbow,
@@ -163,26 +169,58 @@ fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64) -> S
     sim.controller.kind = ControllerKind::None; // ticks are driven here, one sample each
     let period = ((1.0 / (super::CONTROL_RATE_HZ * sim.dt)).round() as u64).max(1);
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    let (mut produced, mut failures) = (0, 0);
+    while produced < count {
+        match synth_episode(&mut sim, group, &muscles, &joints, &natural, period, &mut rng, count - produced, &mut xs, &mut ys) {
+            Ok(n) => produced += n,
+            Err((n, error)) => {
+                produced += n;
+                failures += 1;
+                if failures > MAX_FAILED_EPISODES_PER_CHUNK {
+                    return Err(SimError { message: format!("{group} synthesis: {failures} oracle failures in one chunk of {count} samples (last: {})", error.message) });
+                }
+            }
+        }
+    }
+    Ok((xs, ys))
+}
+
+/// One episode: a perturbed start, then `EPISODE_TARGETS` targets of `TICKS_PER_TARGET`
+/// ticks, one pair per tick, at most `wanted` pairs. Returns the pairs recorded, with the
+/// error that ended the episode early if one did.
+#[allow(clippy::too_many_arguments)]
+fn synth_episode(
+    sim: &mut Simulation,
+    group: &str,
+    muscles: &[usize],
+    joints: &[usize],
+    natural: &[f64],
+    period: u64,
+    rng: &mut SplitMix64,
+    wanted: usize,
+    xs: &mut Vec<f32>,
+    ys: &mut Vec<f32>,
+) -> Result<usize, (usize, SimError)> {
     let mut produced = 0;
-    'episodes: loop {
+    let mut run = |produced: &mut usize| -> SimResult<()> {
         // A perturbed starting pose at rest, with random voluntary activations.
         let mut q = sim.q.clone();
-        for &j in &joints {
+        for &j in joints {
             let s = &sim.model.bodies[j].spring;
             let spread = if group == "neck" { 0.06 } else { 0.25 };
-            q[j] = (natural[j] + uniform(&mut rng, -spread, spread)).clamp(s.lower, s.upper);
+            q[j] = (natural[j] + uniform(rng, -spread, spread)).clamp(s.lower, s.upper);
         }
         sim.set_q(&q)?;
         sim.set_qd(&vec![0.0; sim.nv()])?;
-        for &i in &muscles {
-            sim.muscles.excitation[i] = uniform(&mut rng, 0.0, 0.2);
+        for &i in muscles {
+            sim.muscles.excitation[i] = uniform(rng, 0.0, 0.2);
         }
         for _ in 0..EPISODE_TARGETS {
             if group == "neck" {
-                let (t, p) = sample_head_target(&mut rng);
+                let (t, p) = sample_head_target(rng);
                 sim.set_head_target(t, p)?;
             } else {
-                let target = sim.sample_limb_target(group, &mut rng)?;
+                let target = sim.sample_limb_target(group, rng)?;
                 sim.set_limb_target(group, Some(target))?;
             }
             for _ in 0..TICKS_PER_TARGET {
@@ -201,14 +239,18 @@ fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64) -> S
                 let desired = sim.oracle_activations(group, &q_target)?.a;
                 xs.extend(error.iter().chain(&current).map(|&v| v as f32));
                 ys.extend(desired.iter().zip(&current).map(|(d, c)| (d - c) as f32));
+                *produced += 1;
                 sim.apply_group_activations(group, &desired, &q_target)?;
                 sim.step(period)?;
-                produced += 1;
-                if produced == count {
-                    break 'episodes;
+                if *produced == wanted {
+                    return Ok(());
                 }
             }
         }
+        Ok(())
+    };
+    match run(&mut produced) {
+        Ok(()) => Ok(produced),
+        Err(error) => Err((produced, error)),
     }
-    Ok((xs, ys))
 }
