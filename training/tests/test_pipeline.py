@@ -137,12 +137,42 @@ def test_a_rerun_resumes_from_the_work_directory(tiny):
     assert time.time() - started < 120
 
 
+def test_networks_selects_what_to_train(tiny):
+    out, _, _ = tiny
+    r = run_training("train", "--config", "tiny", "--out", str(out), "--networks", "motor,foveation_left")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.count("kept") == 6 and "train: 6 networks" in r.stdout, r.stdout
+
+
+def test_a_checkpoint_depends_only_on_its_own_kind_of_settings():
+    """Changing the perception widths or the export's dtype keeps the motor checkpoints (and
+    the other way round); the motor widths or the seed retrain them."""
+    import dataclasses
+
+    from training.config import get_config
+    from training.networks import network_specs
+    from training.train import training_key
+
+    specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39})}
+    base = get_config("tiny")
+    motor, fovea = specs["motor_neck"], specs["foveation_left"]
+    other_perception = dataclasses.replace(base, perception_hidden=(8, 8), weights_dtype="float32")
+    assert training_key(motor, other_perception) == training_key(motor, base)
+    assert training_key(fovea, other_perception) != training_key(fovea, base)
+    other_motor = dataclasses.replace(base, motor_hidden=(32,) * 6)
+    assert training_key(fovea, other_motor) == training_key(fovea, base)
+    assert training_key(motor, other_motor) != training_key(motor, base)
+    assert training_key(motor, dataclasses.replace(base, seed=9)) != training_key(motor, base)
+    assert training_key(specs["motor_left_arm"], dataclasses.replace(base, neck_samples=7)) == training_key(specs["motor_left_arm"], base)
+
+
 def test_the_tiny_config_never_writes_over_the_shipped_models():
     r = run_training("export", "--config", "tiny", "--out", str(REPO / "public" / "models"))
     assert r.returncode != 0 and "shipped models" in r.stderr
 
 
-@pytest.mark.parametrize("args, named", [(["all", "--config", "nope"], "nope"), (["all", "--jobs", "-3"], "-3"), (["all", "--seed", "-1"], "-1")])
+@pytest.mark.parametrize("args, named", [(["all", "--config", "nope"], "nope"), (["all", "--jobs", "-3"], "-3"), (["all", "--seed", "-1"], "-1"),
+                                         (["train", "--networks", "motor,eyes"], "'eyes'"), (["all", "--networks", "motor"], "step all")])
 def test_bad_options_are_refused_with_the_value_named(args, named):
     r = run_training(*args)
     assert r.returncode != 0 and named in r.stderr

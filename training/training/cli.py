@@ -34,6 +34,8 @@ def parse(argv):
     p.add_argument("--jobs", type=int, default=0, help="threads for synthesis and training (0 = every core)")
     p.add_argument("--seed", type=int, help="the datasets' seed (default: the config's)")
     p.add_argument("--fresh", action="store_true", help="discard this config's datasets and checkpoints first")
+    p.add_argument("--networks", help="train only these: comma-separated names or kinds (motor, foveation, "
+                   "limb_perception), e.g. --networks motor; export needs all 15")
     p.add_argument("--ship", action="store_true", help="allow a tiny run to write over public/models")
     return p.parse_args(argv)
 
@@ -53,6 +55,8 @@ def main(argv=None):
     if args.jobs < 0:
         sys.exit(f"error: --jobs must be ≥ 0, got {args.jobs}")
     jobs = args.jobs or os.cpu_count() or 1
+    if args.networks is not None and args.step != "train":
+        sys.exit(f"error: --networks is for the train step (synth writes every dataset; export and all the whole set of 15), got step {args.step}")
 
     if args.step == "sweep":
         from .sweep import run_sweep
@@ -75,19 +79,23 @@ def main(argv=None):
     from .export import export_all
     from .networks import network_specs
     from .synth import synthesise
-    from .train import train_all
+    from .train import select_networks, train_all
 
     torch.set_num_threads(jobs)
     torch.manual_seed(config.seed)
     human = hs.Human(seed=0)
     specs = network_specs({k: len(v) for k, v in human.muscle_groups().items()})
+    try:
+        chosen = select_networks(specs, args.networks)
+    except ValueError as e:
+        sys.exit(f"error: {e}")
     data_dir, checkpoint_dir = work / "data", work / "checkpoints"
     started = time.time()
     if args.step in ("synth", "all"):
         synthesise(human, config, data_dir, jobs)
     checkpoints = None
     if args.step in ("train", "all"):
-        checkpoints = train_all(specs, config, data_dir, checkpoint_dir)
+        checkpoints = train_all(chosen, config, data_dir, checkpoint_dir)
     if args.step in ("export", "all"):
         if checkpoints is None:
             checkpoints = train_all(specs, config, data_dir, checkpoint_dir)  # loads the finished ones

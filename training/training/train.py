@@ -58,6 +58,28 @@ def normalisation(examples, rows, config):
     return x.mean(0), x_std.contiguous(), y.mean(0), y.std(0).clamp_min(floor_y)
 
 
+# The config fields a network's training depends on, by kind; a checkpoint made under other
+# values of these is trained again, a change elsewhere (another kind's widths, the export's
+# weights_dtype) keeps it.
+_COMMON_KEYS = ("seed", "piece", "learning_rate", "batch_size", "max_epochs", "patience",
+                "validation_fraction", "normalisation_rows")
+_KIND_KEYS = {
+    "motor": ("motor_hidden",),
+    "foveation": ("perception_hidden", "foveation_samples"),
+    "limb_perception": ("perception_hidden", "limb_perception_samples"),
+}
+
+
+def training_key(spec, config) -> dict:
+    """What a network's checkpoint must match to be resumed or kept (see _KIND_KEYS)."""
+    from .synth import set_size
+
+    values = config.as_dict()
+    key = {k: values[k] for k in _COMMON_KEYS + _KIND_KEYS[spec.kind]}
+    key["samples"] = set_size(config, spec.dataset)
+    return key
+
+
 def hidden_widths(spec, config):
     return config.motor_hidden if spec.kind == "motor" else config.perception_hidden
 
@@ -78,7 +100,8 @@ def evaluate(model, examples, rows, batch_size):
     return total / count
 
 
-def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, max_epochs=None, checkpoint=None, state=None, log=print, label=""):
+def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, max_epochs=None, checkpoint=None, state=None, log=print, label="",
+        key=None):
     """Trains `model` with early stopping; returns the history. With `checkpoint`, saves the
     progress after each epoch (and resumes from `state`, a loaded checkpoint)."""
     lr = learning_rate or config.learning_rate
@@ -120,7 +143,7 @@ def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, ma
         if checkpoint is not None:
             torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict(), "history": history, "best": best,
                         "since_best": since_best, "epoch": epoch, "best_model": best_state, "done": False,
-                        "config": config.as_dict()}, checkpoint)
+                        "config": config.as_dict(), "training_key": key}, checkpoint)
     model.load_state_dict(best_state)
     history["stopped"] = "early stopping" if since_best >= config.patience else "epoch limit"
     return history
@@ -141,9 +164,10 @@ def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print)
     """Trains one network (or resumes / keeps it) and returns its finished checkpoint."""
     checkpoint = Path(checkpoint_dir) / f"{spec.name}.pt"
     state = None
+    key = training_key(spec, config)
     if checkpoint.exists():
         state = torch.load(checkpoint, weights_only=False)
-        if state.get("config") != config.as_dict():
+        if state.get("training_key") != key:
             log(f"  {spec.name}: checkpoint from other settings, training again")
             state = None
         elif state["done"]:
@@ -155,9 +179,9 @@ def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print)
     model.set_normalisation(*normalisation(examples, train_rows, config))
     started = time.time()
     history = fit(model, examples, train_rows, val_rows, config, checkpoint=checkpoint,
-                  state=state if state and not state["done"] else None, log=log, label=spec.name)
+                  state=state if state and not state["done"] else None, log=log, label=spec.name, key=key)
     result = {
-        "model": model.state_dict(), "done": True, "config": config.as_dict(), "spec": spec.as_dict(),
+        "model": model.state_dict(), "done": True, "config": config.as_dict(), "training_key": key, "spec": spec.as_dict(),
         "history": history, "hidden": list(hidden_widths(spec, config)),
         "samples": examples.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
         "validation_loss": min(history["validation_loss"]),
@@ -169,6 +193,20 @@ def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print)
     log(f"  {spec.name}: validation loss {result['validation_loss']:.4g}, RMSE {['%.3g' % v for v in result['validation_rmse']]}, "
         f"{len(history['validation_loss'])} epochs ({history['stopped']}), {result['train_seconds']:.0f} s")
     return result
+
+
+def select_networks(specs, names: str | None):
+    """The specs named by `names`: comma-separated network names or kinds (motor, foveation,
+    limb_perception); None → all. Raises ValueError naming an unknown entry."""
+    if not names:
+        return list(specs)
+    wanted = [w.strip() for w in names.split(",") if w.strip()]
+    known = {s.name for s in specs} | {s.kind for s in specs}
+    unknown = [w for w in wanted if w not in known]
+    if unknown or not wanted:
+        raise ValueError(f"--networks: unknown {', '.join(repr(w) for w in unknown) or 'empty list'} "
+                         f"(network names, or the kinds motor, foveation, limb_perception)")
+    return [s for s in specs if s.name in wanted or s.kind in wanted]
 
 
 def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
