@@ -18,8 +18,8 @@ def test_foveation_set_shapes_and_coding(human):
     assert left.shape == right.shape == (40, 10_800) and left.dtype == np.uint8
     assert y.shape == (40, 4) and y.dtype == np.float32
     assert np.all(np.isfinite(y))
-    # The ball lies within 75° of the gaze plus the eyes' vergence jitter.
-    assert np.degrees(np.abs(y)).max() < 110
+    # The ball lies within 65° of the gaze (retina/synth.rs) plus the eyes' vergence jitter.
+    assert np.degrees(np.abs(y)).max() < 100
     assert not np.array_equal(left, right)  # two eyes, two retinas, two viewpoints
 
 

@@ -17,6 +17,11 @@ class Config:
     # Networks (DESIGN.md "The 15 networks"): hidden layer widths.
     motor_hidden: tuple = (300,) * 6
     perception_hidden: tuple = (64, 48, 32, 24, 16, 8)
+    # The perception nets' fixed input stage (model.OpponentFeatures): "rgb" = the raw ONV
+    # (the thesis), "red" = one red-opponent response per photoreceptor, "rgb+red" = both.
+    # Foveation needs only where the red ball is; limb perception also sees the limbs.
+    foveation_features: str = "red"
+    limb_perception_features: str = "rgb+red"
     # Training: Adam on MSE of normalised outputs, 9:1 split, early stopping.
     learning_rate: float = 1e-3
     batch_size: int = 256

@@ -1,6 +1,7 @@
 """The network: a fully connected MLP (He-normal init) wrapped in its normalisation, so the
 exported ONNX takes raw inputs (ONV in [0, 1], radians, metres, activations) and returns raw
-outputs: y = net((x − μx) / σx) · σy + μy."""
+outputs: y = net((f(x) − μx) / σx) · σy + μy, where f is the identity or, for perception
+nets, a fixed colour-opponent stage per photoreceptor (OpponentFeatures, no weights)."""
 
 import torch
 from torch import nn
@@ -11,9 +12,40 @@ ACTIVATIONS = {
 }
 
 
-class MLP(nn.Module):
-    def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu"):
+FEATURES = ("rgb", "red", "rgb+red")
+
+
+class OpponentFeatures(nn.Module):
+    """A fixed retinal stage in front of a perception net, like a red–green opponent ganglion
+    cell per photoreceptor: red = ReLU(R − max(G, B)) of each photoreceptor's (R, G, B).
+    Modes: "red" → the 3,600 red responses alone; "rgb+red" → the ONV followed by them.
+    Why: a fully connected first layer of tens of units cannot pick the ball's few
+    photoreceptors out of a cluttered scene by itself (it sums every receptor linearly); with
+    the red responses the foveation net learns several times faster on the same data
+    (training/sweep/README.md, "opponent features")."""
+
+    def __init__(self, mode: str, n_in: int):
         super().__init__()
+        if mode not in ("red", "rgb+red"):
+            raise ValueError(f"OpponentFeatures mode must be 'red' or 'rgb+red', got {mode!r}")
+        if n_in % 3:
+            raise ValueError(f"an ONV has 3 values per photoreceptor; {n_in} inputs is not a multiple of 3")
+        self.mode, self.receptors = mode, n_in // 3
+        self.width = self.receptors if mode == "red" else n_in + self.receptors
+
+    def forward(self, x):
+        rgb = x.reshape(-1, self.receptors, 3)
+        red = torch.relu(rgb[:, :, 0] - torch.maximum(rgb[:, :, 1], rgb[:, :, 2]))
+        return red if self.mode == "red" else torch.cat([x, red], 1)
+
+
+class MLP(nn.Module):
+    def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu", features: str = "rgb"):
+        super().__init__()
+        if features not in FEATURES:
+            raise ValueError(f"features must be one of {', '.join(FEATURES)}, got {features!r}")
+        self.features = nn.Identity() if features == "rgb" else OpponentFeatures(features, n_in)
+        n_in = n_in if features == "rgb" else self.features.width
         layers, width = [], n_in
         for h in hidden:
             layers += [nn.Linear(width, h), ACTIVATIONS[activation]()]
@@ -33,12 +65,16 @@ class MLP(nn.Module):
         for name, value in (("in_mean", in_mean), ("in_std", in_std), ("out_mean", out_mean), ("out_std", out_std)):
             getattr(self, name).copy_(torch.as_tensor(value, dtype=torch.float32))
 
+    def normalise(self, x):
+        """Raw inputs → the bare network's inputs: (f(x) − μx) / σx."""
+        return (self.features(x) - self.in_mean) / self.in_std
+
     def normalised(self, x_normalised):
         """The bare network on normalised inputs (training works here)."""
         return self.net(x_normalised)
 
     def forward(self, x):
-        return self.net((x - self.in_mean) / self.in_std) * self.out_std + self.out_mean
+        return self.net(self.normalise(x)) * self.out_std + self.out_mean
 
     def weight_count(self) -> int:
         return sum(p.numel() for p in self.parameters())

@@ -1,5 +1,6 @@
 """A reduced reproduction of the thesis 5.2.1 experiments on the foveation network (left
-eye): network shape, depth, width, Adam learning rate and activation function, each trained
+eye): network shape, depth, width, Adam learning rate and activation function (and, beyond
+the thesis, dataset size and a fixed colour-opponent input stage), each trained
 on the same smaller dataset (the thesis drew 0.1 M of 1 M samples on a GPU; this CPU sweep
 uses `SWEEP_SAMPLES`). Writes one validation-loss plot per experiment, results.json and a
 README.md table (epochs to converge, time per epoch, best validation error) under
@@ -54,6 +55,13 @@ EXPERIMENTS = {
     "activation": {a: {"activation": a} for a in ("relu", "tanh", "softsign", "linear")},
     # Not in the thesis (it had 1 M samples): how far more data moves the base network.
     "dataset_size": {f"{n // 1000}k": {"train_samples": n} for n in SIZE_SAMPLES},
+    # Not in the thesis: the fixed colour-opponent stage in front of the net (model.OpponentFeatures).
+    "features": {
+        "rgb (the ONV, thesis)": {"hidden": BASE},
+        "red opponent": {"features": "red"},
+        "rgb + red opponent": {"features": "rgb+red"},
+        "red opponent, 160k": {"features": "red", "train_samples": max(SIZE_SAMPLES)},
+    },
 }
 
 
@@ -61,8 +69,9 @@ def run_one(examples, train_rows, val_rows, config, settings, log):
     torch.manual_seed(config.seed)
     train_rows = train_rows[: settings.get("train_samples", len(train_rows))]
     spec = examples.spec
-    model = build_model(spec, config, hidden=settings.get("hidden", BASE), activation=settings.get("activation", "relu"))
-    model.set_normalisation(*normalisation(examples, train_rows, config))
+    model = build_model(spec, config, hidden=settings.get("hidden", BASE), activation=settings.get("activation", "relu"),
+                        features=settings.get("features", "rgb"))
+    model.set_normalisation(*normalisation(examples, train_rows, config, model.features))
     started = time.time()
     history = fit(model, examples, train_rows, val_rows, config, learning_rate=settings.get("learning_rate"), log=log,
                   label=json.dumps(settings))

@@ -42,16 +42,27 @@ def split(n: int, fraction: float, seed: int):
     return order[n_val:], order[:n_val]
 
 
-def normalisation(examples, rows, config):
-    """Per-input and per-output mean and std of the training rows. The stds are floored so
-    near-constant columns (photoreceptors that always see the wall, muscles the oracle
-    never recruits) do not turn rare values into huge normalised ones."""
+def normalisation(examples, rows, config, features=None):
+    """Per-input and per-output mean and std of the training rows (inputs after the model's
+    fixed `features` stage, if any). The stds are floored so near-constant columns
+    (photoreceptors that always see the wall, muscles the oracle never recruits) do not turn
+    rare values into huge normalised ones."""
     pick = rows[: config.normalisation_rows]
     x, y = examples.batch(pick)
+    if features is not None:
+        with torch.no_grad():
+            x = features(x)
     if examples.onv:
-        # One scale for all photoreceptors: per-receptor stds would blow up the ones that
-        # almost always see the same wall, and the first layer's ReLUs would die.
-        x_std = x.std().clamp_min(1e-3).expand(x.shape[1])
+        # One scale for all raw photoreceptor values: per-receptor stds would blow up the ones
+        # that almost always see the same wall, and the first layer's ReLUs would die. The
+        # opponent (red) responses are zero but for the ball and red things: each gets its own
+        # std, floored at 0.01, which lifts the faint peripheral ball (it learns faster).
+        raw = examples.x.shape[1] if _raw_first(features) else 0  # leading raw ONV columns
+        x_std = torch.empty(x.shape[1])
+        if raw:
+            x_std[:raw] = x[:, :raw].std().clamp_min(1e-3)
+        if x.shape[1] > raw:
+            x_std[raw:] = x[:, raw:].std(0).clamp_min(0.01)
     else:
         x_std = x.std(0).clamp_min(0.05)  # activations in [0, 1]; errors in rad or m
     floor_y = 1e-2 if examples.spec.kind == "motor" else 1e-3
@@ -65,8 +76,8 @@ _COMMON_KEYS = ("seed", "piece", "learning_rate", "batch_size", "max_epochs", "p
                 "validation_fraction", "normalisation_rows")
 _KIND_KEYS = {
     "motor": ("motor_hidden",),
-    "foveation": ("perception_hidden", "foveation_samples"),
-    "limb_perception": ("perception_hidden", "limb_perception_samples"),
+    "foveation": ("perception_hidden", "foveation_samples", "foveation_features"),
+    "limb_perception": ("perception_hidden", "limb_perception_samples", "limb_perception_features"),
 }
 
 
@@ -80,12 +91,23 @@ def training_key(spec, config) -> dict:
     return key
 
 
+def _raw_first(features) -> bool:
+    """Whether the features stage passes the raw ONV through first (identity or 'rgb+red')."""
+    return features is None or getattr(features, "mode", "rgb") != "red"
+
+
+def features_of(spec, config) -> str:
+    """The fixed input stage of a network (model.FEATURES): motor nets take their inputs as they are."""
+    return {"foveation": config.foveation_features, "limb_perception": config.limb_perception_features}.get(spec.kind, "rgb")
+
+
 def hidden_widths(spec, config):
     return config.motor_hidden if spec.kind == "motor" else config.perception_hidden
 
 
-def build_model(spec, config, hidden=None, activation="relu"):
-    return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation)
+def build_model(spec, config, hidden=None, activation="relu", features=None):
+    return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation,
+               features=features or features_of(spec, config))
 
 
 def evaluate(model, examples, rows, batch_size):
@@ -94,7 +116,7 @@ def evaluate(model, examples, rows, batch_size):
     with torch.no_grad():
         for k in range(0, len(rows), 4 * batch_size):
             x, y = examples.batch(rows[k:k + 4 * batch_size])
-            pred = model.normalised((x - model.in_mean) / model.in_std)
+            pred = model.normalised(model.normalise(x))
             total += torch.nn.functional.mse_loss(pred, (y - model.out_mean) / model.out_std, reduction="sum").item()
             count += y.numel()
     return total / count
@@ -122,7 +144,7 @@ def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, ma
         total, count = 0.0, 0
         for k in range(0, len(order), config.batch_size):
             x, y = examples.batch(order[k:k + config.batch_size])
-            pred = model.normalised((x - model.in_mean) / model.in_std)
+            pred = model.normalised(model.normalise(x))
             loss = torch.nn.functional.mse_loss(pred, (y - model.out_mean) / model.out_std)
             optimiser.zero_grad(set_to_none=True)
             loss.backward()
@@ -176,7 +198,7 @@ def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print)
     examples = Examples(spec, load_set(data_dir, spec.dataset))
     train_rows, val_rows = split(examples.n, config.validation_fraction, config.seed)
     model = build_model(spec, config)
-    model.set_normalisation(*normalisation(examples, train_rows, config))
+    model.set_normalisation(*normalisation(examples, train_rows, config, model.features))
     started = time.time()
     history = fit(model, examples, train_rows, val_rows, config, checkpoint=checkpoint,
                   state=state if state and not state["done"] else None, log=log, label=spec.name, key=key)

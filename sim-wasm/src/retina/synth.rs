@@ -32,8 +32,12 @@ use crate::sim::Simulation;
 use crate::spatial::{Mat3, Vec3};
 use crate::world::geometry::Ray;
 
-/// Largest angle between the gaze and the ball in foveation data (deg).
-pub const FOVEATION_ECCENTRICITY_DEG: f64 = 75.0;
+/// Largest angle between the gaze and the ball in foveation data (deg). The closed-loop
+/// target places balls within 60°; beyond about that a 0.08–0.12 m ball metres away lights
+/// its photoreceptors' wide apertures only faintly (measured on 5,000 samples: the strongest
+/// red-opponent response has median 0.07 at 60–75° against 0.78 within 5°), so samples there
+/// teach little and dominate the MSE; 65° keeps a margin past the target.
+pub const FOVEATION_ECCENTRICITY_DEG: f64 = 65.0;
 /// Ball distance from the eyes in foveation data (m).
 pub const BALL_DISTANCE: (f64, f64) = (0.5, 4.0);
 /// Ball radius range (m).
