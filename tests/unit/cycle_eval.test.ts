@@ -1,14 +1,17 @@
 //! The closed-loop cannon evaluation (web/src/control/eval_runner.ts, behind `npm run eval`)
 //! with the real wasm module: the command-line parser of every scenario as a pure function
-//! (defaults, both spellings, the scenario names and their trial counts, every bad value
-//! rejected naming it); the seeded shot sequence; under the oracle
-//! a handful of seeded shots deflect at no less than the rate measured when this was written
-//! minus a margin; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop
+//! (defaults, both spellings, the scenario names and their trial counts, `--scenario all`
+//! with its counts and `--out`, every bad value rejected naming it); the seeded shot
+//! sequence; under the oracle a handful of seeded shots deflect at no less than the rate
+//! measured when this was written minus a margin, and the compute per control tick is
+//! measured; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop
 //! runs and every figure is finite.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   AIM_BOX,
+  ALL_SHOTS,
+  CANNON_TARGET,
   DEFAULT_SHOTS,
   EVAL_DEFAULTS,
   EVAL_SCENARIOS,
@@ -64,13 +67,34 @@ describe('eval command line', () => {
       expect(parseEvalArgs(['--shots', '7', '--scenario', scenario]).shots).toBe(7);
     }
     expect(DEFAULT_SHOTS).toEqual({ cannon: 20, foveation: 100, neck: 5, reach: 20 });
-    expect(EVAL_USAGE).toContain('cannon|foveation|neck|reach');
+    expect(EVAL_USAGE).toContain('cannon|foveation|neck|reach|all');
+  });
+
+  it("takes --scenario all (null shots: each scenario's ALL_SHOTS, the cannon's 100) and --out", () => {
+    expect(parseEvalArgs(['--scenario', 'all'])).toEqual({ ...EVAL_DEFAULTS, scenario: 'all', shots: null, help: false });
+    expect(ALL_SHOTS).toEqual({ ...DEFAULT_SHOTS, cannon: 100 });
+    expect(CANNON_TARGET).toEqual({ rate: 0.8, shots: 100 });
+    expect(parseEvalArgs(['--scenario=all', '--shots', '3']).shots).toBe(3);
+    expect(parseEvalArgs(['--shots=3', '--scenario', 'all']).shots).toBe(3);
+    const args = parseEvalArgs(['--scenario', 'all', '--controller', 'oracle', '--out', 'public/models/closed_loop_oracle.json']);
+    expect(args).toMatchObject({ scenario: 'all', controller: 'oracle', out: 'public/models/closed_loop_oracle.json' });
+    expect(parseEvalArgs(['--out=/tmp/x.json']).out).toBe('/tmp/x.json');
+    expect(parseEvalArgs([]).out).toBeUndefined();
+    expect(EVAL_USAGE).toContain('--out FILE');
   });
 
   it('rejects every bad value, naming it', () => {
     const bad: Array<[string[], string]> = [
-      [['--scenario', 'volley'], "unknown scenario 'volley' (expected one of cannon, foveation, neck, reach)"],
+      [['--scenario', 'volley'], "unknown scenario 'volley' (expected one of cannon, foveation, neck, reach, all)"],
       [['--scenario', 'Foveation'], "unknown scenario 'Foveation'"],
+      [['--scenario', 'ALL'], "unknown scenario 'ALL'"],
+      [['--scenario', 'all,cannon'], "unknown scenario 'all,cannon'"],
+      [['--scenario', 'all', '--shots', '0'], "--shots must be an integer in 1…100000, got '0'"],
+      [['--scenario', 'all', '--shots', 'default'], "got 'default'"],
+      [['--out', ''], "--out needs a file, got ''"],
+      [['--out='], "--out needs a file, got ''"],
+      [['--scenario', 'all', '--out'], '--out needs a value'],
+      [['--output', 'x.json'], "unknown argument '--output'"],
       [['--scenario='], "unknown scenario ''"],
       [['--scenario'], '--scenario needs a value'],
       [['--controller', 'Oracle'], "unknown controller 'Oracle'"],
@@ -83,7 +107,7 @@ describe('eval command line', () => {
       [['--seed', '4294967296'], "got '4294967296'"],
       [['--shots'], '--shots needs a value'],
       [['--models', ''], "--models needs a directory, got ''"],
-      [['--shot', '3'], "unknown argument '--shot'"],
+      [['--shot', '3'], "unknown argument '--shot' (expected --scenario, --shots, --seed, --controller, --models, --out or --help)"],
       [['cannon'], "unknown argument 'cannon'"],
     ];
     for (const [argv, message] of bad) expect(() => parseEvalArgs(argv), argv.join(' ')).toThrow(message);
@@ -138,6 +162,15 @@ describe('eval closed loop', () => {
     expect(result.deflected).toBeGreaterThanOrEqual(ORACLE_MIN_DEFLECTED);
     // The oracle's eyes foveate the ball exactly at each tick: every shot gets within 2°.
     expect(result.foveated_shots).toBe(ORACLE_SHOTS);
+    // Compute per control tick, measured directly: every tick after firing is a single step,
+    // and a step carrying the oracle's tick (the Rust IK/ID/QP) costs more than one without.
+    const tick = result.control_tick;
+    expect(tick.control_rate_hz).toBeCloseTo(50, 6);
+    expect(tick.steps_with_tick).toBeGreaterThan(0);
+    expect(tick.steps_without_tick).toBeGreaterThan(tick.steps_with_tick);
+    for (const v of [tick.cpu_ms_per_tick, tick.wall_ms_per_tick, tick.cpu_ms_per_physics_step]) expect(Number.isFinite(v)).toBe(true);
+    expect(tick.cpu_ms_per_tick).toBeGreaterThan(0);
+    expect(tick.method).toMatch(/^direct: /);
     // Deterministic and shot by shot independent (a fresh sim each): the first 2 shots again
     // give the same records.
     const again: ShotRecord[] = [];
@@ -151,6 +184,8 @@ describe('eval closed loop', () => {
     const result = await runCannonEval(newSim, networks, { shots: 2, seed: 1, controller: 'dnn' });
     console.log(`cycle_eval dnn (${networks.manifest.config ?? '?'} models): ${JSON.stringify(result)}`);
     expectFiniteFigures(result, 2);
+    expect(result.control_tick.steps_with_tick).toBeGreaterThan(0);
+    expect(Number.isFinite(result.control_tick.cpu_ms_per_tick)).toBe(true);
     await networks.release();
   }, 120_000);
 

@@ -4,16 +4,18 @@
 //! direction convention) against known answers; under the oracle each scenario meets its
 //! target by no less than what was measured when this was written, minus a margin; under
 //! 'none' foveation fails (the eyes do not move) and the head does not follow; under the DNN
-//! (the shipped networks, or HOMUNCULUS_MODELS_DIR) every loop runs and its figures are finite.
+//! (the shipped networks, or HOMUNCULUS_MODELS_DIR) every loop runs and its figures are finite;
+//! `all` runs the four under the oracle with one trial each and reports each against its target.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { seededRandom } from '../../web/src/control/eval_runner';
+import { ALL_SHOTS, EVAL_SCENARIOS, seededRandom } from '../../web/src/control/eval_runner';
 import {
   FOVEATION_DISTANCE_M,
   FOVEATION_ECCENTRICITY_DEG,
   FOVEATION_RADIUS_M,
   NECK_PATH,
   REACH_BOX,
+  allTrials,
   ballInPlainView,
   cyclopeanEye,
   drawFoveationPlacement,
@@ -25,6 +27,7 @@ import {
   neckBallAt,
   neckPathAngles,
   quantile,
+  runAllEval,
   runEvalScenario,
   runFoveationEval,
   runNeckEval,
@@ -260,6 +263,39 @@ describe('eval scenarios in closed loop', () => {
     await expect(runEvalScenario('foveation', newSim, null, { shots: 1, seed: 1, controller: 'dnn' })).rejects.toThrow("Controller 'dnn' is not available");
     await expect(runNeckEval(newSim, null, { shots: 1, seed: 1, controller: 'none', neckDurationS: 2 })).rejects.toThrow('neckDurationS must be > 2 s');
   }, 30_000);
+
+  it('all, oracle: the four in turn, one trial each, each against its target, with the compute per tick', async () => {
+    expect(allTrials(null)).toEqual(ALL_SHOTS);
+    expect(allTrials(null).cannon).toBe(100);
+    expect(allTrials(2)).toEqual({ cannon: 2, foveation: 2, neck: 2, reach: 2 });
+    const lines: string[] = [];
+    const all = await runAllEval(newSim, null, { shots: 1, seed: 1, controller: 'oracle', neckDurationS: 2.5 }, (line) => lines.push(line));
+    console.log(`eval_scenarios all oracle: ${JSON.stringify({ pass: all.pass, compute: all.compute_per_control_tick, wall_s: all.wall_s })}`);
+    expect(all.scenario).toBe('all');
+    expect(all.trials).toEqual({ cannon: 1, foveation: 1, neck: 1, reach: 1 });
+    expect(Object.keys(all.scenarios)).toEqual([...EVAL_SCENARIOS]);
+    for (const scenario of EVAL_SCENARIOS) {
+      const result = all.scenarios[scenario];
+      expect(result.scenario).toBe(scenario);
+      expect(result.controller).toBe('oracle');
+      expect(lines.filter((l) => l.startsWith(`${scenario}: `)).length).toBe(2); // its heading and one trial
+      expect(typeof all.pass[scenario]).toBe('boolean');
+    }
+    const { cannon, foveation, neck, reach } = all.scenarios;
+    expect(all.pass).toEqual({ cannon: cannon.rate >= 0.8, foveation: foveation.pass, neck: neck.pass, reach: reach.pass });
+    expect(all.targets).toEqual({ cannon: { rate: 0.8, shots: 100 }, foveation: foveation.thresholds, neck: neck.thresholds, reach: reach.thresholds });
+    expect(neck.path.duration_s).toBe(2.5);
+    // The oracle foveates exactly: the one placement passes.
+    expect(all.pass.foveation).toBe(true);
+    const tick = all.compute_per_control_tick;
+    expect(tick.measured_in).toBe('cannon');
+    expect(tick).toMatchObject(cannon.control_tick);
+    expect(tick.steps_with_tick).toBeGreaterThan(0);
+    expect(Number.isFinite(tick.cpu_ms_per_tick)).toBe(true);
+    expect(tick.realtime_factor_cpu).toBe(cannon.realtime_factor_cpu);
+    expect(all.wall_s).toBeCloseTo(cannon.wall_s + foveation.wall_s + neck.wall_s + reach.wall_s, 9);
+    expect(() => JSON.parse(JSON.stringify(all))).not.toThrow();
+  }, 60_000);
 
   it.skipIf(found.dir === null)('dnn: every scenario runs and returns finite figures', async () => {
     const { dir } = found as { dir: string };

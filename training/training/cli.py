@@ -1,8 +1,9 @@
-"""`python -m training {synth,train,export,all,sweep} --config {tiny,full}`: the pipeline.
+"""`python -m training {synth,train,export,all,sweep,card} --config {tiny,full}`: the pipeline.
 
     python -m training all --config tiny                 # ≈ minutes; writes to a fresh temp dir
     python -m training all --config full --jobs 2        # the shipped controllers → public/models
     python -m training sweep                             # thesis 5.2 experiments → training/sweep
+    python -m training card --out public/models          # rewrite the model card (README.md), no training
 
 Steps resume: datasets are written in pieces and checkpoints after every epoch under
 --work; a finished dataset or network is kept unless --fresh.
@@ -25,7 +26,7 @@ CACHE = Path(os.environ.get("HOMUNCULUS_CACHE", Path.home() / ".cache" / "homunc
 def parse(argv):
     p = argparse.ArgumentParser(prog="python -m training", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
-    p.add_argument("step", choices=["synth", "train", "export", "all", "sweep"])
+    p.add_argument("step", choices=["synth", "train", "export", "all", "sweep", "card"])
     p.add_argument("--config", default="tiny", help="tiny or full (default tiny)")
     p.add_argument("--out", type=Path, help="where the models, manifest and report go "
                    "(default: full → public/models; tiny → a new temporary directory)")
@@ -61,6 +62,13 @@ def main(argv=None):
     if args.step == "sweep":
         from .sweep import run_sweep
         run_sweep(jobs=jobs, work=args.work or CACHE / "training" / "sweep", out=args.out or REPO / "training" / "sweep")
+        return 0
+    if args.step == "card":  # from OUT's manifest.json and closed_loop_*.json (training/card.py)
+        from .card import write_model_card_from_dir
+        try:
+            print(f"model card: {write_model_card_from_dir(args.out or SHIPPED)}", flush=True)
+        except FileNotFoundError as e:
+            sys.exit(f"error: {e}")
         return 0
 
     if args.out is None:

@@ -24,6 +24,7 @@ from onnx import helper, numpy_helper
 import onnxruntime as ort
 import torch
 
+from .card import write_model_card
 from .report import write_loss_curve, write_report
 from .synth import load_set
 from .train import Examples, build_model, split
@@ -169,5 +170,6 @@ def export_all(specs, config, checkpoints: dict, data_dir: Path, out: Path, log=
                                                          "encoding": "base64 little-endian float32, row-major",
                                                          "networks": fixtures}) + "\n")
     write_report(manifest, out / "report.md")
+    write_model_card(manifest, out)
     log(f"export: manifest.json ({len(entries)} networks, {manifest['total_bytes'] / 1e6:.1f} MB), report.md")
     return out / "manifest.json"

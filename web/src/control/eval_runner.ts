@@ -44,7 +44,22 @@
  *     realtime_factor_cpu: simulated seconds over the process's CPU seconds in `cycle.advance`
  *     (what one dedicated core would give: on shared cores the wall-clock figures fall with
  *     other load, this one does not; onnxruntime runs one thread in Node); cpu_s is the
- *     process's CPU time for the whole run.
+ *     process's CPU time for the whole run;
+ *   - control_tick: the compute of one control tick, measured directly in the closed loop.
+ *     After firing the cycle advances one physics step per call; a step that carries a control
+ *     tick (the cycle's report changed) costs the tick plus the step, every other step the
+ *     step alone, so cpu_ms_per_tick = mean CPU ms of the steps with a tick − mean CPU ms of
+ *     the steps without (wall_ms_per_tick the same on the wall clock). That counts all of a
+ *     tick wherever it runs — under 'dnn' the two retinas' raycast and the 15 networks in
+ *     onnxruntime; under 'oracle' the TypeScript targets and the Rust oracle (IK, inverse
+ *     dynamics, the muscle QP), which runs inside the first physics step of the tick — and
+ *     nothing of the per-step physics (muscles, reflex, dynamics, ball), given apart as
+ *     cpu_ms_per_physics_step. The settling before each shot (several steps per call) is not
+ *     counted. Under 'none' there are no ticks (null figures).
+ *
+ * `--scenario all` runs the four scenarios in turn (eval_scenarios.ts `runAllEval`), with
+ * `ALL_SHOTS` trials each unless `--shots` gives one count for all; the cannon's target is
+ * judged over 100 shots (`CANNON_TARGET`).
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
@@ -56,8 +71,15 @@ type Vec3 = [number, number, number];
 
 export const EVAL_SCENARIOS = ['cannon', 'foveation', 'neck', 'reach'] as const;
 export type EvalScenario = (typeof EVAL_SCENARIOS)[number];
+/** What `--scenario` takes: one scenario, or 'all' of them in turn. */
+export const EVAL_SCENARIO_CHOICES = [...EVAL_SCENARIOS, 'all'] as const;
+export type EvalScenarioChoice = (typeof EVAL_SCENARIO_CHOICES)[number];
 /** `--shots` when the command line gives none: shots, placements or trials (a neck trial is 10 s). */
 export const DEFAULT_SHOTS: Record<EvalScenario, number> = { cannon: 20, foveation: 100, neck: 5, reach: 20 };
+/** The cannon's target: at least this share of shots deflected, over this many shots. */
+export const CANNON_TARGET = { rate: 0.8, shots: 100 } as const;
+/** Trials per scenario under `--scenario all` without `--shots`: the defaults, the cannon at its target's 100 shots. */
+export const ALL_SHOTS: Record<EvalScenario, number> = { ...DEFAULT_SHOTS, cannon: CANNON_TARGET.shots };
 /** 'none' is an extra baseline: what the passive, holding body deflects by itself. */
 export const EVAL_CONTROLLERS = ['dnn', 'oracle', 'none'] as const;
 export type EvalController = (typeof EVAL_CONTROLLERS)[number];
@@ -78,28 +100,36 @@ export const FOVEATED_DEG = 2;
 export const MAX_SHOTS = 100_000;
 
 export interface EvalArgs {
-  scenario: EvalScenario;
-  shots: number;
+  scenario: EvalScenarioChoice;
+  /** Trials of the scenario (its DEFAULT_SHOTS when not given); under 'all' the one count for every scenario, or null: ALL_SHOTS. */
+  shots: number | null;
   seed: number;
   controller: EvalController;
   /** Models directory (for 'dnn'). */
   models: string;
+  /** Also write the JSON object to this file (undefined: stdout only). */
+  out?: string;
   help: boolean;
 }
 
 export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: DEFAULT_SHOTS.cannon, seed: 1, controller: 'dnn', models: 'public/models' };
 
-export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR]
+export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE]
   --scenario    cannon (default): cannon shots to deflect; foveation: a static ball within 60° of the gaze,
                 two saccades; neck: the head follows a slowly moving ball for 10 s; reach: a hand to a
-                static ball in front of the chest within 1 s (web/src/control/eval_scenarios.ts)
+                static ball in front of the chest within 1 s (web/src/control/eval_scenarios.ts);
+                all: the four in turn, each against its target, with the compute per control tick
   --shots       number of trials, an integer in 1…${MAX_SHOTS}: cannon shots, foveation placements, neck or
-                reach trials (default ${DEFAULT_SHOTS.cannon} shots, ${DEFAULT_SHOTS.foveation} placements, ${DEFAULT_SHOTS.neck} neck trials, ${DEFAULT_SHOTS.reach} reach trials)
+                reach trials (default ${DEFAULT_SHOTS.cannon} shots, ${DEFAULT_SHOTS.foveation} placements, ${DEFAULT_SHOTS.neck} neck trials, ${DEFAULT_SHOTS.reach} reach trials;
+                under all: every scenario's count, default ${ALL_SHOTS.cannon} shots and the others as above)
   --seed        seed of the trial sequence, an integer in 0…4294967295 (default ${EVAL_DEFAULTS.seed})
   --controller  dnn (the 15 networks, default), oracle (the IK/ID/QP solver), none (passive baseline)
   --models      directory with manifest.json and the 15 .onnx files (default ${EVAL_DEFAULTS.models})
+  --out         also write the JSON object to FILE, e.g. public/models/closed_loop_dnn.json for the model
+                card (python -m training card); relative paths are from the repository root
 Prints progress on stderr and one JSON object last on stdout: scenario, controller, seed and the figures
-(foveation, neck and reach add pass and thresholds).`;
+(foveation, neck and reach add pass and thresholds; all adds the command line, the date, the models'
+config and manifest sha256, each scenario's figures and pass, and compute_per_control_tick).`;
 
 /** A bad command line; the message names the bad value. */
 export class EvalArgumentError extends Error {
@@ -116,8 +146,8 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
       args.help = true;
       continue;
     }
-    const match = /^--(scenario|shots|seed|controller|models)(?:=(.*))?$/s.exec(arg);
-    if (match === null) throw new EvalArgumentError(`unknown argument '${arg}' (expected --scenario, --shots, --seed, --controller, --models or --help)`);
+    const match = /^--(scenario|shots|seed|controller|models|out)(?:=(.*))?$/s.exec(arg);
+    if (match === null) throw new EvalArgumentError(`unknown argument '${arg}' (expected --scenario, --shots, --seed, --controller, --models, --out or --help)`);
     const key = match[1];
     let value = match[2];
     if (value === undefined) {
@@ -126,10 +156,10 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
     }
     switch (key) {
       case 'scenario':
-        if (!(EVAL_SCENARIOS as readonly string[]).includes(value)) {
-          throw new EvalArgumentError(`unknown scenario '${value}' (expected one of ${EVAL_SCENARIOS.join(', ')})`);
+        if (!(EVAL_SCENARIO_CHOICES as readonly string[]).includes(value)) {
+          throw new EvalArgumentError(`unknown scenario '${value}' (expected one of ${EVAL_SCENARIO_CHOICES.join(', ')})`);
         }
-        args.scenario = value as EvalScenario;
+        args.scenario = value as EvalScenarioChoice;
         break;
       case 'shots':
         args.shots = integerArg('--shots', value, 1, MAX_SHOTS);
@@ -148,9 +178,13 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
         if (value === '') throw new EvalArgumentError("--models needs a directory, got ''");
         args.models = value;
         break;
+      case 'out':
+        if (value === '') throw new EvalArgumentError("--out needs a file, got ''");
+        args.out = value;
+        break;
     }
   }
-  if (!shotsGiven) args.shots = DEFAULT_SHOTS[args.scenario];
+  if (!shotsGiven) args.shots = args.scenario === 'all' ? null : DEFAULT_SHOTS[args.scenario];
   return args;
 }
 
@@ -233,6 +267,61 @@ export interface EvalResult {
   sim_warnings: number;
   aim_box_m: typeof AIM_BOX;
   speed_range_m_s: typeof SPEED_RANGE;
+  /** Compute per control tick (module header); null figures where nothing was measured. */
+  control_tick: ControlTickCompute;
+}
+
+/** The compute of one control tick, measured in the closed loop (module header, control_tick). */
+export interface ControlTickCompute {
+  method: string;
+  /** Control ticks per simulated second (1 / (periodSteps · dt)). */
+  control_rate_hz: number;
+  /** Single-step advances measured: with a tick, and without. */
+  steps_with_tick: number;
+  steps_without_tick: number;
+  /** Mean CPU ms of a step with a tick − that of a step without (null: none measured). */
+  cpu_ms_per_tick: number | null;
+  /** The same on the wall clock. */
+  wall_ms_per_tick: number | null;
+  /** Mean CPU ms of a physics step without a tick. */
+  cpu_ms_per_physics_step: number | null;
+  wall_ms_per_physics_step: number | null;
+}
+
+export const CONTROL_TICK_METHOD =
+  'direct: after firing, one physics step per cycle.advance call; mean CPU (wall) ms of the steps that carry a control tick minus that of the steps that do not, ' +
+  'so the whole tick is counted (dnn: raycast + 15 networks; oracle: TS targets + the Rust IK/ID/QP inside the step) and the per-step physics is not; process.cpuUsage (user + system)';
+
+/** Sums of single-step CPU and wall time, split by whether the step carried a control tick. */
+export class TickTimer {
+  private readonly sums = { tick: { n: 0, cpu: 0, wall: 0 }, plain: { n: 0, cpu: 0, wall: 0 } };
+  controlRateHz = Number.NaN;
+
+  /** One single-step advance: its CPU seconds, wall ms and whether a tick ran in it. */
+  add(tick: boolean, cpuS: number, wallMs: number): void {
+    const s = tick ? this.sums.tick : this.sums.plain;
+    s.n++;
+    s.cpu += cpuS * 1000;
+    s.wall += wallMs;
+  }
+
+  figures(): ControlTickCompute {
+    const { tick, plain } = this.sums;
+    const meanOf = (s: { n: number }, total: number) => (s.n > 0 && Number.isFinite(total) ? total / s.n : null);
+    const diff = (a: number | null, b: number | null) => (a !== null && b !== null ? a - b : null);
+    const plainCpu = meanOf(plain, plain.cpu);
+    const plainWall = meanOf(plain, plain.wall);
+    return {
+      method: CONTROL_TICK_METHOD,
+      control_rate_hz: this.controlRateHz,
+      steps_with_tick: tick.n,
+      steps_without_tick: plain.n,
+      cpu_ms_per_tick: diff(meanOf(tick, tick.cpu), plainCpu),
+      wall_ms_per_tick: diff(meanOf(tick, tick.wall), plainWall),
+      cpu_ms_per_physics_step: plainCpu,
+      wall_ms_per_physics_step: plainWall,
+    };
+  }
 }
 
 export interface EvalHooks {
@@ -271,6 +360,7 @@ export async function runCannonEval(
   let advanceCpu = 0;
   let simulated = 0;
   let warnings = 0;
+  const ticks = new TickTimer();
   const start = now();
   const cpuStart = cpuSeconds();
 
@@ -278,12 +368,16 @@ export async function runCannonEval(
     const sim = await newSimulation();
     try {
       const cycle = new SensorimotorCycle(sim, networks, options.cycle?.(sim));
+      ticks.controlRateHz = 1 / (cycle.periodSteps * sim.dt);
       const advance = async (n: number) => {
+        const before = cycle.last;
         const [t, c] = [now(), cpuSeconds()];
         await cycle.advance(n);
-        advanceMs += now() - t;
-        advanceCpu += cpuSeconds() - c;
+        const [wallMs, cpuS] = [now() - t, cpuSeconds() - c];
+        advanceMs += wallMs;
+        advanceCpu += cpuS;
         simulated += n * sim.dt;
+        if (n === 1 && controller !== 'none') ticks.add(cycle.last !== before, cpuS, wallMs);
       };
       const record = await runShot(sim, cycle, controller, index, random, advance);
       warnings += sim.warnings;
@@ -295,7 +389,7 @@ export async function runCannonEval(
   }
   const wall = (now() - start) / 1000;
   const cpu = cpuSeconds() - cpuStart;
-  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, advanceCpu, wall, cpu, warnings });
+  return summarise(records, { scenario: 'cannon', controller, seed, simulated, advanceS: advanceMs / 1000, advanceCpu, wall, cpu, warnings, tick: ticks.figures() });
 }
 
 /** One shot on a fresh simulation (module header, steps 1–3). */
@@ -383,7 +477,18 @@ async function runShot(
 /** The figures of a run from its shot records. */
 export function summarise(
   records: readonly ShotRecord[],
-  run: { scenario: EvalScenario; controller: EvalController; seed: number; simulated: number; advanceS: number; advanceCpu: number; wall: number; cpu: number; warnings: number },
+  run: {
+    scenario: EvalScenario;
+    controller: EvalController;
+    seed: number;
+    simulated: number;
+    advanceS: number;
+    advanceCpu: number;
+    wall: number;
+    cpu: number;
+    warnings: number;
+    tick?: ControlTickCompute;
+  },
 ): EvalResult {
   const byLimb = Object.fromEntries(LIMBS.map((l) => [l, 0])) as Record<Limb, number>;
   const byReason: Record<string, number> = {};
@@ -426,6 +531,7 @@ export function summarise(
     sim_warnings: run.warnings,
     aim_box_m: AIM_BOX,
     speed_range_m_s: SPEED_RANGE,
+    control_tick: run.tick ?? new TickTimer().figures(),
   };
 }
 

@@ -81,11 +81,20 @@
  * hand's capsule and the ball (< 0: overlapping), the time to reach, and which limb the
  * cycle chose (the one reaching at most control ticks).
  *
+ * **all** (`runAllEval`) — the four in turn (cannon, foveation, neck, reach) under one
+ * controller and seed, each from its own seeded stream as when run alone, with `ALL_SHOTS`
+ * trials (the cannon's 100, its target's count) or one count for all; returns every
+ * scenario's figures, its pass against its target (the cannon: rate ≥ `CANNON_TARGET.rate`)
+ * and the cannon run's compute per control tick (eval_runner.ts header, control_tick).
+ *
  * Units: SI (m, s), angles in the JSON in degrees where the key says so.
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, POSE_STRIDE, SHAPE_STRIDE, SUPPORT_STRIDE, type EyeName, type Limb, type Simulation } from '../sim/simulation';
 import {
+  ALL_SHOTS,
+  CANNON_TARGET,
+  EVAL_SCENARIOS,
   SETTLE_S,
   describeShot,
   distance,
@@ -95,6 +104,7 @@ import {
   processCpuSeconds,
   runCannonEval,
   seededRandom,
+  type ControlTickCompute,
   type EvalController,
   type EvalResult,
   type EvalScenario,
@@ -797,6 +807,78 @@ export async function runEvalScenario(
     case 'reach':
       return runReachEval(newSimulation, networks, options, { onTrial: (r, done, total) => onProgress(describeReachTrial(r, done, total)) });
   }
+}
+
+// ---- All four (scripts/eval.mjs --scenario all) ----
+
+export interface AllOptions extends Omit<ScenarioOptions, 'shots'> {
+  /** One trial count for every scenario, or null: each scenario's ALL_SHOTS. */
+  shots: number | null;
+}
+
+export interface AllResult {
+  scenario: 'all';
+  controller: EvalController;
+  seed: number;
+  /** Trials run per scenario. */
+  trials: Record<EvalScenario, number>;
+  /** Each scenario against its target. */
+  pass: Record<EvalScenario, boolean>;
+  targets: {
+    cannon: typeof CANNON_TARGET;
+    foveation: FoveationResult['thresholds'];
+    neck: NeckResult['thresholds'];
+    reach: ReachResult['thresholds'];
+  };
+  /** The cannon run's control_tick, with its realtime_factor_cpu (null figures under 'none'). */
+  compute_per_control_tick: ControlTickCompute & { measured_in: 'cannon'; realtime_factor_cpu: number };
+  scenarios: { cannon: EvalResult; foveation: FoveationResult; neck: NeckResult; reach: ReachResult };
+  /** Wall and CPU seconds of the four runs together. */
+  wall_s: number;
+  cpu_s: number;
+}
+
+/** Trials per scenario under 'all': `shots` for every one, or null: ALL_SHOTS. */
+export function allTrials(shots: number | null): Record<EvalScenario, number> {
+  return Object.fromEntries(EVAL_SCENARIOS.map((s) => [s, shots ?? ALL_SHOTS[s]])) as Record<EvalScenario, number>;
+}
+
+/** Run the four scenarios in turn (module header, all); `onProgress` gets each scenario's lines, prefixed by its name. */
+export async function runAllEval(
+  newSimulation: () => Promise<Simulation>,
+  networks: NetworkSet | null,
+  options: AllOptions,
+  onProgress: (line: string) => void = () => {},
+): Promise<AllResult> {
+  const trials = allTrials(options.shots);
+  const results: Partial<Record<EvalScenario, ScenarioResult>> = {};
+  let [wall, cpu] = [0, 0];
+  for (const scenario of EVAL_SCENARIOS) {
+    onProgress(`${scenario}: ${trials[scenario]} trials, seed ${options.seed}, controller ${options.controller}`);
+    const result = await runEvalScenario(scenario, newSimulation, networks, { ...options, shots: trials[scenario] }, (line) => onProgress(`${scenario}: ${line}`));
+    wall += result.wall_s;
+    cpu += result.cpu_s;
+    results[scenario] = result;
+  }
+  const scenarios = results as AllResult['scenarios'];
+  const { cannon, foveation, neck, reach } = scenarios;
+  return {
+    scenario: 'all',
+    controller: options.controller,
+    seed: options.seed,
+    trials,
+    pass: { cannon: cannon.rate >= CANNON_TARGET.rate, foveation: foveation.pass, neck: neck.pass, reach: reach.pass },
+    targets: {
+      cannon: CANNON_TARGET,
+      foveation: { eccentricity_deg: FOVEATION_ECCENTRICITY_DEG, within_deg: FOVEATION_WITHIN_DEG, saccades: FOVEATION_SACCADES, rate: FOVEATION_RATE },
+      neck: { rms_deg: NECK_RMS_DEG },
+      reach: { within_m: REACH_WITHIN_M, time_s: REACH_TIME_S, rate: REACH_RATE },
+    },
+    compute_per_control_tick: { ...cannon.control_tick, measured_in: 'cannon', realtime_factor_cpu: cannon.realtime_factor_cpu },
+    scenarios,
+    wall_s: wall,
+    cpu_s: cpu,
+  };
 }
 
 // ---- Shared pieces ----

@@ -1,0 +1,231 @@
+"""The model card (training/card.py) without training: from a fake manifest built on the real
+spec list and fake closed-loop records it has a section per network (15) with its data ranges,
+training figures, loss curve, file size and float16 cost; the DNN vs oracle table with each
+scenario's pass or FAIL against its target and the compute per control tick; the commands that
+reproduce the figures; 'not measured yet — run: …' where a record is missing, and 'stale' where
+the DNN's was measured on another manifest. `python -m training card` rewrites it from a
+directory. The card's tables of the Rust data ranges and of the eval targets match the Rust
+and TypeScript constants they mirror (parsed from the source), so they cannot drift silently."""
+
+import ast
+import hashlib
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from training.card import CLOSED_LOOP_FILES, RUST_RANGES, TARGETS, write_model_card
+from training.networks import network_specs
+
+TRAINING = Path(__file__).resolve().parents[1]
+REPO = TRAINING.parent
+MUSCLES = {"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}
+SCENARIOS = ("foveation", "neck", "reach", "cannon")
+
+
+def fake_manifest() -> dict:
+    entries = []
+    for spec in network_specs(MUSCLES):
+        rmse = {"foveation": [0.0123, 0.0098], "limb_perception": [0.031, 0.027, 0.044]}.get(spec.kind, [0.01] * spec.n_out)
+        entry = {
+            "name": spec.name, "number": spec.number, "kind": spec.kind, "file": f"{spec.name}.onnx",
+            "sha256": hashlib.sha256(spec.name.encode()).hexdigest(), "bytes": 400_000 + spec.number,
+            "input": {"name": spec.input_name, "shape": [None, spec.n_in], "dtype": "float32", "layout": spec.input_layout},
+            "output": {"name": spec.output_name, "shape": [None, spec.n_out], "dtype": "float32", "layout": spec.output_layout},
+            "hidden": [64, 48, 32, 24, 16, 8], "activation": "relu", "weights": 700_000 + spec.number,
+            "weights_dtype": "float16",
+            "weights_rounding_cost": {"rows": 4096, "validation_rmse_float32": rmse, "validation_rmse_exported": rmse,
+                                      "worst_relative_change": 0.0004},
+            "normalisation": "inside the model",
+            "training": {"config": "full", "samples": 200_000 + spec.number, "train_samples": 180_000, "validation_samples": 20_000,
+                         "epochs": 40 + spec.number, "stopped": "early stopping", "validation_loss": 0.0123 + spec.number / 1e4,
+                         "validation_rmse": rmse, "seconds": 321.0, "loss_curve": f"loss_curves/{spec.name}.png"},
+            "parity_onnxruntime_vs_torch": 1e-6,
+            "closed_loop": None,
+        }
+        entries.append(entry)
+    del entries[-1]["weights_dtype"], entries[-1]["weights_rounding_cost"]  # an export from before float16
+    return {"format": "homunculus-models v1", "config": "full", "created": "2026-12-14T00:00:00+00:00", "torch": "2.x",
+            "onnxruntime": "1.x", "total_bytes": sum(e["bytes"] for e in entries), "networks": entries}
+
+
+def fake_record(controller: str, passed: dict, sha=None) -> dict:
+    """A `--scenario all` record with the keys the card reads (scripts/eval.mjs, eval_scenarios.ts)."""
+    tick = {"method": "direct", "control_rate_hz": 50, "steps_with_tick": 1234, "steps_without_tick": 23456,
+            "cpu_ms_per_tick": 3.21 if controller == "dnn" else 1.23, "wall_ms_per_tick": 3.5, "cpu_ms_per_physics_step": 0.101,
+            "wall_ms_per_physics_step": 0.11, "measured_in": "cannon", "realtime_factor_cpu": 4.2}
+    rate = lambda ok, hi, lo: hi if ok else lo  # noqa: E731
+    return {
+        "format": "homunculus-closed-loop v1",
+        "command": f"npm run eval -- --scenario all --controller {controller} --out x/{CLOSED_LOOP_FILES[controller]}",
+        "date": "2026-12-14T01:02:03.000Z", "git": {"commit": "0123456789abcdef", "dirty": False}, "node": "v20",
+        "models": {"dir": "public/models", "config": "full", "created": "x", "manifest_sha256": sha} if controller == "dnn" else None,
+        "scenario": "all", "controller": controller, "seed": 1,
+        "trials": {"cannon": 100, "foveation": 100, "neck": 5, "reach": 20},
+        "pass": passed,
+        "targets": {"cannon": {"rate": 0.8, "shots": 100}, "foveation": {"eccentricity_deg": 60, "within_deg": 1, "saccades": 2, "rate": 0.95},
+                    "neck": {"rms_deg": 3}, "reach": {"within_m": 0.03, "time_s": 1, "rate": 0.9}},
+        "compute_per_control_tick": tick,
+        "scenarios": {
+            "cannon": {"shots": 100, "deflected": rate(passed["cannon"], 85, 34), "rate": rate(passed["cannon"], 0.85, 0.34),
+                       "by_limb": {"left_arm": 30, "right_arm": 30, "left_leg": 15, "right_leg": 10}, "foveation_error_deg": 3.9,
+                       "time_to_foveate_s": 0.007, "foveated_shots": 100, "sim_warnings": 0, "control_tick": tick},
+            "foveation": {"trials": 100, "foveated": rate(passed["foveation"], 97, 3), "rate": rate(passed["foveation"], 0.97, 0.03),
+                          "rate_after_1_saccade": 0.9, "miss_deg_after_saccade_2": {"median": 0.3, "mean": 0.4, "p95": 0.9},
+                          "pass": passed["foveation"], "sim_warnings": 0},
+            "neck": {"trials": 5, "rms_deg_mean": rate(passed["neck"], 1.4, 12.5), "rms_deg_max": 1.6, "max_error_deg": 2.2,
+                     "path": {"duration_s": 10}, "pass": passed["neck"], "sim_warnings": 0},
+            "reach": {"trials": 20, "reached": rate(passed["reach"], 19, 2), "rate": rate(passed["reach"], 0.95, 0.1),
+                      "closest_surface_m_median": -0.021, "by_limb": {"left_arm": 9, "right_arm": 11, "left_leg": 0, "right_leg": 0, "none": 0},
+                      "pass": passed["reach"], "sim_warnings": 0},
+        },
+        "wall_s": 46.3, "cpu_s": 45.0,
+    }
+
+
+@pytest.fixture
+def models(tmp_path):
+    manifest = fake_manifest()
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    return tmp_path, manifest, hashlib.sha256((tmp_path / "manifest.json").read_bytes()).hexdigest()
+
+
+def write_records(out: Path, sha: str, dnn_pass: dict):
+    everything = {s: True for s in SCENARIOS}
+    (out / CLOSED_LOOP_FILES["dnn"]).write_text(json.dumps(fake_record("dnn", dnn_pass, sha)))
+    (out / CLOSED_LOOP_FILES["oracle"]).write_text(json.dumps(fake_record("oracle", everything)))
+
+
+def table_row(card: str, first_cell: str) -> str:
+    rows = [line for line in card.splitlines() if line.startswith(f"| {first_cell} |")]
+    assert len(rows) == 1, (first_cell, rows)
+    return rows[0]
+
+
+def test_a_section_per_network_with_data_training_curve_size_and_float16_cost(models):
+    out, manifest, sha = models
+    card = write_model_card(manifest, out).read_text()
+    sections = re.findall(r"^### DNN (\d+): `(\w+)` \(([a-z ]+)\)$", card, re.M)
+    assert [int(n) for n, _, _ in sections] == list(range(1, 16))
+    assert [name for _, name, _ in sections] == [e["name"] for e in manifest["networks"]]
+    bodies = re.split(r"^### DNN \d+: ", card, flags=re.M)[1:]
+    for entry, body in zip(manifest["networks"], bodies):
+        t = entry["training"]
+        assert f"![DNN {entry['number']} loss curve: {entry['name']}]({t['loss_curve']})" in body
+        assert f"{t['samples']:,} samples" in body and f"{t['epochs']} epochs, stopped by early stopping" in body
+        assert f"{t['validation_loss']:.4g}" in body
+        assert f"{entry['bytes']:,} bytes" in body and f"{entry['bytes'] / 1e6:.2f} MB" in body
+        ranges = {"foveation": "`FOVEATION_ECCENTRICITY_DEG`", "limb_perception": "`LIMB_BALL_BOX`", "motor": "`TICKS_PER_TARGET`"}
+        assert ranges[entry["kind"]] in body
+        if "weights_dtype" in entry:
+            assert "float16 weights (computed in float32): the worst relative change of a validation RMSE is 0.04 %" in body
+        else:
+            assert "no `weights_dtype`" in body and "no rounding cost" in body
+    # RMSE in the outputs' physical units, and the ranges as the Rust constants give them.
+    assert "Δθ 0.70°, Δφ 0.56°" in bodies[0]  # 0.0123 rad, 0.0098 rad
+    assert "Δx 3.1 cm, Δy 2.7 cm, Δz 4.4 cm" in bodies[1]
+    assert "Δa 0.0100 mean, 0.0100 worst over the 216 muscles" in bodies[10]
+    assert "0–65° from the shared gaze" in bodies[0] and "0.5–4 m from the eyes" in bodies[0]
+    assert "x ∈ [−0.7, 0.7], y ∈ [0.05, 1.5], z ∈ [0.25, 1.2] m" in bodies[1]
+    assert "yaw within ±45°, pitch within ±35°" in bodies[10]
+    assert "shoulder rotation [−30, 30]°" in bodies[11] and "knee flexion [40, 100]°" in bodies[13]
+    assert "at least 8 cm above the floor" in bodies[13] and "floor" not in bodies[11]
+
+
+def test_the_dnn_vs_oracle_table_judges_each_target_and_gives_the_compute_per_tick(models):
+    out, manifest, sha = models
+    dnn_pass = {"foveation": True, "neck": False, "reach": False, "cannon": True}
+    write_records(out, sha, dnn_pass)
+    card = write_model_card(manifest, out).read_text()
+    assert "| scenario | target | DNN (config `full`) | oracle |" in card
+    targets = {
+        "foveation": "≥ 95 % of placements within 1° in ≤ 2 saccades (ball within 60° of the gaze)",
+        "neck": "head direction RMS error ≤ 3°",
+        "reach": "≥ 90 % of trials with the palm within 3 cm of the ball in 1 s",
+        "cannon": "≥ 80 % of 100 cannon shots deflected by a limb",
+    }
+    for scenario in SCENARIOS:
+        cells = [c.strip() for c in table_row(card, scenario).strip("|").split("|")]
+        assert targets[scenario] in cells[1]
+        assert cells[2].endswith("**pass**" if dnn_pass[scenario] else "**FAIL**"), cells
+        assert cells[3].endswith("**pass**"), cells
+    assert "97 % (97/100)" in table_row(card, "foveation")
+    assert "RMS 12.50° (mean of 5 trials of 10 s" in table_row(card, "neck")
+    assert "10 % (2/20)" in table_row(card, "reach")
+    assert "85 % (85/100)" in table_row(card, "cannon")
+    compute = table_row(card, "compute per control tick (50 Hz)")
+    assert "3.21 ms CPU (3.50 ms wall) over 1,234 ticks" in compute and "1.23 ms CPU" in compute
+    assert "The DNN passes 2 of 4 targets; it fails neck, reach. The oracle passes 4 of 4." in card
+    # The exact commands, as recorded and as to rerun (paths as typed from the repository root).
+    assert "`npm run eval -- --scenario all --controller dnn --out x/closed_loop_dnn.json` on 2026-12-14T01:02:03.000Z" in card
+    assert f"npm run eval -- --scenario all --controller dnn --models {out} --out {out}/closed_loop_dnn.json" in card
+    assert f"npm run eval -- --scenario all --controller oracle --out {out}/closed_loop_oracle.json" in card
+    assert f"python -m training card --out {out}" in card
+    assert "not measured yet" not in card
+
+
+def test_missing_records_are_said_with_the_command_and_stale_ones_are_not_used(models):
+    out, manifest, sha = models
+    card = write_model_card(manifest, out).read_text()
+    for controller in ("dnn", "oracle"):
+        models_arg = f" --models {out}" if controller == "dnn" else ""
+        assert (f"not measured yet — run: `npm run eval -- --scenario all --controller {controller}{models_arg} "
+                f"--out {out}/{CLOSED_LOOP_FILES[controller]}`") in card
+    for scenario in SCENARIOS:
+        assert table_row(card, scenario).endswith("| not measured yet | not measured yet |")
+    assert "**pass**" not in card and "**FAIL**" not in card
+    # A DNN record of another manifest is stale: not shown as these networks' figures.
+    write_records(out, "f" * 64, {s: True for s in SCENARIOS})
+    card = write_model_card(manifest, out).read_text()
+    assert "measured on other networks (manifest sha256 ffffffffffff…" in card and "stale" in card
+    for scenario in SCENARIOS:
+        cells = [c.strip() for c in table_row(card, scenario).strip("|").split("|")]
+        assert cells[2] == "not measured yet" and cells[3].endswith("**pass**")
+    # Records given directly take the place of the files.
+    card = write_model_card(manifest, out, closed_loop={"dnn": None, "oracle": None}).read_text()
+    assert "**pass**" not in card
+
+
+def test_the_card_step_rewrites_the_card_from_a_directory(models, tmp_path_factory):
+    out, manifest, sha = models
+    write_records(out, sha, {s: False for s in SCENARIOS})
+    r = subprocess.run([sys.executable, "-m", "training", "card", "--out", str(out)], cwd=TRAINING, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    card = (out / "README.md").read_text()
+    assert card.startswith("<!-- Generated by training/training/card.py")
+    assert "The DNN passes 0 of 4 targets" in card
+    empty = tmp_path_factory.mktemp("empty")
+    r = subprocess.run([sys.executable, "-m", "training", "card", "--out", str(empty)], cwd=TRAINING, capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0 and f"no manifest.json in {empty}" in r.stderr
+
+
+def _rust_constants(path: Path) -> dict:
+    """`pub const NAME: TYPE = VALUE;` (one line each) → {NAME: Python value}, arrays as tuples."""
+    def tuples(v):
+        return tuple(tuples(x) for x in v) if isinstance(v, (list, tuple)) else v
+    return {name: tuples(ast.literal_eval(value))
+            for name, value in re.findall(r"^pub const (\w+): [^=]+= (.+);$", path.read_text(), re.M)}
+
+
+def test_the_ranges_table_matches_the_rust_constants():
+    for file, table in RUST_RANGES.items():
+        constants = _rust_constants(REPO / file)
+        for name, value in table.items():
+            assert name in constants, f"{file} has no `pub const {name}` (the card mirrors it)"
+            assert constants[name] == value, f"{file}: {name} = {constants[name]!r}, the card says {value!r}"
+
+
+def test_the_targets_match_the_eval_constants():
+    scenarios = (REPO / "web/src/control/eval_scenarios.ts").read_text()
+    runner = (REPO / "web/src/control/eval_runner.ts").read_text()
+    const = dict((k, float(v)) for k, v in re.findall(r"^export const (\w+) = ([\d.]+);$", scenarios, re.M))
+    assert TARGETS["foveation"] == {"eccentricity_deg": const["FOVEATION_ECCENTRICITY_DEG"], "within_deg": const["FOVEATION_WITHIN_DEG"],
+                                    "saccades": const["FOVEATION_SACCADES"], "rate": const["FOVEATION_RATE"]}
+    assert TARGETS["neck"] == {"rms_deg": const["NECK_RMS_DEG"]}
+    assert TARGETS["reach"] == {"within_m": const["REACH_WITHIN_M"], "time_s": const["REACH_TIME_S"], "rate": const["REACH_RATE"]}
+    cannon = re.search(r"^export const CANNON_TARGET = \{ rate: ([\d.]+), shots: (\d+) \} as const;$", runner, re.M)
+    assert cannon is not None, "eval_runner.ts has no CANNON_TARGET = { rate, shots }"
+    assert TARGETS["cannon"] == {"rate": float(cannon[1]), "shots": int(cannon[2])}

@@ -1,0 +1,414 @@
+"""The model card, `public/models/README.md` (or OUT/README.md): generated, never hand-written,
+from the export's manifest.json and the closed-loop records `closed_loop_dnn.json` and
+`closed_loop_oracle.json` that `npm run eval -- --scenario all --out FILE` writes next to it.
+
+    npm run eval -- --scenario all --controller dnn --models public/models --out public/models/closed_loop_dnn.json
+    npm run eval -- --scenario all --controller oracle --out public/models/closed_loop_oracle.json
+    PYTHONPATH=training python -m training card --out public/models      # or: npm run train -- card
+
+Export (export.py) writes the card after the report; `python -m training card` rewrites it from
+the files already there, without training. A closed-loop record counts for these networks only
+when its manifest sha256 is this manifest's (a re-export makes the old figures stale); a
+missing or stale one is said so, with the command that measures it.
+"""
+
+import hashlib
+import json
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+CARD = "README.md"
+CLOSED_LOOP_FILES = {"dnn": "closed_loop_dnn.json", "oracle": "closed_loop_oracle.json"}
+CLOSED_LOOP_FORMAT = "homunculus-closed-loop v1"
+SCENARIOS = ("foveation", "neck", "reach", "cannon")
+
+# The training data's sampling ranges. They mirror the Rust constants of the same names in
+# sim-wasm/src/retina/synth.rs (perception) and sim-wasm/src/control/synth.rs and
+# control/mod.rs (motor); tests/test_card.py parses those files and checks this table.
+RUST_RANGES = {
+    "sim-wasm/src/retina/synth.rs": {
+        "FOVEATION_ECCENTRICITY_DEG": 65.0,
+        "BALL_DISTANCE": (0.5, 4.0),
+        "BALL_RADIUS": (0.08, 0.12),
+        "EYE_RANGE_DEG": 30.0,
+        "VERGENCE_DEG": 2.0,
+        "LIMB_BALL_BOX": ((-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)),
+        "HEAD_AIM_NOISE_DEG": 10.0,
+        "FOVEATION_NOISE_DEG": 0.5,
+    },
+    "sim-wasm/src/control/synth.rs": {
+        "HEAD_RANGE_DEG": (45.0, 35.0),
+        "ARM_RANGES_DEG": ((0.0, 110.0), (0.0, 60.0), (-30.0, 30.0), (20.0, 110.0), (0.0, 90.0), (-20.0, 20.0), (-10.0, 10.0)),
+        "LEG_RANGES_DEG": ((92.0, 112.0), (-10.0, 15.0), (-15.0, 15.0), (40.0, 100.0), (-20.0, 10.0), (-10.0, 10.0)),
+        "TICKS_PER_TARGET": 20,
+        "EPISODE_TARGETS": 4,
+        "HOLDABLE_RESIDUAL": 0.5,
+        "PATH_CHECKS": 8,
+        "MIN_FOOT_HEIGHT": 0.08,
+    },
+    "sim-wasm/src/control/mod.rs": {
+        "CONTROL_RATE_HZ": 50.0,
+    },
+}
+R = {name: value for table in RUST_RANGES.values() for name, value in table.items()}
+# Joint order of ARM_RANGES_DEG / LEG_RANGES_DEG (their doc comments in control/synth.rs).
+ARM_JOINTS = ("shoulder flexion", "shoulder abduction", "shoulder rotation", "elbow flexion", "pronation", "wrist flexion", "wrist deviation")
+LEG_JOINTS = ("hip flexion", "hip abduction", "hip rotation", "knee flexion", "ankle dorsiflexion", "ankle inversion")
+
+# The closed-loop targets (the issues'), as the eval states them when a record is missing.
+# They mirror web/src/control/eval_scenarios.ts (FOVEATION_*, NECK_RMS_DEG, REACH_*) and
+# eval_runner.ts (CANNON_TARGET); tests/test_card.py checks them against those files. A record
+# carries its own `targets`, which the card uses when there is one.
+TARGETS = {
+    "foveation": {"eccentricity_deg": 60, "within_deg": 1, "saccades": 2, "rate": 0.95},
+    "neck": {"rms_deg": 3},
+    "reach": {"within_m": 0.03, "time_s": 1.0, "rate": 0.9},
+    "cannon": {"rate": 0.8, "shots": 100},
+}
+
+
+# ---- Formatting ----
+
+def _pct(x: float) -> str:
+    return f"{100 * x:.0f} %"
+
+
+def _mb(n: int) -> str:
+    return f"{n / 1e6:.2f} MB"
+
+
+def _num(x: float) -> str:
+    return f"{x:g}".replace("-", "−")
+
+
+def _range(lo_hi, unit: str = "") -> str:
+    """A range of non-negative values: 0.5–4 m."""
+    lo, hi = lo_hi
+    return f"{_num(lo)}–{_num(hi)}{unit}"
+
+
+def _interval(lo_hi, unit: str = "") -> str:
+    """A range that may be signed: [−0.7, 0.7] m."""
+    lo, hi = lo_hi
+    return f"[{_num(lo)}, {_num(hi)}]{unit}"
+
+
+def _repo_path(path: Path) -> str:
+    """`path` as typed from the repository root (absolute when outside it)."""
+    path = Path(path).resolve()
+    try:
+        return str(path.relative_to(REPO)) or "."
+    except ValueError:
+        return str(path)
+
+
+def target_text(scenario: str, t: dict) -> str:
+    if scenario == "foveation":
+        return (f"≥ {_pct(t['rate'])} of placements within {t['within_deg']:g}° in ≤ {t['saccades']} saccades "
+                f"(ball within {t['eccentricity_deg']:g}° of the gaze)")
+    if scenario == "neck":
+        return f"head direction RMS error ≤ {t['rms_deg']:g}° following a slowly moving ball"
+    if scenario == "reach":
+        return f"≥ {_pct(t['rate'])} of trials with the palm within {100 * t['within_m']:g} cm of the ball in {t['time_s']:g} s"
+    return f"≥ {_pct(t['rate'])} of {t['shots']} cannon shots deflected by a limb"
+
+
+def measured_text(scenario: str, r: dict) -> str:
+    """One scenario's headline figure from its eval JSON (web/src/control/eval_scenarios.ts keys)."""
+    if scenario == "foveation":
+        return (f"{_pct(r['rate'])} ({r['foveated']}/{r['trials']}); median miss after 2 saccades "
+                f"{r['miss_deg_after_saccade_2']['median']:.2f}°")
+    if scenario == "neck":
+        return f"RMS {r['rms_deg_mean']:.2f}° (mean of {r['trials']} trials of {r['path']['duration_s']:g} s; worst {r['rms_deg_max']:.2f}°)"
+    if scenario == "reach":
+        return (f"{_pct(r['rate'])} ({r['reached']}/{r['trials']}); median closest palm "
+                f"{100 * r['closest_surface_m_median']:.1f} cm from the surface")
+    text = f"{_pct(r['rate'])} ({r['deflected']}/{r['shots']})"
+    if r["shots"] < TARGETS["cannon"]["shots"]:
+        text += f" — only {r['shots']} shots, the target counts {TARGETS['cannon']['shots']}"
+    return text
+
+
+def _verdict(passed: bool) -> str:
+    return "**pass**" if passed else "**FAIL**"
+
+
+def rmse_text(entry: dict) -> str:
+    """Validation RMSE per output in physical units (the manifest stores SI: rad, m, activation)."""
+    r = entry["training"]["validation_rmse"]
+    if entry["kind"] == "foveation":
+        return "Δθ {:.2f}°, Δφ {:.2f}°".format(*(v * 57.29577951308232 for v in r))
+    if entry["kind"] == "limb_perception":
+        return "Δx {:.1f} cm, Δy {:.1f} cm, Δz {:.1f} cm".format(*(v * 100 for v in r))
+    return f"Δa {sum(r) / len(r):.4f} mean, {max(r):.4f} worst over the {len(r)} muscles (activation, 0–1)"
+
+
+def rounding_text(entry: dict) -> str:
+    cost = entry.get("weights_rounding_cost")
+    dtype = entry.get("weights_dtype")
+    if dtype is None:
+        return ("float32 weights as trained — the manifest records no `weights_dtype` (an export from before the "
+                "float16 option), so there is no rounding cost")
+    if dtype != "float16" or not cost:
+        return f"{dtype} weights as trained: no rounding"
+    return (f"float16 weights (computed in float32): the worst relative change of a validation RMSE is "
+            f"{100 * cost['worst_relative_change']:.2g} % on {cost['rows']:,} validation rows")
+
+
+# ---- The data ranges of each kind of network ----
+
+def data_ranges(entry: dict) -> list:
+    """Markdown lines: how the network's training samples were drawn (the Rust constants)."""
+    kind, dataset = entry["kind"], entry["name"].removeprefix("motor_")
+    head = R["HEAD_RANGE_DEG"]
+    limbs = "every limb at uniform random joint angles inside the comfortable ranges (`ARM_RANGES_DEG`, `LEG_RANGES_DEG`)"
+    if kind == "foveation":
+        return [
+            f"- head at a random orientation, yaw within ±{head[0]:g}°, pitch within ±{head[1]:g}° (`HEAD_RANGE_DEG`); "
+            f"both eyes at shared angles |θ|, |φ| ≤ {R['EYE_RANGE_DEG']:g}° (`EYE_RANGE_DEG`), each ± {R['VERGENCE_DEG']:g}° (`VERGENCE_DEG`); {limbs}",
+            f"- ball radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`), {_range(R['BALL_DISTANCE'], ' m')} from the eyes "
+            f"(`BALL_DISTANCE`), 0–{R['FOVEATION_ECCENTRICITY_DEG']:g}° from the shared gaze, uniform in angle and azimuth "
+            f"(`FOVEATION_ECCENTRICITY_DEG`); redrawn unless its centre is the first thing both pupils see",
+            "- label: the (Δθ, Δφ) (rad) that puts the ball's centre on this eye's optical axis",
+        ]
+    if kind == "limb_perception":
+        box = R["LIMB_BALL_BOX"]
+        return [
+            f"- ball centre uniform in x ∈ {_interval(box[0])}, y ∈ {_interval(box[1])}, z ∈ {_interval(box[2])} m "
+            f"(world, `LIMB_BALL_BOX`), radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
+            f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
+            f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`); {limbs}",
+            "- label: this limb's end effector → ball centre (m) in the skull frame",
+        ]
+    ticks = R["TICKS_PER_TARGET"]
+    episode = (f"{ticks} control ticks per target ({ticks / R['CONTROL_RATE_HZ']:g} s at {R['CONTROL_RATE_HZ']:g} Hz, "
+               f"`TICKS_PER_TARGET`), {R['EPISODE_TARGETS']} targets per episode (`EPISODE_TARGETS`), then a restart from a "
+               "perturbed pose with random activations")
+    pair = "- pairs: input [task error, current activations a_c], output Δa = a_d − a_c from the oracle (thesis eq. 3.11)"
+    if dataset == "neck":
+        return [f"- head targets: yaw within ±{head[0]:g}°, pitch within ±{head[1]:g}° (`HEAD_RANGE_DEG`); {episode}", pair]
+    arm = dataset.endswith("arm")
+    ranges, joints = (R["ARM_RANGES_DEG"], ARM_JOINTS) if arm else (R["LEG_RANGES_DEG"], LEG_JOINTS)
+    joint_text = ", ".join(f"{name} {_interval(r, '°')}" for name, r in zip(joints, ranges))
+    foot = "" if arm else f"; a foot target at least {100 * R['MIN_FOOT_HEIGHT']:g} cm above the floor (`MIN_FOOT_HEIGHT`)"
+    return [
+        f"- targets: the {'hand' if arm else 'foot'} at uniform random joint angles in `{'ARM' if arm else 'LEG'}_RANGES_DEG` — {joint_text} — "
+        f"kept when the muscles can hold the pose and the {R['PATH_CHECKS'] - 1} poses on the way from rest (static residual ≤ "
+        f"{R['HOLDABLE_RESIDUAL']:g} N·m, `HOLDABLE_RESIDUAL`){foot}",
+        f"- {episode}",
+        pair,
+    ]
+
+
+# ---- Closed-loop records ----
+
+def manifest_sha256(out_dir: Path):
+    path = Path(out_dir) / "manifest.json"
+    return hashlib.sha256(path.read_bytes()).hexdigest() if path.exists() else None
+
+
+def eval_command(controller: str, out_dir: Path) -> str:
+    d = _repo_path(out_dir)
+    models = f" --models {d}" if controller == "dnn" else ""
+    return f"npm run eval -- --scenario all --controller {controller}{models} --out {d}/{CLOSED_LOOP_FILES[controller]}"
+
+
+def card_command(out_dir: Path) -> str:
+    return f"PYTHONPATH=training python -m training card --out {_repo_path(out_dir)}"
+
+
+def load_closed_loop(out_dir: Path) -> dict:
+    """{controller: record or None} from the closed_loop_*.json files in out_dir."""
+    records = {}
+    for controller, name in CLOSED_LOOP_FILES.items():
+        path = Path(out_dir) / name
+        records[controller] = json.loads(path.read_text()) if path.exists() else None
+    return records
+
+
+def closed_loop_status(controller: str, record, sha):
+    """Why a record cannot stand for these networks (None: it can)."""
+    if record is None:
+        return "not measured yet"
+    if record.get("format") != CLOSED_LOOP_FORMAT or record.get("scenario") != "all" or record.get("controller") != controller:
+        return (f"{CLOSED_LOOP_FILES[controller]} is not a `--scenario all --controller {controller}` record "
+                f"(format {record.get('format')!r}, scenario {record.get('scenario')!r}, controller {record.get('controller')!r})")
+    if controller == "dnn":
+        measured = (record.get("models") or {}).get("manifest_sha256")
+        if sha is not None and measured != sha:
+            return (f"measured on other networks (manifest sha256 {str(measured)[:12]}…, this one is {sha[:12]}…): "
+                    "stale, not measured for these networks yet")
+    return None
+
+
+def closed_loop_section(manifest: dict, out_dir: Path, records: dict) -> list:
+    sha = manifest_sha256(out_dir)
+    status = {c: closed_loop_status(c, records.get(c), sha) for c in CLOSED_LOOP_FILES}
+    usable = {c: records[c] for c in CLOSED_LOOP_FILES if status[c] is None}
+    targets = next((r["targets"] for r in usable.values()), TARGETS)
+    label = {"dnn": f"DNN (config `{manifest['config']}`)", "oracle": "oracle (IK / ID / QP)"}
+    lines = [
+        "## Closed loop: DNN vs oracle", "",
+        "Measured headless by `npm run eval` (scripts/eval.mjs → web/src/control/eval_runner.ts and eval_scenarios.ts, "
+        "which say exactly what each scenario measures), in the same sensorimotor cycle the page runs, seeded, a fresh "
+        "simulation per trial. Reproduce from the repository root:", "",
+        "```sh",
+        eval_command("dnn", out_dir),
+        eval_command("oracle", out_dir),
+        card_command(out_dir) + "    # this card (or: npm run train -- card --out " + _repo_path(out_dir) + ")",
+        "```", "",
+    ]
+    for c in CLOSED_LOOP_FILES:
+        if status[c] is not None:
+            lines.append(f"- {label[c]}: {status[c]} — run: `{eval_command(c, out_dir)}`")
+        else:
+            r = usable[c]
+            git = r.get("git") or {}
+            commit = f", commit {git['commit'][:10]}{' (uncommitted changes)' if git.get('dirty') else ''}" if git.get("commit") else ""
+            models = r.get("models")
+            on = f", networks `{models['dir']}` (config `{models['config']}`, manifest sha256 {models['manifest_sha256'][:12]}…)" if models else ""
+            lines.append(f"- {label[c]}: `{r['command']}` on {r['date']}{commit}{on}; {r['wall_s']:.0f} s of wall time")
+    lines += ["", f"| scenario | target | {label['dnn']} | oracle |", "|---|---|---|---|"]
+    for s in SCENARIOS:
+        cells = []
+        for c in CLOSED_LOOP_FILES:
+            if c in usable:
+                r = usable[c]
+                cells.append(f"{measured_text(s, r['scenarios'][s])} — {_verdict(r['pass'][s])}")
+            else:
+                cells.append("not measured yet")
+        lines.append(f"| {s} | {target_text(s, targets[s])} | {' | '.join(cells)} |")
+    compute, step = [], []
+    for c in CLOSED_LOOP_FILES:
+        t = usable[c]["compute_per_control_tick"] if c in usable else None
+        if t is None or t.get("cpu_ms_per_tick") is None:
+            compute.append("not measured yet")
+            step.append("not measured yet")
+            continue
+        compute.append(f"{t['cpu_ms_per_tick']:.2f} ms CPU ({t['wall_ms_per_tick']:.2f} ms wall) over {t['steps_with_tick']:,} ticks")
+        step.append(f"{t['cpu_ms_per_physics_step']:.3f} ms CPU; the whole loop {t['realtime_factor_cpu']:.2f}× real time on one core")
+    rate = next((t["control_rate_hz"] for t in (u["compute_per_control_tick"] for u in usable.values())), R["CONTROL_RATE_HZ"])
+    lines += [
+        f"| compute per control tick ({rate:g} Hz) | — | {' | '.join(compute)} |",
+        f"| physics step (for scale) | — | {' | '.join(step)} |",
+        "",
+        "Compute per control tick is measured directly in the cannon run: after firing the cycle advances one physics step "
+        "at a time, and a tick's cost is the mean CPU time of the steps that carry a control tick minus that of the steps "
+        "that do not — so it counts the whole tick (DNN: both retinas' raycast and the 15 networks in onnxruntime-web's "
+        "wasm backend, one thread; oracle: its targets and the Rust IK, inverse dynamics and muscle QP) and none of the "
+        "per-step physics (muscles, reflex, dynamics), shown apart. CPU time (process.cpuUsage) is what one dedicated "
+        "core would give; the wall-clock figure also carries whatever else the machine was doing.",
+    ]
+    if "dnn" in usable:
+        failed = [s for s in SCENARIOS if not usable["dnn"]["pass"][s]]
+        lines += ["", f"The DNN passes {len(SCENARIOS) - len(failed)} of {len(SCENARIOS)} targets"
+                  + (f"; it fails {', '.join(failed)}." if failed else ".")]
+        if "oracle" in usable:
+            passed = [s for s in SCENARIOS if usable["oracle"]["pass"][s]]
+            lines[-1] += f" The oracle passes {len(passed)} of {len(SCENARIOS)}."
+    lines += ["", "Details per controller (from the same records):", ""]
+    for c, r in usable.items():
+        can, fov, neck, reach = (r["scenarios"][s] for s in ("cannon", "foveation", "neck", "reach"))
+        by_limb = ", ".join(f"{k} {v}" for k, v in can["by_limb"].items())
+        ttf = "never within 2°" if can["time_to_foveate_s"] is None else f"both eyes within 2° after {can['time_to_foveate_s']:.3f} s on average"
+        lines += [
+            f"- {label[c]}, seed {r['seed']}: cannon {can['deflected']}/{can['shots']} deflected ({by_limb}), gaze error "
+            f"{can['foveation_error_deg']:.1f}° mean 0.3 s after firing, {ttf} ({can['foveated_shots']} shots); foveation "
+            f"{_pct(fov['rate_after_1_saccade'])} after one saccade, miss after two {fov['miss_deg_after_saccade_2']['median']:.2f}° "
+            f"median / {fov['miss_deg_after_saccade_2']['p95']:.2f}° p95; neck worst error {neck['max_error_deg']:.1f}°; "
+            f"reach {reach['reached']}/{reach['trials']}, by limb chosen {', '.join(f'{k} {v}' for k, v in reach['by_limb'].items() if v)}; "
+            f"simulation warnings {sum(r['scenarios'][s]['sim_warnings'] for s in SCENARIOS)}",
+        ]
+    if not usable:
+        lines.append("- none yet")
+    return lines
+
+
+# ---- The card ----
+
+def _status_lines(manifest: dict) -> list:
+    nets = manifest["networks"]
+    samples = [e["training"]["samples"] for e in nets]
+    epochs = [e["training"]["epochs"] for e in nets]
+    text = (f"Config `{manifest['config']}`: datasets of {min(samples):,}–{max(samples):,} samples per network, "
+            f"{min(epochs)}–{max(epochs)} epochs (training/training/config.py).")
+    if manifest["config"] != "full":
+        text += (f" These are the `{manifest['config']}` config's networks — placeholders from the pipeline's quick run, not the "
+                 "full training (`npm run train -- all --config full`): they load and run in the page, and the closed-loop "
+                 "figures below show how far they are from the targets.")
+    return [text]
+
+
+def _heading(entry: dict) -> str:
+    return f"DNN {entry['number']}: `{entry['name']}` ({entry['kind'].replace('_', ' ')})"
+
+
+def _anchor(entry: dict) -> str:
+    """GitHub's anchor of the network's heading (lower case, punctuation but - and _ dropped, spaces → -)."""
+    return "".join(c for c in _heading(entry).lower() if c.isalnum() or c in " -_").replace(" ", "-")
+
+
+def network_section(entry: dict) -> list:
+    t = entry["training"]
+    hidden = "×".join(map(str, entry["hidden"]))
+    return [
+        f"### {_heading(entry)}", "",
+        f"- input `{entry['input']['name']}` ({entry['input']['shape'][1]:,}): {entry['input']['layout']}",
+        f"- output `{entry['output']['name']}` ({entry['output']['shape'][1]}): {entry['output']['layout']}",
+        f"- network: {entry['activation']} MLP, hidden {hidden}, {entry['weights']:,} weights; {entry['normalisation']}",
+        f"- dataset: {t['samples']:,} samples ({t['train_samples']:,} training, {t['validation_samples']:,} validation), drawn as follows:",
+        *["  " + line for line in data_ranges(entry)],
+        f"- training: {t['epochs']} epochs, stopped by {t['stopped']}, {t['seconds']:g} s",
+        f"- validation loss (MSE of normalised outputs, 1.0 = predicting the mean): {t['validation_loss']:.4g}",
+        f"- validation RMSE: {rmse_text(entry)}",
+        f"- file: `{entry['file']}`, {_mb(entry['bytes'])} ({entry['bytes']:,} bytes), sha256 {entry['sha256'][:16]}…; {rounding_text(entry)}; "
+        f"onnxruntime vs torch {entry['parity_onnxruntime_vs_torch']:.1g}",
+        "",
+        f"![DNN {entry['number']} loss curve: {entry['name']}]({t['loss_curve']})",
+        "",
+    ]
+
+
+def model_card(manifest: dict, out_dir: Path, closed_loop=None) -> str:
+    """The card's markdown. `closed_loop`: {controller: record or None}; None reads out_dir's files."""
+    records = load_closed_loop(out_dir) if closed_loop is None else closed_loop
+    nets = manifest["networks"]
+    lines = [
+        "<!-- Generated by training/training/card.py from manifest.json and closed_loop_*.json: regenerate with "
+        f"`{card_command(out_dir)}`; do not edit by hand. -->", "",
+        f"# Model card: the {len(nets)} controller networks", "",
+        f"The networks of the sensorimotor cycle (thesis Fig. 4.13; DESIGN.md): exported {manifest['created']} with torch "
+        f"{manifest['torch']} and onnxruntime {manifest['onnxruntime']}, {len(nets)} ONNX files, {_mb(manifest['total_bytes'])} in all.", "",
+        *_status_lines(manifest), "",
+        "| # | network | samples | epochs | validation loss | validation RMSE | file | weights |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for e in nets:
+        t = e["training"]
+        lines.append(f"| {e['number']} | [{e['name']}](#{_anchor(e)}) | "
+                     f"{t['samples']:,} | {t['epochs']} ({t['stopped']}) | {t['validation_loss']:.4g} | {rmse_text(e)} | "
+                     f"{_mb(e['bytes'])} | {e.get('weights_dtype') or 'float32'} |")
+    lines += [""]
+    lines += closed_loop_section(manifest, out_dir, records)
+    lines += ["", "## The networks", "",
+              "Per network: the data it learned from (the sampling ranges are the Rust constants named, in "
+              "sim-wasm/src/retina/synth.rs and sim-wasm/src/control/synth.rs), its training, its validation error in the "
+              "output's units and its loss curve (training and validation loss per epoch).", ""]
+    for e in nets:
+        lines += network_section(e)
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def write_model_card(manifest: dict, out_dir, closed_loop=None) -> Path:
+    """Write OUT/README.md from the manifest and the closed-loop records (see model_card)."""
+    path = Path(out_dir) / CARD
+    path.write_text(model_card(manifest, Path(out_dir), closed_loop))
+    return path
+
+
+def write_model_card_from_dir(out_dir) -> Path:
+    """`python -m training card`: the card from out_dir's manifest.json and closed-loop files."""
+    path = Path(out_dir) / "manifest.json"
+    if not path.exists():
+        raise FileNotFoundError(f"no manifest.json in {out_dir} (export first: python -m training export --out {out_dir})")
+    return write_model_card(json.loads(path.read_text()), out_dir)
