@@ -5,9 +5,11 @@ scenario's pass or FAIL against its target and the compute per control tick; the
 reproduce the figures; 'not measured yet — run: …' where a record is missing, and 'stale' where
 the DNN's was measured on another manifest. `python -m training card` rewrites it from a
 directory. The card's tables of the Rust data ranges and of the eval targets match the Rust
-and TypeScript constants they mirror (parsed from the source), so they cannot drift silently."""
+and TypeScript constants they mirror (parsed from the source), so they cannot drift silently;
+and where git says a range changed after the export, the card says so."""
 
 import ast
+import datetime
 import hashlib
 import json
 import re
@@ -17,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from training.card import CLOSED_LOOP_FILES, RUST_RANGES, TARGETS, write_model_card
+from training.card import CLOSED_LOOP_FILES, R, RUST_RANGES, TARGETS, range_changes, ranges_note, write_model_card
 from training.networks import network_specs
 
 TRAINING = Path(__file__).resolve().parents[1]
@@ -235,3 +237,18 @@ def test_the_targets_match_the_eval_constants():
     cannon = re.search(r"^export const CANNON_TARGET = \{ rate: ([\d.]+), shots: (\d+) \} as const;$", runner, re.M)
     assert cannon is not None, "eval_runner.ts has no CANNON_TARGET = { rate, shots }"
     assert TARGETS["cannon"] == {"rate": float(cannon[1]), "shots": int(cannon[2])}
+
+
+def test_the_card_says_when_the_ranges_changed_after_the_export(models):
+    out, manifest, sha = models
+    utc = datetime.timezone.utc
+    changes = [("4d73b9a", datetime.datetime(2026, 12, 14, 16, 21, tzinfo=utc), "FOVEATION_ECCENTRICITY_DEG"),
+               ("ae4a574", datetime.datetime(2026, 12, 13, 12, 30, tzinfo=utc), "BALL_RADIUS")]
+    card = write_model_card(manifest, out, changes=changes).read_text()  # exported 2026-12-14T00:00
+    assert "**Here they may differ**: FOVEATION_ECCENTRICITY_DEG changed in commit(s) 4d73b9a" in card
+    assert "BALL_RADIUS changed" not in card
+    assert "may differ" not in ranges_note("2026-12-15T00:00:00+00:00", changes)
+    assert "the manifest does not record them" in ranges_note("not a date", changes)
+    # From this checkout's history (nothing where git is not there): only the card's constants.
+    for commit, when, name in range_changes():
+        assert name in R and when.tzinfo is not None and re.fullmatch(r"[0-9a-f]{7,}", commit)

@@ -9,11 +9,16 @@ from the export's manifest.json and the closed-loop records `closed_loop_dnn.jso
 Export (export.py) writes the card after the report; `python -m training card` rewrites it from
 the files already there, without training. A closed-loop record counts for these networks only
 when its manifest sha256 is this manifest's (a re-export makes the old figures stale); a
-missing or stale one is said so, with the command that measures it.
+missing or stale one is said so, with the command that measures it. The data ranges are the
+Rust constants as they are now (the manifest does not record them); where `git log` shows one
+changed after the export, the card says so.
 """
 
+import datetime
 import hashlib
 import json
+import re
+import subprocess
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
@@ -201,6 +206,41 @@ def data_ranges(entry: dict) -> list:
     ]
 
 
+def range_changes() -> list:
+    """[(commit, date, constant)] of the commits that changed one of RUST_RANGES's constants, newest
+    first, from `git log` of their files; [] where git or the history is not there."""
+    try:
+        log = subprocess.run(["git", "log", "--format=commit %h %cI", "-p", "-U0", "--", *RUST_RANGES], cwd=REPO,
+                             capture_output=True, text=True, timeout=60, check=True).stdout
+    except (OSError, subprocess.SubprocessError):
+        return []
+    changes, commit = [], None
+    for line in log.splitlines():
+        if line.startswith("commit "):
+            _, h, date = line.split()
+            commit = (h, datetime.datetime.fromisoformat(date))
+        elif commit and (m := re.match(r"^[-+]pub const (\w+):", line)) and m[1] in R and (*commit, m[1]) not in changes:
+            changes.append((*commit, m[1]))
+    return changes
+
+
+def ranges_note(created: str, changes) -> str:
+    """The caveat on the ranges: read from the Rust source now, not recorded by the export."""
+    note = ("The ranges are read from the Rust source when this card is written; the manifest does not record them, so a set "
+            "exported before they changed was drawn from other ranges.")
+    try:
+        exported = datetime.datetime.fromisoformat(created)
+    except ValueError:
+        return note
+    later = [c for c in changes if c[1] > exported]
+    if later:
+        names = ", ".join(sorted({c[2] for c in later}))
+        commits = ", ".join(sorted({c[0] for c in later}))
+        note += (f" **Here they may differ**: {names} changed in commit(s) {commits}, committed after this export ({created}); "
+                 "`git log -p` of those files gives the values before.")
+    return note
+
+
 # ---- Closed-loop records ----
 
 def manifest_sha256(out_dir: Path):
@@ -376,8 +416,9 @@ def network_section(entry: dict) -> list:
     ]
 
 
-def model_card(manifest: dict, out_dir: Path, closed_loop=None) -> str:
-    """The card's markdown. `closed_loop`: {controller: record or None}; None reads out_dir's files."""
+def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None) -> str:
+    """The card's markdown. `closed_loop`: {controller: record or None}; None reads out_dir's files.
+    `changes`: range_changes() (None: from git)."""
     records = load_closed_loop(out_dir) if closed_loop is None else closed_loop
     nets = manifest["networks"]
     dnn = records.get("dnn") if closed_loop_status("dnn", records.get("dnn"), manifest_sha256(out_dir)) is None else None
@@ -401,16 +442,17 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None) -> str:
     lines += ["", "## The networks", "",
               "Per network: the data it learned from (the sampling ranges are the Rust constants named, in "
               "sim-wasm/src/retina/synth.rs and sim-wasm/src/control/synth.rs), its training, its validation error in the "
-              "output's units and its loss curve (training and validation loss per epoch).", ""]
+              "output's units and its loss curve (training and validation loss per epoch).", "",
+              ranges_note(manifest["created"], range_changes() if changes is None else changes), ""]
     for e in nets:
         lines += network_section(e)
     return "\n".join(lines).rstrip() + "\n"
 
 
-def write_model_card(manifest: dict, out_dir, closed_loop=None) -> Path:
+def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None) -> Path:
     """Write OUT/README.md from the manifest and the closed-loop records (see model_card)."""
     path = Path(out_dir) / CARD
-    path.write_text(model_card(manifest, Path(out_dir), closed_loop))
+    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes))
     return path
 
 
