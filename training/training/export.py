@@ -27,7 +27,7 @@ import torch
 from .card import write_model_card
 from .report import write_loss_curve, write_report
 from .synth import load_set
-from .train import Examples, build_model, split
+from .train import Examples, build_model, features_of, split
 
 MANIFEST_FORMAT = "homunculus-models v1"
 PARITY_TOLERANCE = 1e-5
@@ -133,6 +133,7 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
         "input": {"name": spec.input_name, "shape": [None, spec.n_in], "dtype": "float32", "layout": spec.input_layout},
         "output": {"name": spec.output_name, "shape": [None, spec.n_out], "dtype": "float32", "layout": spec.output_layout},
         "hidden": list(checkpoint["hidden"]), "activation": "relu", "weights": checkpoint["weights"],
+        "input_features": features_of(spec, config),  # model.FEATURES: the fixed stage before the first layer
         "weights_dtype": config.weights_dtype, "weights_rounding_cost": cost,
         "normalisation": "inside the model: y = net((x − μx)/σx)·σy + μy, from the training split",
         "training": {
