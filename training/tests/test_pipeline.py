@@ -176,3 +176,30 @@ def test_the_tiny_config_never_writes_over_the_shipped_models():
 def test_bad_options_are_refused_with_the_value_named(args, named):
     r = run_training(*args)
     assert r.returncode != 0 and named in r.stderr
+
+
+def test_the_shipped_models_fit_the_page_budget():
+    """What the page downloads: public/models' 15 files within 20 MB (the manifest's total
+    is checked against the files themselves by test_fifteen_models… on a fresh export)."""
+    from training.config import PAGE_BUDGET_BYTES
+
+    manifest = json.loads((REPO / "public" / "models" / "manifest.json").read_text())
+    files = sum((REPO / "public" / "models" / n["file"]).stat().st_size for n in manifest["networks"])
+    assert files == manifest["total_bytes"] <= PAGE_BUDGET_BYTES, files
+
+
+def test_the_full_config_fits_the_page_budget_before_training():
+    """The full config's 15 networks, as float16, within the page budget: the export refuses
+    a set over it before writing anything (checked here on the widths alone)."""
+    from training.config import get_config
+    from training.export import check_page_budget
+    from training.networks import network_specs
+    from training.train import build_model
+
+    config = get_config("full")
+    specs = network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39})
+    checkpoints = {s.name: {"weights": build_model(s, config).weight_count()} for s in specs}
+    total = check_page_budget(specs, config, checkpoints)
+    print(f"\nfull config: {total / 1e6:.1f} MB of float16 weights")
+    with pytest.raises(RuntimeError, match="over the page budget"):
+        check_page_budget(specs, config, checkpoints, budget=total - 1)

@@ -4,6 +4,10 @@
 from dataclasses import asdict, dataclass, field
 
 
+# What the 15 exported files may weigh together: the page downloads them all (issue: ≤ 20 MB).
+PAGE_BUDGET_BYTES = 20_000_000
+
+
 @dataclass(frozen=True)
 class Config:
     name: str
@@ -16,7 +20,10 @@ class Config:
     piece: int = 10_000  # samples written per resumable piece
     # Networks (DESIGN.md "The 15 networks"): hidden layer widths.
     motor_hidden: tuple = (300,) * 6
-    perception_hidden: tuple = (64, 48, 32, 24, 16, 8)
+    perception_hidden: tuple = (64, 48, 32, 24, 16, 8)  # foveation
+    # Limb perception reads ONV + red responses (14,400 inputs): a first layer of 48 keeps the
+    # eight of them at ≈ 11 MB (float16) so the 15 files stay within PAGE_BUDGET_BYTES.
+    limb_perception_hidden: tuple = (48, 32, 24, 16, 12, 8)
     # The perception nets' fixed input stage (model.OpponentFeatures): "rgb" = the raw ONV
     # (the thesis), "red" = one red-opponent response per photoreceptor, "rgb+red" = both.
     # Foveation needs only where the red ball is; limb perception also sees the limbs.
@@ -49,6 +56,7 @@ CONFIGS = {
         piece=1_000,
         motor_hidden=(64,) * 6,
         perception_hidden=(16, 16, 12, 12, 8, 8),
+        limb_perception_hidden=(16, 16, 12, 12, 8, 8),
         batch_size=128,
         max_epochs=12,
         patience=4,

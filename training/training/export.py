@@ -25,6 +25,7 @@ import onnxruntime as ort
 import torch
 
 from .card import write_model_card
+from .config import PAGE_BUDGET_BYTES
 from .report import write_loss_curve, write_report
 from .synth import load_set
 from .train import Examples, build_model, features_of, split
@@ -151,8 +152,23 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
     return entry, fixture
 
 
+def check_page_budget(specs, config, checkpoints: dict, budget: int = PAGE_BUDGET_BYTES) -> int:
+    """The weights' bytes as stored ({float16: 2, float32: 4} per weight; the files add a few
+    kB each); raises before anything is written when they exceed the page's budget."""
+    per_weight = 2 if config.weights_dtype == "float16" else 4
+    weights = {spec.name: checkpoints[spec.name]["weights"] for spec in specs}
+    total = sum(weights.values()) * per_weight
+    if total > budget:
+        largest = sorted(weights.items(), key=lambda kv: -kv[1])[:3]
+        raise RuntimeError(f"the {len(specs)} networks' weights take {total / 1e6:.1f} MB as {config.weights_dtype}, over the page budget "
+                           f"of {budget / 1e6:.0f} MB (largest: {', '.join(f'{n} {w:,}' for n, w in largest)} weights): narrow them, "
+                           f"or store float16")
+    return total
+
+
 def export_all(specs, config, checkpoints: dict, data_dir: Path, out: Path, log=print) -> Path:
     out = Path(out)
+    check_page_budget(specs, config, checkpoints)
     out.mkdir(parents=True, exist_ok=True)
     log(f"export: {len(specs)} networks into {out}")
     entries, fixtures = [], []

@@ -77,7 +77,7 @@ _COMMON_KEYS = ("seed", "piece", "learning_rate", "batch_size", "max_epochs", "p
 _KIND_KEYS = {
     "motor": ("motor_hidden",),
     "foveation": ("perception_hidden", "foveation_samples", "foveation_features"),
-    "limb_perception": ("perception_hidden", "limb_perception_samples", "limb_perception_features"),
+    "limb_perception": ("limb_perception_hidden", "limb_perception_samples", "limb_perception_features"),
 }
 
 
@@ -102,7 +102,7 @@ def features_of(spec, config) -> str:
 
 
 def hidden_widths(spec, config):
-    return config.motor_hidden if spec.kind == "motor" else config.perception_hidden
+    return {"motor": config.motor_hidden, "foveation": config.perception_hidden}.get(spec.kind, config.limb_perception_hidden)
 
 
 def build_model(spec, config, hidden=None, activation="relu", features=None):
