@@ -89,7 +89,11 @@ try {
     const { Simulation } = await runner.import('/web/src/sim/simulation.ts');
     const wasm = await readFile(resolve(root, 'sim-wasm/pkg/homunculus_sim_bg.wasm'));
     let networks = null;
-    const dir = resolve(process.cwd(), args.models);
+    // Paths given on the command line mean what they say where npm was called (INIT_CWD);
+    // the default models directory is the repository's own public/models.
+    const caller = process.env.INIT_CWD ?? process.cwd();
+    const modelsGiven = process.argv.slice(2).some((a) => a === '--models' || a.startsWith('--models='));
+    const dir = resolve(modelsGiven ? caller : root, args.models);
     if (args.controller === 'dnn') {
       if (!existsSync(resolve(dir, 'manifest.json'))) throw new Error(`--models '${args.models}': no manifest.json in ${dir}`);
       const { loadModels } = await runner.import('/web/src/control/model_loader.ts');
@@ -113,7 +117,7 @@ try {
     }
     await networks?.release();
     if (args.out !== undefined) {
-      const file = resolve(process.cwd(), args.out);
+      const file = resolve(caller, args.out);
       if (!existsSync(dirname(file))) throw new Error(`--out '${args.out}': no directory ${dirname(file)}`);
       await writeFile(file, `${JSON.stringify(result, null, 1)}\n`);
       log(`wrote ${file}`);
