@@ -110,6 +110,7 @@ test('buttons pause, step and reset', async ({ page }) => {
 });
 
 test('the settings panel opens another scene and has pause / step / reset', async ({ page }) => {
+  test.setTimeout(90_000); // two whole page loads (physics, networks, first frames) on a software rasteriser
   await openApp(page);
   const gui = page.locator('#gui');
   await gui.getByRole('button', { name: 'pause / resume (space)' }).click();
