@@ -121,6 +121,40 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     );
   }, 120_000);
 
+  it('feeds the motor nets [error, activations, proprioception]; the neck error is where the eyes will look', async () => {
+    restInHoldingPose(sim);
+    sim.setEyeAngles('left', 0.1, -0.05);
+    sim.setEyeAngles('right', 0.12, -0.04);
+    sim.setBall([0.3, 1.2, 0.9], [0, 0, 0], 0.1);
+    const inputs = new Map<string, Float32Array>();
+    const recording = { run: async (name: string, input: Float32Array) => (inputs.set(name, input.slice()), networks.run(name, input)) } as unknown as NetworkSet;
+    const cycle = new SensorimotorCycle(sim, recording);
+    cycle.setMode('dnn');
+    const eyes = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') };
+    const proprioception = { neck: sim.proprioception('neck'), right_arm: sim.proprioception('right_arm') };
+    const activations = sim.activations();
+    const groups = sim.muscleGroupNames();
+    const ids = sim.muscleGroupIds();
+    const ofGroup = (g: string) => [...ids.keys()].filter((i) => groups[ids[i]] === g).map((i) => activations[i]);
+    await cycle.advance(cycle.periodSteps);
+    const report = cycle.last!;
+    const neck = inputs.get('motor_neck')!;
+    const m = ofGroup('neck').length;
+    expect(neck.length).toBe(networks.inputWidth('motor_neck'));
+    expect(neck.length).toBe(2 + m + proprioception.neck.length);
+    for (const c of [0, 1] as const) {
+      const lookAfter = (eyes.left[c] + report.foveation.left[c] + eyes.right[c] + report.foveation.right[c]) / 2;
+      expect(neck[c]).toBeCloseTo(lookAfter, 6);
+    }
+    expect(Array.from(neck.subarray(2, 2 + m))).toEqual(Array.from(Float32Array.from(ofGroup('neck'))));
+    expect(Array.from(neck.subarray(2 + m))).toEqual(Array.from(Float32Array.from(proprioception.neck)));
+    const arm = inputs.get('motor_right_arm')!;
+    const ma = ofGroup('right_arm').length;
+    expect(arm.length).toBe(3 + ma + 14);
+    expect(Array.from(arm.subarray(0, 3))).toEqual(Array.from(Float32Array.from(report.limbError.right_arm!)));
+    expect(Array.from(arm.subarray(3 + ma))).toEqual(Array.from(Float32Array.from(proprioception.right_arm)));
+  }, 60_000);
+
   it('measures the foveation nets open loop: eyes straight ahead, seeded balls in view', async () => {
     restInHoldingPose(sim);
     let same = 0;

@@ -122,10 +122,10 @@ describe.skipIf(found.dir === null)('models from the exporter, in onnxruntime-we
   });
 
   it('refuses a wrong input length or a non-finite input, naming the network', async () => {
-    await expect(networks.run('motor_neck', new Float32Array(217))).rejects.toThrow(
-      "motor_neck: input 'error_activations' has 217 values, expected 218",
+    await expect(networks.run('motor_neck', new Float32Array(265))).rejects.toThrow(
+      "motor_neck: input 'error_activations' has 265 values, expected 266",
     );
-    await expect(networks.run('motor_left_arm', new Float32Array(32 * 2), 3)).rejects.toThrow('expected 3 rows × 32 = 96');
+    await expect(networks.run('motor_left_arm', new Float32Array(46 * 2), 3)).rejects.toThrow('expected 3 rows × 46 = 138');
     const onv = new Float32Array(10800);
     onv[3601] = Number.NaN;
     await expect(networks.run('foveation_right', onv)).rejects.toThrow('foveation_right: input[3601] is NaN (row 0, column 3601)');

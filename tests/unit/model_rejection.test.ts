@@ -92,9 +92,9 @@ describe.skipIf(found.dir === null)('loadModels refuses a damaged model set', ()
   });
 
   it('a manifest input width or output name the model does not have', async () => {
-    let dir = damagedCopy((_, manifest) => (entryOf(manifest, 'motor_left_arm').input.shape = [null, 33]));
+    let dir = damagedCopy((_, manifest) => (entryOf(manifest, 'motor_left_arm').input.shape = [null, 47]));
     let error = await loadError(dir);
-    expect(error.message).toBe("motor_left_arm.onnx: input 'error_activations' has shape [batch,32], manifest says [null,33]");
+    expect(error.message).toBe("motor_left_arm.onnx: input 'error_activations' has shape [batch,46], manifest says [null,47]");
 
     dir = damagedCopy((_, manifest) => (entryOf(manifest, 'foveation_right').output.name = 'gaze_error'));
     error = await loadError(dir);

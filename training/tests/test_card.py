@@ -25,12 +25,13 @@ from training.networks import network_specs
 TRAINING = Path(__file__).resolve().parents[1]
 REPO = TRAINING.parent
 MUSCLES = {"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}
+JOINTS = {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6}
 SCENARIOS = ("foveation", "neck", "reach", "cannon")
 
 
 def fake_manifest() -> dict:
     entries = []
-    for spec in network_specs(MUSCLES):
+    for spec in network_specs(MUSCLES, JOINTS):
         rmse = {"foveation": [0.0123, 0.0098], "limb_perception": [0.031, 0.027, 0.044]}.get(spec.kind, [0.01] * spec.n_out)
         entry = {
             "name": spec.name, "number": spec.number, "kind": spec.kind, "file": f"{spec.name}.onnx",

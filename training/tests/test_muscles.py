@@ -99,11 +99,39 @@ def test_oracle_turns_the_head_and_synthesises_neck_data(human):
     with pytest.raises(ValueError, match="'left_wing'"):
         human.set_limb_target("left_wing", np.zeros(3))
     x, y = human.synth_neck(40, seed=1, jobs=1)
-    assert x.shape == (40, 218) and y.shape == (40, 216) and x.dtype == np.float32
+    assert x.shape == (40, 2 + 216 + 2 * 24) and y.shape == (40, 216) and x.dtype == np.float32
     assert np.all(np.isfinite(x)) and np.all(np.isfinite(y))
-    assert np.all((x[:, 2:] >= 0) & (x[:, 2:] <= 1))  # current activations
-    assert np.all((x[:, 2:] + y >= -1e-6) & (x[:, 2:] + y <= 1 + 1e-6))  # desired = current + delta in [0, 1]
+    a = x[:, 2:218]
+    assert np.all((a >= 0) & (a <= 1))  # current activations
+    assert np.all((a + y >= -1e-6) & (a + y <= 1 + 1e-6))  # desired = current + delta in [0, 1]
     x2, y2 = human.synth_neck(40, seed=1, jobs=2)
     np.testing.assert_array_equal(x, x2)  # the dataset depends on (n, seed), not on jobs
     xl, yl = human.synth_limb("right_leg", 10, seed=2)
-    assert xl.shape == (10, 42) and yl.shape == (10, 39)
+    assert xl.shape == (10, 3 + 39 + 2 * 6) and yl.shape == (10, 39)
+
+
+def test_proprioception_and_voluntary_activations_as_the_dnn_drives_them(human):
+    """proprioception(group) = the group's joint angles then speeds (the motor nets' last
+    inputs, as in the synthesised rows); set_group_voluntary drives one group only."""
+    human.reset()
+    x, _ = human.synth_limb("right_arm", 1, seed=4, jobs=1)
+    p = human.proprioception("right_arm")
+    assert p.shape == (14,) and np.all(p[7:] == 0)  # at rest: no joint speed
+    assert x.shape[1] == 3 + 29 + 14
+    assert human.proprioception("neck").shape == (48,) and human.proprioception("left_leg").shape == (12,)
+    with pytest.raises(ValueError, match="'tail'"):
+        human.proprioception("tail")
+    groups = human.muscle_groups()
+    human.controller = "external"
+    before = human.activations.copy()
+    human.set_group_voluntary("left_arm", np.full(len(groups["left_arm"]), 2.0), 0.0)  # clipped to 1
+    after = human.activations
+    assert np.all(after[groups["left_arm"]] == 1.0)
+    others = np.setdiff1d(np.arange(len(after)), groups["left_arm"])
+    np.testing.assert_array_equal(after[others], before[others])
+    with pytest.raises(ValueError, match="length"):
+        human.set_group_voluntary("left_arm", np.zeros(3), 0.0)
+    with pytest.raises(ValueError, match="(?i)nan"):
+        human.set_group_voluntary("left_arm", np.full(len(groups["left_arm"]), np.nan), 0.0)
+    human.step(10)
+    assert np.abs(human.proprioception("left_arm")[7:]).max() > 1e-3  # fully activated, the arm moves

@@ -5,6 +5,7 @@ reproduces, loss curves and a report; a rerun resumes instead of redoing; bad op
 refused with the value named. HOMUNCULUS_TINY_OUT, when set, keeps the output (the test
 layer then runs the onnxruntime-web parity test on it)."""
 
+import dataclasses
 import base64
 import hashlib
 import json
@@ -153,7 +154,7 @@ def test_a_checkpoint_depends_only_on_its_own_kind_of_settings():
     from training.networks import network_specs
     from training.train import training_key
 
-    specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39})}
+    specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}, {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6})}
     base = get_config("tiny")
     motor, fovea = specs["motor_neck"], specs["foveation_left"]
     other_perception = dataclasses.replace(base, perception_hidden=(8, 8), weights_dtype="float32")
@@ -197,9 +198,37 @@ def test_the_full_config_fits_the_page_budget_before_training():
     from training.train import build_model
 
     config = get_config("full")
-    specs = network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39})
+    specs = network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}, {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6})
     checkpoints = {s.name: {"weights": build_model(s, config).weight_count()} for s in specs}
     total = check_page_budget(specs, config, checkpoints)
     print(f"\nfull config: {total / 1e6:.1f} MB of float16 weights")
     with pytest.raises(RuntimeError, match="over the page budget"):
         check_page_budget(specs, config, checkpoints, budget=total - 1)
+
+
+def test_a_motor_net_predicts_the_desired_activations_and_returns_the_change():
+    """config.motor_output "absolute": the layers predict a_d, the model returns Δa = a_d − a_c
+    with a_c its own input columns (after the error); training targets follow."""
+    import torch
+
+    from training.config import get_config
+    from training.networks import network_specs
+    from training.train import build_model, current_columns
+
+    config = get_config("tiny")
+    specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39},
+                                              {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6})}
+    assert current_columns(specs["motor_neck"], config) == (2, 218)
+    assert current_columns(specs["motor_left_leg"], config) == (3, 42)
+    assert current_columns(specs["foveation_left"], config) is None
+    model = build_model(specs["motor_right_arm"], config).eval()
+    x = torch.rand(4, 46)
+    with torch.no_grad():
+        absolute = model.net(model.normalise(x)) * model.out_std + model.out_mean
+        torch.testing.assert_close(model(x), absolute - x[:, 3:32])
+        delta = torch.rand(4, 29)
+        torch.testing.assert_close(model.normalised_target(x, delta), (delta + x[:, 3:32] - model.out_mean) / model.out_std)
+    thesis = build_model(specs["motor_right_arm"], dataclasses.replace(config, motor_output="delta"))
+    assert thesis.current is None
+    with pytest.raises(ValueError, match="'sum'"):
+        build_model(specs["motor_right_arm"], dataclasses.replace(config, motor_output="sum"))

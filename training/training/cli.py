@@ -85,14 +85,14 @@ def main(argv=None):
     import torch
     import homunculus_sim as hs
     from .export import export_all
-    from .networks import network_specs
+    from .networks import human_specs
     from .synth import synthesise
     from .train import select_networks, train_all
 
     torch.set_num_threads(jobs)
     torch.manual_seed(config.seed)
     human = hs.Human(seed=0)
-    specs = network_specs({k: len(v) for k, v in human.muscle_groups().items()})
+    specs = human_specs(human)
     try:
         chosen = select_networks(specs, args.networks)
     except ValueError as e:

@@ -29,6 +29,12 @@ class Config:
     # Foveation needs only where the red ball is; limb perception also sees the limbs.
     foveation_features: str = "red"
     limb_perception_features: str = "rgb+red"
+    # What a motor net's layers predict: "absolute" = the desired activations a_d, the model
+    # returning Δa = a_d − a_c (model.MLP.current); "delta" = Δa itself (the thesis). Same
+    # input and output either way. On 60,000 right-arm pairs (15 epochs, 300 × 6) "absolute"
+    # reached a validation loss of 0.063 against 0.136, and its closed loop came within
+    # 5.6 cm of the target in 1 s against 20 cm (2026-12-13, training/README.md).
+    motor_output: str = "absolute"
     # Training: Adam on MSE of normalised outputs, 9:1 split, early stopping.
     learning_rate: float = 1e-3
     batch_size: int = 256

@@ -136,7 +136,9 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
         "hidden": list(checkpoint["hidden"]), "activation": "relu", "weights": checkpoint["weights"],
         "input_features": features_of(spec, config),  # model.FEATURES: the fixed stage before the first layer
         "weights_dtype": config.weights_dtype, "weights_rounding_cost": cost,
-        "normalisation": "inside the model: y = net((x − μx)/σx)·σy + μy, from the training split",
+        "normalisation": ("inside the model: y = net((x − μx)/σx)·σy + μy, from the training split"
+                          + (f"; the net predicts a_d and returns Δa = a_d − a_c (a_c = input columns {model.current[0]}…{model.current[1] - 1})"
+                             if model.current is not None else "")),
         "training": {
             "config": config.name, "samples": checkpoint["samples"], "train_samples": checkpoint["train_samples"],
             "validation_samples": checkpoint["validation_samples"], "epochs": len(checkpoint["history"]["validation_loss"]),

@@ -1,7 +1,11 @@
 """The network: a fully connected MLP (He-normal init) wrapped in its normalisation, so the
 exported ONNX takes raw inputs (ONV in [0, 1], radians, metres, activations) and returns raw
 outputs: y = net((f(x) − μx) / σx) · σy + μy, where f is the identity or, for perception
-nets, a fixed colour-opponent stage per photoreceptor (OpponentFeatures, no weights)."""
+nets, a fixed colour-opponent stage per photoreceptor (OpponentFeatures, no weights).
+
+A motor net may predict the desired activations a_d and return Δa = a_d − a_c, a_c read from
+its own input (`current`, the input columns holding a_c): the same interface as the thesis's
+Δa net, but the layers need not learn to cancel a_c (config.motor_output = "absolute")."""
 
 import torch
 from torch import nn
@@ -40,8 +44,12 @@ class OpponentFeatures(nn.Module):
 
 
 class MLP(nn.Module):
-    def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu", features: str = "rgb"):
+    def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu", features: str = "rgb", current=None):
         super().__init__()
+        # (start, stop) of the input columns that the output is taken relative to, or None.
+        self.current = None if current is None else (int(current[0]), int(current[1]))
+        if self.current is not None and (self.current[1] - self.current[0] != n_out or not 0 <= self.current[0] < self.current[1] <= n_in):
+            raise ValueError(f"current columns {self.current} must be {n_out} of the {n_in} inputs")
         if features not in FEATURES:
             raise ValueError(f"features must be one of {', '.join(FEATURES)}, got {features!r}")
         self.features = nn.Identity() if features == "rgb" else OpponentFeatures(features, n_in)
@@ -73,8 +81,15 @@ class MLP(nn.Module):
         """The bare network on normalised inputs (training works here)."""
         return self.net(x_normalised)
 
+    def normalised_target(self, x, y):
+        """A dataset's target y for x (raw) → what the bare network is trained to output."""
+        if self.current is not None:
+            y = y + x[:, self.current[0]:self.current[1]]
+        return (y - self.out_mean) / self.out_std
+
     def forward(self, x):
-        return self.net(self.normalise(x)) * self.out_std + self.out_mean
+        y = self.net(self.normalise(x)) * self.out_std + self.out_mean
+        return y if self.current is None else y - x[:, self.current[0]:self.current[1]]
 
     def weight_count(self) -> int:
         return sum(p.numel() for p in self.parameters())

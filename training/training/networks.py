@@ -6,6 +6,7 @@ from dataclasses import asdict, dataclass
 LIMBS = ("left_arm", "right_arm", "left_leg", "right_leg")
 EYES = ("left", "right")
 ONV_SIZE = 10_800  # 3,600 photoreceptors × RGB
+PROPRIOCEPTION = "q ({j}, rad) then q̇ ({j}, rad/s) of the joints the {group} muscles cross (proprioception('{group}'))"
 
 
 @dataclass(frozen=True)
@@ -27,9 +28,16 @@ class NetworkSpec:
         return asdict(self)
 
 
-def network_specs(muscle_counts: dict) -> list:
-    """All 15 specs, in thesis order. `muscle_counts` maps group → muscle count
-    (from `homunculus_sim.Human().muscle_groups()`)."""
+def human_specs(human) -> list:
+    """The 15 specs for a `homunculus_sim.Human` (its muscle groups and their joints)."""
+    groups = human.muscle_groups()
+    return network_specs({g: len(v) for g, v in groups.items()}, {g: len(human.proprioception(g)) // 2 for g in groups})
+
+
+def network_specs(muscle_counts: dict, joint_counts: dict) -> list:
+    """All 15 specs, in thesis order. `muscle_counts` maps group → muscle count (from
+    `homunculus_sim.Human().muscle_groups()`), `joint_counts` group → the joints its muscles
+    cross (half the length of `proprioception(group)`)."""
     specs = []
     onv_layout = "ONV: 3,600 photoreceptors × (R, G, B) in [0, 1], interleaved, ring-major (homunculus_sim onv())"
     for eye, number in (("left", 1), ("right", 6)):
@@ -49,17 +57,19 @@ def network_specs(muscle_counts: dict) -> list:
                 input_layout=f"{eye} eye {onv_layout}, ball foveated",
                 output_layout=f"[Δx, Δy, Δz] (m): {limb} end effector → ball, skull frame (+X left, +Y up, +Z forward)",
                 eye=eye, label_columns=(3 * k, 3 * k + 1, 3 * k + 2)))
-    m = muscle_counts["neck"]
+    # Motor nets (thesis eq. 3.11, plus proprioception: sim-wasm/src/control/synth.rs).
+    m, j = muscle_counts["neck"], joint_counts["neck"]
     specs.append(NetworkSpec(
-        name="motor_neck", number=11, kind="motor", dataset="neck", n_in=2 + m, n_out=m,
+        name="motor_neck", number=11, kind="motor", dataset="neck", n_in=2 + m + 2 * j, n_out=m,
         input_name="error_activations", output_name="delta_activations",
-        input_layout=f"[Δθ, Δφ (rad), a_neck ({m}, muscle_groups()['neck'] order)]",
+        input_layout=f"[Δθ, Δφ (rad), a_neck ({m}, muscle_groups()['neck'] order), {PROPRIOCEPTION.format(group='neck', j=j)}]",
         output_layout=f"Δa_neck ({m}): a ← clamp(a + Δa, 0, 1)"))
     for k, limb in enumerate(LIMBS):
-        m = muscle_counts[limb]
+        m, j = muscle_counts[limb], joint_counts[limb]
         specs.append(NetworkSpec(
-            name=f"motor_{limb}", number=12 + k, kind="motor", dataset=limb, n_in=3 + m, n_out=m,
+            name=f"motor_{limb}", number=12 + k, kind="motor", dataset=limb, n_in=3 + m + 2 * j, n_out=m,
             input_name="error_activations", output_name="delta_activations",
-            input_layout=f"[Δx, Δy, Δz (m, world: target − end effector), a_{limb} ({m}, muscle_groups()['{limb}'] order)]",
+            input_layout=f"[Δx, Δy, Δz (m, world: target − end effector), a_{limb} ({m}, muscle_groups()['{limb}'] order), "
+                         f"{PROPRIOCEPTION.format(group=limb, j=j)}]",
             output_layout=f"Δa_{limb} ({m}): a ← clamp(a + Δa, 0, 1)"))
     return sorted(specs, key=lambda s: s.number)

@@ -22,7 +22,7 @@ import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
 from .config import get_config  # noqa: E402
-from .networks import network_specs  # noqa: E402
+from .networks import human_specs  # noqa: E402
 from .synth import load_set, synthesise_set  # noqa: E402
 from .train import Examples, build_model, fit, normalisation, physical_rmse, split  # noqa: E402
 
@@ -71,7 +71,7 @@ def run_one(examples, train_rows, val_rows, config, settings, log):
     spec = examples.spec
     model = build_model(spec, config, hidden=settings.get("hidden", BASE), activation=settings.get("activation", "relu"),
                         features=settings.get("features", "rgb"))
-    model.set_normalisation(*normalisation(examples, train_rows, config, model.features))
+    model.set_normalisation(*normalisation(examples, train_rows, config, model.features, model.current))
     started = time.time()
     history = fit(model, examples, train_rows, val_rows, config, learning_rate=settings.get("learning_rate"), log=log,
                   label=json.dumps(settings))
@@ -130,7 +130,7 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print):
     config = dataclasses.replace(get_config("full"), name="sweep", foveation_samples=total, piece=5_000,
                                  max_epochs=SWEEP_EPOCHS, patience=SWEEP_PATIENCE)
     human = hs.Human(seed=0)
-    spec = next(s for s in network_specs({k: len(v) for k, v in human.muscle_groups().items()}) if s.name == "foveation_left")
+    spec = next(s for s in human_specs(human) if s.name == "foveation_left")
     data_dir = Path(work) / "data"
     synthesise_set(human, config, "foveation", data_dir, jobs, log)
     examples = Examples(spec, load_set(data_dir, "foveation"))

@@ -1,6 +1,7 @@
 """Data synthesis through `homunculus_sim` (no physics or rendering in Python).
 
-Motor sets (thesis eq. 3.11): `synth_neck` / `synth_limb` → X = [e, a_c], Y = Δa (float32).
+Motor sets (thesis eq. 3.11): `synth_neck` / `synth_limb` → X = [e, a_c, q_g, q̇_g] (error,
+activations, the group's proprioception), Y = Δa (float32).
 Perception sets (thesis 4.3): `synth_foveation` / `synth_limb_perception` → ONVs of both eyes
 (uint8 = round(255·v)) and labels (float32); `sim-wasm/src/retina/synth.rs` documents the
 sampling and the label frames.
@@ -51,10 +52,9 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 
 def _dims(human, name: str) -> dict:
     groups = human.muscle_groups()
-    if name == "neck":
-        return {"n_in": 2 + len(groups["neck"]), "n_out": len(groups["neck"])}
-    if name in LIMBS:
-        return {"n_in": 3 + len(groups[name]), "n_out": len(groups[name])}
+    if name in MOTOR_SETS:
+        error = 2 if name == "neck" else 3
+        return {"n_in": error + len(groups[name]) + len(human.proprioception(name)), "n_out": len(groups[name])}
     return {"onv": 3 * human.retina_layout("left").shape[0], "labels": 4 if name == "foveation" else 12}
 
 

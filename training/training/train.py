@@ -42,13 +42,15 @@ def split(n: int, fraction: float, seed: int):
     return order[n_val:], order[:n_val]
 
 
-def normalisation(examples, rows, config, features=None):
+def normalisation(examples, rows, config, features=None, current=None):
     """Per-input and per-output mean and std of the training rows (inputs after the model's
     fixed `features` stage, if any). The stds are floored so near-constant columns
     (photoreceptors that always see the wall, muscles the oracle never recruits) do not turn
     rare values into huge normalised ones."""
     pick = rows[: config.normalisation_rows]
     x, y = examples.batch(pick)
+    if current is not None:  # the net outputs a_d = Δa + a_c (MLP.current)
+        y = y + x[:, current[0]:current[1]]
     if features is not None:
         with torch.no_grad():
             x = features(x)
@@ -75,7 +77,7 @@ def normalisation(examples, rows, config, features=None):
 _COMMON_KEYS = ("seed", "piece", "learning_rate", "batch_size", "max_epochs", "patience",
                 "validation_fraction", "normalisation_rows")
 _KIND_KEYS = {
-    "motor": ("motor_hidden",),
+    "motor": ("motor_hidden", "motor_output"),
     "foveation": ("perception_hidden", "foveation_samples", "foveation_features"),
     "limb_perception": ("limb_perception_hidden", "limb_perception_samples", "limb_perception_features"),
 }
@@ -105,9 +107,20 @@ def hidden_widths(spec, config):
     return {"motor": config.motor_hidden, "foveation": config.perception_hidden}.get(spec.kind, config.limb_perception_hidden)
 
 
+def current_columns(spec, config):
+    """The input columns a motor net's output is relative to (MLP.current): a_c, after the
+    error (2 for the neck, 3 for a limb) — with config.motor_output "absolute"; else None."""
+    if spec.kind != "motor" or config.motor_output == "delta":
+        return None
+    if config.motor_output != "absolute":
+        raise ValueError(f"motor_output must be 'absolute' or 'delta', got {config.motor_output!r}")
+    start = 2 if spec.dataset == "neck" else 3
+    return (start, start + spec.n_out)
+
+
 def build_model(spec, config, hidden=None, activation="relu", features=None):
     return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation,
-               features=features or features_of(spec, config))
+               features=features or features_of(spec, config), current=current_columns(spec, config))
 
 
 def evaluate(model, examples, rows, batch_size):
@@ -117,7 +130,7 @@ def evaluate(model, examples, rows, batch_size):
         for k in range(0, len(rows), 4 * batch_size):
             x, y = examples.batch(rows[k:k + 4 * batch_size])
             pred = model.normalised(model.normalise(x))
-            total += torch.nn.functional.mse_loss(pred, (y - model.out_mean) / model.out_std, reduction="sum").item()
+            total += torch.nn.functional.mse_loss(pred, model.normalised_target(x, y), reduction="sum").item()
             count += y.numel()
     return total / count
 
@@ -145,7 +158,7 @@ def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, ma
         for k in range(0, len(order), config.batch_size):
             x, y = examples.batch(order[k:k + config.batch_size])
             pred = model.normalised(model.normalise(x))
-            loss = torch.nn.functional.mse_loss(pred, (y - model.out_mean) / model.out_std)
+            loss = torch.nn.functional.mse_loss(pred, model.normalised_target(x, y))
             optimiser.zero_grad(set_to_none=True)
             loss.backward()
             optimiser.step()
@@ -198,7 +211,7 @@ def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print)
     examples = Examples(spec, load_set(data_dir, spec.dataset))
     train_rows, val_rows = split(examples.n, config.validation_fraction, config.seed)
     model = build_model(spec, config)
-    model.set_normalisation(*normalisation(examples, train_rows, config, model.features))
+    model.set_normalisation(*normalisation(examples, train_rows, config, model.features, model.current))
     started = time.time()
     history = fit(model, examples, train_rows, val_rows, config, checkpoint=checkpoint,
                   state=state if state and not state["done"] else None, log=log, label=spec.name, key=key)

@@ -271,6 +271,11 @@ impl Simulation {
             self.muscles.setpoint_rate[i] = 0.0;
             self.muscles.reflex_gain[i] = ORACLE_REFLEX_GAIN;
         }
+        self.remember_target(group, q_target)
+    }
+
+    /// Keeps q* of a group's joints: the next tick's limb IK starts from it (`limb_ik_seeded`).
+    pub(crate) fn remember_target(&mut self, group: &str, q_target: &[f64]) -> SimResult<()> {
         for j in self.group_joints(group)? {
             self.controller.q_target[j] = q_target[j];
         }

@@ -2,15 +2,23 @@
 //! skull's orientation (the limb-perception networks answer in the skull frame), the eye
 //! angles that foveate a point (the oracle's saccade targets, the same definition as the
 //! foveation labels of `retina::synth`), each limb's rest end effector (where a limb that is
-//! not reaching returns) and a way to hand one muscle group's voluntary activations to the
-//! muscles with a reflex around the current pose (the DNN controller has no joint-space
-//! target q* for the setpoint method, so it holds the pose it has at each control tick).
+//! not reaching returns), a muscle group's proprioception (its joints' angles and speeds, part
+//! of the motor networks' input) and a way to hand one muscle group's voluntary activations
+//! to the muscles with a reflex around the current pose (the DNN controller has no
+//! joint-space target q* for the setpoint method, so it holds the pose it has at each control
+//! tick; the motor training data are made under the same reflex, `control::synth`).
 
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::error::{SimError, SimResult};
 use crate::retina::eye::MAX_EYE_ANGLE;
 use crate::sim::Simulation;
 use crate::spatial::{Mat3, Vec3};
+
+/// The reflex gain under the DNN controller (web: `DEFAULT_REFLEX_GAIN`), and so in the motor
+/// training data (`control::synth`): 0, no reflex. The reflex around the pose at the tick is a
+/// brake on every movement (it slowed the oracle's neck to 6.5° from the target after 0.36 s,
+/// against 4.1° without it), and the DNN has no q* to set the reflex toward.
+pub const DNN_REFLEX_GAIN: f64 = 0.0;
 
 impl Simulation {
     /// Skull → world rotation at the current pose, row-major 3 × 3: a skull-frame vector v
@@ -58,6 +66,16 @@ impl Simulation {
         let p = self.data.x_world[body].inv_apply_point(&point).into();
         forward_kinematics(&self.model, &mut self.data, &self.q); // leave the workspace at the state
         Ok(p)
+    }
+
+    /// Proprioception of a muscle group: the angles (rad) of the joints its muscles cross, in
+    /// `group_joints` order (root first), then their speeds (rad/s) — 2 × 24 values for the
+    /// neck, 2 × 7 for an arm, 2 × 6 for a leg. The motor networks read it after [error, a]
+    /// (`control::synth`): the oracle's answer depends on the pose and its speed (the PD law),
+    /// which the error and the activations alone do not tell. Errors naming a bad group.
+    pub fn proprioception(&self, group: &str) -> SimResult<Vec<f64>> {
+        let joints = self.group_joints(group)?;
+        Ok(joints.iter().map(|&j| self.q[j]).chain(joints.iter().map(|&j| self.qd[j])).collect())
     }
 
     /// Voluntary activations of one muscle group's muscles (len = the group's count, in

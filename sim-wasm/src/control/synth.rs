@@ -1,6 +1,16 @@
 //! Training-data synthesis for the motor networks (thesis §3.3, eq. 3.11): the oracle drives
 //! one body part toward random targets along trajectories, and every control tick yields one
-//! pair — input [e, a_c] (the task error and the current activations), output Δa = a_d − a_c.
+//! pair — input [e, a_c, q_g, q̇_g] (the task error, the current activations and the group's
+//! proprioception, `Simulation::proprioception`), output Δa = a_d − a_c. The thesis's input is
+//! [e, a_c]; the oracle's a_d also depends on the pose and its speed (its PD law), so without
+//! them the pairs do not determine Δa (a net trained on [e, a_c] alone reached within
+//! 10–30 cm, and its head drifted 30–45° off the target, measured 2026-12-13).
+//! The oracle's activations are applied as the DNN controller applies its own
+//! (`set_group_voluntary` with `DNN_REFLEX_GAIN`, no reflex), not with the oracle's reflex
+//! setpoints at its q*: the DNN has no q*, and a pull toward q* that is in the data's dynamics
+//! but absent under the DNN left the nets short of the target. Without that pull the oracle
+//! is slower (right arm: median 1.5 cm from the target after 0.36 s against 0.8 cm; neck
+//! 4.1° against 0.4°; 2,000 samples of seed 5) but the DNN imitates what it saw.
 //! Targets are drawn over the visual field (head: yaw within ±45°, pitch within ±35°) or the
 //! comfortable reachable workspace (limbs: forward kinematics of random joint angles inside
 //! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`, kept if the limb can statically hold the pose and the
@@ -13,6 +23,7 @@
 //! starts from the same random stream — so one hard state never aborts a long synthesis.
 //! More than `MAX_FAILED_EPISODES_PER_CHUNK` such failures in one chunk is an error.
 
+use super::sensorimotor::DNN_REFLEX_GAIN;
 use super::{ControllerKind, LIMBS};
 use crate::error::{SimError, SimResult};
 use crate::retina::layout::SplitMix64;
@@ -45,11 +56,11 @@ pub const MIN_FOOT_HEIGHT: f64 = 0.08;
 /// A motor training set: row-major inputs (n × input_dim) and outputs (n × output_dim).
 #[derive(Clone, Debug, Default)]
 pub struct MotorSamples {
-    /// Rows [e, a_c].
+    /// Rows [e, a_c, q_g, q̇_g].
     pub inputs: Vec<f32>,
     /// Rows Δa = a_d − a_c.
     pub outputs: Vec<f32>,
-    /// 2 + m (neck) or 3 + m (limbs).
+    /// 2 + m + 2·j (neck) or 3 + m + 2·j (limbs), j the group's joint count.
     pub input_dim: usize,
     /// m, the group's muscle count.
     pub output_dim: usize,
@@ -117,12 +128,12 @@ impl Simulation {
         result.ok_or_else(|| SimError { message: format!("no reachable target found for {limb} in 100 draws") })
     }
 
-    /// `n` neck samples (input 2 + 216, output 216) from seed `seed`, on `threads` threads.
+    /// `n` neck samples (input 2 + 216 + 2·24, output 216) from seed `seed`, on `threads` threads.
     pub fn synth_neck(&self, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
         self.synth("neck", n, seed, threads, progress)
     }
 
-    /// `n` samples for `limb` (input 3 + m, output m) from seed `seed`, on `threads` threads.
+    /// `n` samples for `limb` (input 3 + m + 2·j, output m) from seed `seed`, on `threads` threads.
     pub fn synth_limb(&self, limb: &str, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
         if !LIMBS.contains(&limb) {
             return Err(SimError::invalid("limb", format!("'{limb}'"), "one of left_arm, right_arm, left_leg, right_leg"));
@@ -143,7 +154,7 @@ impl Simulation {
             template.hold_pose(g)?;
         }
         let m = template.muscle_group(group)?.len();
-        let input_dim = if group == "neck" { 2 } else { 3 } + m;
+        let input_dim = if group == "neck" { 2 } else { 3 } + m + 2 * template.group_joints(group)?.len();
         let chunks = n.div_ceil(CHUNK);
         let run = |k: usize| synth_chunk(&template, group, CHUNK.min(n - k * CHUNK), seed.wrapping_mul(0x9e37_79b9).wrapping_add(k as u64));
         let label = format!("synth {group}");
@@ -237,10 +248,12 @@ fn synth_episode(
                 let current: Vec<f64> = muscles.iter().map(|&i| sim.muscles.excitation[i]).collect();
                 let q_target = sim.oracle_target(group)?;
                 let desired = sim.oracle_activations(group, &q_target)?.a;
-                xs.extend(error.iter().chain(&current).map(|&v| v as f32));
+                let proprioception = sim.proprioception(group)?;
+                xs.extend(error.iter().chain(&current).chain(&proprioception).map(|&v| v as f32));
                 ys.extend(desired.iter().zip(&current).map(|(d, c)| (d - c) as f32));
                 *produced += 1;
-                sim.apply_group_activations(group, &desired, &q_target)?;
+                sim.set_group_voluntary(group, &desired, DNN_REFLEX_GAIN)?;
+                sim.remember_target(group, &q_target)?;
                 sim.step(period)?;
                 if *produced == wanted {
                     return Ok(());

@@ -54,16 +54,30 @@ impl Human {
     fn head_orientation(&mut self) -> (f64, f64) {
         self.sim.head_orientation()
     }
+    /// proprioception(group) -> array: the angles (rad) of the joints the group's muscles
+    /// cross, root first, then their speeds (rad/s); the motor networks' last inputs.
+    fn proprioception<'py>(&self, py: Python<'py>, group: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(PyArray1::from_vec(py, self.sim.proprioception(group).map_err(value_error)?))
+    }
+    /// set_group_voluntary(group, activations, reflex_gain): one group's voluntary activations
+    /// (muscle_groups()[group] order, clipped to [0, 1]) with a reflex of gain reflex_gain
+    /// around the current pose — how the DNN controller drives the muscles (controller
+    /// "external").
+    fn set_group_voluntary(&mut self, group: &str, activations: PyReadonlyArray1<'_, f64>, reflex_gain: f64) -> PyResult<()> {
+        let a = activations.as_slice().map_err(|e| PyValueError::new_err(format!("{group} activations: {e}")))?;
+        self.sim.set_group_voluntary(group, a, reflex_gain).map_err(value_error)
+    }
     /// synth_neck(n, seed, jobs=0, progress=False) -> (X, Y): n training pairs of eq. 3.11 for
-    /// the neck network, X (n, 218) = [Δθ, Δφ, a_neck], Y (n, 216) = Δa, float32. jobs = 0
-    /// uses every core.
+    /// the neck network, X (n, 266) = [Δθ, Δφ, a_neck (216), q_neck (24), q̇_neck (24)],
+    /// Y (n, 216) = Δa, float32. jobs = 0 uses every core.
     #[pyo3(signature = (n, seed, jobs = 0, progress = false))]
     fn synth_neck<'py>(&self, py: Python<'py>, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<Samples<'py>> {
         let sim = &self.sim;
         synthesise(py, n, jobs, |threads| sim.synth_neck(n, seed, threads, progress))
     }
-    /// synth_limb(limb, n, seed, jobs=0, progress=False) -> (X, Y): X (n, 3 + m) = [Δx, Δy,
-    /// Δz, a_limb], Y (n, m) = Δa, float32, m = 29 (arms) or 39 (legs).
+    /// synth_limb(limb, n, seed, jobs=0, progress=False) -> (X, Y): X (n, 3 + m + 2j) = [Δx,
+    /// Δy, Δz, a_limb, q_limb, q̇_limb], Y (n, m) = Δa, float32, m = 29 (arms) or 39 (legs),
+    /// j = 7 (arms) or 6 (legs).
     #[pyo3(signature = (limb, n, seed, jobs = 0, progress = false))]
     fn synth_limb<'py>(&self, py: Python<'py>, limb: &str, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<Samples<'py>> {
         let sim = &self.sim;

@@ -1,6 +1,6 @@
 //! JavaScript API of the sensorimotor cycle (web/src/control/sensorimotor_cycle.ts): the
-//! skull's orientation, foveating eye angles, rest end effectors and one group's voluntary
-//! activations. Bad arguments throw an `Error` naming the value; the state is kept.
+//! skull's orientation, foveating eye angles, rest end effectors, a group's proprioception
+//! and one group's voluntary activations. Bad arguments throw an `Error` naming the value; the state is kept.
 
 use wasm_bindgen::prelude::*;
 
@@ -22,6 +22,11 @@ impl Simulation {
     /// World position (m) of `limb`'s end effector at its natural (rest) posture.
     pub fn rest_end_effector(&mut self, limb: &str) -> Result<Vec<f64>, JsError> {
         self.core.rest_end_effector(limb).map(|p| p.to_vec()).map_err(js_error)
+    }
+    /// A muscle group's proprioception: its joints' angles (rad), then their speeds (rad/s)
+    /// (the motor networks' last inputs).
+    pub fn proprioception(&self, group: &str) -> Result<Vec<f64>, JsError> {
+        self.core.proprioception(group).map_err(js_error)
     }
     /// Voluntary activations of one muscle group (its muscles in `muscle_group_ids` order),
     /// clipped to [0, 1], with a reflex of gain `reflex_gain` (≥ 0) around the current pose.

@@ -8,7 +8,9 @@ function validManifest() {
     if (name.startsWith('foveation')) return [10800, 2];
     if (name.startsWith('perception')) return [10800, 3];
     const m = name === 'motor_neck' ? 216 : name.endsWith('arm') ? 29 : 39;
-    return [m + (name === 'motor_neck' ? 2 : 3), m];
+    // [error, activations, proprioception (joint angles and speeds)] → Δa
+    const joints = name === 'motor_neck' ? 24 : name.endsWith('arm') ? 7 : 6;
+    return [m + (name === 'motor_neck' ? 2 : 3) + 2 * joints, m];
   };
   return {
     format: MANIFEST_FORMAT,
@@ -51,7 +53,7 @@ describe('checkManifest', () => {
   it("accepts the exporter's shape and keeps extra fields", () => {
     const manifest = checkManifest(validManifest());
     expect(manifest.networks.map((n) => n.number)).toEqual([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]);
-    expect(manifest.networks[10]).toMatchObject({ name: 'motor_neck', closed_loop: null, input: { shape: [null, 218] } });
+    expect(manifest.networks[10]).toMatchObject({ name: 'motor_neck', closed_loop: null, input: { shape: [null, 266] } });
     expect(manifest.config).toBe('tiny');
   });
 

@@ -8,17 +8,25 @@
  *     1. raycast both retinas → ONV_L, ONV_R (10,800 values each);
  *     2. foveation nets 1 (left) / 6 (right) → (Δθ, Δφ) per eye; saccade target of each eye
  *        = its current angles + Δ, clamped to ±90°;
- *     3. neck net 11 on [mean of the two eyes' (Δθ, Δφ), a_neck] → a_neck ← clamp(a + Δa, 0, 1);
+ *     3. neck net 11 on [head error, a_neck, neck proprioception] → a_neck ← clamp(a + Δa, 0, 1),
+ *        the head error = the mean over the two eyes of (eye angles + their (Δθ, Δφ)): where
+ *        the eyes will look after the saccade, in the skull frame (θ + left, φ + up), which
+ *        is the head's error toward the ball once it is foveated. The thesis feeds the mean
+ *        (Δθ, Δφ) alone; that is zero as soon as the eyes are on the ball, and the head then
+ *        stops short of it (the neck scenario's target is the head on the ball);
  *     4. limb perception nets, right eye 2–5 and left eye 7–10 → end effector → ball per limb
  *        in the SKULL frame; the two eyes' answers are averaged per limb and turned into the
  *        world frame with the skull's rotation (world = R_skull · v);
  *     5. the limb choice (below) picks the reaching limb: its error is the perceived vector;
  *        every other limb's error is rest end effector − current end effector (both known
  *        proprioceptively), so it returns to its rest posture;
- *     6. limb motor nets 12–15 on [Δ world, a_limb] → a_limb ← clamp(a + Δa, 0, 1).
- *   The activations go to the muscles with the reflex (eqs. 3.8–3.10) around the pose at the
- *   tick (`reflexGain`, default the oracle's 0.2: the DNN gives no joint-space target for
- *   the setpoint method); the Rust step runs the reflex, the muscles and the dynamics.
+ *     6. limb motor nets 12–15 on [Δ world, a_limb, limb proprioception] → a_limb ← clamp(a + Δa, 0, 1).
+ *   Proprioception (sim.proprioception: the group's joint angles, then their speeds) is not in
+ *   the thesis's motor input; the oracle's answer depends on them (sim-wasm/src/control/synth.rs).
+ *   The activations go to the muscles as the training data were made: `reflexGain` (default
+ *   0, DNN_REFLEX_GAIN in Rust: no reflex; the DNN gives no joint-space target for the
+ *   setpoint method, and a reflex around the pose at the tick brakes every movement) around
+ *   the pose at the tick; the Rust step runs the muscles and the dynamics.
  * - 'oracle': the eyes foveate the ball exactly (the Rust foveating angles), the head target
  *   is the look-at toward the ball, the chosen limb's target is where the ball will be: for a
  *   ball flying toward the human (faster than 0.5 m/s, v_z < 0), the point where its
@@ -52,8 +60,8 @@ export type CycleMode = (typeof CYCLE_MODES)[number];
 export const MAX_EYE_ANGLE = Math.PI / 2;
 /** Default control rate (Hz), as the Rust oracle's CONTROL_RATE_HZ. */
 export const DEFAULT_CONTROL_RATE_HZ = 50;
-/** Default reflex gain s under the DNN (the oracle's ORACLE_REFLEX_GAIN). */
-export const DEFAULT_REFLEX_GAIN = 0.2;
+/** Default reflex gain s under the DNN: 0, as the motor training data (Rust DNN_REFLEX_GAIN). */
+export const DEFAULT_REFLEX_GAIN = 0;
 
 /** Foveation and limb-perception network names per eye (DESIGN.md table). */
 const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 'foveation_right' };
@@ -262,10 +270,9 @@ export class SensorimotorCycle {
       }
       skull[limb] = sum;
     }
-    const neckInput = this.motorInput('neck', [
-      (foveation.left[0] + foveation.right[0]) / 2,
-      (foveation.left[1] + foveation.right[1]) / 2,
-    ]);
+    const eyeAngles = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') } as Record<EyeName, [number, number]>;
+    const lookAfter = (c: 0 | 1) => EYE_NAMES.reduce((sum, eye) => sum + clampAngle(eyeAngles[eye][c] + foveation[eye][c]) / EYE_NAMES.length, 0);
+    const neckInput = this.motorInput('neck', [lookAfter(0), lookAfter(1)]);
     const neckDelta = await run(motorNet('neck'), neckInput.input);
 
     // Proprioception and the limb errors, then the limb nets.
@@ -291,7 +298,7 @@ export class SensorimotorCycle {
     // Apply: saccade targets, then every group's activations with the reflex.
     const eyeTargets = {} as Record<EyeName, [number, number]>;
     for (const eye of EYE_NAMES) {
-      const [theta, phi] = sim.eyeAngles(eye);
+      const [theta, phi] = eyeAngles[eye];
       const target: [number, number] = [clampAngle(theta + foveation[eye][0]), clampAngle(phi + foveation[eye][1])];
       sim.setEyeTarget(eye, target[0], target[1]);
       eyeTargets[eye] = target;
@@ -304,14 +311,16 @@ export class SensorimotorCycle {
     return this.report('dnn', time, foveation, eyeTargets, limbToBall, reaching, limbError, outputs);
   }
 
-  /** A motor net's input row [error…, a_group…] and the group's current activations. */
+  /** A motor net's input row [error…, a_group…, proprioception…] and the group's current activations. */
   private motorInput(group: 'neck' | Limb, error: readonly number[]): { input: Float32Array; activations: Float64Array } {
     const muscles = this.groupMuscles[group];
     const all = this.sim.activations();
     const activations = Float64Array.from(muscles, (i) => all[i]);
-    const input = new Float32Array(error.length + muscles.length);
+    const proprioception = this.sim.proprioception(group);
+    const input = new Float32Array(error.length + muscles.length + proprioception.length);
     input.set(error);
     input.set(activations, error.length);
+    input.set(proprioception, error.length + muscles.length);
     return { input, activations };
   }
 

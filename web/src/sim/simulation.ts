@@ -376,6 +376,13 @@ export class Simulation {
     return [x, y, z];
   }
   /**
+   * A muscle group's proprioception: the angles (rad) of the joints its muscles cross, root
+   * first, then their speeds (rad/s) — the motor networks' last inputs. Throws naming a bad group.
+   */
+  proprioception(group: string): Float64Array {
+    return guard(() => this.live().proprioception(checkedString('group', group)));
+  }
+  /**
    * Voluntary activations of one muscle group (its muscles in muscleGroupIds() order),
    * clipped to [0, 1], with a reflex of gain `reflexGain` (≥ 0; 0 = off) around the current
    * pose (eqs. 3.8–3.10). Throws naming a bad group, length, NaN or gain; nothing changes then.
