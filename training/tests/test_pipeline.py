@@ -232,3 +232,38 @@ def test_a_motor_net_predicts_the_desired_activations_and_returns_the_change():
     assert thesis.current is None
     with pytest.raises(ValueError, match="'sum'"):
         build_model(specs["motor_right_arm"], dataclasses.replace(config, motor_output="sum"))
+
+
+def test_the_foveation_loss_weighs_errors_relative_to_the_eccentricity():
+    import torch
+
+    from training.config import get_config
+    from training.networks import network_specs
+    from training.train import row_weights, weighted_mse
+
+    config = get_config("full")
+    specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39},
+                                              {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6})}
+    y = torch.deg2rad(torch.tensor([[0.0, 0.0], [3.0, 4.0], [60.0, 0.0]]))
+    w = row_weights(specs["foveation_left"], config, y)
+    c = torch.deg2rad(torch.tensor(config.foveation_relative_loss_deg))
+    torch.testing.assert_close(w, 1 / (torch.deg2rad(torch.tensor([0.0, 5.0, 60.0])) + c) ** 2)
+    assert row_weights(specs["motor_neck"], config, torch.zeros(3, 216)) is None
+    assert row_weights(specs["foveation_left"], dataclasses.replace(config, foveation_relative_loss_deg=0.0), y) is None
+    pred, target = torch.rand(3, 2), torch.rand(3, 2)
+    torch.testing.assert_close(weighted_mse(pred, target, torch.ones(3)), torch.nn.functional.mse_loss(pred, target))
+    rows = ((pred - target) ** 2).mean(1)
+    torch.testing.assert_close(weighted_mse(pred, target, w), (w * rows).sum() / w.sum())
+
+
+def test_the_limb_perception_nets_of_one_eye_train_together():
+    from training.networks import network_specs
+    from training.train import training_groups
+
+    specs = network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39},
+                          {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6})
+    groups = [[s.name for s in g] for g in training_groups(specs)]
+    assert len(groups) == 9 and sorted(len(g) for g in groups) == [1] * 7 + [4, 4]
+    assert ["perception_right_eye_left_arm", "perception_right_eye_right_arm", "perception_right_eye_left_leg",
+            "perception_right_eye_right_leg"] in groups
+    assert all(len(g) == 1 for g in groups if not g[0].startswith("perception_"))

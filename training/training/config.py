@@ -28,6 +28,9 @@ class Config:
     # (the thesis), "red" = one red-opponent response per photoreceptor, "rgb+red" = both.
     # Foveation needs only where the red ball is; limb perception also sees the limbs.
     foveation_features: str = "red"
+    # Foveation loss: each sample weighted by 1 / (|Δ| + c)², c in degrees (train.row_weights),
+    # so the answer is good relative to the eccentricity; 0 = plain MSE (the thesis).
+    foveation_relative_loss_deg: float = 1.0
     limb_perception_features: str = "rgb+red"
     # What a motor net's layers predict: "absolute" = the desired activations a_d, the model
     # returning Δa = a_d − a_c (model.MLP.current); "delta" = Δa itself (the thesis). Same

@@ -17,8 +17,16 @@ from .model import MLP
 from .synth import load_set
 
 
+# Inputs up to this size are read into memory once (ONVs as uint8: 2.2 GB for 200,000
+# samples). Batches gathered from a memory map are fast only while the page cache holds the
+# file; with several training jobs and datasets it did not, and a limb-perception batch took
+# 27 ms to gather against 1.5–3 ms from memory (the network's own step: 24 ms).
+IN_MEMORY_BYTES = 6_000_000_000
+
+
 class Examples:
-    """A network's inputs and targets over a dataset (memory-mapped; ONVs stay uint8 on disk)."""
+    """A network's inputs and targets over a dataset (ONVs stay uint8; read into memory up to
+    IN_MEMORY_BYTES, memory-mapped beyond)."""
 
     def __init__(self, spec, arrays):
         self.spec = spec
@@ -26,14 +34,23 @@ class Examples:
             self.x, self.y, self.onv = arrays["X"], arrays["Y"], False
         else:
             self.x, self.y, self.onv = arrays[f"onv_{spec.eye}"], arrays["labels"][:, list(spec.label_columns)], True
+        if isinstance(self.x, np.memmap) and self.x.nbytes <= IN_MEMORY_BYTES:
+            self.x = np.array(self.x)
+        self.y = np.array(self.y)
         self.n = self.x.shape[0]
 
-    def batch(self, index):
-        index = np.sort(index)
-        x = np.asarray(self.x[index], dtype=np.float32)
+    def inputs(self, index):
+        x = np.asarray(self.x[np.sort(index)], dtype=np.float32)
         if self.onv:
             x *= 1.0 / 255.0
-        return torch.from_numpy(x), torch.from_numpy(np.asarray(self.y[index], dtype=np.float32))
+        return torch.from_numpy(x)
+
+    def labels(self, index):
+        return torch.from_numpy(np.asarray(self.y[np.sort(index)], dtype=np.float32))
+
+    def batch(self, index):
+        """(inputs, labels) of the rows `index`, in ascending row order."""
+        return self.inputs(index), self.labels(index)
 
 
 def split(n: int, fraction: float, seed: int):
@@ -78,7 +95,7 @@ _COMMON_KEYS = ("seed", "piece", "learning_rate", "batch_size", "max_epochs", "p
                 "validation_fraction", "normalisation_rows")
 _KIND_KEYS = {
     "motor": ("motor_hidden", "motor_output"),
-    "foveation": ("perception_hidden", "foveation_samples", "foveation_features"),
+    "foveation": ("perception_hidden", "foveation_samples", "foveation_features", "foveation_relative_loss_deg"),
     "limb_perception": ("limb_perception_hidden", "limb_perception_samples", "limb_perception_features"),
 }
 
@@ -123,65 +140,140 @@ def build_model(spec, config, hidden=None, activation="relu", features=None):
                features=features or features_of(spec, config), current=current_columns(spec, config))
 
 
-def evaluate(model, examples, rows, batch_size):
+def row_weights(spec, config, y):
+    """Each row's weight in the loss (the loss is Σ w·MSE_row / Σ w), or None for plain MSE.
+    Foveation with `foveation_relative_loss_deg` = c > 0: w = 1 / (|Δ| + c)², |Δ| the label's
+    angle — the error relative to the eccentricity. Two saccades land within 1° of a ball at
+    60° only if the answer is good to about 10 % everywhere; plain MSE is dominated by the
+    large eccentricities and left the net 0.9° off at 0–2° and 1.3° at 2–5° (median)."""
+    c = config.foveation_relative_loss_deg
+    if spec.kind != "foveation" or not c:
+        return None
+    return 1.0 / (y.norm(dim=1) + float(torch.deg2rad(torch.tensor(c)))) ** 2
+
+
+def weighted_mse(pred, target, weights, reduction="mean"):
+    """MSE, or with row weights Σ w·MSE_row / Σ w ('sum': Σ w·SE_row, with Σ w to divide by)."""
+    if weights is None:
+        return torch.nn.functional.mse_loss(pred, target, reduction=reduction)
+    rows = ((pred - target) ** 2).mean(1)
+    return (weights * rows).sum() / weights.sum() if reduction == "mean" else (weights * rows).sum()
+
+
+def evaluate(model, examples, rows, batch_size, config=None):
     model.eval()
-    total, count = 0.0, 0
+    total, count = 0.0, 0.0
     with torch.no_grad():
         for k in range(0, len(rows), 4 * batch_size):
             x, y = examples.batch(rows[k:k + 4 * batch_size])
             pred = model.normalised(model.normalise(x))
-            total += torch.nn.functional.mse_loss(pred, model.normalised_target(x, y), reduction="sum").item()
-            count += y.numel()
+            w = row_weights(examples.spec, config, y) if config is not None else None
+            total += weighted_mse(pred, model.normalised_target(x, y), w, reduction="sum").item()
+            count += y.numel() if w is None else w.sum().item()
     return total / count
+
+
+class _Run:
+    """One network's training state under fit_group: optimiser, history, early stopping, and
+    its checkpoint after every epoch."""
+
+    def __init__(self, model, examples, config, lr, state, checkpoint, key, label):
+        self.model, self.examples, self.config = model, examples, config
+        self.checkpoint, self.key, self.label = checkpoint, key, label
+        self.optimiser = torch.optim.Adam(model.parameters(), lr=lr)
+        self.history = {"train_loss": [], "validation_loss": [], "epoch_seconds": []}
+        self.best, self.best_state, self.since_best, self.epoch = float("inf"), None, 0, 0
+        if state is not None:
+            model.load_state_dict(state["model"])
+            self.optimiser.load_state_dict(state["optimiser"])
+            self.history, self.best, self.since_best, self.epoch = state["history"], state["best"], state["since_best"], state["epoch"]
+            self.best_state = state["best_model"]
+
+    def active(self, epochs: int) -> bool:
+        return self.epoch < epochs and self.since_best < self.config.patience
+
+    def step(self, xn, x, y):
+        """One optimiser step on a batch: xn the normalised inputs, x and y the raw ones."""
+        pred = self.model.normalised(xn)
+        loss = weighted_mse(pred, self.model.normalised_target(x, y), row_weights(self.examples.spec, self.config, y))
+        self.optimiser.zero_grad(set_to_none=True)
+        loss.backward()
+        self.optimiser.step()
+        self.total += loss.item() * y.shape[0]
+        self.count += y.shape[0]
+
+    def end_epoch(self, val_rows, seconds: float, log):
+        val = evaluate(self.model, self.examples, val_rows, self.config.batch_size, self.config)
+        self.epoch += 1
+        self.history["train_loss"].append(self.total / self.count)
+        self.history["validation_loss"].append(val)
+        self.history["epoch_seconds"].append(seconds)
+        if val < self.best:
+            self.best, self.since_best = val, 0
+            self.best_state = {k: v.detach().clone() for k, v in self.model.state_dict().items()}
+        else:
+            self.since_best += 1
+        log(f"  {self.label} epoch {self.epoch:3d}: train {self.total / self.count:.4g}  validation {val:.4g}  ({seconds:.1f} s)")
+        if self.checkpoint is not None:
+            torch.save({"model": self.model.state_dict(), "optimiser": self.optimiser.state_dict(), "history": self.history,
+                        "best": self.best, "since_best": self.since_best, "epoch": self.epoch, "best_model": self.best_state,
+                        "done": False, "config": self.config.as_dict(), "training_key": self.key}, self.checkpoint)
+
+    def finish(self):
+        self.model.load_state_dict(self.best_state)
+        self.history["stopped"] = "early stopping" if self.since_best >= self.config.patience else "epoch limit"
+        return self.history
+
+
+def _same_input(models, examples_list) -> bool:
+    """Whether the models read the same input array through the same fixed stage and the same
+    normalisation, so one normalised batch serves them all."""
+    first, ex0 = models[0], examples_list[0]
+    return all(ex.x is ex0.x and type(m.features) is type(first.features) and getattr(m.features, "mode", None) == getattr(first.features, "mode", None)
+               and torch.equal(m.in_mean, first.in_mean) and torch.equal(m.in_std, first.in_std)
+               for m, ex in zip(models, examples_list))
+
+
+def fit_group(models, examples_list, train_rows, val_rows, config, *, learning_rate=None, max_epochs=None, checkpoints=None, states=None,
+              log=print, labels=None, keys=None):
+    """Trains several networks on the same rows together (each with its own early stopping),
+    one shuffled order for all; returns their histories. Networks that read the same input
+    (the four limb-perception nets of one eye) share each batch's gathering, fixed stage and
+    normalisation — most of a limb-perception step (27 + 15 of 51 ms measured, against 9 ms
+    for the layers). With `checkpoints`, each saves its progress after every epoch (and
+    resumes from its `states` entry). A group of one is `fit`."""
+    k = len(models)
+    checkpoints, states, labels, keys = checkpoints or [None] * k, states or [None] * k, labels or [""] * k, keys or [None] * k
+    lr = learning_rate or config.learning_rate
+    epochs = max_epochs or config.max_epochs
+    runs = [_Run(m, ex, config, lr, st, ck, key, label) for m, ex, st, ck, key, label in zip(models, examples_list, states, checkpoints, keys, labels)]
+    shared = _same_input(models, examples_list)
+    rng = np.random.default_rng(config.seed + min(r.epoch for r in runs))
+    while any(r.active(epochs) for r in runs):
+        started = time.time()
+        active = [r for r in runs if r.active(epochs)]
+        for r in active:
+            r.model.train()
+            r.total, r.count = 0.0, 0
+        order = rng.permutation(train_rows)
+        for b in range(0, len(order), config.batch_size):
+            index = order[b:b + config.batch_size]
+            x = active[0].examples.inputs(index)
+            xn = active[0].model.normalise(x).detach() if shared else None
+            for r in active:
+                r.step(xn if shared else r.model.normalise(x), x, r.examples.labels(index))
+        seconds = time.time() - started
+        for r in active:
+            r.end_epoch(val_rows, seconds, log)
+    return [r.finish() for r in runs]
 
 
 def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, max_epochs=None, checkpoint=None, state=None, log=print, label="",
         key=None):
     """Trains `model` with early stopping; returns the history. With `checkpoint`, saves the
     progress after each epoch (and resumes from `state`, a loaded checkpoint)."""
-    lr = learning_rate or config.learning_rate
-    epochs = max_epochs or config.max_epochs
-    optimiser = torch.optim.Adam(model.parameters(), lr=lr)
-    history = {"train_loss": [], "validation_loss": [], "epoch_seconds": []}
-    best, best_state, since_best, epoch = float("inf"), None, 0, 0
-    if state is not None:
-        model.load_state_dict(state["model"])
-        optimiser.load_state_dict(state["optimiser"])
-        history, best, since_best, epoch = state["history"], state["best"], state["since_best"], state["epoch"]
-        best_state = state["best_model"]
-    rng = np.random.default_rng(config.seed + epoch)
-    while epoch < epochs and since_best < config.patience:
-        started = time.time()
-        model.train()
-        order = rng.permutation(train_rows)
-        total, count = 0.0, 0
-        for k in range(0, len(order), config.batch_size):
-            x, y = examples.batch(order[k:k + config.batch_size])
-            pred = model.normalised(model.normalise(x))
-            loss = torch.nn.functional.mse_loss(pred, model.normalised_target(x, y))
-            optimiser.zero_grad(set_to_none=True)
-            loss.backward()
-            optimiser.step()
-            total += loss.item() * y.shape[0]
-            count += y.shape[0]
-        val = evaluate(model, examples, val_rows, config.batch_size)
-        epoch += 1
-        history["train_loss"].append(total / count)
-        history["validation_loss"].append(val)
-        history["epoch_seconds"].append(time.time() - started)
-        if val < best:
-            best, since_best = val, 0
-            best_state = {k: v.detach().clone() for k, v in model.state_dict().items()}
-        else:
-            since_best += 1
-        log(f"  {label} epoch {epoch:3d}: train {total / count:.4g}  validation {val:.4g}  ({history['epoch_seconds'][-1]:.1f} s)")
-        if checkpoint is not None:
-            torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict(), "history": history, "best": best,
-                        "since_best": since_best, "epoch": epoch, "best_model": best_state, "done": False,
-                        "config": config.as_dict(), "training_key": key}, checkpoint)
-    model.load_state_dict(best_state)
-    history["stopped"] = "early stopping" if since_best >= config.patience else "epoch limit"
-    return history
+    return fit_group([model], [examples], train_rows, val_rows, config, learning_rate=learning_rate, max_epochs=max_epochs,
+                     checkpoints=[checkpoint], states=[state], log=log, labels=[label], keys=[key])[0]
 
 
 def physical_rmse(model, examples, rows, batch_size):
@@ -197,37 +289,78 @@ def physical_rmse(model, examples, rows, batch_size):
 
 def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
     """Trains one network (or resumes / keeps it) and returns its finished checkpoint."""
-    checkpoint = Path(checkpoint_dir) / f"{spec.name}.pt"
-    state = None
-    key = training_key(spec, config)
-    if checkpoint.exists():
-        state = torch.load(checkpoint, weights_only=False)
-        if state.get("training_key") != key:
-            log(f"  {spec.name}: checkpoint from other settings, training again")
-            state = None
-        elif state["done"]:
-            log(f"  {spec.name}: trained ({len(state['history']['validation_loss'])} epochs), kept")
-            return state
-    examples = Examples(spec, load_set(data_dir, spec.dataset))
-    train_rows, val_rows = split(examples.n, config.validation_fraction, config.seed)
-    model = build_model(spec, config)
-    model.set_normalisation(*normalisation(examples, train_rows, config, model.features, model.current))
+    return train_group([spec], config, data_dir, checkpoint_dir, log)[spec.name]
+
+
+def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
+    """Trains networks of one dataset together (fit_group), each resumed or kept on its own;
+    returns their finished checkpoints by name."""
+    results, pending = {}, []
+    for spec in specs:
+        checkpoint = Path(checkpoint_dir) / f"{spec.name}.pt"
+        state, key = None, training_key(spec, config)
+        if checkpoint.exists():
+            state = torch.load(checkpoint, weights_only=False)
+            if state.get("training_key") != key:
+                log(f"  {spec.name}: checkpoint from other settings, training again")
+                state = None
+            elif state["done"]:
+                log(f"  {spec.name}: trained ({len(state['history']['validation_loss'])} epochs), kept")
+                results[spec.name] = state
+                continue
+        pending.append((spec, checkpoint, state, key))
+    if not pending:
+        return results
+    datasets = {spec.dataset for spec, *_ in pending}
+    if len(datasets) != 1:
+        raise ValueError(f"train_group: one dataset per group, got {sorted(datasets)}")
+    arrays = dict(load_set(data_dir, pending[0][0].dataset))  # memory maps
+    for spec, *_ in pending:  # each input array read into memory once, shared by the group
+        source = "X" if spec.kind == "motor" else f"onv_{spec.eye}"
+        if isinstance(arrays[source], np.memmap) and arrays[source].nbytes <= IN_MEMORY_BYTES:
+            arrays[source] = np.array(arrays[source])
+    examples_list = [Examples(spec, arrays) for spec, *_ in pending]
+    n = examples_list[0].n
+    train_rows, val_rows = split(n, config.validation_fraction, config.seed)
+    models = []
+    for (spec, *_), ex in zip(pending, examples_list):
+        model = build_model(spec, config)
+        model.set_normalisation(*normalisation(ex, train_rows, config, model.features, model.current))
+        models.append(model)
+    if len(pending) > 1:
+        log(f"  training together ({'one shared input batch' if _same_input(models, examples_list) else 'separate inputs'}): "
+            f"{', '.join(spec.name for spec, *_ in pending)}")
     started = time.time()
-    history = fit(model, examples, train_rows, val_rows, config, checkpoint=checkpoint,
-                  state=state if state and not state["done"] else None, log=log, label=spec.name, key=key)
-    result = {
-        "model": model.state_dict(), "done": True, "config": config.as_dict(), "training_key": key, "spec": spec.as_dict(),
-        "history": history, "hidden": list(hidden_widths(spec, config)),
-        "samples": examples.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
-        "validation_loss": min(history["validation_loss"]),
-        "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),
-        "train_seconds": time.time() - started, "weights": model.weight_count(),
-        "validation_rows": val_rows[:16].tolist(),
-    }
-    torch.save(result, checkpoint)
-    log(f"  {spec.name}: validation loss {result['validation_loss']:.4g}, RMSE {['%.3g' % v for v in result['validation_rmse']]}, "
-        f"{len(history['validation_loss'])} epochs ({history['stopped']}), {result['train_seconds']:.0f} s")
-    return result
+    histories = fit_group(models, examples_list, train_rows, val_rows, config, checkpoints=[c for _, c, _, _ in pending],
+                          states=[st if st and not st["done"] else None for _, _, st, _ in pending], log=log,
+                          labels=[spec.name for spec, *_ in pending], keys=[key for *_, key in pending])
+    seconds = time.time() - started
+    for (spec, checkpoint, _, key), model, ex, history in zip(pending, models, examples_list, histories):
+        result = {
+            "model": model.state_dict(), "done": True, "config": config.as_dict(), "training_key": key, "spec": spec.as_dict(),
+            "history": history, "hidden": list(hidden_widths(spec, config)),
+            "samples": ex.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
+            "validation_loss": min(history["validation_loss"]),
+            "validation_rmse": physical_rmse(model, ex, val_rows, config.batch_size),
+            "train_seconds": seconds, "trained_with": [s.name for s, *_ in pending],
+            "weights": model.weight_count(), "validation_rows": val_rows[:16].tolist(),
+        }
+        torch.save(result, checkpoint)
+        log(f"  {spec.name}: validation loss {result['validation_loss']:.4g}, RMSE {['%.3g' % v for v in result['validation_rmse']]}, "
+            f"{len(history['validation_loss'])} epochs ({history['stopped']}), {seconds:.0f} s"
+            + (f" (with {len(pending) - 1} others)" if len(pending) > 1 else ""))
+        results[spec.name] = result
+    return results
+
+
+def training_groups(specs) -> list:
+    """The networks trained together: the limb-perception nets of one eye (the same ONV array
+    and fixed stage); every other network alone. In the order of `specs`' first members."""
+    groups = {}
+    for spec in specs:
+        together = spec.kind == "limb_perception"
+        groups.setdefault((spec.kind, spec.eye) if together else spec.name, []).append(spec)
+    return list(groups.values())
 
 
 def select_networks(specs, names: str | None):
@@ -247,4 +380,7 @@ def select_networks(specs, names: str | None):
 def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
     Path(checkpoint_dir).mkdir(parents=True, exist_ok=True)
     log(f"train: {len(specs)} networks ({config.name}), checkpoints in {checkpoint_dir}")
-    return {spec.name: train_network(spec, config, data_dir, checkpoint_dir, log) for spec in specs}
+    results = {}
+    for group in training_groups(specs):
+        results.update(train_group(group, config, data_dir, checkpoint_dir, log))
+    return {spec.name: results[spec.name] for spec in specs}
