@@ -1,6 +1,7 @@
 // npm run eval (scripts/eval.sh): the closed-loop evaluation headless, in Node: the cannon,
 // foveation, neck and reach scenarios (web/src/control/eval_runner.ts parses the command
-// line and runs the cannon; eval_scenarios.ts runs the others and dispatches).
+// line and runs the cannon; eval_foveation.ts, eval_neck.ts and eval_reach.ts run the others,
+// eval_scenarios.ts dispatches).
 // The TypeScript (those modules and what they import) runs through vite's
 // module runner, the same transform the unit tests get from vitest, so `?url` imports and
 // the wasm package resolve as they do there; no extra dependency. The physics wasm and the

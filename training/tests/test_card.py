@@ -228,7 +228,7 @@ def test_the_ranges_table_matches_the_rust_constants():
 
 
 def test_the_targets_match_the_eval_constants():
-    scenarios = (REPO / "web/src/control/eval_scenarios.ts").read_text()
+    scenarios = "".join((REPO / f"web/src/control/eval_{name}.ts").read_text() for name in ("foveation", "neck", "reach"))
     runner = (REPO / "web/src/control/eval_runner.ts").read_text()
     const = dict((k, float(v)) for k, v in re.findall(r"^export const (\w+) = ([\d.]+);$", scenarios, re.M))
     assert TARGETS["foveation"] == {"eccentricity_deg": const["FOVEATION_ECCENTRICITY_DEG"], "within_deg": const["FOVEATION_WITHIN_DEG"],

@@ -61,9 +61,9 @@ ARM_JOINTS = ("shoulder flexion", "shoulder abduction", "shoulder rotation", "el
 LEG_JOINTS = ("hip flexion", "hip abduction", "hip rotation", "knee flexion", "ankle dorsiflexion", "ankle inversion")
 
 # The closed-loop targets (the issues'), as the eval states them when a record is missing.
-# They mirror web/src/control/eval_scenarios.ts (FOVEATION_*, NECK_RMS_DEG, REACH_*) and
-# eval_runner.ts (CANNON_TARGET); tests/test_card.py checks them against those files. A record
-# carries its own `targets`, which the card uses when there is one.
+# They mirror web/src/control/eval_foveation.ts (FOVEATION_*), eval_neck.ts (NECK_RMS_DEG),
+# eval_reach.ts (REACH_*) and eval_runner.ts (CANNON_TARGET); tests/test_card.py checks them
+# against those files. A record carries its own `targets`, which the card uses when there is one.
 TARGETS = {
     "foveation": {"eccentricity_deg": 60, "within_deg": 1, "saccades": 2, "rate": 0.95},
     "neck": {"rms_deg": 3},

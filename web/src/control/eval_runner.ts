@@ -2,9 +2,10 @@
  * The closed-loop evaluation behind `npm run eval` (API.md "Command line"): the command line
  * of every scenario, and the `cannon` scenario: cannon shots at the seated human, the
  * sensorimotor cycle (sensorimotor_cycle.ts, the same module the page runs) in control, no
- * rendering. The `foveation`, `neck` and `reach` scenarios and the dispatch are in
- * eval_scenarios.ts. Node-compatible, no DOM: the caller gives it a Simulation and, for
- * 'dnn', the loaded networks (scripts/eval.mjs reads both from disk).
+ * rendering. The `foveation`, `neck` and `reach` scenarios are in eval_foveation.ts,
+ * eval_neck.ts and eval_reach.ts, the dispatch in eval_scenarios.ts. Node-compatible, no
+ * DOM: the caller gives it a Simulation and, for 'dnn', the loaded networks (scripts/eval.mjs
+ * reads both from disk).
  *
  * One shot, independent of the others:
  *   1. a fresh Simulation from `newSimulation()` (a few ms once the wasm is loaded), not a

@@ -1,0 +1,222 @@
+/**
+ * The reach scenario of `npm run eval` (eval_scenarios.ts header: one controller, a seeded
+ * stream, a fresh Simulation per trial; the pieces the scenarios share in eval_common.ts).
+ *
+ * **reach** — target: a hand reaches a static reachable ball to within 3 cm within 1.0 s for
+ * ≥ 90 % of trials. One trial: `restInHoldingPose`, the cycle in the chosen mode, `SETTLE_S`
+ * with no ball, then the ball (radius 0.1) shown at a seeded point of `REACH_BOX` and held
+ * there (re-placed at rest before every step) for 1.0 s. The box is in front of the chest,
+ * within the arms' reach: shoulders at y ≈ 1.02 m, z ≈ −0.02 m, upper arm + forearm + hand to
+ * the palm ≈ 0.64 m; the motor training targets (sample_limb_target: comfortable joint ranges,
+ * holdable all the way from rest) are not exported to wasm, so the box was chosen by running
+ * the oracle over it: 30 of 30 trials of seed 2 reached (2026-12-13); over the wider box
+ * x ∈ [−0.35, 0.35], y ∈ [0.8, 1.3], z ∈ [0.3, 0.55] m only 22 of 30 (the misses high in
+ * front of the face, or far out to a side). Success: the end effector of the REACHING hand
+ * (the cycle's reaching limb after that step's tick) — the palm centre, 1 cm palmar of the
+ * hand capsule's axis — within `REACH_WITHIN_M` of the ball's SURFACE (distance to the centre
+ * − radius ≤ 3 cm) at some step. A hand that was not sent (the DNN's resting limb drifting
+ * onto the ball) does not count; such trials are counted apart. The hand is not stopped by
+ * the ball: contacts are impulses shared by the masses and an overlap is undone by moving the
+ * light ball alone (world/ball_dynamics.rs), and the ball is put back every step, so a hand
+ * pushing on it passes into it (under the oracle, which aims at the centre, the palm gets
+ * ≈ 2 cm inside, the hand's capsule ≈ 4 cm). "Within 3 cm" is thus from outside or inside, i.e. a palm on (or in) the
+ * ball; a touch with the fingertips alone leaves the palm ≈ 10 cm off. Also reported: the
+ * least palm distances to the surface (< 0: inside) and the centre, the least gap between a
+ * hand's capsule and the ball (< 0: overlapping), the time to reach, and which limb the
+ * cycle chose (the one reaching at most control ticks).
+ *
+ * Units: SI (m, s), angles in the JSON in degrees where the key says so.
+ */
+import { restInHoldingPose } from '../scenes/holding_pose';
+import { LIMBS, type Limb, type Simulation } from '../sim/simulation';
+import { bodyCapsule, lerp, ratio, segmentDistance, settle, startClock, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
+import { distance, median, seededRandom, type EvalController } from './eval_runner';
+import type { NetworkSet } from './network_set';
+import { SensorimotorCycle } from './sensorimotor_cycle';
+
+// ---- Targets (the issues' thresholds) ----
+
+/** Reach: the palm within this of the ball's surface (m) … */
+export const REACH_WITHIN_M = 0.03;
+/** … within this time of the ball appearing (s) … */
+export const REACH_TIME_S = 1.0;
+/** … for at least this share of trials. */
+export const REACH_RATE = 0.9;
+
+// ---- Scenario parameters ----
+
+/** Reach: ball centres (m, world), in front of the chest within the arms' reach; ball radius (m). */
+export const REACH_BOX = { x: [-0.3, 0.3], y: [0.8, 1.2], z: [0.3, 0.45] } as const;
+export const REACH_RADIUS_M = 0.1;
+
+// ---- Reach ----
+
+/** The next reach target: a ball centre uniform over REACH_BOX (m). */
+export function drawReachPoint(random: () => number): Vec3 {
+  return [lerp(REACH_BOX.x, random()), lerp(REACH_BOX.y, random()), lerp(REACH_BOX.z, random())];
+}
+
+/** One reach trial's outcome. */
+export interface ReachRecord {
+  index: number;
+  ball: Vec3;
+  /** The reaching hand's palm within REACH_WITHIN_M of the ball's surface at some step. */
+  reached: boolean;
+  /** Seconds from the ball appearing to that step, or null. */
+  timeToReach: number | null;
+  /** The hand that reached, or null. */
+  hand: Limb | null;
+  /** The hand whose palm came closest to the ball (reaching or not). */
+  closestHand: Limb;
+  /** Least palm → ball-surface distance over the trial (m; < 0: inside the held ball), that hand. */
+  closestSurface: number;
+  /** Least palm → ball-centre distance (m), that hand. */
+  closestCentre: number;
+  /** Least gap between either hand's capsule and the ball (m; ≤ 0 touching). */
+  closestHandGap: number;
+  /** The limb reaching at most control ticks (null: no limb reached at any tick). */
+  chosen: Limb | null;
+  /** Not reached, but a hand that was not reaching came within REACH_WITHIN_M. */
+  byOtherHand: boolean;
+}
+
+export interface ReachResult extends RunFigures {
+  scenario: 'reach';
+  controller: EvalController;
+  seed: number;
+  trials: number;
+  reached: number;
+  rate: number;
+  time_to_reach_s_median: number | null;
+  closest_surface_m_median: number;
+  closest_centre_m_median: number;
+  closest_hand_gap_m_median: number;
+  /** The limb the cycle chose per trial (the one reaching at most ticks). */
+  by_limb: Record<Limb | 'none', number>;
+  /** Trials not reached in which a hand that was not reaching came within REACH_WITHIN_M. */
+  within_by_other_hand: number;
+  pass: boolean;
+  thresholds: { within_m: number; time_s: number; rate: number };
+  ball_box_m: typeof REACH_BOX;
+  ball_radius_m: number;
+}
+
+/** Run the reach scenario (module header). */
+export async function runReachEval(
+  newSimulation: () => Promise<Simulation>,
+  networks: NetworkSet | null,
+  options: ScenarioOptions,
+  hooks: ScenarioHooks<ReachRecord> = {},
+): Promise<ReachResult> {
+  const { shots, seed, controller } = options;
+  const clock = startClock(hooks);
+  const random = seededRandom(seed);
+  const records: ReachRecord[] = [];
+  for (let index = 0; index < shots; index++) {
+    const sim = await newSimulation();
+    try {
+      const cycle = new SensorimotorCycle(sim, networks, options.cycle?.(sim));
+      const record = await reachTrial(sim, cycle, controller, index, drawReachPoint(random));
+      clock.simulated += sim.time;
+      clock.warnings += sim.warnings;
+      records.push(record);
+      hooks.onTrial?.(record, index + 1, shots);
+    } finally {
+      sim.free();
+    }
+  }
+  const reached = records.filter((r) => r.reached);
+  const rate = ratio(reached.length, records.length);
+  const byLimb = Object.fromEntries([...LIMBS, 'none'].map((l) => [l, 0])) as Record<Limb | 'none', number>;
+  for (const r of records) byLimb[r.chosen ?? 'none']++;
+  return {
+    scenario: 'reach',
+    controller,
+    seed,
+    trials: records.length,
+    reached: reached.length,
+    rate,
+    time_to_reach_s_median: reached.length > 0 ? median(reached.map((r) => r.timeToReach as number)) : null,
+    closest_surface_m_median: median(records.map((r) => r.closestSurface)),
+    closest_centre_m_median: median(records.map((r) => r.closestCentre)),
+    closest_hand_gap_m_median: median(records.map((r) => r.closestHandGap)),
+    by_limb: byLimb,
+    within_by_other_hand: records.filter((r) => r.byOtherHand).length,
+    pass: rate >= REACH_RATE,
+    thresholds: { within_m: REACH_WITHIN_M, time_s: REACH_TIME_S, rate: REACH_RATE },
+    ball_box_m: REACH_BOX,
+    ball_radius_m: REACH_RADIUS_M,
+    ...clock.figures(),
+  };
+}
+
+const ARMS = ['left_arm', 'right_arm'] as const satisfies readonly Limb[];
+const HAND_BODY: Record<(typeof ARMS)[number], string> = { left_arm: 'left_hand', right_arm: 'right_hand' };
+
+async function reachTrial(sim: Simulation, cycle: SensorimotorCycle, controller: EvalController, index: number, ball: Vec3): Promise<ReachRecord> {
+  restInHoldingPose(sim);
+  await settle(sim, cycle, controller);
+  const names = sim.bodyNames();
+  const handBodies = ARMS.map((arm) => {
+    const i = names.indexOf(HAND_BODY[arm]);
+    if (i < 0) throw new Error(`reach: the body has no '${HAND_BODY[arm]}'`);
+    return i;
+  });
+  const r = REACH_RADIUS_M;
+  const steps = Math.round(REACH_TIME_S / sim.dt);
+  const surface = [Infinity, Infinity];
+  let gap = Infinity;
+  let timeToReach: number | null = null;
+  let hand: Limb | null = null;
+  let byOther = false;
+  const ticksBy = new Map<Limb, number>();
+  for (let k = 0; k < steps; k++) {
+    sim.setBall(ball, [0, 0, 0], r);
+    const before = cycle.last;
+    await cycle.advance(1);
+    const reaching = cycle.reachingLimb;
+    if (cycle.last !== before && reaching !== null) ticksBy.set(reaching, (ticksBy.get(reaching) ?? 0) + 1);
+    sim.takeBallEvents();
+    const poses = sim.bodyPoses();
+    const shapes = sim.bodyShapes();
+    for (const [h, arm] of ARMS.entries()) {
+      const d = distance(sim.endEffector(arm), ball) - r;
+      surface[h] = Math.min(surface[h], d);
+      const capsule = bodyCapsule(poses, shapes, handBodies[h]);
+      gap = Math.min(gap, segmentDistance(ball, ball, capsule.a, capsule.b) - capsule.radius - r);
+      if (d > REACH_WITHIN_M || timeToReach !== null) continue;
+      if (arm === reaching) {
+        timeToReach = (k + 1) * sim.dt;
+        hand = arm;
+      } else byOther = true;
+    }
+  }
+  const h = surface[0] <= surface[1] ? 0 : 1;
+  let chosen: Limb | null = null;
+  for (const [limb, n] of ticksBy) if (chosen === null || n > (ticksBy.get(chosen) ?? 0)) chosen = limb;
+  return {
+    index,
+    ball,
+    reached: timeToReach !== null,
+    timeToReach,
+    hand,
+    closestHand: ARMS[h],
+    closestSurface: surface[h],
+    closestCentre: surface[h] + r,
+    closestHandGap: gap,
+    chosen,
+    byOtherHand: timeToReach === null && byOther,
+  };
+}
+
+export function describeReachTrial(r: ReachRecord, done: number, total: number): string {
+  const at = r.ball.map((v) => v.toFixed(2)).join(', ');
+  const outcome =
+    r.timeToReach !== null && r.hand !== null
+      ? `reached by the ${r.hand.replace('_arm', ' hand')} at ${r.timeToReach.toFixed(3)} s`
+      : `not reached${r.byOtherHand ? ' (a hand that was not reaching came within it)' : ''}`;
+  return (
+    `trial ${done}/${total}: ball at (${at}) m → ${outcome}; closest palm ${(100 * r.closestSurface).toFixed(1)} cm from the surface ` +
+    `(${r.closestHand}, ${(100 * r.closestCentre).toFixed(1)} cm from the centre), hand–ball gap ${(100 * r.closestHandGap).toFixed(1)} cm; cycle chose ${r.chosen ?? 'no limb'}`
+  );
+}
