@@ -406,7 +406,7 @@ def network_section(entry: dict) -> list:
         f"- dataset: {t['samples']:,} samples ({t['train_samples']:,} training, {t['validation_samples']:,} validation), drawn as follows:",
         *["  " + line for line in data_ranges(entry)],
         f"- training: {t['epochs']} epochs, stopped by {t['stopped']}, {t['seconds']:g} s",
-        f"- validation loss (MSE of normalised outputs, 1.0 = predicting the mean): {t['validation_loss']:.4g}",
+        f"- validation loss ({t.get('loss', 'MSE of normalised outputs, 1.0 = predicting the mean')}): {t['validation_loss']:.4g}",
         f"- validation RMSE: {rmse_text(entry)}",
         f"- file: `{entry['file']}`, {_mb(entry['bytes'])} ({entry['bytes']:,} bytes), sha256 {entry['sha256'][:16]}…; {rounding_text(entry)}; "
         f"onnxruntime vs torch {entry['parity_onnxruntime_vs_torch']:.1g}",

@@ -28,7 +28,7 @@ from .card import write_model_card
 from .config import PAGE_BUDGET_BYTES
 from .report import write_loss_curve, write_report
 from .synth import load_set
-from .train import Examples, build_model, features_of, split
+from .train import Examples, build_model, current_columns, features_of, split
 
 MANIFEST_FORMAT = "homunculus-models v1"
 PARITY_TOLERANCE = 1e-5
@@ -143,6 +143,7 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             "config": config.name, "samples": checkpoint["samples"], "train_samples": checkpoint["train_samples"],
             "validation_samples": checkpoint["validation_samples"], "epochs": len(checkpoint["history"]["validation_loss"]),
             "stopped": checkpoint["history"]["stopped"], "validation_loss": checkpoint["validation_loss"],
+            "loss": loss_text(spec, config),
             "validation_rmse": checkpoint["validation_rmse"], "seconds": round(checkpoint["train_seconds"], 1),
             "loss_curve": str(plot.relative_to(out)),
         },
@@ -152,6 +153,16 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
     fixture = {"name": spec.name, "input": spec.input_name, "output": spec.output_name, "rows": FIXTURE_ROWS,
                "n_in": spec.n_in, "n_out": spec.n_out, "x": _b64(x.numpy()[:FIXTURE_ROWS]), "y": _b64(got[:FIXTURE_ROWS])}
     return entry, fixture
+
+
+def loss_text(spec, config) -> str:
+    """What the validation loss measures (train.row_weights, MLP.normalised_target)."""
+    text = "MSE of normalised outputs, 1.0 = predicting the mean"
+    if current_columns(spec, config) is not None:
+        text = "MSE of the normalised desired activations a_d = a_c + Δa, 1.0 = predicting their mean"
+    if spec.kind == "foveation" and config.foveation_relative_loss_deg:
+        text += f"; rows weighted by 1/(|Δ| + {config.foveation_relative_loss_deg:g}°)², so not comparable with an unweighted loss"
+    return text
 
 
 def check_page_budget(specs, config, checkpoints: dict, budget: int = PAGE_BUDGET_BYTES) -> int:
