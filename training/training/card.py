@@ -119,7 +119,7 @@ def target_text(scenario: str, t: dict) -> str:
 
 
 def measured_text(scenario: str, r: dict) -> str:
-    """One scenario's headline figure from its eval JSON (web/src/control/eval_scenarios.ts keys)."""
+    """One scenario's headline figure from its eval JSON (the keys of web/src/control/eval_foveation.ts, eval_neck.ts, eval_reach.ts and eval_runner.ts)."""
     if scenario == "foveation":
         return (f"{_pct(r['rate'])} ({r['foveated']}/{r['trials']}); median miss after 2 saccades "
                 f"{r['miss_deg_after_saccade_2']['median']:.2f}°")
@@ -290,8 +290,8 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict) -> list:
     label = {"dnn": f"DNN (config `{manifest['config']}`)", "oracle": "oracle (IK / ID / QP)"}
     lines = [
         "## Closed loop: DNN vs oracle", "",
-        "Measured headless by `npm run eval` (scripts/eval.mjs → web/src/control/eval_runner.ts and eval_scenarios.ts, "
-        "which say exactly what each scenario measures), in the same sensorimotor cycle the page runs, seeded, a fresh "
+        "Measured headless by `npm run eval` (scripts/eval.mjs → web/src/control/eval_runner.ts (cannon), eval_foveation.ts, "
+        "eval_neck.ts and eval_reach.ts, which say exactly what each scenario measures), in the same sensorimotor cycle the page runs, seeded, a fresh "
         "simulation per trial. Reproduce from the repository root:", "",
         "```sh",
         eval_command("dnn", out_dir),
