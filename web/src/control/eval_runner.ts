@@ -118,7 +118,7 @@ export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots
 export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE]
   --scenario    cannon (default): cannon shots to deflect; foveation: a static ball within 60° of the gaze,
                 two saccades; neck: the head follows a slowly moving ball for 10 s; reach: a hand to a
-                static ball in front of the chest within 1 s (web/src/control/eval_scenarios.ts);
+                static ball in front of the chest within 1 s (web/src/control/eval_*.ts);
                 all: the four in turn, each against its target, with the compute per control tick
   --shots       number of trials, an integer in 1…${MAX_SHOTS}: cannon shots, foveation placements, neck or
                 reach trials (default ${DEFAULT_SHOTS.cannon} shots, ${DEFAULT_SHOTS.foveation} placements, ${DEFAULT_SHOTS.neck} neck trials, ${DEFAULT_SHOTS.reach} reach trials;
