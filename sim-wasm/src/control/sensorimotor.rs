@@ -117,6 +117,22 @@ mod tests {
     use super::*;
 
     #[test]
+    fn proprioception_is_the_groups_joint_angles_then_speeds() {
+        let mut sim = Simulation::new();
+        let mut qd = vec![0.0; sim.nv()];
+        qd.iter_mut().enumerate().for_each(|(i, v)| *v = 0.01 * i as f64);
+        sim.set_qd(&qd).unwrap();
+        for (group, count) in [("neck", 24), ("right_arm", 7), ("left_leg", 6)] {
+            let joints = sim.group_joints(group).unwrap();
+            assert_eq!(joints.len(), count, "{group}");
+            let p = sim.proprioception(group).unwrap();
+            let expected: Vec<f64> = joints.iter().map(|&j| sim.q[j]).chain(joints.iter().map(|&j| sim.qd[j])).collect();
+            assert_eq!(p, expected, "{group}");
+        }
+        assert!(sim.proprioception("tail").unwrap_err().message.contains("'tail'"));
+    }
+
+    #[test]
     fn skull_rotation_is_a_rotation() {
         let mut sim = Simulation::new();
         let r = sim.skull_rotation();
