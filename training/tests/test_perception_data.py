@@ -41,3 +41,11 @@ def test_limb_labels_are_in_reach_range(human):
 def test_bad_sample_counts_are_rejected(human, n):
     with pytest.raises(ValueError, match=str(n)):
         human.synth_foveation(n, seed=1)
+
+
+def test_a_share_of_foveation_scenes_has_no_ball_and_a_zero_label():
+    """Empty scenes teach the foveation nets to hold the gaze when there is nothing to look at."""
+    onv_left, onv_right, labels = hs.Human(seed=0).synth_foveation(120, seed=7, jobs=1)
+    empty = np.all(labels == 0, axis=1)
+    assert 3 <= empty.sum() <= 25, empty.sum()
+    assert np.all(np.abs(labels[~empty]).sum(axis=1) > 0)

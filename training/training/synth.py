@@ -50,6 +50,14 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
     }
 
 
+# What a set's samples are, beyond its shapes: bumped when the Rust sampler changes what it
+# draws, so `synth` writes the set again instead of keeping data of the old kind.
+# A set written before versions were recorded is version 1. foveation 2: a share of scenes
+# without a ball, label (0, 0) (FOVEATION_NO_BALL_FRACTION). (The motor sets' change to
+# [e, a_c, proprioception] changed their shape, which the dims already tell.)
+SAMPLE_VERSIONS = {"foveation": 2, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 1}
+
+
 def _dims(human, name: str) -> dict:
     groups = human.muscle_groups()
     if name in MOTOR_SETS:
@@ -73,10 +81,10 @@ def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=prin
     n, seed, size = set_size(config, name), config.seed, config.piece
     out = Path(data_dir) / name
     out.mkdir(parents=True, exist_ok=True)
-    meta = {"set": name, "samples": n, "seed": seed, "piece": size, "dims": _dims(human, name)}
+    meta = {"set": name, "samples": n, "seed": seed, "piece": size, "dims": _dims(human, name), "version": SAMPLE_VERSIONS[name]}
     progress_file = out / "progress.json"
     progress = json.loads(progress_file.read_text()) if progress_file.exists() else None
-    if progress is not None and {k: progress.get(k) for k in meta} != meta:
+    if progress is not None and {k: progress.get(k, 1 if k == "version" else None) for k in meta} != meta:
         log(f"  {name}: existing data has other settings ({progress_file}); starting it again")
         progress = None
     if progress is not None and progress["complete"]:

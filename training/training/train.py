@@ -102,11 +102,14 @@ _KIND_KEYS = {
 
 def training_key(spec, config) -> dict:
     """What a network's checkpoint must match to be resumed or kept (see _KIND_KEYS)."""
-    from .synth import set_size
+    from .synth import SAMPLE_VERSIONS, set_size
 
     values = config.as_dict()
     key = {k: values[k] for k in _COMMON_KEYS + _KIND_KEYS[spec.kind]}
     key["samples"] = set_size(config, spec.dataset)
+    version = SAMPLE_VERSIONS[spec.dataset]
+    if version != 1:  # data of another kind (synth.SAMPLE_VERSIONS); version 1 predates the key
+        key["data_version"] = version
     return key
 
 

@@ -4,7 +4,8 @@
 //! at random angles in the head, the ball at a random place within
 //! `FOVEATION_ECCENTRICITY_DEG` of the gaze. Label per eye: (Δθ, Δφ) = the eye angles that
 //! put the ball's centre on the optical axis (the line through the eye's centre and pupil)
-//! minus the current ones (rad). One scene gives a sample for each eye.
+//! minus the current ones (rad). One scene gives a sample for each eye. A share
+//! `FOVEATION_NO_BALL_FRACTION` of the scenes has no ball, label (0, 0).
 //!
 //! **Limb perception** (§4.3.2): the ball at a random place in front of the human
 //! (`LIMB_BALL_BOX`), the head turned toward it (± `HEAD_AIM_NOISE_DEG`), each eye foveating
@@ -38,6 +39,11 @@ use crate::world::geometry::Ray;
 /// red-opponent response has median 0.07 at 60–75° against 0.78 within 5°), so samples there
 /// teach little and dominate the MSE; 65° keeps a margin past the target.
 pub const FOVEATION_ECCENTRICITY_DEG: f64 = 65.0;
+/// Share of foveation samples with no ball in the scene (radius 0), labelled (0, 0): with
+/// nothing to look at, hold the gaze. Without them the nets answered a constant (2–3°) on an
+/// empty view, the eyes drifted by it every tick to their ±90° limits and the head followed
+/// (measured 2026-12-13: both eyes at 90° within 0.6 s of an empty scene).
+pub const FOVEATION_NO_BALL_FRACTION: f64 = 0.1;
 /// Ball distance from the eyes in foveation data (m).
 pub const BALL_DISTANCE: (f64, f64) = (0.5, 4.0);
 /// Ball radius range (m).
@@ -231,6 +237,10 @@ impl Simulation {
             self.vision.eyes[eye].set_angles(angles.0, angles.1)?;
         }
         let (head, centers) = self.head_frame();
+        if rng.uniform() < FOVEATION_NO_BALL_FRACTION {
+            self.set_ball([0.0, 1.1, 2.0], [0.0; 3], 0.0)?; // no ball: nothing to foveate
+            return Ok(Some(vec![0.0; 4]));
+        }
         // The ball around the shared gaze, seen from the eyes' midpoint.
         let mid = (centers[0] + centers[1]) * 0.5;
         let shared = crate::retina::Eye { theta: te, phi: pe, target_theta: te, target_phi: pe }.rotation();
@@ -297,14 +307,17 @@ mod tests {
         let data = sim.synth_perception(PerceptionTask::Foveation, 0, 8, 3, 1, false).unwrap();
         assert_eq!(data.onv[0].len(), 8 * data.onv_len);
         assert_eq!(data.labels.len(), 8 * 4);
-        // Applying the label centres the ball: re-create sample 5 and turn the eyes.
+        // Applying the label centres the ball: re-create the first sample with a ball (sample 5
+        // of seed 3, unless it is one of the scenes without) and turn the eyes.
         let mut s = sim.clone();
+        let k = (0..8).rev().find(|&k| data.labels[4 * k..4 * k + 4].iter().any(|&l| l != 0.0)).expect("a sample with a ball");
         s.reset();
-        let mut rng = sample_rng(3, 5);
+        let mut rng = sample_rng(3, k as u64);
         let label = s.draw_perception_scene(PerceptionTask::Foveation, &mut rng).unwrap();
         for (i, l) in label.iter().enumerate() {
-            assert!((*l as f32 - data.labels[5 * 4 + i]).abs() < 1e-6);
+            assert!((*l as f32 - data.labels[k * 4 + i]).abs() < 1e-6);
         }
+        assert!(s.ball().radius > 0.0);
         let ball = Vec3::from(s.ball().position);
         for eye in 0..2 {
             let e = s.vision.eyes[eye];
@@ -313,6 +326,21 @@ mod tests {
             let (pupil, gaze) = (Vec3::from(s.pupil(name).unwrap()), Vec3::from(s.gaze(name).unwrap()));
             let to_ball = (ball - pupil).normalize();
             assert!(gaze.dot(&to_ball) > (1e-6f64).cos(), "eye {eye}: gaze misses the ball by {} rad", gaze.dot(&to_ball).acos());
+        }
+    }
+
+    #[test]
+    fn a_tenth_of_the_foveation_scenes_have_no_ball_and_ask_for_no_movement() {
+        let sim = Simulation::new();
+        let n = 200;
+        let data = sim.synth_perception(PerceptionTask::Foveation, 0, n, 4, 2, false).unwrap();
+        let empty: Vec<usize> = (0..n).filter(|&k| data.labels[4 * k..4 * k + 4].iter().all(|&l| l == 0.0)).collect();
+        assert!((8..=35).contains(&empty.len()), "{} of {n} scenes without a ball", empty.len());
+        for k in empty.into_iter().take(3) {
+            let mut s = sim.clone();
+            s.reset();
+            s.draw_perception_scene(PerceptionTask::Foveation, &mut sample_rng(4, k as u64)).unwrap();
+            assert_eq!(s.ball().radius, 0.0, "sample {k}");
         }
     }
 
