@@ -33,6 +33,7 @@ SCENARIOS = ("foveation", "neck", "reach", "cannon")
 RUST_RANGES = {
     "sim-wasm/src/retina/synth.rs": {
         "FOVEATION_ECCENTRICITY_DEG": 65.0,
+        "FOVEATION_NO_BALL_FRACTION": 0.1,
         "BALL_DISTANCE": (0.5, 4.0),
         "BALL_RADIUS": (0.08, 0.12),
         "EYE_RANGE_DEG": 30.0,
@@ -176,6 +177,8 @@ def data_ranges(entry: dict) -> list:
             f"(`BALL_DISTANCE`), 0–{R['FOVEATION_ECCENTRICITY_DEG']:g}° from the shared gaze, uniform in angle and azimuth "
             f"(`FOVEATION_ECCENTRICITY_DEG`); redrawn unless its centre is the first thing both pupils see",
             "- label: the (Δθ, Δφ) (rad) that puts the ball's centre on this eye's optical axis",
+            f"- {100 * R['FOVEATION_NO_BALL_FRACTION']:g} % of the scenes have no ball, label (0, 0): hold the gaze "
+            "(`FOVEATION_NO_BALL_FRACTION`)",
         ]
     if kind == "limb_perception":
         box = R["LIMB_BALL_BOX"]
