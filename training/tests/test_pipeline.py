@@ -247,7 +247,8 @@ def test_the_foveation_loss_weighs_errors_relative_to_the_eccentricity():
     y = torch.deg2rad(torch.tensor([[0.0, 0.0], [3.0, 4.0], [60.0, 0.0]]))
     w = row_weights(specs["foveation_left"], config, y)
     c = torch.deg2rad(torch.tensor(config.foveation_relative_loss_deg))
-    torch.testing.assert_close(w, 1 / (torch.deg2rad(torch.tensor([0.0, 5.0, 60.0])) + c) ** 2)
+    no_ball = config.foveation_no_ball_weight_deg  # label (0, 0): a scene without a ball
+    torch.testing.assert_close(w, 1 / (torch.deg2rad(torch.tensor([no_ball, 5.0, 60.0])) + c) ** 2)
     assert row_weights(specs["motor_neck"], config, torch.zeros(3, 216)) is None
     assert row_weights(specs["foveation_left"], dataclasses.replace(config, foveation_relative_loss_deg=0.0), y) is None
     pred, target = torch.rand(3, 2), torch.rand(3, 2)

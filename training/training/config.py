@@ -31,6 +31,8 @@ class Config:
     # Foveation loss: each sample weighted by 1 / (|Δ| + c)², c in degrees (train.row_weights),
     # so the answer is good relative to the eccentricity; 0 = plain MSE (the thesis).
     foveation_relative_loss_deg: float = 1.0
+    # … and a scene without a ball (label (0, 0)) as a ball this far off (deg).
+    foveation_no_ball_weight_deg: float = 10.0
     limb_perception_features: str = "rgb+red"
     # What a motor net's layers predict: "absolute" = the desired activations a_d, the model
     # returning Δa = a_d − a_c (model.MLP.current); "delta" = Δa itself (the thesis). Same

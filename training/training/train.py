@@ -95,7 +95,8 @@ _COMMON_KEYS = ("seed", "piece", "learning_rate", "batch_size", "max_epochs", "p
                 "validation_fraction", "normalisation_rows")
 _KIND_KEYS = {
     "motor": ("motor_hidden", "motor_output"),
-    "foveation": ("perception_hidden", "foveation_samples", "foveation_features", "foveation_relative_loss_deg"),
+    "foveation": ("perception_hidden", "foveation_samples", "foveation_features", "foveation_relative_loss_deg",
+                  "foveation_no_ball_weight_deg"),
     "limb_perception": ("limb_perception_hidden", "limb_perception_samples", "limb_perception_features"),
 }
 
@@ -152,7 +153,12 @@ def row_weights(spec, config, y):
     c = config.foveation_relative_loss_deg
     if spec.kind != "foveation" or not c:
         return None
-    return 1.0 / (y.norm(dim=1) + float(torch.deg2rad(torch.tensor(c)))) ** 2
+    angle = y.norm(dim=1)
+    # A scene without a ball (label exactly (0, 0)) weighs as a ball foveation_no_ball_weight_deg
+    # away: at the fovea's weight the 10 % of empty scenes outweighed all the rest a
+    # thousandfold, and the net learnt to answer ≈ 0 beyond 30° (median error 31° at 30–45°).
+    angle = torch.where(angle == 0, torch.deg2rad(torch.tensor(config.foveation_no_ball_weight_deg)), angle)
+    return 1.0 / (angle + float(torch.deg2rad(torch.tensor(c)))) ** 2
 
 
 def weighted_mse(pred, target, weights, reduction="mean"):
