@@ -133,6 +133,33 @@ export function startClock(hooks: Pick<ScenarioHooks<never>, 'now' | 'cpuSeconds
   return clock;
 }
 
+/**
+ * Run `shots` trials, each on a fresh Simulation from `newSimulation()` (freed after it): the
+ * clock adds each sim's time and warnings, `hooks.onTrial` hears of every record.
+ */
+export async function runTrials<R>(
+  newSimulation: () => Promise<Simulation>,
+  shots: number,
+  clock: ReturnType<typeof startClock>,
+  hooks: ScenarioHooks<R>,
+  trial: (sim: Simulation, index: number) => Promise<R>,
+): Promise<R[]> {
+  const records: R[] = [];
+  for (let index = 0; index < shots; index++) {
+    const sim = await newSimulation();
+    try {
+      const record = await trial(sim, index);
+      clock.simulated += sim.time;
+      clock.warnings += sim.warnings;
+      records.push(record);
+      hooks.onTrial?.(record, index + 1, shots);
+    } finally {
+      sim.free();
+    }
+  }
+  return records;
+}
+
 /** Median, mean and 95th percentile (linear between order statistics); NaN for none. */
 export interface Quantiles {
   median: number;

@@ -48,6 +48,7 @@ import {
   quantiles,
   ratio,
   scale,
+  runTrials,
   startClock,
   sub,
   type Quantiles,
@@ -177,19 +178,7 @@ export async function runFoveationEval(
   if (controller === 'dnn' && networks === null) throw new Error("Controller 'dnn' is not available: the controller networks are not loaded");
   const clock = startClock(hooks);
   const random = seededRandom(seed);
-  const records: FoveationRecord[] = [];
-  for (let index = 0; index < shots; index++) {
-    const sim = await newSimulation();
-    try {
-      const record = await foveationTrial(sim, networks, controller, index, random);
-      clock.simulated += sim.time;
-      clock.warnings += sim.warnings;
-      records.push(record);
-      hooks.onTrial?.(record, index + 1, shots);
-    } finally {
-      sim.free();
-    }
-  }
+  const records = await runTrials(newSimulation, shots, clock, hooks, (sim, index) => foveationTrial(sim, networks, controller, index, random));
   const foveated = records.filter((r) => r.foveated).length;
   const rate = ratio(foveated, records.length);
   return {

@@ -28,7 +28,7 @@
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import type { Simulation } from '../sim/simulation';
-import { DEG, angleBetween, ratio, settle, startClock, sub, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
+import { DEG, angleBetween, ratio, runTrials, settle, startClock, sub, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
 import { mean, seededRandom, type EvalController } from './eval_runner';
 import type { NetworkSet } from './network_set';
 import { SensorimotorCycle } from './sensorimotor_cycle';
@@ -137,20 +137,9 @@ export async function runNeckEval(
   if (!(duration > NECK_SCORED_FROM_S)) throw new RangeError(`neckDurationS must be > ${NECK_SCORED_FROM_S} s (the scored window starts there), got ${String(duration)}`);
   const clock = startClock(hooks);
   const random = seededRandom(seed);
-  const records: NeckRecord[] = [];
-  for (let index = 0; index < shots; index++) {
-    const sim = await newSimulation();
-    try {
-      const cycle = new SensorimotorCycle(sim, networks, options.cycle?.(sim));
-      const record = await neckTrial(sim, cycle, controller, index, drawNeckPath(random), duration);
-      clock.simulated += sim.time;
-      clock.warnings += sim.warnings;
-      records.push(record);
-      hooks.onTrial?.(record, index + 1, shots);
-    } finally {
-      sim.free();
-    }
-  }
+  const records = await runTrials(newSimulation, shots, clock, hooks, (sim, index) =>
+    neckTrial(sim, new SensorimotorCycle(sim, networks, options.cycle?.(sim)), controller, index, drawNeckPath(random), duration),
+  );
   const rms = records.map((r) => r.rmsDeg);
   const rmsMean = mean(rms);
   return {

@@ -29,7 +29,7 @@
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { LIMBS, type Limb, type Simulation } from '../sim/simulation';
-import { bodyCapsule, lerp, ratio, segmentDistance, settle, startClock, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
+import { bodyCapsule, lerp, ratio, segmentDistance, runTrials, settle, startClock, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
 import { distance, median, seededRandom, type EvalController } from './eval_runner';
 import type { NetworkSet } from './network_set';
 import { SensorimotorCycle } from './sensorimotor_cycle';
@@ -111,20 +111,9 @@ export async function runReachEval(
   const { shots, seed, controller } = options;
   const clock = startClock(hooks);
   const random = seededRandom(seed);
-  const records: ReachRecord[] = [];
-  for (let index = 0; index < shots; index++) {
-    const sim = await newSimulation();
-    try {
-      const cycle = new SensorimotorCycle(sim, networks, options.cycle?.(sim));
-      const record = await reachTrial(sim, cycle, controller, index, drawReachPoint(random));
-      clock.simulated += sim.time;
-      clock.warnings += sim.warnings;
-      records.push(record);
-      hooks.onTrial?.(record, index + 1, shots);
-    } finally {
-      sim.free();
-    }
-  }
+  const records = await runTrials(newSimulation, shots, clock, hooks, (sim, index) =>
+    reachTrial(sim, new SensorimotorCycle(sim, networks, options.cycle?.(sim)), controller, index, drawReachPoint(random)),
+  );
   const reached = records.filter((r) => r.reached);
   const rate = ratio(reached.length, records.length);
   const byLimb = Object.fromEntries([...LIMBS, 'none'].map((l) => [l, 0])) as Record<Limb | 'none', number>;
