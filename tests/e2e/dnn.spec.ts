@@ -57,7 +57,10 @@ test("the networks load from the page's origin and 'dnn' runs the sensorimotor c
 
 test('the oracle can follow the ball instead of the target: head and nearest arm turn to it', async ({ page }) => {
   await openApp(page);
+  // Paused, then reset: the start pose, not wherever the running scene had swung the arms by
+  // the time the pause arrived (which once left the right arm the nearer one).
   await page.evaluate(() => window.homunculus.pause());
+  await page.evaluate(() => window.homunculus.reset());
   await page.evaluate(() => window.homunculus.setBall([0.45, 1.35, 0.9], [0, 0, 0], 0.1)); // up, to the human's left
   await page.evaluate(() => window.homunculus.setController('oracle'));
   await page.evaluate(() => window.homunculus.setOracleFollows('ball'));
