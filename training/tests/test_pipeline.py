@@ -97,7 +97,9 @@ def test_onnxruntime_matches_torch_checkpoints(tiny):
     rng = np.random.default_rng(0)
     worst = 0.0
     for n in manifest["networks"]:
-        ckpt = torch.load(out / "work" / "checkpoints" / f"{n['name']}.pt", weights_only=False)
+        rounds = n["training"]["dagger"]  # a motor net ships from its last DAgger round (dagger.py)
+        name = f"{n['name']}.dagger{len(rounds)}" if rounds else n["name"]
+        ckpt = torch.load(out / "work" / "checkpoints" / f"{name}.pt", weights_only=False)
         from training.networks import NetworkSpec
 
         spec = NetworkSpec(**{**ckpt["spec"], "label_columns": tuple(ckpt["spec"]["label_columns"])})
@@ -134,7 +136,8 @@ def test_a_rerun_resumes_from_the_work_directory(tiny):
     started = time.time()
     r = run_training("train", "--config", "tiny", "--out", str(out))
     assert r.returncode == 0, r.stderr[-2000:]
-    assert r.stdout.count("kept") == 15, r.stdout
+    # 15 networks and the 5 motor nets' DAgger rounds (training/dagger.py).
+    assert r.stdout.count("kept") == 15 + 5 and r.stdout.count("DAgger round 1: done") == 5, r.stdout
     assert time.time() - started < 120
 
 
@@ -142,7 +145,27 @@ def test_networks_selects_what_to_train(tiny):
     out, _, _ = tiny
     r = run_training("train", "--config", "tiny", "--out", str(out), "--networks", "motor,foveation_left")
     assert r.returncode == 0, r.stderr[-2000:]
-    assert r.stdout.count("kept") == 6 and "train: 6 networks" in r.stdout, r.stdout
+    assert r.stdout.count("kept") == 6 + 5 and "train: 6 networks" in r.stdout, r.stdout
+
+
+def test_motor_nets_ship_after_their_dagger_round(tiny):
+    """Each motor net is refined by one DAgger round (config dagger_rounds) on a fifth more
+    data, and the manifest tells the round and the base net's loss."""
+    from training.config import get_config
+
+    _, manifest, r = tiny
+    config = get_config("tiny")
+    sizes = {"neck": config.neck_samples}
+    for n in manifest["networks"]:
+        rounds = n["training"]["dagger"]
+        if n["kind"] != "motor":
+            assert rounds is None, n["name"]
+            continue
+        base = sizes.get(n["name"].removeprefix("motor_"), config.limb_samples)
+        assert [d["round"] for d in rounds] == [1], n["name"]
+        assert rounds[0]["samples"] == round(config.dagger_fraction * base) and n["training"]["samples"] == base + rounds[0]["samples"]
+        assert np.isfinite(rounds[0]["validation_loss"]) and np.isfinite(n["training"]["base_validation_loss"])
+        assert f"{n['name']} DAgger round 1: validation loss" in r.stdout
 
 
 def test_a_checkpoint_depends_only_on_its_own_kind_of_settings():

@@ -103,10 +103,10 @@ def main(argv=None):
         synthesise(human, config, data_dir, jobs)
     checkpoints = None
     if args.step in ("train", "all"):
-        checkpoints = train_all(chosen, config, data_dir, checkpoint_dir)
+        checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs)
     if args.step in ("export", "all"):
         if checkpoints is None:
-            checkpoints = train_all(specs, config, data_dir, checkpoint_dir)  # loads the finished ones
+            checkpoints = train_all(specs, config, data_dir, checkpoint_dir, human=human, jobs=jobs)  # loads the finished ones
         export_all(specs, config, checkpoints, data_dir, out)
     print(f"done in {time.time() - started:.0f} s: {out}", flush=True)
     return 0

@@ -40,6 +40,15 @@ class Config:
     # reached a validation loss of 0.063 against 0.136, and its closed loop came within
     # 5.6 cm of the target in 1 s against 20 cm (2026-12-13, training/README.md).
     motor_output: str = "absolute"
+    # DAgger refinement of the motor nets (training/dagger.py): rounds after the base training,
+    # each synthesising dagger_fraction × the motor set's size with the net driving (blend
+    # dagger_beta·oracle + (1 − dagger_beta)·net) and the oracle labelling, then fine-tuning on
+    # the union at dagger_learning_rate for up to dagger_epochs (early stopping, patience).
+    dagger_rounds: int = 1
+    dagger_fraction: float = 0.2
+    dagger_beta: float = 0.0
+    dagger_learning_rate: float = 3e-4
+    dagger_epochs: int = 40
     # Training: Adam on MSE of normalised outputs, 9:1 split, early stopping.
     learning_rate: float = 1e-3
     batch_size: int = 256
@@ -71,6 +80,7 @@ CONFIGS = {
         batch_size=128,
         max_epochs=12,
         patience=4,
+        dagger_epochs=4,
     ),
     "full": Config(name="full"),
 }

@@ -146,6 +146,9 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             "loss": loss_text(spec, config),
             "validation_rmse": checkpoint["validation_rmse"], "seconds": round(checkpoint["train_seconds"], 1),
             "loss_curve": str(plot.relative_to(out)),
+            # Motor nets: the DAgger rounds after the base training (dagger.py), None otherwise.
+            "dagger": checkpoint.get("dagger"),
+            "base_validation_loss": checkpoint.get("base_validation_loss"),
         },
         "parity_onnxruntime_vs_torch": parity,
         "closed_loop": None,  # filled in by `npm run eval` figures (issue: full training)

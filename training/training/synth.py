@@ -78,10 +78,19 @@ def _generate(human, name: str, n: int, seed: int, start: int, piece: int, jobs:
 
 def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=print) -> Path:
     """Writes (or completes) the set `name` under data_dir/name and returns its directory."""
-    n, seed, size = set_size(config, name), config.seed, config.piece
-    out = Path(data_dir) / name
+    n, seed = set_size(config, name), config.seed
+    meta = {"set": name, "samples": n, "seed": seed, "piece": config.piece, "dims": _dims(human, name), "version": SAMPLE_VERSIONS[name]}
+    return write_set(Path(data_dir) / name, meta, _arrays(name, n, meta["dims"]),
+                     lambda start, count, p: _generate(human, name, count, seed, start, p, jobs), log)
+
+
+def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
+    """Writes (or completes) a set of `meta["samples"]` rows into out/<key>.npy (`shapes`:
+    key → (shape, dtype)) in pieces of `meta["piece"]` rows, `generate(start, count, piece)`
+    returning one part per key; progress.json records `meta` and the pieces done, and data
+    under other `meta` are written again."""
+    n, size, name = meta["samples"], meta["piece"], meta["set"]
     out.mkdir(parents=True, exist_ok=True)
-    meta = {"set": name, "samples": n, "seed": seed, "piece": size, "dims": _dims(human, name), "version": SAMPLE_VERSIONS[name]}
     progress_file = out / "progress.json"
     progress = json.loads(progress_file.read_text()) if progress_file.exists() else None
     if progress is not None and {k: progress.get(k, 1 if k == "version" else None) for k in meta} != meta:
@@ -90,7 +99,6 @@ def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=prin
     if progress is not None and progress["complete"]:
         log(f"  {name}: complete ({n} samples), kept")
         return out
-    shapes = _arrays(name, n, meta["dims"])
     mode = "r+" if progress is not None else "w+"
     arrays = {k: np.lib.format.open_memmap(out / f"{k}.npy", mode=mode, dtype=dt, shape=shape) for k, (shape, dt) in shapes.items()}
     done = set(progress["pieces_done"]) if progress else set()
@@ -101,7 +109,7 @@ def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=prin
             if p in done:
                 continue
             start, count = p * size, min(size, n - p * size)
-            parts = _generate(human, name, count, seed, start, p, jobs)
+            parts = generate(start, count, p)
             for key, part in zip(arrays, parts):
                 arrays[key][start:start + count] = part
             for a in arrays.values():

@@ -386,10 +386,19 @@ def select_networks(specs, names: str | None):
     return [s for s in specs if s.name in wanted or s.kind in wanted]
 
 
-def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
+def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, human=None, jobs: int = 1) -> dict:
+    """Trains (or resumes, or keeps) `specs`, the motor nets then refined by
+    `config.dagger_rounds` DAgger rounds (dagger.py; synthesis through `human` on `jobs`
+    threads). Returns the finished checkpoints by name — for a motor net, its last round's."""
     Path(checkpoint_dir).mkdir(parents=True, exist_ok=True)
     log(f"train: {len(specs)} networks ({config.name}), checkpoints in {checkpoint_dir}")
     results = {}
     for group in training_groups(specs):
         results.update(train_group(group, config, data_dir, checkpoint_dir, log))
+        for spec in group:
+            if spec.kind == "motor" and config.dagger_rounds > 0:
+                if human is None:
+                    raise ValueError("train_all: DAgger rounds synthesise through the simulator; pass human")
+                from .dagger import refine
+                results[spec.name] = refine(spec, config, results[spec.name], human, data_dir, checkpoint_dir, jobs, log)
     return {spec.name: results[spec.name] for spec in specs}

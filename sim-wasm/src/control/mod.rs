@@ -5,6 +5,7 @@
 pub mod ik;
 pub mod look_at;
 pub mod oracle;
+pub mod policy;
 pub mod sensorimotor;
 pub mod synth;
 pub mod task;

@@ -22,7 +22,17 @@
 //! its episode: the pairs before it stand, nothing is recorded for it, and a new episode
 //! starts from the same random stream — so one hard state never aborts a long synthesis.
 //! More than `MAX_FAILED_EPISODES_PER_CHUNK` such failures in one chunk is an error.
+//!
+//! **DAgger** (Ross, Gordon & Bagnell 2011; `synth_dagger`): a net trained on the oracle's
+//! trajectories meets states the oracle never visits — its own small errors add up — and
+//! there it has no data. Measured on the neck net (500,000 pairs, validation loss 0.065) with
+//! the true head error as its input: the head stopped 10° short of a target at (17°, 6°) and
+//! 6° beside one at (0°, 17°) (2026-12-13). `synth_dagger` runs the same episodes with the
+//! NETWORK driving the group (`MotorPolicy`; blend β·oracle + (1 − β)·network) and records at
+//! every tick the oracle's answer for the state the network reached; training on the union
+//! teaches the corrections.
 
+use super::policy::MotorPolicy;
 use super::sensorimotor::DNN_REFLEX_GAIN;
 use super::{ControllerKind, LIMBS};
 use crate::error::{SimError, SimResult};
@@ -141,7 +151,31 @@ impl Simulation {
         self.synth(limb, n, seed, threads, progress)
     }
 
+    /// `n` DAgger samples for `group` ("neck" or a limb) from seed `seed`: the episodes of
+    /// `synth_neck` / `synth_limb`, but the applied activations are β·a_oracle + (1 − β)·
+    /// (a_c + `policy`'s Δa) (β in [0, 1]; 0 = the network alone), the recorded pairs the same
+    /// [e, a_c, q_g, q̇_g] → Δa of the ORACLE at the state reached (module header). Errors name
+    /// a bad group, β, or a policy whose input or output counts are not the group's.
+    pub fn synth_dagger(&self, group: &str, n: usize, seed: u64, policy: &MotorPolicy, beta: f64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
+        if group != "neck" && !LIMBS.contains(&group) {
+            return Err(SimError::invalid("group", format!("'{group}'"), "neck, left_arm, right_arm, left_leg or right_leg"));
+        }
+        if !(0.0..=1.0).contains(&beta) {
+            return Err(SimError::invalid("beta", beta, "a number in [0, 1]"));
+        }
+        let m = self.muscle_group(group)?.len();
+        let input_dim = if group == "neck" { 2 } else { 3 } + m + 2 * self.group_joints(group)?.len();
+        if policy.inputs() != input_dim || policy.outputs() != m {
+            return Err(SimError::invalid(&format!("{group} policy shape"), format!("{} inputs → {} outputs", policy.inputs(), policy.outputs()), &format!("{input_dim} → {m}")));
+        }
+        self.synth_with(group, n, seed, threads, progress, Some((policy, beta)))
+    }
+
     fn synth(&self, group: &str, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
+        self.synth_with(group, n, seed, threads, progress, None)
+    }
+
+    fn synth_with(&self, group: &str, n: usize, seed: u64, threads: usize, progress: bool, rollout: Rollout) -> SimResult<MotorSamples> {
         if n == 0 || n > 50_000_000 {
             return Err(SimError::invalid("n", n, "a sample count in 1..=50000000"));
         }
@@ -156,8 +190,8 @@ impl Simulation {
         let m = template.muscle_group(group)?.len();
         let input_dim = if group == "neck" { 2 } else { 3 } + m + 2 * template.group_joints(group)?.len();
         let chunks = n.div_ceil(CHUNK);
-        let run = |k: usize| synth_chunk(&template, group, CHUNK.min(n - k * CHUNK), seed.wrapping_mul(0x9e37_79b9).wrapping_add(k as u64));
-        let label = format!("synth {group}");
+        let run = |k: usize| synth_chunk(&template, group, CHUNK.min(n - k * CHUNK), seed.wrapping_mul(0x9e37_79b9).wrapping_add(k as u64), rollout);
+        let label = format!("synth {group}{}", if rollout.is_some() { " (DAgger)" } else { "" });
         let results = crate::parallel::run_chunks(chunks, threads, progress.then_some((label.as_str(), CHUNK, n)), &run)?;
         let mut out = MotorSamples { inputs: Vec::with_capacity(n * input_dim), outputs: Vec::with_capacity(n * m), input_dim, output_dim: m };
         for (x, y) in results {
@@ -170,8 +204,12 @@ impl Simulation {
 
 type Chunk = (Vec<f32>, Vec<f32>);
 
-/// One chunk: `count` samples along oracle trajectories from `template`.
-fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64) -> SimResult<Chunk> {
+/// Who drives the group during synthesis: None = the oracle; Some((policy, β)) = the blend
+/// β·oracle + (1 − β)·policy (`synth_dagger`).
+type Rollout<'a> = Option<(&'a MotorPolicy, f64)>;
+
+/// One chunk: `count` samples along trajectories from `template` (oracle or `rollout`).
+fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64, rollout: Rollout) -> SimResult<Chunk> {
     let mut sim = template.clone();
     let mut rng = SplitMix64(seed);
     let muscles = sim.muscle_group(group)?;
@@ -182,7 +220,7 @@ fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64) -> S
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
     let (mut produced, mut failures) = (0, 0);
     while produced < count {
-        match synth_episode(&mut sim, group, &muscles, &joints, &natural, period, &mut rng, count - produced, &mut xs, &mut ys) {
+        match synth_episode(&mut sim, group, &muscles, &joints, &natural, period, &mut rng, count - produced, rollout, &mut xs, &mut ys) {
             Ok(n) => produced += n,
             Err((n, error)) => {
                 produced += n;
@@ -209,6 +247,7 @@ fn synth_episode(
     period: u64,
     rng: &mut SplitMix64,
     wanted: usize,
+    rollout: Rollout,
     xs: &mut Vec<f32>,
     ys: &mut Vec<f32>,
 ) -> Result<usize, (usize, SimError)> {
@@ -249,10 +288,18 @@ fn synth_episode(
                 let q_target = sim.oracle_target(group)?;
                 let desired = sim.oracle_activations(group, &q_target)?.a;
                 let proprioception = sim.proprioception(group)?;
-                xs.extend(error.iter().chain(&current).chain(&proprioception).map(|&v| v as f32));
+                let input: Vec<f64> = error.iter().chain(&current).chain(&proprioception).copied().collect();
+                let applied = match rollout {
+                    None => desired.clone(),
+                    Some((policy, beta)) => {
+                        let delta = policy.delta(&input)?;
+                        desired.iter().zip(current.iter().zip(&delta)).map(|(d, (c, dn))| beta * d + (1.0 - beta) * (c + dn)).collect()
+                    }
+                };
+                xs.extend(input.iter().map(|&v| v as f32));
                 ys.extend(desired.iter().zip(&current).map(|(d, c)| (d - c) as f32));
                 *produced += 1;
-                sim.set_group_voluntary(group, &desired, DNN_REFLEX_GAIN)?;
+                sim.set_group_voluntary(group, &applied, DNN_REFLEX_GAIN)?;
                 sim.remember_target(group, &q_target)?;
                 sim.step(period)?;
                 if *produced == wanted {

@@ -1,10 +1,11 @@
 //! Python API of the controllers and the training-data synthesis (API.md).
 
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use super::{value_error, Human};
+use crate::control::policy::{Activation, Layer, MotorPolicy};
 
 fn point3(v: &PyReadonlyArray1<'_, f64>, what: &str) -> PyResult<[f64; 3]> {
     let s = v.as_slice().map_err(|e| PyValueError::new_err(format!("{what}: {e}")))?;
@@ -82,5 +83,43 @@ impl Human {
     fn synth_limb<'py>(&self, py: Python<'py>, limb: &str, n: usize, seed: u64, jobs: usize, progress: bool) -> PyResult<Samples<'py>> {
         let sim = &self.sim;
         synthesise(py, n, jobs, |threads| sim.synth_limb(limb, n, seed, threads, progress))
+    }
+    /// synth_dagger(group, n, seed, weights, biases, normalisation, current=None,
+    /// activation="relu", beta=0.0, jobs=0, progress=False) -> (X, Y): n pairs of the
+    /// synth_neck / synth_limb layout for `group`, made with a trained motor network driving
+    /// the group (blend beta·oracle + (1 − beta)·network) and labelled by the oracle at the
+    /// states it reaches (DAgger). The network: `weights` (float32 (out, in) per layer, torch
+    /// nn.Linear order), `biases` (float32 (out,) per layer), `normalisation` = (in_mean,
+    /// in_std, out_mean, out_std) float32, `current` = (start, stop) input columns its output
+    /// is taken relative to (model.MLP.current) or None, ReLU or tanh between layers.
+    #[pyo3(signature = (group, n, seed, weights, biases, normalisation, current = None, activation = "relu", beta = 0.0, jobs = 0, progress = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn synth_dagger<'py>(
+        &self,
+        py: Python<'py>,
+        group: &str,
+        n: usize,
+        seed: u64,
+        weights: Vec<PyReadonlyArray2<'_, f32>>,
+        biases: Vec<PyReadonlyArray1<'_, f32>>,
+        normalisation: [PyReadonlyArray1<'_, f32>; 4],
+        current: Option<(usize, usize)>,
+        activation: &str,
+        beta: f64,
+        jobs: usize,
+        progress: bool,
+    ) -> PyResult<Samples<'py>> {
+        if weights.len() != biases.len() {
+            return Err(PyValueError::new_err(format!("policy: {} weight matrices but {} bias vectors", weights.len(), biases.len())));
+        }
+        let layers = weights
+            .iter()
+            .zip(&biases)
+            .map(|(w, b)| Layer { weight: w.as_array().iter().copied().collect(), bias: b.as_array().iter().copied().collect() })
+            .collect();
+        let norm = normalisation.map(|v| v.as_array().iter().copied().collect::<Vec<f32>>());
+        let policy = MotorPolicy::new(layers, norm, Activation::parse(activation).map_err(value_error)?, current).map_err(value_error)?;
+        let sim = &self.sim;
+        synthesise(py, n, jobs, |threads| sim.synth_dagger(group, n, seed, &policy, beta, threads, progress))
     }
 }
