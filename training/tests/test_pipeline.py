@@ -97,8 +97,9 @@ def test_onnxruntime_matches_torch_checkpoints(tiny):
     rng = np.random.default_rng(0)
     worst = 0.0
     for n in manifest["networks"]:
-        rounds = n["training"]["dagger"]  # a motor net ships from its last DAgger round (dagger.py)
-        name = f"{n['name']}.dagger{len(rounds)}" if rounds else n["name"]
+        # A motor net ships from its last DAgger round (dagger.py), a perception net polished (polish.py).
+        rounds = n["training"]["dagger"]
+        name = f"{n['name']}.dagger{len(rounds)}" if rounds else f"{n['name']}.polish"
         ckpt = torch.load(out / "work" / "checkpoints" / f"{name}.pt", weights_only=False)
         from training.networks import NetworkSpec
 
@@ -137,7 +138,8 @@ def test_a_rerun_resumes_from_the_work_directory(tiny):
     r = run_training("train", "--config", "tiny", "--out", str(out))
     assert r.returncode == 0, r.stderr[-2000:]
     # 15 networks and the 5 motor nets' DAgger rounds (training/dagger.py).
-    assert r.stdout.count("kept") == 15 + 5 and r.stdout.count("DAgger round 1: done") == 5, r.stdout
+    assert r.stdout.count("kept") == 15 + 5 + 10 and r.stdout.count("DAgger round 1: done") == 5, r.stdout
+    assert r.stdout.count("polish: done") == 10, r.stdout
     assert time.time() - started < 120
 
 
@@ -145,12 +147,13 @@ def test_networks_selects_what_to_train(tiny):
     out, _, _ = tiny
     r = run_training("train", "--config", "tiny", "--out", str(out), "--networks", "motor,foveation_left")
     assert r.returncode == 0, r.stderr[-2000:]
-    assert r.stdout.count("kept") == 6 + 5 and "train: 6 networks" in r.stdout, r.stdout
+    assert r.stdout.count("kept") == 6 + 5 + 1 and "train: 6 networks" in r.stdout, r.stdout
 
 
 def test_motor_nets_ship_after_their_dagger_round(tiny):
     """Each motor net is refined by one DAgger round (config dagger_rounds) on a fifth more
-    data, and the manifest tells the round and the base net's loss."""
+    data, each perception net polished at a lower learning rate; the manifest tells the round
+    or the polish and the base net's loss."""
     from training.config import get_config
 
     _, manifest, r = tiny
@@ -160,6 +163,8 @@ def test_motor_nets_ship_after_their_dagger_round(tiny):
         rounds = n["training"]["dagger"]
         if n["kind"] != "motor":
             assert rounds is None, n["name"]
+            polish = n["training"]["polish"]  # polish.py: the better of base and polished weights ships
+            assert polish["epochs"] >= 1 and n["training"]["validation_loss"] == min(polish["validation_loss"], n["training"]["base_validation_loss"])
             continue
         base = sizes.get(n["name"].removeprefix("motor_"), config.limb_samples)
         assert [d["round"] for d in rounds] == [1], n["name"]

@@ -49,6 +49,11 @@ class Config:
     dagger_beta: float = 0.0
     dagger_learning_rate: float = 3e-4
     dagger_epochs: int = 40
+    # Polish of the perception nets (training/polish.py): from the best weights, Adam at
+    # polish_learning_rate for up to polish_epochs, early stopping with polish_patience.
+    polish_learning_rate: float = 3e-4
+    polish_epochs: int = 12
+    polish_patience: int = 4
     # Training: Adam on MSE of normalised outputs, 9:1 split, early stopping.
     learning_rate: float = 1e-3
     batch_size: int = 256
@@ -81,6 +86,7 @@ CONFIGS = {
         max_epochs=12,
         patience=4,
         dagger_epochs=4,
+        polish_epochs=2,
     ),
     "full": Config(name="full"),
 }

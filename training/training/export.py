@@ -148,6 +148,8 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             "loss_curve": str(plot.relative_to(out)),
             # Motor nets: the DAgger rounds after the base training (dagger.py), None otherwise.
             "dagger": checkpoint.get("dagger"),
+            # Perception nets: the polish at a lower learning rate (polish.py), None otherwise.
+            "polish": checkpoint.get("polish"),
             "base_validation_loss": checkpoint.get("base_validation_loss"),
         },
         "parity_onnxruntime_vs_torch": parity,

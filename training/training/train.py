@@ -296,6 +296,20 @@ def physical_rmse(model, examples, rows, batch_size):
     return (se / len(rows)).sqrt().tolist()
 
 
+def group_examples(specs, data_dir: Path) -> list:
+    """Examples of networks of one dataset, each input array read into memory once (up to
+    IN_MEMORY_BYTES) and shared by those that read it."""
+    datasets = {spec.dataset for spec in specs}
+    if len(datasets) != 1:
+        raise ValueError(f"a training group reads one dataset, got {sorted(datasets)}")
+    arrays = dict(load_set(data_dir, specs[0].dataset))  # memory maps
+    for spec in specs:
+        source = "X" if spec.kind == "motor" else f"onv_{spec.eye}"
+        if isinstance(arrays[source], np.memmap) and arrays[source].nbytes <= IN_MEMORY_BYTES:
+            arrays[source] = np.array(arrays[source])
+    return [Examples(spec, arrays) for spec in specs]
+
+
 def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
     """Trains one network (or resumes / keeps it) and returns its finished checkpoint."""
     return train_group([spec], config, data_dir, checkpoint_dir, log)[spec.name]
@@ -320,15 +334,7 @@ def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) 
         pending.append((spec, checkpoint, state, key))
     if not pending:
         return results
-    datasets = {spec.dataset for spec, *_ in pending}
-    if len(datasets) != 1:
-        raise ValueError(f"train_group: one dataset per group, got {sorted(datasets)}")
-    arrays = dict(load_set(data_dir, pending[0][0].dataset))  # memory maps
-    for spec, *_ in pending:  # each input array read into memory once, shared by the group
-        source = "X" if spec.kind == "motor" else f"onv_{spec.eye}"
-        if isinstance(arrays[source], np.memmap) and arrays[source].nbytes <= IN_MEMORY_BYTES:
-            arrays[source] = np.array(arrays[source])
-    examples_list = [Examples(spec, arrays) for spec, *_ in pending]
+    examples_list = group_examples([spec for spec, *_ in pending], data_dir)
     n = examples_list[0].n
     train_rows, val_rows = split(n, config.validation_fraction, config.seed)
     models = []
@@ -387,18 +393,23 @@ def select_networks(specs, names: str | None):
 
 
 def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, human=None, jobs: int = 1) -> dict:
-    """Trains (or resumes, or keeps) `specs`, the motor nets then refined by
+    """Trains (or resumes, or keeps) `specs`, then refines them: the motor nets by
     `config.dagger_rounds` DAgger rounds (dagger.py; synthesis through `human` on `jobs`
-    threads). Returns the finished checkpoints by name — for a motor net, its last round's."""
+    threads), the perception nets by a polish at a lower learning rate (polish.py). Returns
+    the finished checkpoints by name — the refined ones."""
+    from .dagger import refine
+    from .polish import polish_group
+
     Path(checkpoint_dir).mkdir(parents=True, exist_ok=True)
     log(f"train: {len(specs)} networks ({config.name}), checkpoints in {checkpoint_dir}")
     results = {}
     for group in training_groups(specs):
         results.update(train_group(group, config, data_dir, checkpoint_dir, log))
+        if group[0].kind != "motor" and config.polish_epochs > 0:
+            results.update(polish_group(group, config, results, data_dir, checkpoint_dir, log))
         for spec in group:
             if spec.kind == "motor" and config.dagger_rounds > 0:
                 if human is None:
                     raise ValueError("train_all: DAgger rounds synthesise through the simulator; pass human")
-                from .dagger import refine
                 results[spec.name] = refine(spec, config, results[spec.name], human, data_dir, checkpoint_dir, jobs, log)
     return {spec.name: results[spec.name] for spec in specs}
