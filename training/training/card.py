@@ -398,6 +398,23 @@ def _anchor(entry: dict) -> str:
     return "".join(c for c in _heading(entry).lower() if c.isalnum() or c in " -_").replace(" ", "-")
 
 
+def refinement_lines(training: dict) -> list:
+    """The card's lines for the refinement after the base training: a motor net's DAgger rounds
+    (training/dagger.py), a perception net's polish (training/polish.py); none for a manifest
+    written before them."""
+    lines = []
+    for d in training.get("dagger") or []:
+        lines.append(f"- DAgger round {d['round']}: {d['samples']:,} samples with the net driving (β = {d['beta']:g}) and the oracle "
+                     f"labelling; validation loss on the union {d['validation_loss_before']:.4g} before, {d['validation_loss']:.4g} after "
+                     f"{d['epochs']} epochs ({d['stopped']}, {d['seconds']:g} s); the base net's own validation loss "
+                     f"{training['base_validation_loss']:.4g}")
+    p = training.get("polish")
+    if p:
+        lines.append(f"- polish at learning rate {p['learning_rate']:g}: validation loss {p['validation_loss_before']:.4g} → "
+                     f"{p['validation_loss']:.4g} in {p['epochs']} epochs ({p['stopped']}); {p['kept']} weights shipped")
+    return lines
+
+
 def network_section(entry: dict) -> list:
     t = entry["training"]
     hidden = "×".join(map(str, entry["hidden"]))
@@ -409,6 +426,7 @@ def network_section(entry: dict) -> list:
         f"- dataset: {t['samples']:,} samples ({t['train_samples']:,} training, {t['validation_samples']:,} validation), drawn as follows:",
         *["  " + line for line in data_ranges(entry)],
         f"- training: {t['epochs']} epochs, stopped by {t['stopped']}, {t['seconds']:g} s",
+        *refinement_lines(t),
         f"- validation loss ({t.get('loss', 'MSE of normalised outputs, 1.0 = predicting the mean')}): {t['validation_loss']:.4g}",
         f"- validation RMSE: {rmse_text(entry)}",
         f"- file: `{entry['file']}`, {_mb(entry['bytes'])} ({entry['bytes']:,} bytes), sha256 {entry['sha256'][:16]}…; {rounding_text(entry)}; "
