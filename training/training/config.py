@@ -25,9 +25,13 @@ class Config:
     # eight of them at ≈ 11 MB (float16) so the 15 files stay within PAGE_BUDGET_BYTES.
     limb_perception_hidden: tuple = (48, 32, 24, 16, 12, 8)
     # The perception nets' fixed input stage (model.OpponentFeatures): "rgb" = the raw ONV
-    # (the thesis), "red" = one red-opponent response per photoreceptor, "rgb+red" = both.
+    # (the thesis), "red" = one red-opponent response per photoreceptor, "hue" = one that
+    # also rejects orange and brown, "rgb+red" / "rgb+hue" = the ONV and them.
     # Foveation needs only where the red ball is; limb perception also sees the limbs.
-    foveation_features: str = "red"
+    # Foveation with "hue": validation loss 0.0235 after 2 epochs against 0.0294 with "red"
+    # (which needed 9 epochs to get there; 200,000 samples, 2026-12-13): "red" also answers
+    # on the stool's wood and the skin, and the nets took faint peripheral balls for nothing.
+    foveation_features: str = "hue"
     # Foveation loss: each sample weighted by 1 / (|Δ| + c)², c in degrees (train.row_weights),
     # so the answer is good relative to the eccentricity; 0 = plain MSE (the thesis).
     foveation_relative_loss_deg: float = 1.0
@@ -88,7 +92,8 @@ CONFIGS = {
         dagger_epochs=4,
         polish_epochs=2,
     ),
-    "full": Config(name="full"),
+    # Two DAgger rounds: after one the neck's closed-loop RMS was 4.5° (target 3°).
+    "full": Config(name="full", dagger_rounds=2),
 }
 
 

@@ -16,31 +16,48 @@ ACTIVATIONS = {
 }
 
 
-FEATURES = ("rgb", "red", "rgb+red")
+FEATURES = ("rgb", "red", "rgb+red", "hue", "rgb+hue")
 
 
 class OpponentFeatures(nn.Module):
-    """A fixed retinal stage in front of a perception net, like a red–green opponent ganglion
-    cell per photoreceptor: red = ReLU(R − max(G, B)) of each photoreceptor's (R, G, B).
-    Modes: "red" → the 3,600 red responses alone; "rgb+red" → the ONV followed by them.
+    """A fixed retinal stage in front of a perception net, like a colour-opponent ganglion
+    cell per photoreceptor, from its (R, G, B):
+      red = ReLU(R − max(G, B)) — red against green and blue;
+      hue = ReLU(R − max(G, B) − (max(G, B) − min(G, B))) — red, and not orange or brown:
+            it also subtracts how far G and B differ.
+    Modes: "red" / "hue" → the 3,600 responses alone; "rgb+red" / "rgb+hue" → the ONV
+    followed by them.
     Why: a fully connected first layer of tens of units cannot pick the ball's few
     photoreceptors out of a cluttered scene by itself (it sums every receptor linearly); with
     the red responses the foveation net learns several times faster on the same data
-    (training/sweep/README.md, "opponent features")."""
+    (training/sweep/README.md, "opponent features"). Why hue: "red" still answers 0.14 on
+    the stool's wood (0.42, 0.27, 0.16) and over 0.02 on 1,600 photoreceptors when the eye
+    looks down at the body, more than a ball far in the periphery gives (a 0.1 m ball 3 m
+    away, 46° off the gaze, covers a tenth of its photoreceptors' apertures), and the
+    foveation nets took such balls for an empty view. "hue" gives the wood 0.03, skin and
+    grey 0, the ball (0.9, 0.12, 0.08) 0.74 of its shading, and stays linear in how much of
+    an aperture a ball covers against a grey background.
+    Both are zero for a grey (v, v, v) receptor."""
+
+    MODES = ("red", "rgb+red", "hue", "rgb+hue")
 
     def __init__(self, mode: str, n_in: int):
         super().__init__()
-        if mode not in ("red", "rgb+red"):
-            raise ValueError(f"OpponentFeatures mode must be 'red' or 'rgb+red', got {mode!r}")
+        if mode not in self.MODES:
+            raise ValueError(f"OpponentFeatures mode must be one of {', '.join(self.MODES)}, got {mode!r}")
         if n_in % 3:
             raise ValueError(f"an ONV has 3 values per photoreceptor; {n_in} inputs is not a multiple of 3")
         self.mode, self.receptors = mode, n_in // 3
-        self.width = self.receptors if mode == "red" else n_in + self.receptors
+        self.raw = mode.startswith("rgb+")  # the ONV passes through first
+        self.width = n_in + self.receptors if self.raw else self.receptors
 
     def forward(self, x):
         rgb = x.reshape(-1, self.receptors, 3)
-        red = torch.relu(rgb[:, :, 0] - torch.maximum(rgb[:, :, 1], rgb[:, :, 2]))
-        return red if self.mode == "red" else torch.cat([x, red], 1)
+        r, g, b = rgb[:, :, 0], rgb[:, :, 1], rgb[:, :, 2]
+        most = torch.maximum(g, b)
+        response = r - most if self.mode.endswith("red") else r - 2 * most + torch.minimum(g, b)
+        response = torch.relu(response)
+        return torch.cat([x, response], 1) if self.raw else response
 
 
 class MLP(nn.Module):

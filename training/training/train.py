@@ -115,8 +115,8 @@ def training_key(spec, config) -> dict:
 
 
 def _raw_first(features) -> bool:
-    """Whether the features stage passes the raw ONV through first (identity or 'rgb+red')."""
-    return features is None or getattr(features, "mode", "rgb") != "red"
+    """Whether the features stage passes the raw ONV through first (identity, 'rgb+red', 'rgb+hue')."""
+    return features is None or getattr(features, "raw", True)
 
 
 def features_of(spec, config) -> str:

@@ -1,0 +1,42 @@
+"""The perception nets' fixed opponent stage (model.OpponentFeatures): the responses per
+photoreceptor from its (R, G, B) — red = ReLU(R − max(G, B)), hue = ReLU(R − max(G, B) −
+(max(G, B) − min(G, B))) — zero on grey, the hue one also (nearly) zero on the stool's wood,
+linear in how much of an aperture the ball covers against grey; the "rgb+" modes pass the
+ONV through first."""
+
+import pytest
+import torch
+
+from training.model import OpponentFeatures
+
+BALL, WOOD, SKIN, GREY = (0.9, 0.12, 0.08), (0.416, 0.272, 0.157), (0.933, 0.902, 0.839), (0.6, 0.6, 0.6)
+
+
+def responses(mode, *colours):
+    x = torch.tensor([c for colour in colours for c in colour], dtype=torch.float32)[None]
+    return OpponentFeatures(mode, x.shape[1])(x)[0]
+
+
+def test_red_and_hue_responses():
+    red = responses("red", BALL, WOOD, SKIN, GREY)
+    assert torch.allclose(red, torch.tensor([0.78, 0.144, 0.031, 0.0]), atol=1e-6)
+    hue = responses("hue", BALL, WOOD, SKIN, GREY)
+    assert torch.allclose(hue, torch.tensor([0.74, 0.029, 0.0, 0.0]), atol=1e-6)
+
+
+def test_hue_is_linear_in_the_balls_cover_against_grey():
+    for f in (0.05, 0.2, 0.7):
+        mixed = tuple(f * b + (1 - f) * g for b, g in zip(BALL, GREY))
+        assert responses("hue", mixed)[0].item() == pytest.approx(f * 0.74, abs=1e-6)
+
+
+def test_rgb_modes_pass_the_onv_through_first():
+    x = torch.rand(2, 30)
+    for mode, width in (("red", 10), ("hue", 10), ("rgb+red", 40), ("rgb+hue", 40)):
+        stage = OpponentFeatures(mode, 30)
+        y = stage(x)
+        assert y.shape == (2, width) == (2, stage.width)
+        if mode.startswith("rgb+"):
+            assert torch.equal(y[:, :30], x)
+    with pytest.raises(ValueError, match="'blue'"):
+        OpponentFeatures("blue", 30)
