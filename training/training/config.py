@@ -28,10 +28,9 @@ class Config:
     # (the thesis), "red" = one red-opponent response per photoreceptor, "hue" = one that
     # also rejects orange and brown, "rgb+red" / "rgb+hue" = the ONV and them.
     # Foveation needs only where the red ball is; limb perception also sees the limbs.
-    # Foveation with "hue": validation loss 0.0235 after 2 epochs against 0.0294 with "red"
-    # (which needed 9 epochs to get there; 200,000 samples, 2026-12-13): "red" also answers
-    # on the stool's wood and the skin, and the nets took faint peripheral balls for nothing.
-    foveation_features: str = "hue"
+    # Foveation reads "red": "hue" learnt faster (validation loss 0.0235 after 2 epochs against
+    # 0.0294, 200,000 samples) but foveated fewer balls in closed loop (model.OpponentFeatures).
+    foveation_features: str = "red"
     # Foveation loss: each sample weighted by 1 / (|Δ| + c)², c in degrees (train.row_weights),
     # so the answer is good relative to the eccentricity; 0 = plain MSE (the thesis).
     foveation_relative_loss_deg: float = 1.0

@@ -37,7 +37,13 @@ class OpponentFeatures(nn.Module):
     foveation nets took such balls for an empty view. "hue" gives the wood 0.03, skin and
     grey 0, the ball (0.9, 0.12, 0.08) 0.74 of its shading, and stays linear in how much of
     an aperture a ball covers against a grey background.
-    Both are zero for a grey (v, v, v) receptor."""
+    Both are zero for a grey (v, v, v) receptor. In closed loop, though, "hue" did worse
+    (2026-12-13, left eye, 100 placements of `npm run eval -- --scenario foveation`, both
+    nets polished): 57 and 54 balls foveated within 1° in two saccades (seeds 1, 2) against
+    70 and 61 for "red", although its validation loss was lower (0.0178 against 0.0185).
+    The shipped foveation nets read "red". (Divisive gain control after "hue", h' / (Σ h' + ε),
+    sharpened the aim, 4 near misses against 9, but lost more faint balls, 31 unseen against
+    21, and was dropped.)"""
 
     MODES = ("red", "rgb+red", "hue", "rgb+hue")
 
