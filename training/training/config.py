@@ -15,7 +15,10 @@ class Config:
     # Dataset sizes (samples). Perception sets give one sample per eye (and per limb) each.
     neck_samples: int = 500_000
     limb_samples: int = 300_000  # per limb
-    foveation_samples: int = 200_000
+    # Foveation: 500,000. The 200,000-sample nets still missed 21 of 100 peripheral balls in
+    # closed loop, and overfit (training loss 0.017 against 0.0187 for validation); each
+    # photoreceptor needs many samples with the ball on it (training/sweep/conclusions.md).
+    foveation_samples: int = 500_000
     limb_perception_samples: int = 200_000
     piece: int = 10_000  # samples written per resumable piece
     # Networks (DESIGN.md "The 15 networks"): hidden layer widths.

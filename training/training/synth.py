@@ -88,11 +88,15 @@ def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
     """Writes (or completes) a set of `meta["samples"]` rows into out/<key>.npy (`shapes`:
     key → (shape, dtype)) in pieces of `meta["piece"]` rows, `generate(start, count, piece)`
     returning one part per key; progress.json records `meta` and the pieces done, and data
-    under other `meta` are written again."""
+    under other `meta` are written again — but for a larger sample count alone, which keeps
+    the whole pieces already written (piece p is the same in a set of any size: motor pieces
+    are seeded by their index, perception samples addressed by theirs) and adds the rest."""
     n, size, name = meta["samples"], meta["piece"], meta["set"]
     out.mkdir(parents=True, exist_ok=True)
     progress_file = out / "progress.json"
     progress = json.loads(progress_file.read_text()) if progress_file.exists() else None
+    if progress is not None and _grown(progress, meta):
+        progress = _extend(out, progress, meta, shapes, log)
     if progress is not None and {k: progress.get(k, 1 if k == "version" else None) for k in meta} != meta:
         log(f"  {name}: existing data has other settings ({progress_file}); starting it again")
         progress = None
@@ -119,6 +123,31 @@ def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
             bar.update(count)
     log(f"  {name}: {n} samples in {time.time() - started:.1f} s")
     return out
+
+
+def _grown(progress: dict, meta: dict) -> bool:
+    """Whether `meta` differs from a set's recorded settings only by more samples."""
+    same = all(progress.get(k, 1 if k == "version" else None) == v for k, v in meta.items() if k != "samples")
+    return same and meta["samples"] > progress["samples"]
+
+
+def _extend(out: Path, progress: dict, meta: dict, shapes: dict, log) -> dict:
+    """Copies a set's whole pieces into files of the larger shape; returns its new progress."""
+    size, old_n = meta["piece"], progress["samples"]
+    kept = sorted(p for p in progress["pieces_done"] if (p + 1) * size <= old_n)
+    log(f"  {meta['set']}: growing from {old_n} to {meta['samples']} samples, keeping {len(kept)} pieces")
+    for key, (shape, dtype) in shapes.items():
+        path = out / f"{key}.npy"
+        old = np.load(path, mmap_mode="r")
+        grown = np.lib.format.open_memmap(out / f"{key}.npy.growing", mode="w+", dtype=dtype, shape=shape)
+        for p in kept:
+            grown[p * size:(p + 1) * size] = old[p * size:(p + 1) * size]
+        grown.flush()
+        del old, grown
+        (out / f"{key}.npy.growing").replace(path)
+    progress = {**meta, "pieces_done": kept, "complete": False}
+    (out / "progress.json").write_text(json.dumps(progress))
+    return progress
 
 
 def load_set(data_dir: Path, name: str) -> dict:
