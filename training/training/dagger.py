@@ -27,7 +27,7 @@ import numpy as np
 import torch
 
 from .synth import load_set, piece_seed, set_size, write_set
-from .train import Examples, build_model, evaluate, fit, physical_rmse, split
+from .train import Examples, build_model, evaluate, fit, physical_rmse, saved_checkpoint, split
 
 
 def weights_digest(state_dict) -> str:
@@ -108,10 +108,7 @@ def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path
     for k in range(1, config.dagger_rounds + 1):
         path = Path(checkpoint_dir) / f"{spec.name}.dagger{k}.pt"
         key = round_key(base["training_key"], config, k, weights_digest(state["model"]))
-        saved = torch.load(path, weights_only=False) if path.exists() else None
-        if saved is not None and saved.get("training_key") != key:
-            log(f"  {spec.name} DAgger round {k}: checkpoint from other settings or weights, doing it again")
-            saved = None
+        saved = saved_checkpoint(path, key, f"{spec.name} DAgger round {k}", log)
         if saved is not None and saved["done"]:
             log(f"  {spec.name} DAgger round {k}: done ({saved['dagger'][-1]['samples']} samples), kept")
             state, rounds = saved, saved["dagger"]

@@ -19,7 +19,7 @@ from pathlib import Path
 import torch
 
 from .dagger import weights_digest
-from .train import build_model, fit_group, group_examples, physical_rmse, split
+from .train import build_model, fit_group, group_examples, physical_rmse, saved_checkpoint, split
 
 
 def polish_key(base: dict, config) -> dict:
@@ -36,10 +36,7 @@ def polish_group(specs, config, bases: dict, data_dir: Path, checkpoint_dir: Pat
     for spec in specs:
         base = bases[spec.name]
         path, key = Path(checkpoint_dir) / f"{spec.name}.polish.pt", polish_key(base, config)
-        saved = torch.load(path, weights_only=False) if path.exists() else None
-        if saved is not None and saved.get("training_key") != key:
-            log(f"  {spec.name} polish: checkpoint from other settings or weights, doing it again")
-            saved = None
+        saved = saved_checkpoint(path, key, f"{spec.name} polish", log)
         if saved is not None and saved["done"]:
             log(f"  {spec.name} polish: done ({saved['polish']['epochs']} epochs), kept")
             results[spec.name] = saved

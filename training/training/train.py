@@ -310,6 +310,16 @@ def group_examples(specs, data_dir: Path) -> list:
     return [Examples(spec, arrays) for spec in specs]
 
 
+def saved_checkpoint(path: Path, key: dict, label: str, log=print):
+    """The checkpoint at `path` if it was made under `key` (finished or not), else None —
+    saying so when one from other settings is set aside."""
+    saved = torch.load(path, weights_only=False) if Path(path).exists() else None
+    if saved is not None and saved.get("training_key") != key:
+        log(f"  {label}: checkpoint from other settings or weights, doing it again")
+        return None
+    return saved
+
+
 def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
     """Trains one network (or resumes / keeps it) and returns its finished checkpoint."""
     return train_group([spec], config, data_dir, checkpoint_dir, log)[spec.name]
