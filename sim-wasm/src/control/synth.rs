@@ -156,6 +156,7 @@ impl Simulation {
     /// (a_c + `policy`'s Δa) (β in [0, 1]; 0 = the network alone), the recorded pairs the same
     /// [e, a_c, q_g, q̇_g] → Δa of the ORACLE at the state reached (module header). Errors name
     /// a bad group, β, or a policy whose input or output counts are not the group's.
+    #[allow(clippy::too_many_arguments)] // synth_limb's arguments and the driver (policy, β)
     pub fn synth_dagger(&self, group: &str, n: usize, seed: u64, policy: &MotorPolicy, beta: f64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
         if group != "neck" && !LIMBS.contains(&group) {
             return Err(SimError::invalid("group", format!("'{group}'"), "neck, left_arm, right_arm, left_leg or right_leg"));
