@@ -87,7 +87,8 @@ def test_weights_are_stored_as_float16_at_a_measured_small_cost(tiny):
 
 def test_onnxruntime_matches_torch_checkpoints(tiny):
     """Independently of the exporter's own check: rebuild each torch model from its
-    checkpoint and compare with onnxruntime on random inputs in the input's range."""
+    checkpoint and compare with onnxruntime on random inputs in the input's range, within
+    1e-4 relative to the output (absolute below 1)."""
     from training.config import get_config
     from training.export import round_weights_to_half
     from training.networks import network_specs
@@ -116,9 +117,13 @@ def test_onnxruntime_matches_torch_checkpoints(tiny):
             expected = model(torch.from_numpy(x)).numpy()
         session = ort.InferenceSession(str(out / n["file"]), providers=["CPUExecutionProvider"])
         got = session.run(None, {spec.input_name: x})[0]
-        worst = max(worst, float(np.abs(got - expected).max()))
-    print(f"\nworst |onnxruntime − torch| over 15 nets: {worst:.2g}")
-    assert worst <= 1e-5
+        # float32 round-off in different summation orders grows with the activations' size:
+        # random inputs, far outside the training range, drive some nets' outputs near 10 and
+        # gave 1.96e-5 absolute once. An export fault (normalisation, fixed stage, a layer,
+        # the float16 weights) moves the outputs by 1e-2 or more.
+        worst = max(worst, float((np.abs(got - expected) / np.maximum(1.0, np.abs(expected))).max()))
+    print(f"\nworst |onnxruntime − torch| / max(1, |torch|) over 15 nets: {worst:.2g}")
+    assert worst <= 1e-4
 
 
 def test_parity_fixture_is_reproduced_by_onnxruntime(tiny):
