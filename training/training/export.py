@@ -107,7 +107,7 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
         round_weights_to_half(model)
     onnx.checker.check_model(onnx.load(path), full_check=True)
     # Parity on real validation rows.
-    examples = Examples(spec, load_set(data_dir, spec.dataset))
+    examples = Examples(spec, load_set(data_dir, spec.dataset), in_memory=False)  # a few thousand rows
     x, _ = examples.batch(np.asarray(checkpoint["validation_rows"][:PARITY_ROWS]))
     with torch.no_grad():
         expected = model(x).numpy()

@@ -26,15 +26,16 @@ IN_MEMORY_BYTES = 6_000_000_000
 
 class Examples:
     """A network's inputs and targets over a dataset (ONVs stay uint8; read into memory up to
-    IN_MEMORY_BYTES, memory-mapped beyond)."""
+    IN_MEMORY_BYTES — for training, which reads every row each epoch — memory-mapped beyond,
+    or always with in_memory=False, for a few rows)."""
 
-    def __init__(self, spec, arrays):
+    def __init__(self, spec, arrays, in_memory: bool = True):
         self.spec = spec
         if spec.kind == "motor":
             self.x, self.y, self.onv = arrays["X"], arrays["Y"], False
         else:
             self.x, self.y, self.onv = arrays[f"onv_{spec.eye}"], arrays["labels"][:, list(spec.label_columns)], True
-        if isinstance(self.x, np.memmap) and self.x.nbytes <= IN_MEMORY_BYTES:
+        if in_memory and isinstance(self.x, np.memmap) and self.x.nbytes <= IN_MEMORY_BYTES:
             self.x = np.array(self.x)
         self.y = np.array(self.y)
         self.n = self.x.shape[0]
