@@ -10,7 +10,8 @@ import numpy as np
 import torch
 
 from training.config import get_config
-from training.dagger import policy_arguments, synthesise_round, weights_digest
+from training.dagger import policy_arguments, synthesise_round
+from training.train import weights_digest
 from training.networks import human_specs
 from training.train import build_model
 

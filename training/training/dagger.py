@@ -19,7 +19,6 @@ weights, its checkpoint <name>.dagger<k>.pt after every epoch. The base checkpoi
 """
 
 import dataclasses
-import hashlib
 import time
 from pathlib import Path
 
@@ -27,16 +26,7 @@ import numpy as np
 import torch
 
 from .synth import load_set, piece_seed, set_size, write_set
-from .train import Examples, build_model, evaluate, fit, physical_rmse, saved_checkpoint, split
-
-
-def weights_digest(state_dict) -> str:
-    """sha256 (16 hex digits) of a model's tensors, names and values: what drove a round."""
-    h = hashlib.sha256()
-    for name in sorted(state_dict):
-        h.update(name.encode())
-        h.update(state_dict[name].detach().cpu().numpy().tobytes())
-    return h.hexdigest()[:16]
+from .train import Examples, build_model, continued_history, evaluate, fit, physical_rmse, saved_checkpoint, split, weights_digest
 
 
 def policy_arguments(model) -> dict:
@@ -126,15 +116,11 @@ def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path
         rounds = rounds + [{"round": k, "samples": round_samples(config, spec), "beta": config.dagger_beta,
                             "validation_loss_before": before, "validation_loss": min(history["validation_loss"]),
                             "epochs": len(history["validation_loss"]), "stopped": history["stopped"], "seconds": round(seconds, 1)}]
-        previous_history = state["history"]
         state = {
             **{f: base[f] for f in ("config", "spec", "hidden", "weights", "validation_rows")},
             "model": model.state_dict(), "done": True, "training_key": key,
             # The curve goes on from the base training's; the validation rows grow each round.
-            "history": {"train_loss": previous_history["train_loss"] + history["train_loss"],
-                        "validation_loss": previous_history["validation_loss"] + history["validation_loss"],
-                        "epoch_seconds": previous_history["epoch_seconds"] + history["epoch_seconds"],
-                        "stopped": history["stopped"]},
+            "history": continued_history(state["history"], history),
             "samples": examples.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
             "validation_loss": min(history["validation_loss"]),
             "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),

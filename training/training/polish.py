@@ -18,8 +18,7 @@ from pathlib import Path
 
 import torch
 
-from .dagger import weights_digest
-from .train import build_model, fit_group, group_examples, physical_rmse, saved_checkpoint, split
+from .train import build_model, continued_history, fit_group, group_examples, physical_rmse, saved_checkpoint, split, weights_digest
 
 
 def polish_key(base: dict, config) -> dict:
@@ -58,15 +57,13 @@ def polish_group(specs, config, bases: dict, data_dir: Path, checkpoint_dir: Pat
                           labels=[f"{spec.name} polish" for spec, *_ in pending], keys=[k for *_, k, _ in pending])
     seconds = time.time() - started
     for (spec, base, path, key, _), model, ex, history in zip(pending, models, examples_list, histories):
-        h = base["history"]
         improved = min(history["validation_loss"]) < base["validation_loss"]
         if not improved:  # the base weights stand (the same validation rows)
             model.load_state_dict(base["model"])
         result = {
             **base, "model": model.state_dict(), "training_key": key,
             # The curve goes on from the base training's, on the same validation rows.
-            "history": {"train_loss": h["train_loss"] + history["train_loss"], "validation_loss": h["validation_loss"] + history["validation_loss"],
-                        "epoch_seconds": h["epoch_seconds"] + history["epoch_seconds"], "stopped": history["stopped"]},
+            "history": continued_history(base["history"], history),
             "validation_loss": min(base["validation_loss"], *history["validation_loss"]),
             "validation_rmse": physical_rmse(model, ex, val_rows, config.batch_size) if improved else base["validation_rmse"],
             "train_seconds": base["train_seconds"] + seconds, "base_validation_loss": base["validation_loss"],

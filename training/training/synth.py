@@ -97,7 +97,7 @@ def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
     progress = json.loads(progress_file.read_text()) if progress_file.exists() else None
     if progress is not None and _grown(progress, meta):
         progress = _extend(out, progress, meta, shapes, log)
-    if progress is not None and {k: progress.get(k, 1 if k == "version" else None) for k in meta} != meta:
+    if progress is not None and any(_recorded(progress, k) != v for k, v in meta.items()):
         log(f"  {name}: existing data has other settings ({progress_file}); starting it again")
         progress = None
     if progress is not None and progress["complete"]:
@@ -125,9 +125,14 @@ def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
     return out
 
 
+def _recorded(progress: dict, key: str):
+    """A setting as a set's progress.json records it (no "version": a set from before versions, 1)."""
+    return progress.get(key, 1 if key == "version" else None)
+
+
 def _grown(progress: dict, meta: dict) -> bool:
     """Whether `meta` differs from a set's recorded settings only by more samples."""
-    same = all(progress.get(k, 1 if k == "version" else None) == v for k, v in meta.items() if k != "samples")
+    same = all(_recorded(progress, k) == v for k, v in meta.items() if k != "samples")
     return same and meta["samples"] > progress["samples"]
 
 

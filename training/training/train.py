@@ -6,6 +6,7 @@ finished one is kept, so `train` resumes and skips what is done.
     python -m training train --config tiny --out /tmp/models     # after synth
 """
 
+import hashlib
 import json
 import time
 from pathlib import Path
@@ -311,12 +312,27 @@ def group_examples(specs, data_dir: Path) -> list:
     return [Examples(spec, arrays) for spec in specs]
 
 
+def weights_digest(state_dict) -> str:
+    """sha256 (16 hex digits) of a model's tensors, names and values: which weights a
+    refinement started from (dagger.py, polish.py)."""
+    h = hashlib.sha256()
+    for name in sorted(state_dict):
+        h.update(name.encode())
+        h.update(state_dict[name].detach().cpu().numpy().tobytes())
+    return h.hexdigest()[:16]
+
+
+def continued_history(before: dict, after: dict) -> dict:
+    """A refinement's training history appended to the one it started from (one loss curve)."""
+    return {**{k: before[k] + after[k] for k in ("train_loss", "validation_loss", "epoch_seconds")}, "stopped": after["stopped"]}
+
+
 def saved_checkpoint(path: Path, key: dict, label: str, log=print):
     """The checkpoint at `path` if it was made under `key` (finished or not), else None —
     saying so when one from other settings is set aside."""
     saved = torch.load(path, weights_only=False) if Path(path).exists() else None
     if saved is not None and saved.get("training_key") != key:
-        log(f"  {label}: checkpoint from other settings or weights, doing it again")
+        log(f"  {label}: checkpoint from other settings or weights, training again")
         return None
     return saved
 
@@ -332,16 +348,12 @@ def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) 
     results, pending = {}, []
     for spec in specs:
         checkpoint = Path(checkpoint_dir) / f"{spec.name}.pt"
-        state, key = None, training_key(spec, config)
-        if checkpoint.exists():
-            state = torch.load(checkpoint, weights_only=False)
-            if state.get("training_key") != key:
-                log(f"  {spec.name}: checkpoint from other settings, training again")
-                state = None
-            elif state["done"]:
-                log(f"  {spec.name}: trained ({len(state['history']['validation_loss'])} epochs), kept")
-                results[spec.name] = state
-                continue
+        key = training_key(spec, config)
+        state = saved_checkpoint(checkpoint, key, spec.name, log)
+        if state is not None and state["done"]:
+            log(f"  {spec.name}: trained ({len(state['history']['validation_loss'])} epochs), kept")
+            results[spec.name] = state
+            continue
         pending.append((spec, checkpoint, state, key))
     if not pending:
         return results

@@ -10,6 +10,8 @@
 //! files there); it is the same function for the synthesis loop, where calling out to torch
 //! for every control tick of every worker thread would serialise the work.
 
+use nalgebra::{DMatrix, DVector};
+
 use crate::error::{SimError, SimResult};
 
 /// The hidden layers' nonlinearity.
@@ -31,10 +33,10 @@ impl Activation {
         }
     }
 
-    fn apply(self, v: &mut [f32]) {
+    fn apply(self, v: &mut DVector<f32>) {
         match self {
-            Activation::Relu => v.iter_mut().for_each(|x| *x = x.max(0.0)),
-            Activation::Tanh => v.iter_mut().for_each(|x| *x = x.tanh()),
+            Activation::Relu => v.apply(|x| *x = x.max(0.0)),
+            Activation::Tanh => v.apply(|x| *x = x.tanh()),
         }
     }
 }
@@ -51,7 +53,8 @@ pub struct Layer {
 /// A motor network: layers, normalisation and output convention (module header).
 #[derive(Clone, Debug)]
 pub struct MotorPolicy {
-    layers: Vec<Layer>,
+    /// (W, b) per layer.
+    layers: Vec<(DMatrix<f32>, DVector<f32>)>,
     in_mean: Vec<f32>,
     in_std: Vec<f32>,
     out_mean: Vec<f32>,
@@ -105,6 +108,15 @@ impl MotorPolicy {
                 return Err(SimError::invalid("policy current columns", format!("({start}, {stop})"), &format!("{width} of the {} input columns", in_mean.len())));
             }
         }
+        let mut n_in = in_mean.len();
+        let layers = layers
+            .into_iter()
+            .map(|l| {
+                let w = DMatrix::from_row_slice(l.bias.len(), n_in, &l.weight);
+                n_in = l.bias.len();
+                (w, DVector::from_vec(l.bias))
+            })
+            .collect();
         Ok(Self { layers, in_mean, in_std, out_mean, out_std, activation, current })
     }
 
@@ -124,19 +136,13 @@ impl MotorPolicy {
         if input.len() != self.inputs() {
             return Err(SimError::invalid("policy input length", input.len(), &format!("{}", self.inputs())));
         }
-        let mut v: Vec<f32> = input.iter().zip(self.in_mean.iter().zip(&self.in_std)).map(|(&x, (m, s))| (x as f32 - m) / s).collect();
+        let mut v = DVector::from_iterator(input.len(), input.iter().zip(self.in_mean.iter().zip(&self.in_std)).map(|(&x, (m, s))| (x as f32 - m) / s));
         let last = self.layers.len() - 1;
-        for (i, layer) in self.layers.iter().enumerate() {
-            let n_in = v.len();
-            let mut out = layer.bias.clone();
-            for (r, o) in out.iter_mut().enumerate() {
-                let row = &layer.weight[r * n_in..(r + 1) * n_in];
-                *o += row.iter().zip(&v).map(|(w, x)| w * x).sum::<f32>();
-            }
+        for (i, (w, b)) in self.layers.iter().enumerate() {
+            v = w * v + b;
             if i < last {
-                self.activation.apply(&mut out);
+                self.activation.apply(&mut v);
             }
-            v = out;
         }
         let y = v.iter().zip(self.out_mean.iter().zip(&self.out_std)).enumerate().map(|(k, (&y, (m, s)))| {
             let y = y * s + m;

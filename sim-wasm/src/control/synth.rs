@@ -164,8 +164,7 @@ impl Simulation {
         if !(0.0..=1.0).contains(&beta) {
             return Err(SimError::invalid("beta", beta, "a number in [0, 1]"));
         }
-        let m = self.muscle_group(group)?.len();
-        let input_dim = if group == "neck" { 2 } else { 3 } + m + 2 * self.group_joints(group)?.len();
+        let (input_dim, m) = self.motor_dims(group)?;
         if policy.inputs() != input_dim || policy.outputs() != m {
             return Err(SimError::invalid(&format!("{group} policy shape"), format!("{} inputs → {} outputs", policy.inputs(), policy.outputs()), &format!("{input_dim} → {m}")));
         }
@@ -174,6 +173,12 @@ impl Simulation {
 
     fn synth(&self, group: &str, n: usize, seed: u64, threads: usize, progress: bool) -> SimResult<MotorSamples> {
         self.synth_with(group, n, seed, threads, progress, None)
+    }
+
+    /// A motor pair's (input, output) widths for `group`: (2 or 3 + m + 2·j, m).
+    fn motor_dims(&self, group: &str) -> SimResult<(usize, usize)> {
+        let m = self.muscle_group(group)?.len();
+        Ok((if group == "neck" { 2 } else { 3 } + m + 2 * self.group_joints(group)?.len(), m))
     }
 
     fn synth_with(&self, group: &str, n: usize, seed: u64, threads: usize, progress: bool, rollout: Rollout) -> SimResult<MotorSamples> {
@@ -188,8 +193,7 @@ impl Simulation {
         for g in crate::muscle::GROUPS {
             template.hold_pose(g)?;
         }
-        let m = template.muscle_group(group)?.len();
-        let input_dim = if group == "neck" { 2 } else { 3 } + m + 2 * template.group_joints(group)?.len();
+        let (input_dim, m) = template.motor_dims(group)?;
         let chunks = n.div_ceil(CHUNK);
         let run = |k: usize| synth_chunk(&template, group, CHUNK.min(n - k * CHUNK), seed.wrapping_mul(0x9e37_79b9).wrapping_add(k as u64), rollout);
         let label = format!("synth {group}{}", if rollout.is_some() { " (DAgger)" } else { "" });
@@ -290,17 +294,18 @@ fn synth_episode(
                 let desired = sim.oracle_activations(group, &q_target)?.a;
                 let proprioception = sim.proprioception(group)?;
                 let input: Vec<f64> = error.iter().chain(&current).chain(&proprioception).copied().collect();
-                let applied = match rollout {
-                    None => desired.clone(),
+                // Under a rollout, the blend of the oracle's and the network's activations.
+                let blend = match rollout {
+                    None => None,
                     Some((policy, beta)) => {
                         let delta = policy.delta(&input)?;
-                        desired.iter().zip(current.iter().zip(&delta)).map(|(d, (c, dn))| beta * d + (1.0 - beta) * (c + dn)).collect()
+                        Some(desired.iter().zip(current.iter().zip(&delta)).map(|(d, (c, dn))| beta * d + (1.0 - beta) * (c + dn)).collect::<Vec<f64>>())
                     }
                 };
                 xs.extend(input.iter().map(|&v| v as f32));
                 ys.extend(desired.iter().zip(&current).map(|(d, c)| (d - c) as f32));
                 *produced += 1;
-                sim.set_group_voluntary(group, &applied, DNN_REFLEX_GAIN)?;
+                sim.set_group_voluntary(group, blend.as_deref().unwrap_or(&desired), DNN_REFLEX_GAIN)?;
                 sim.remember_target(group, &q_target)?;
                 sim.step(period)?;
                 if *produced == wanted {
