@@ -67,6 +67,10 @@ import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation'
 import type { NetworkSet } from './network_set';
 import { SensorimotorCycle, type CycleMode, type CycleOptions } from './sensorimotor_cycle';
 import { angleToPoint } from '../sim/gaze';
+import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from './eval_shots';
+
+// The shot stream lives in eval_shots.ts (no wasm: a Playwright spec fires the same shots).
+export { AIM_BOX, SPEED_RANGE, drawShot, seededRandom };
 
 type Vec3 = [number, number, number];
 
@@ -85,10 +89,6 @@ export const ALL_SHOTS: Record<EvalScenario, number> = { ...DEFAULT_SHOTS, canno
 export const EVAL_CONTROLLERS = ['dnn', 'oracle', 'none'] as const;
 export type EvalController = (typeof EVAL_CONTROLLERS)[number];
 
-/** Aim box (m): x and y ranges, the plane z. */
-export const AIM_BOX = { x: [-0.4, 0.4], y: [0.3, 1.4], z: 0.45 } as const;
-/** Cannon speed range (m/s). */
-export const SPEED_RANGE = [6, 8] as const;
 /** Control with no ball before each shot (s). */
 export const SETTLE_S = 0.2;
 /** Backstop on one shot (s after firing); the sim's own timeout is 3 s. */
@@ -197,25 +197,6 @@ function integerArg(flag: string, value: string, min: number, max: number): numb
   return n;
 }
 
-/** mulberry32: a small seeded uniform generator on [0, 1). */
-export function seededRandom(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 2 ** 32;
-  };
-}
-
-/** The next draw of the shot distribution (module header): aim point (m) and speed (m/s). */
-export function drawShot(random: () => number): { aim: Vec3; speed: number } {
-  const lerp = (range: readonly [number, number]) => range[0] + (range[1] - range[0]) * random();
-  const x = lerp(AIM_BOX.x);
-  const y = lerp(AIM_BOX.y);
-  return { aim: [x, y, AIM_BOX.z], speed: lerp(SPEED_RANGE) };
-}
 
 /** One shot's outcome. */
 export interface ShotRecord {
