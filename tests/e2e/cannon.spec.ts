@@ -5,15 +5,9 @@
 //! fireCannon / throwBall arguments are refused by name with the state kept, and every
 //! request goes to the page's own origin. Stepped paused with step(n).
 import type { Page } from '@playwright/test';
-import { expect, openApp, state, test, thrownMessages } from './fixtures';
+import { expect, openApp, recordBallEvents, state, test, thrownMessages } from './fixtures';
 
 type Vec3 = [number, number, number];
-
-declare global {
-  interface Window {
-    ballEvents: Array<{ kind: string; shot: number; part: string; reason: string; time: number }>;
-  }
-}
 
 /** The mean of the two eyes' gaze errors (rad). */
 async function gazeError(page: Page): Promise<number> {
@@ -37,10 +31,7 @@ test('the cannon fires, the eyes follow the ball, and contact / miss events arri
   expect(s.target.oracleFollows).toBe('ball');
   expect(s.cannon.autoFire).toBe(true);
   expect(s.cannon.nextShotTime).not.toBeNull();
-  await page.evaluate(() => {
-    window.ballEvents = [];
-    for (const kind of ['contact', 'miss']) window.homunculus.on(kind, (e) => window.ballEvents.push(e as Window['ballEvents'][number]));
-  });
+  await recordBallEvents(page);
 
   // Auto-fire: the first shot leaves at nextShotTime, counted in simulated time.
   const toShot = Math.round((s.cannon.nextShotTime! - s.time) / s.dt);

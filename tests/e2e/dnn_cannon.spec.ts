@@ -12,15 +12,9 @@
 //! look 40° away (model card, config tiny).
 import type { Page } from '@playwright/test';
 import { drawShot, seededRandom } from '../../web/src/control/eval_shots';
-import { expect, openApp, state, test } from './fixtures';
+import { expect, openApp, recordBallEvents, state, test } from './fixtures';
 
 type Vec3 = [number, number, number];
-
-declare global {
-  interface Window {
-    shotEvents: Array<{ kind: string; shot: number; part: string; reason: string; time: number }>;
-  }
-}
 
 const SHOTS = 12;
 /** Simulated seconds a shot is followed after firing (the ball reaches the human in ~0.5 s). */
@@ -32,6 +26,9 @@ const GAZE_S = 0.2;
 const GAZE_WITHIN_DEG = 5;
 /** Settling before each shot (s), as the eval's SETTLE_S. */
 const SETTLE_S = 0.2;
+/** A shot is stepped in chunks of this (s), its events checked after each. */
+const CHUNK_S = 0.05;
+/** simulation.ts's LIMBS (that module loads the wasm, which the spec's Node side cannot). */
 const LIMBS = ['left_arm', 'right_arm', 'left_leg', 'right_leg'];
 
 /** The eval's shot stream for seed 1: the draws the cannon can reach, in order (as the eval). */
@@ -62,11 +59,8 @@ test('the DNN controller intercepts cannon shots on the page: eyes on the ball, 
   await page.evaluate(() => window.homunculus.pause());
   const s = await state(page);
   expect(s.models.state, s.models.error ?? '').toBe('ready');
-  await page.evaluate(() => {
-    window.homunculus.setAutoFire(false);
-    window.shotEvents = [];
-    for (const kind of ['contact', 'miss']) window.homunculus.on(kind, (e) => window.shotEvents.push(e as Window['shotEvents'][number]));
-  });
+  await page.evaluate(() => window.homunculus.setAutoFire(false));
+  await recordBallEvents(page);
   const shots = await evalShots(page, SHOTS);
   const outcome: Record<string, string[]> = {};
   const gazeDeg: Record<string, number[]> = {};
@@ -75,29 +69,29 @@ test('the DNN controller intercepts cannon shots on the page: eyes on the ball, 
     gazeDeg[controller] = [];
     for (const { aim, speed } of shots) {
       const first = await page.evaluate(
-        async ({ controller, aim, speed, settleS, shotS, gazeS }) => {
+        async ({ controller, aim, speed, settleS, shotS, gazeS, chunkS }) => {
           const h = window.homunculus;
           h.reset();
           h.setController(controller);
           const dt = h.state().dt;
           await h.step(Math.round(settleS / dt));
           h.aimCannonAt(aim, speed);
-          window.shotEvents = [];
+          window.ballEvents = [];
           h.fireCannon({ speed });
           let gaze = Number.NaN;
-          for (let k = 1; k * 0.05 <= shotS + 1e-9; k++) {
-            await h.step(Math.round(0.05 / dt));
-            if (k === Math.round(gazeS / 0.05)) {
+          for (let k = 1; k * chunkS <= shotS + 1e-9; k++) {
+            await h.step(Math.round(chunkS / dt));
+            if (k === Math.round(gazeS / chunkS)) {
               const { left, right } = h.state().gazeError;
               gaze = left === null || right === null ? Number.NaN : (left + right) / 2;
             }
-            const contact = window.shotEvents.find((e) => e.kind === 'contact');
+            const contact = window.ballEvents.find((e) => e.kind === 'contact');
             if (contact) return { part: contact.part, gaze };
-            if (window.shotEvents.some((e) => e.kind === 'miss')) return { part: 'miss', gaze };
+            if (window.ballEvents.some((e) => e.kind === 'miss')) return { part: 'miss', gaze };
           }
           return { part: 'flying', gaze };
         },
-        { controller, aim, speed, settleS: SETTLE_S, shotS: SHOT_S, gazeS: GAZE_S },
+        { controller, aim, speed, settleS: SETTLE_S, shotS: SHOT_S, gazeS: GAZE_S, chunkS: CHUNK_S },
       );
       outcome[controller].push(first.part);
       gazeDeg[controller].push((first.gaze * 180) / Math.PI);

@@ -5,6 +5,7 @@
 import { test as base, expect, type Page, type TestInfo } from '@playwright/test';
 import { PNG } from 'pngjs';
 import type { HomunculusState } from '../../web/src/page_api';
+import type { BallEvent } from '../../web/src/sim/simulation';
 
 export { expect };
 
@@ -49,6 +50,21 @@ export async function thrownMessages(page: Page, calls: Array<() => unknown>): P
     messages.push(await page.evaluate(call).then(() => 'no error', (error: Error) => error.message));
   }
   return messages;
+}
+
+declare global {
+  interface Window {
+    /** The 'contact' and 'miss' events since the last `recordBallEvents` or clear. */
+    ballEvents: BallEvent[];
+  }
+}
+
+/** Collect the page's 'contact' and 'miss' events into window.ballEvents (emptied here). */
+export async function recordBallEvents(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    window.ballEvents = [];
+    for (const kind of ['contact', 'miss']) window.homunculus.on(kind, (e) => window.ballEvents.push(e as BallEvent));
+  });
 }
 
 export function state(page: Page): Promise<HomunculusState> {

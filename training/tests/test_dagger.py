@@ -11,9 +11,8 @@ import torch
 
 from training.config import get_config
 from training.dagger import policy_arguments, synthesise_round
-from training.train import weights_digest
 from training.networks import human_specs
-from training.train import build_model
+from training.train import build_model, weights_digest
 
 CHUNK, EPISODE = 200, 80  # control/synth.rs: samples per chunk; EPISODE_TARGETS × TICKS_PER_TARGET
 

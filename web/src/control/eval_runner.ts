@@ -197,7 +197,6 @@ function integerArg(flag: string, value: string, min: number, max: number): numb
   return n;
 }
 
-
 /** One shot's outcome. */
 export interface ShotRecord {
   index: number;
