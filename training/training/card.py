@@ -41,6 +41,8 @@ RUST_RANGES = {
         "LIMB_BALL_BOX": ((-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)),
         "HEAD_AIM_NOISE_DEG": 10.0,
         "FOVEATION_NOISE_DEG": 0.5,
+        "LIMB_POSTURE_SHARES": (0.3, 0.3, 0.4),
+        "REST_JITTER_DEG": 4.0,
     },
     "sim-wasm/src/control/synth.rs": {
         "HEAD_RANGE_DEG": (45.0, 35.0),
@@ -181,12 +183,16 @@ def data_ranges(entry: dict) -> list:
             "(`FOVEATION_NO_BALL_FRACTION`)",
         ]
     if kind == "limb_perception":
-        box = R["LIMB_BALL_BOX"]
+        box, shares = R["LIMB_BALL_BOX"], R["LIMB_POSTURE_SHARES"]
         return [
             f"- ball centre uniform in x ∈ {_interval(box[0])}, y ∈ {_interval(box[1])}, z ∈ {_interval(box[2])} m "
             f"(world, `LIMB_BALL_BOX`), radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
             f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
-            f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`); {limbs}",
+            f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
+            f"- each limb, independently: {100 * shares[0]:g} % at rest (the natural posture, each joint ± a Gaussian σ "
+            f"{R['REST_JITTER_DEG']:g}°, `REST_JITTER_DEG`), {100 * shares[1]:g} % on the joint-space line from rest to a random "
+            f"pose at a uniform fraction, {100 * shares[2]:g} % at that random pose — uniform joint angles inside the "
+            "comfortable ranges (`ARM_RANGES_DEG`, `LEG_RANGES_DEG`) (`LIMB_POSTURE_SHARES`)",
             "- label: this limb's end effector → ball centre (m) in the skull frame",
         ]
     ticks = R["TICKS_PER_TARGET"]

@@ -54,8 +54,10 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # draws, so `synth` writes the set again instead of keeping data of the old kind.
 # A set written before versions were recorded is version 1. foveation 2: a share of scenes
 # without a ball, label (0, 0) (FOVEATION_NO_BALL_FRACTION). (The motor sets' change to
-# [e, a_c, proprioception] changed their shape, which the dims already tell.)
-SAMPLE_VERSIONS = {"foveation": 2, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 1}
+# [e, a_c, proprioception] changed their shape, which the dims already tell.) limb_perception 2:
+# each limb at rest, on its way from rest, or at a random pose (LIMB_POSTURE_SHARES), not only
+# at random poses.
+SAMPLE_VERSIONS = {"foveation": 2, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 2}
 
 
 def _dims(human, name: str) -> dict:

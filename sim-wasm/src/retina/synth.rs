@@ -9,8 +9,11 @@
 //!
 //! **Limb perception** (§4.3.2): the ball at a random place in front of the human
 //! (`LIMB_BALL_BOX`), the head turned toward it (± `HEAD_AIM_NOISE_DEG`), each eye foveating
-//! it (ground truth ± `FOVEATION_NOISE_DEG`), every limb at random joint angles inside the
-//! comfortable ranges of the motor synthesis. Label: for each limb (in `LIMBS` order), the
+//! it (ground truth ± `FOVEATION_NOISE_DEG`), each limb in one of the postures the closed loop
+//! holds it in (`LIMB_POSTURE_SHARES`): at rest (the natural posture, where the cycle returns
+//! every limb that is not reaching) ± `REST_JITTER_DEG`, on the joint-space line from rest to
+//! a random pose (a reach under way), or at random joint angles inside the comfortable ranges
+//! of the motor synthesis. Label: for each limb (in `LIMBS` order), the
 //! vector from its end effector to the ball's centre in the **skull frame** (m) — axes +X
 //! toward the human's left, +Y up, +Z forward when the head is level; the world vector is
 //! R_skull · label. Both eyes share the label.
@@ -58,6 +61,15 @@ pub const LIMB_BALL_BOX: [(f64, f64); 3] = [(-0.7, 0.7), (0.05, 1.5), (0.25, 1.2
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
 /// Foveation error in limb-perception data: Gaussian σ per angle (deg).
 pub const FOVEATION_NOISE_DEG: f64 = 0.5;
+/// Shares of each limb's posture in limb-perception data: (at rest ± `REST_JITTER_DEG`, on the
+/// joint-space line from rest to a random pose at a uniform fraction, at the random pose). With
+/// every limb drawn uniformly inside the comfortable ranges alone, the rest posture (arms
+/// hanging, shoulder angles 0, at the edge of those ranges) was never seen, and the left-arm
+/// nets missed a ball by a median 82 cm with the arm hanging against 10 cm with it raised
+/// forward (measured 2026-12-14 on six balls) — yet three of four limbs rest in the closed loop.
+pub const LIMB_POSTURE_SHARES: (f64, f64, f64) = (0.3, 0.3, 0.4);
+/// Jitter of each joint around the natural posture in limb-perception data: Gaussian σ (deg).
+pub const REST_JITTER_DEG: f64 = 4.0;
 /// Samples per chunk of parallel work.
 pub const CHUNK: usize = 64;
 
@@ -162,10 +174,15 @@ impl Simulation {
     /// Poses the body, the eyes and the ball for one sample of `task` and returns its label.
     fn draw_perception_scene(&mut self, task: PerceptionTask, rng: &mut SplitMix64) -> SimResult<Vec<f64>> {
         for _ in 0..100 {
-            self.pose_limbs_randomly(rng)?;
             let found = match task {
-                PerceptionTask::Foveation => self.draw_foveation(rng)?,
-                PerceptionTask::Limbs => self.draw_limb_scene(rng)?,
+                PerceptionTask::Foveation => {
+                    self.pose_limbs_randomly(rng)?;
+                    self.draw_foveation(rng)?
+                }
+                PerceptionTask::Limbs => {
+                    self.pose_limbs_as_in_the_loop(rng)?;
+                    self.draw_limb_scene(rng)?
+                }
             };
             if let Some(label) = found {
                 return Ok(label);
@@ -181,6 +198,29 @@ impl Simulation {
             let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
             for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(ranges) {
                 q[j] = uniform(rng, lo, hi).to_radians();
+            }
+        }
+        self.set_q(&q)?;
+        self.set_qd(&vec![0.0; self.nv()])
+    }
+
+    /// Each limb at rest, on its way from rest to a random pose, or at that pose, in the shares
+    /// `LIMB_POSTURE_SHARES` (limb-perception scenes); the neck natural.
+    fn pose_limbs_as_in_the_loop(&mut self, rng: &mut SplitMix64) -> SimResult<()> {
+        let mut q = self.natural_q.clone();
+        let (rest_share, transit_share, _) = LIMB_POSTURE_SHARES;
+        let jitter = REST_JITTER_DEG.to_radians();
+        for limb in LIMBS {
+            let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
+            let kind = rng.uniform();
+            let fraction = if kind < rest_share { 0.0 } else if kind < rest_share + transit_share { rng.uniform() } else { 1.0 };
+            for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(ranges) {
+                let rest = self.natural_q[j];
+                q[j] = if fraction == 0.0 {
+                    rest + jitter * rng.normal_pair().0
+                } else {
+                    rest + fraction * (uniform(rng, lo, hi).to_radians() - rest)
+                };
             }
         }
         self.set_q(&q)?;
@@ -367,5 +407,30 @@ mod tests {
             let p = Vec3::from(s.end_effector(limb).unwrap());
             assert!((p + world - ball).norm() < 1e-12);
         }
+    }
+
+    #[test]
+    fn limb_scenes_hold_limbs_at_rest_on_the_way_and_at_random_poses_in_their_shares() {
+        // Per arm, the largest joint deviation from the natural posture, over 300 scenes:
+        // within 3σ of the rest jitter = at rest. That share is the rest share plus the few
+        // reaches barely begun (a random pose's angles lie up to 110° from rest), and the other
+        // postures reach across the comfortable ranges (≥ 60° somewhere). (The legs' ranges
+        // lie within 50° of rest, so their postures are not told apart this way.)
+        let (n, mut at_rest, mut far) = (300, 0, 0);
+        let mut s = Simulation::new();
+        for k in 0..n {
+            s.reset();
+            s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(5, k)).unwrap();
+            for limb in ["left_arm", "right_arm"] {
+                let joints = s.group_joints(limb).unwrap();
+                let deviation = joints.iter().map(|&j| (s.q[j] - s.natural_q[j]).abs()).fold(0.0, f64::max).to_degrees();
+                at_rest += (deviation < 3.0 * REST_JITTER_DEG) as usize;
+                far += (deviation > 60.0) as usize;
+            }
+        }
+        let share = at_rest as f64 / (2 * n) as f64;
+        let rest = LIMB_POSTURE_SHARES.0;
+        assert!((rest - 0.03..rest + 0.1).contains(&share), "{share} of the arms at rest");
+        assert!(far as f64 / (2 * n) as f64 > 0.3, "{far} limbs far from rest");
     }
 }
