@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { loadModels } from '../../web/src/control/model_loader';
 import type { NetworkSet } from '../../web/src/control/network_set';
-import { SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
@@ -153,6 +153,36 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(arm.length).toBe(3 + ma + 14);
     expect(Array.from(arm.subarray(0, 3))).toEqual(Array.from(Float32Array.from(report.limbError.right_arm!)));
     expect(Array.from(arm.subarray(3 + ma))).toEqual(Array.from(Float32Array.from(proprioception.right_arm)));
+  }, 60_000);
+
+  it('leads the neck error by NECK_LEAD_S times the gaze target\'s rate from the last tick; a bad lead is refused', async () => {
+    expect(() => new SensorimotorCycle(sim, networks, { neckLeadS: -0.1 })).toThrow(/neckLeadS .*-0\.1/);
+    expect(() => new SensorimotorCycle(sim, networks, { neckLeadS: Number.NaN })).toThrow(/neckLeadS .*NaN/);
+    restInHoldingPose(sim);
+    sim.setBall([0.3, 1.2, 0.9], [0, 0, 0], 0.1);
+    const inputs: Float32Array[] = [];
+    const recording = { run: async (name: string, input: Float32Array) => (name === 'motor_neck' && inputs.push(input.slice()), networks.run(name, input)) } as unknown as NetworkSet;
+    const cycle = new SensorimotorCycle(sim, recording);
+    cycle.setMode('dnn');
+    const period = cycle.periodSteps * sim.dt;
+    const gaze: [number, number][] = [];
+    const look: [number, number][] = [];
+    for (let k = 0; k < 2; k++) {
+      const head = sim.headOrientation();
+      const eyes = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') };
+      await cycle.advance(cycle.periodSteps);
+      const f = cycle.last!.foveation;
+      const after = [0, 1].map((c) => (eyes.left[c] + f.left[c] + eyes.right[c] + f.right[c]) / 2) as [number, number];
+      look.push(after);
+      gaze.push([head[0] + after[0], head[1] + after[1]]);
+    }
+    for (const c of [0, 1] as const) {
+      expect(inputs[0][c]).toBeCloseTo(look[0][c], 6); // no rate before a second tick
+      const cap = (NECK_RATE_CAP_DEG_S * Math.PI) / 180;
+      const rate = NECK_RATE_SMOOTHING * Math.max(-cap, Math.min(cap, (gaze[1][c] - gaze[0][c]) / period));
+      expect(inputs[1][c]).toBeCloseTo(look[1][c] + NECK_LEAD_S * rate, 6);
+    }
+    expect(Math.abs(inputs[1][0] - look[1][0]) + Math.abs(inputs[1][1] - look[1][1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
   }, 60_000);
 
   it('measures the foveation nets open loop: eyes straight ahead, seeded balls in view', async () => {

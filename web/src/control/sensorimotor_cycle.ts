@@ -13,7 +13,10 @@
  *        the eyes will look after the saccade, in the skull frame (θ + left, φ + up), which
  *        is the head's error toward the ball once it is foveated. The thesis feeds the mean
  *        (Δθ, Δφ) alone; that is zero as soon as the eyes are on the ball, and the head then
- *        stops short of it (the neck scenario's target is the head on the ball);
+ *        stops short of it (the neck scenario's target is the head on the ball). Beyond
+ *        the thesis, a pursuit lead: the error is ahead by NECK_LEAD_S × the rate of the gaze
+ *        target (head angles + that mean, from the last tick; both the body's own figures),
+ *        which takes out most of the head's lag behind a moving ball;
  *     4. limb perception nets, right eye 2–5 and left eye 7–10 → end effector → ball per limb
  *        in the SKULL frame; the two eyes' answers are averaged per limb and turned into the
  *        world frame with the skull's rotation (world = R_skull · v);
@@ -62,6 +65,18 @@ export const MAX_EYE_ANGLE = Math.PI / 2;
 export const DEFAULT_CONTROL_RATE_HZ = 50;
 /** Default reflex gain s under the DNN: 0, as the motor training data (Rust DNN_REFLEX_GAIN). */
 export const DEFAULT_REFLEX_GAIN = 0;
+/**
+ * The neck's pursuit lead under the DNN (s): the head error is ahead of where the eyes will
+ * look by this times the gaze target's rate. The neck net was trained on targets that hold
+ * still for 0.4 s; on the eval's moving ball the head lagged by 140–190 ms (a least-squares
+ * fit of the yaw error to the path's rate, five seed-1 trials) and the RMS error was 3.56°;
+ * with a 0.1 s lead, 2.10° (0.15 s: 2.14°, one trial worse).
+ */
+export const NECK_LEAD_S = 0.1;
+/** Smoothing of the gaze target's rate per tick (exponential, weight of the new difference). */
+export const NECK_RATE_SMOOTHING = 0.3;
+/** The gaze target's rate is capped at this (deg/s): a saccade to a new ball is a jump, not a pursuit. */
+export const NECK_RATE_CAP_DEG_S = 60;
 
 /** Foveation and limb-perception network names per eye (DESIGN.md table). */
 const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 'foveation_right' };
@@ -83,6 +98,8 @@ export interface CycleOptions {
   switchMargin?: number;
   /** Oracle: the plane z (m, world) where it intercepts an incoming ball (default 0.3). */
   interceptZ?: number;
+  /** DNN: the neck's pursuit lead (s, ≥ 0, default NECK_LEAD_S): the head error is ahead by this times the gaze target's rate. */
+  neckLeadS?: number;
   /**
    * What advances the physics (default the sim itself): the page passes its ScenePlayer,
    * so a scene's timeline still runs at its own simulated times.
@@ -116,6 +133,10 @@ export class SensorimotorCycle {
   /** Bumped by reset and setMode, so a tick in flight does not apply to a new state. */
   private epoch = 0;
   private reaching: Limb | null = null;
+  /** The pursuit lead's state: the last DNN tick's gaze target (θ, φ, rad), its smoothed rate (rad/s), its step. */
+  private gazePrev: [number, number] | null = null;
+  private gazeRate: [number, number] = [0, 0];
+  private lastTickStep = -1;
   private readonly groupMuscles: Record<'neck' | Limb, number[]>;
   private readonly opts: Required<Omit<CycleOptions, 'stepper'>>;
   private readonly stepper: { step(n: number): void };
@@ -134,6 +155,7 @@ export class SensorimotorCycle {
       maxReach: options.maxReach ?? 1.5,
       switchMargin: options.switchMargin ?? 0.05,
       interceptZ: options.interceptZ ?? 0.3,
+      neckLeadS: options.neckLeadS ?? NECK_LEAD_S,
     };
     const { controlRateHz, reflexGain } = this.opts;
     if (!(Number.isFinite(controlRateHz) && controlRateHz > 0)) {
@@ -141,6 +163,9 @@ export class SensorimotorCycle {
     }
     if (!(Number.isFinite(reflexGain) && reflexGain >= 0)) {
       throw new RangeError(`reflexGain must be a finite number ≥ 0, got ${String(reflexGain)}`);
+    }
+    if (!(Number.isFinite(this.opts.neckLeadS) && this.opts.neckLeadS >= 0)) {
+      throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${String(this.opts.neckLeadS)}`);
     }
     this.stepper = options.stepper ?? sim;
     const names = sim.muscleGroupNames();
@@ -202,6 +227,8 @@ export class SensorimotorCycle {
   restartTicks(): void {
     this.steps = 0;
     this.epoch++;
+    this.gazePrev = null;
+    this.lastTickStep = -1;
   }
 
   /**
@@ -272,7 +299,25 @@ export class SensorimotorCycle {
     }
     const eyeAngles = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') } as Record<EyeName, [number, number]>;
     const lookAfter = (c: 0 | 1) => EYE_NAMES.reduce((sum, eye) => sum + clampAngle(eyeAngles[eye][c] + foveation[eye][c]) / EYE_NAMES.length, 0);
-    const neckInput = this.motorInput('neck', [lookAfter(0), lookAfter(1)]);
+    // The pursuit lead (header, step 3): the gaze target's direction = head angles + where the
+    // eyes will look, its rate between consecutive ticks (capped, smoothed).
+    const head = sim.headOrientation();
+    const look: [number, number] = [lookAfter(0), lookAfter(1)];
+    const gazeTarget: [number, number] = [head[0] + look[0], head[1] + look[1]];
+    const period = this.periodSteps * sim.dt;
+    if (this.gazePrev !== null && this.lastTickStep === this.steps - this.periodSteps) {
+      const cap = NECK_RATE_CAP_DEG_S * (Math.PI / 180);
+      for (const c of [0, 1] as const) {
+        const rate = Math.max(-cap, Math.min(cap, (gazeTarget[c] - this.gazePrev[c]) / period));
+        this.gazeRate[c] += NECK_RATE_SMOOTHING * (rate - this.gazeRate[c]);
+      }
+    } else {
+      this.gazeRate = [0, 0];
+    }
+    this.gazePrev = gazeTarget;
+    this.lastTickStep = this.steps;
+    const lead = this.opts.neckLeadS;
+    const neckInput = this.motorInput('neck', [look[0] + lead * this.gazeRate[0], look[1] + lead * this.gazeRate[1]]);
     const neckDelta = await run(motorNet('neck'), neckInput.input);
 
     // Proprioception and the limb errors, then the limb nets.
