@@ -35,6 +35,8 @@ RUST_RANGES = {
         "FOVEATION_ECCENTRICITY_DEG": 65.0,
         "FOVEATION_NO_BALL_FRACTION": 0.1,
         "BALL_DISTANCE": (0.5, 4.0),
+        "NEAR_BALL_SHARE": 0.15,
+        "NEAR_BALL_DISTANCE": (0.25, 0.5),
         "BALL_RADIUS": (0.08, 0.12),
         "EYE_RANGE_DEG": 30.0,
         "VERGENCE_DEG": 2.0,
@@ -176,7 +178,9 @@ def data_ranges(entry: dict) -> list:
             f"- head at a random orientation, yaw within ±{head[0]:g}°, pitch within ±{head[1]:g}° (`HEAD_RANGE_DEG`); "
             f"both eyes at shared angles |θ|, |φ| ≤ {R['EYE_RANGE_DEG']:g}° (`EYE_RANGE_DEG`), each ± {R['VERGENCE_DEG']:g}° (`VERGENCE_DEG`); {limbs}",
             f"- ball radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`), {_range(R['BALL_DISTANCE'], ' m')} from the eyes "
-            f"(`BALL_DISTANCE`), 0–{R['FOVEATION_ECCENTRICITY_DEG']:g}° from the shared gaze, uniform in angle and azimuth "
+            f"(`BALL_DISTANCE`; {100 * R['NEAR_BALL_SHARE']:g} % of the balls within reach instead, "
+            f"{_range(R['NEAR_BALL_DISTANCE'], ' m')}, `NEAR_BALL_SHARE`, `NEAR_BALL_DISTANCE`), "
+            f"0–{R['FOVEATION_ECCENTRICITY_DEG']:g}° from the shared gaze, uniform in angle and azimuth "
             f"(`FOVEATION_ECCENTRICITY_DEG`); redrawn unless its centre is the first thing both pupils see",
             "- label: the (Δθ, Δφ) (rad) that puts the ball's centre on this eye's optical axis",
             f"- {100 * R['FOVEATION_NO_BALL_FRACTION']:g} % of the scenes have no ball, label (0, 0): hold the gaze "

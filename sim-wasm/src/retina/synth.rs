@@ -2,7 +2,8 @@
 //!
 //! **Foveation** (§4.3.1): the head at a random orientation over the visual field, the eyes
 //! at random angles in the head, the ball at a random place within
-//! `FOVEATION_ECCENTRICITY_DEG` of the gaze. Label per eye: (Δθ, Δφ) = the eye angles that
+//! `FOVEATION_ECCENTRICITY_DEG` of the gaze, `BALL_DISTANCE` from the eyes (a share
+//! `NEAR_BALL_SHARE` within reach, at `NEAR_BALL_DISTANCE`). Label per eye: (Δθ, Δφ) = the eye angles that
 //! put the ball's centre on the optical axis (the line through the eye's centre and pupil)
 //! minus the current ones (rad). One scene gives a sample for each eye. A share
 //! `FOVEATION_NO_BALL_FRACTION` of the scenes has no ball, label (0, 0).
@@ -47,8 +48,16 @@ pub const FOVEATION_ECCENTRICITY_DEG: f64 = 65.0;
 /// empty view, the eyes drifted by it every tick to their ±90° limits and the head followed
 /// (measured 2026-12-13: both eyes at 90° within 0.6 s of an empty scene).
 pub const FOVEATION_NO_BALL_FRACTION: f64 = 0.1;
-/// Ball distance from the eyes in foveation data (m).
+/// Ball distance from the eyes in foveation data (m), but for the near share below.
 pub const BALL_DISTANCE: (f64, f64) = (0.5, 4.0);
+/// Share of foveation scenes whose ball is near, at `NEAR_BALL_DISTANCE` from the eyes. A ball
+/// within reach is that close — the reach scenario's balls lie 0.33–0.55 m from the eyes and a
+/// cannon ball crossing the intercept plane about as near — and nets trained at 0.5–4 m
+/// missed it: gaze 8–20° off a ball 0.33 m away, 3–6° at 0.41 m, ≤ 2° from 0.55 m (the
+/// shipped nets in the closed loop, 2026-12-14), and limb perception needs the ball foveated.
+pub const NEAR_BALL_SHARE: f64 = 0.15;
+/// Ball distance from the eyes of the near share (m).
+pub const NEAR_BALL_DISTANCE: (f64, f64) = (0.25, 0.5);
 /// Ball radius range (m).
 pub const BALL_RADIUS: (f64, f64) = (0.08, 0.12);
 /// Eye-in-head angles of foveation data: |θ|, |φ| ≤ this (deg).
@@ -288,7 +297,9 @@ impl Simulation {
         let eccentricity = uniform(rng, 0.0, FOVEATION_ECCENTRICITY_DEG.to_radians());
         let azimuth = uniform(rng, 0.0, std::f64::consts::TAU);
         let local = Vec3::new(eccentricity.sin() * azimuth.cos(), eccentricity.sin() * azimuth.sin(), eccentricity.cos());
-        let ball = mid + frame * local * uniform(rng, BALL_DISTANCE.0, BALL_DISTANCE.1);
+        let (near, far) = (NEAR_BALL_DISTANCE, BALL_DISTANCE);
+        let (lo, hi) = if rng.uniform() < NEAR_BALL_SHARE { near } else { far };
+        let ball = mid + frame * local * uniform(rng, lo, hi);
         if ball.y < BALL_RADIUS.1 {
             return Ok(None);
         }
@@ -382,6 +393,28 @@ mod tests {
             s.draw_perception_scene(PerceptionTask::Foveation, &mut sample_rng(4, k as u64)).unwrap();
             assert_eq!(s.ball().radius, 0.0, "sample {k}");
         }
+    }
+
+    #[test]
+    fn a_share_of_the_foveation_balls_is_within_reach() {
+        // Distance from the eyes' midpoint of each scene's ball: the near share at
+        // NEAR_BALL_DISTANCE, the rest at BALL_DISTANCE.
+        let (n, mut near, mut balls) = (400, 0, 0);
+        let mut s = Simulation::new();
+        for k in 0..n {
+            s.reset();
+            s.draw_perception_scene(PerceptionTask::Foveation, &mut sample_rng(6, k)).unwrap();
+            if s.ball().radius == 0.0 {
+                continue;
+            }
+            let (_, centers) = s.head_frame();
+            let d = (Vec3::from(s.ball().position) - (centers[0] + centers[1]) * 0.5).norm();
+            assert!((NEAR_BALL_DISTANCE.0 - 1e-9..=BALL_DISTANCE.1 + 1e-9).contains(&d), "sample {k}: ball {d} m away");
+            balls += 1;
+            near += (d < NEAR_BALL_DISTANCE.1) as usize;
+        }
+        let share = near as f64 / balls as f64;
+        assert!((share - NEAR_BALL_SHARE).abs() < 0.06, "{near} of {balls} balls within {} m", NEAR_BALL_DISTANCE.1);
     }
 
     #[test]
