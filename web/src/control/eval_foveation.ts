@@ -73,7 +73,11 @@ export const FOVEATION_RATE = 0.95;
 
 // ---- Scenario parameters ----
 
-/** Foveation ball distance from the cyclopean pupil (m) and radius (m): the training ranges. */
+/**
+ * Foveation ball distance from the cyclopean pupil (m) and radius (m): the training ranges
+ * (BALL_DISTANCE, BALL_RADIUS in sim-wasm/src/retina/synth.rs; the training's near share,
+ * 0.25–0.5 m, is within reach, where the reach scenario scores it).
+ */
 export const FOVEATION_DISTANCE_M = [0.5, 4] as const;
 export const FOVEATION_RADIUS_M = [0.08, 0.12] as const;
 /** Longest saccade (s): 60° at 900°/s takes 67 ms. */
