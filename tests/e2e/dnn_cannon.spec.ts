@@ -12,6 +12,7 @@
 //! look 40° away (model card, config tiny).
 import type { Page } from '@playwright/test';
 import { drawShot, seededRandom } from '../../web/src/control/eval_shots';
+import { LIMBS } from '../../web/src/sim/body_names';
 import { expect, openApp, recordBallEvents, state, test } from './fixtures';
 
 type Vec3 = [number, number, number];
@@ -28,8 +29,6 @@ const GAZE_WITHIN_DEG = 5;
 const SETTLE_S = 0.2;
 /** A shot is stepped in chunks of this (s), its events checked after each. */
 const CHUNK_S = 0.05;
-/** simulation.ts's LIMBS (that module loads the wasm, which the spec's Node side cannot). */
-const LIMBS = ['left_arm', 'right_arm', 'left_leg', 'right_leg'];
 
 /** The eval's shot stream for seed 1: the draws the cannon can reach, in order (as the eval). */
 async function evalShots(page: Page, count: number): Promise<Array<{ aim: Vec3; speed: number }>> {
@@ -97,7 +96,7 @@ test('the DNN controller intercepts cannon shots on the page: eyes on the ball, 
       gazeDeg[controller].push((first.gaze * 180) / Math.PI);
     }
   }
-  const deflected = (c: string) => outcome[c].filter((part) => LIMBS.includes(part)).length;
+  const deflected = (c: string) => outcome[c].filter((part) => (LIMBS as readonly string[]).includes(part)).length;
   const median = (v: number[]) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
   const figures =
     `dnn ${deflected('dnn')}/${SHOTS} (${outcome.dnn.join(' ')}; gaze error ${median(gazeDeg.dnn).toFixed(1)}° median), ` +

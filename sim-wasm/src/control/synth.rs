@@ -55,6 +55,11 @@ pub const ARM_RANGES_DEG: [(f64, f64); 7] = [(0.0, 110.0), (0.0, 60.0), (-30.0, 
 /// Comfortable leg ranges (deg): hip flexion, abduction, rotation, knee, dorsiflexion, inversion.
 pub const LEG_RANGES_DEG: [(f64, f64); 6] = [(92.0, 112.0), (-10.0, 15.0), (-15.0, 15.0), (40.0, 100.0), (-20.0, 10.0), (-10.0, 10.0)];
 
+/// The comfortable joint ranges of `limb` (deg, in `group_joints` order): an arm's or a leg's.
+pub fn comfortable_ranges(limb: &str) -> &'static [(f64, f64)] {
+    if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG }
+}
+
 /// Largest static torque residual (N·m) for a limb target to count as reachable.
 pub const HOLDABLE_RESIDUAL: f64 = 0.5;
 /// Poses checked for holdability on the way from the natural posture to a limb target (the
@@ -97,7 +102,7 @@ impl Simulation {
     /// state is unchanged.
     pub fn sample_limb_target(&mut self, limb: &str, rng: &mut SplitMix64) -> SimResult<[f64; 3]> {
         let joints = self.group_joints(limb)?;
-        let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
+        let ranges = comfortable_ranges(limb);
         let (saved_q, saved_qd) = (self.q.clone(), self.qd.clone());
         // Held by the muscles alone: the last step's seat and floor torques belong to the
         // current pose, not to the poses checked here.

@@ -29,7 +29,7 @@ use super::eye::MAX_EYE_ANGLE;
 use super::layout::SplitMix64;
 use super::onv::render_onv;
 use crate::control::look_at::direction_angles;
-use crate::control::synth::{sample_head_target, ARM_RANGES_DEG, LEG_RANGES_DEG};
+use crate::control::synth::{comfortable_ranges, sample_head_target};
 use crate::control::LIMBS;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::error::{SimError, SimResult};
@@ -204,8 +204,7 @@ impl Simulation {
     fn pose_limbs_randomly(&mut self, rng: &mut SplitMix64) -> SimResult<()> {
         let mut q = self.natural_q.clone();
         for limb in LIMBS {
-            let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
-            for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(ranges) {
+            for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(comfortable_ranges(limb)) {
                 q[j] = uniform(rng, lo, hi).to_radians();
             }
         }
@@ -220,12 +219,12 @@ impl Simulation {
         let (rest_share, transit_share, _) = LIMB_POSTURE_SHARES;
         let jitter = REST_JITTER_DEG.to_radians();
         for limb in LIMBS {
-            let ranges: &[(f64, f64)] = if limb.ends_with("arm") { &ARM_RANGES_DEG } else { &LEG_RANGES_DEG };
-            let kind = rng.uniform();
-            let fraction = if kind < rest_share { 0.0 } else if kind < rest_share + transit_share { rng.uniform() } else { 1.0 };
-            for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(ranges) {
+            let posture = rng.uniform();
+            let at_rest = posture < rest_share;
+            let fraction = if at_rest { 0.0 } else if posture < rest_share + transit_share { rng.uniform() } else { 1.0 };
+            for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(comfortable_ranges(limb)) {
                 let rest = self.natural_q[j];
-                q[j] = if fraction == 0.0 {
+                q[j] = if at_rest {
                     rest + jitter * rng.normal_pair().0
                 } else {
                     rest + fraction * (uniform(rng, lo, hi).to_radians() - rest)

@@ -78,6 +78,38 @@ export const NECK_RATE_SMOOTHING = 0.3;
 /** The gaze target's rate is capped at this (deg/s): a saccade to a new ball is a jump, not a pursuit. */
 export const NECK_RATE_CAP_DEG_S = 60;
 
+/**
+ * The gaze target's rate (rad/s, θ and φ) between consecutive DNN ticks, capped at
+ * NECK_RATE_CAP_DEG_S and smoothed by NECK_RATE_SMOOTHING; zero on a first tick and after a
+ * gap (a reset, a mode change, a tick run without stepping).
+ */
+class GazeRate {
+  private previous: [number, number] | null = null;
+  private step = -1;
+  private rate: [number, number] = [0, 0];
+
+  /** Take the gaze target (θ, φ, rad) of the tick at `step` (physics steps, ticks every `period`); returns the smoothed rate. */
+  update(target: [number, number], step: number, period: number, dt: number): readonly [number, number] {
+    if (this.previous !== null && this.step === step - period) {
+      const cap = NECK_RATE_CAP_DEG_S * (Math.PI / 180);
+      for (const c of [0, 1] as const) {
+        const rate = Math.max(-cap, Math.min(cap, (target[c] - this.previous[c]) / (period * dt)));
+        this.rate[c] += NECK_RATE_SMOOTHING * (rate - this.rate[c]);
+      }
+    } else {
+      this.rate = [0, 0];
+    }
+    this.previous = target;
+    this.step = step;
+    return this.rate;
+  }
+
+  reset(): void {
+    this.previous = null;
+    this.step = -1;
+  }
+}
+
 /** Foveation and limb-perception network names per eye (DESIGN.md table). */
 const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 'foveation_right' };
 const perceptionNet = (eye: EyeName, limb: Limb): string => `perception_${eye}_eye_${limb}`;
@@ -133,10 +165,8 @@ export class SensorimotorCycle {
   /** Bumped by reset and setMode, so a tick in flight does not apply to a new state. */
   private epoch = 0;
   private reaching: Limb | null = null;
-  /** The pursuit lead's state: the last DNN tick's gaze target (θ, φ, rad), its smoothed rate (rad/s), its step. */
-  private gazePrev: [number, number] | null = null;
-  private gazeRate: [number, number] = [0, 0];
-  private lastTickStep = -1;
+  /** The gaze target's rate for the neck's pursuit lead. */
+  private readonly gazeRate = new GazeRate();
   private readonly groupMuscles: Record<'neck' | Limb, number[]>;
   private readonly opts: Required<Omit<CycleOptions, 'stepper'>>;
   private readonly stepper: { step(n: number): void };
@@ -227,8 +257,7 @@ export class SensorimotorCycle {
   restartTicks(): void {
     this.steps = 0;
     this.epoch++;
-    this.gazePrev = null;
-    this.lastTickStep = -1;
+    this.gazeRate.reset();
   }
 
   /**
@@ -299,25 +328,12 @@ export class SensorimotorCycle {
     }
     const eyeAngles = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') } as Record<EyeName, [number, number]>;
     const lookAfter = (c: 0 | 1) => EYE_NAMES.reduce((sum, eye) => sum + clampAngle(eyeAngles[eye][c] + foveation[eye][c]) / EYE_NAMES.length, 0);
-    // The pursuit lead (header, step 3): the gaze target's direction = head angles + where the
-    // eyes will look, its rate between consecutive ticks (capped, smoothed).
+    // The pursuit lead (header, step 3): the gaze target's direction = head angles + where the eyes will look.
     const head = sim.headOrientation();
     const look: [number, number] = [lookAfter(0), lookAfter(1)];
-    const gazeTarget: [number, number] = [head[0] + look[0], head[1] + look[1]];
-    const period = this.periodSteps * sim.dt;
-    if (this.gazePrev !== null && this.lastTickStep === this.steps - this.periodSteps) {
-      const cap = NECK_RATE_CAP_DEG_S * (Math.PI / 180);
-      for (const c of [0, 1] as const) {
-        const rate = Math.max(-cap, Math.min(cap, (gazeTarget[c] - this.gazePrev[c]) / period));
-        this.gazeRate[c] += NECK_RATE_SMOOTHING * (rate - this.gazeRate[c]);
-      }
-    } else {
-      this.gazeRate = [0, 0];
-    }
-    this.gazePrev = gazeTarget;
-    this.lastTickStep = this.steps;
+    const rate = this.gazeRate.update([head[0] + look[0], head[1] + look[1]], this.steps, this.periodSteps, sim.dt);
     const lead = this.opts.neckLeadS;
-    const neckInput = this.motorInput('neck', [look[0] + lead * this.gazeRate[0], look[1] + lead * this.gazeRate[1]]);
+    const neckInput = this.motorInput('neck', [look[0] + lead * rate[0], look[1] + lead * rate[1]]);
     const neckDelta = await run(motorNet('neck'), neckInput.input);
 
     // Proprioception and the limb errors, then the limb nets.

@@ -11,6 +11,7 @@ import init, { Simulation as WasmSimulation } from '../../../sim-wasm/pkg/homunc
 // `?url` lets vite emit the .wasm as an asset with a base-relative URL, so the built
 // site also works from a sub-path.
 import defaultWasmUrl from '../../../sim-wasm/pkg/homunculus_sim_bg.wasm?url';
+import { EYE_NAMES, LIMBS, type EyeName, type Limb } from './body_names';
 
 /** Floats per body pose: px, py, pz (m), qx, qy, qz, qw (unit quaternion). */
 export const POSE_STRIDE = 7;
@@ -21,12 +22,7 @@ export const SHAPE_STRIDE = 7;
 export const SUPPORT_STRIDE = 4;
 /** Floats per eye in eyes(): centre x, y, z (m, world), radius (m); left eye first. */
 export const EYE_STRIDE = 4;
-/** The limbs whose end effectors (hands, feet) can be queried. */
-export const LIMBS = ['left_arm', 'right_arm', 'left_leg', 'right_leg'] as const;
-export type Limb = (typeof LIMBS)[number];
-/** The two eyes, in the order of eyes(). */
-export const EYE_NAMES = ['left', 'right'] as const;
-export type EyeName = (typeof EYE_NAMES)[number];
+export { EYE_NAMES, LIMBS, type EyeName, type Limb };
 /** Photoreceptors per retina: 40 rings × 90 angles (index k = ring·RETINA_ANGLES + angle). */
 export const RETINA_RINGS = 40;
 export const RETINA_ANGLES = 90;
