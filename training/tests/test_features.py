@@ -1,8 +1,9 @@
 """The perception nets' fixed opponent stage (model.OpponentFeatures): the responses per
 photoreceptor from its (R, G, B) — red = ReLU(R − max(G, B)), hue = ReLU(R − max(G, B) −
 (max(G, B) − min(G, B))) — zero on grey, the hue one also (nearly) zero on the stool's wood,
-linear in how much of an aperture the ball covers against grey; the "rgb+" modes pass the
-ONV through first."""
+linear in how much of an aperture the ball covers against grey; signed-red = R − max(G, B)
+unrectified, which a faint ball against the blue-grey background still raises; the "rgb+"
+modes pass the ONV through first."""
 
 import pytest
 import torch
@@ -10,6 +11,7 @@ import torch
 from training.model import OpponentFeatures
 
 BALL, WOOD, SKIN, GREY = (0.9, 0.12, 0.08), (0.416, 0.272, 0.157), (0.933, 0.902, 0.839), (0.6, 0.6, 0.6)
+BACKGROUND = (0.25, 0.28, 0.33)  # sim-wasm retina::shading::Lights::default().background
 
 
 def responses(mode, *colours):
@@ -30,13 +32,26 @@ def test_hue_is_linear_in_the_balls_cover_against_grey():
         assert responses("hue", mixed)[0].item() == pytest.approx(f * 0.74, abs=1e-6)
 
 
+def test_signed_red_sees_a_faint_ball_against_the_background_where_red_does_not():
+    for f in (0.02, 0.05, 0.08):
+        mixed = tuple(f * b + (1 - f) * g for b, g in zip(BALL, BACKGROUND))
+        assert responses("red", mixed)[0].item() == 0.0  # R < B: rectified away
+        # R − B is linear in the cover here (B is the larger of G, B throughout)
+        expected = f * (BALL[0] - BALL[2]) + (1 - f) * (BACKGROUND[0] - BACKGROUND[2])
+        assert responses("signed-red", mixed)[0].item() == pytest.approx(expected, abs=1e-6)
+        assert expected > BACKGROUND[0] - BACKGROUND[2]
+    assert torch.allclose(responses("signed-red", BALL, GREY, BACKGROUND), torch.tensor([0.78, 0.0, -0.08]), atol=1e-6)
+
+
 def test_rgb_modes_pass_the_onv_through_first():
     x = torch.rand(2, 30)
-    for mode, width in (("red", 10), ("hue", 10), ("rgb+red", 40), ("rgb+hue", 40)):
+    for mode, width in (("red", 10), ("hue", 10), ("signed-red", 10), ("red+signed-red", 20), ("rgb+red", 40), ("rgb+hue", 40)):
         stage = OpponentFeatures(mode, 30)
         y = stage(x)
         assert y.shape == (2, width) == (2, stage.width)
         if mode.startswith("rgb+"):
             assert torch.equal(y[:, :30], x)
+    both, signed = OpponentFeatures("red+signed-red", 30)(x), OpponentFeatures("signed-red", 30)(x)
+    assert torch.equal(both, torch.cat([torch.relu(signed), signed], 1))
     with pytest.raises(ValueError, match="'blue'"):
         OpponentFeatures("blue", 30)

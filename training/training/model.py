@@ -16,7 +16,7 @@ ACTIVATIONS = {
 }
 
 
-FEATURES = ("rgb", "red", "rgb+red", "hue", "rgb+hue")
+FEATURES = ("rgb", "red", "rgb+red", "hue", "rgb+hue", "signed-red", "red+signed-red")
 
 
 class OpponentFeatures(nn.Module):
@@ -41,11 +41,28 @@ class OpponentFeatures(nn.Module):
     (2026-12-13, left eye, 100 placements of `npm run eval -- --scenario foveation`, both
     nets polished): 57 and 54 balls foveated within 1° in two saccades (seeds 1, 2) against
     70 and 61 for "red", although its validation loss was lower (0.0178 against 0.0185).
+    "signed-red" = R − max(G, B) unrectified, a cell with a resting rate that signals both
+    ways. Why: the background (0.25, 0.28, 0.33) answers −0.08, so a far ball that fills a
+    tenth of a peripheral aperture against it still leaves R − max(G, B) below zero, and
+    "red" answers 0. Of the 38 balls the "red" foveation nets missed in closed loop
+    (2026-12-14, 100 placements, seed 1), 22 moved no red response by 0.01, though 15 of
+    them changed the RGB of 2–11 photoreceptors by more than 0.05. Unrectified, any part of
+    the ball raises the response above the background's, in proportion to how much of the
+    aperture it fills. It finds those balls but aims worse near the fovea, where the scene's
+    own responses (background −0.08, grey 0, wood 0.14) now vary under the ball's edges:
+    trained alike on the same 500,000 samples and polished (validation loss 0.0117 / 0.0123
+    against 0.0160 / 0.0164), the left net's median error is 0.51° at 2–5° off the gaze
+    against 0.39° for "red", 1.20° against 0.94° at 5–15°, but 10° against 13° at 45–60° and
+    18.5° against 40° beyond; in closed loop the first saccade now reaches the far balls above
+    the gaze (to within 5–18°) and the second lands 1–3° off too often: 52 and 47 balls
+    foveated (seeds 1, 2) against 62 and 52.
+    "red+signed-red" = both, 7,200 responses: the rectified ones for the aim, the signed ones
+    for the faint balls.
     The shipped foveation nets read "red". (Divisive gain control after "hue", h' / (Σ h' + ε),
     sharpened the aim, 4 near misses against 9, but lost more faint balls, 31 unseen against
     21, and was dropped.)"""
 
-    MODES = ("red", "rgb+red", "hue", "rgb+hue")
+    MODES = ("red", "rgb+red", "hue", "rgb+hue", "signed-red", "red+signed-red")
 
     def __init__(self, mode: str, n_in: int):
         super().__init__()
@@ -55,14 +72,19 @@ class OpponentFeatures(nn.Module):
             raise ValueError(f"an ONV has 3 values per photoreceptor; {n_in} inputs is not a multiple of 3")
         self.mode, self.receptors = mode, n_in // 3
         self.raw = mode.startswith("rgb+")  # the ONV passes through first
-        self.width = n_in + self.receptors if self.raw else self.receptors
+        self.both = mode == "red+signed-red"  # the rectified responses, then the signed ones
+        self.width = (n_in if self.raw else 0) + self.receptors * (2 if self.both else 1)
 
     def forward(self, x):
         rgb = x.reshape(-1, self.receptors, 3)
         r, g, b = rgb[:, :, 0], rgb[:, :, 1], rgb[:, :, 2]
         most = torch.maximum(g, b)
-        response = r - most if self.mode.endswith("red") else r - 2 * most + torch.minimum(g, b)
-        response = torch.relu(response)
+        kind = self.mode.removeprefix("rgb+")
+        response = r - 2 * most + torch.minimum(g, b) if kind == "hue" else r - most
+        if self.both:
+            return torch.cat([torch.relu(response), response], 1)
+        if kind != "signed-red":
+            response = torch.relu(response)
         return torch.cat([x, response], 1) if self.raw else response
 
 
