@@ -57,7 +57,8 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # [e, a_c, proprioception] changed their shape, which the dims already tell.) limb_perception 2:
 # each limb at rest, on its way from rest, or at a random pose (LIMB_POSTURE_SHARES), not only
 # at random poses. foveation 3: a share of balls within reach (NEAR_BALL_SHARE, NEAR_BALL_DISTANCE).
-SAMPLE_VERSIONS = {"foveation": 3, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 2}
+# foveation 4: the limbs posed as in limb-perception scenes (LIMB_POSTURE_SHARES), not at random.
+SAMPLE_VERSIONS = {"foveation": 4, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 2}
 
 
 def _dims(human, name: str) -> dict:

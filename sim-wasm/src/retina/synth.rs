@@ -6,7 +6,8 @@
 //! `NEAR_BALL_SHARE` within reach, at `NEAR_BALL_DISTANCE`). Label per eye: (Δθ, Δφ) = the eye angles that
 //! put the ball's centre on the optical axis (the line through the eye's centre and pupil)
 //! minus the current ones (rad). One scene gives a sample for each eye. A share
-//! `FOVEATION_NO_BALL_FRACTION` of the scenes has no ball, label (0, 0).
+//! `FOVEATION_NO_BALL_FRACTION` of the scenes has no ball, label (0, 0). The limbs are posed
+//! as in limb-perception scenes (`LIMB_POSTURE_SHARES`, below).
 //!
 //! **Limb perception** (§4.3.2): the ball at a random place in front of the human
 //! (`LIMB_BALL_BOX`), the head turned toward it (± `HEAD_AIM_NOISE_DEG`), each eye foveating
@@ -70,12 +71,15 @@ pub const LIMB_BALL_BOX: [(f64, f64); 3] = [(-0.7, 0.7), (0.05, 1.5), (0.25, 1.2
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
 /// Foveation error in limb-perception data: Gaussian σ per angle (deg).
 pub const FOVEATION_NOISE_DEG: f64 = 0.5;
-/// Shares of each limb's posture in limb-perception data: (at rest ± `REST_JITTER_DEG`, on the
+/// Shares of each limb's posture in perception data (foveation and limb scenes): (at rest ± `REST_JITTER_DEG`, on the
 /// joint-space line from rest to a random pose at a uniform fraction, at the random pose). With
 /// every limb drawn uniformly inside the comfortable ranges alone, the rest posture (arms
 /// hanging, shoulder angles 0, at the edge of those ranges) was never seen, and the left-arm
 /// nets missed a ball by a median 82 cm with the arm hanging against 10 cm with it raised
 /// forward (measured 2026-12-14 on six balls) — yet three of four limbs rest in the closed loop.
+/// The foveation nets, trained on such scenes too, had never seen the body at rest either,
+/// which is where every foveation placement of the closed-loop eval and every cannon shot
+/// begins; since foveation data version 4 they are posed alike.
 pub const LIMB_POSTURE_SHARES: (f64, f64, f64) = (0.3, 0.3, 0.4);
 /// Jitter of each joint around the natural posture in limb-perception data: Gaussian σ (deg).
 pub const REST_JITTER_DEG: f64 = 4.0;
@@ -185,7 +189,7 @@ impl Simulation {
         for _ in 0..100 {
             let found = match task {
                 PerceptionTask::Foveation => {
-                    self.pose_limbs_randomly(rng)?;
+                    self.pose_limbs_as_in_the_loop(rng)?;
                     self.draw_foveation(rng)?
                 }
                 PerceptionTask::Limbs => {
@@ -200,20 +204,8 @@ impl Simulation {
         Err(SimError { message: "no visible ball placement found in 100 draws".into() })
     }
 
-    /// Every limb at uniform random angles inside the comfortable ranges; the neck natural.
-    fn pose_limbs_randomly(&mut self, rng: &mut SplitMix64) -> SimResult<()> {
-        let mut q = self.natural_q.clone();
-        for limb in LIMBS {
-            for (j, &(lo, hi)) in self.group_joints(limb)?.into_iter().zip(comfortable_ranges(limb)) {
-                q[j] = uniform(rng, lo, hi).to_radians();
-            }
-        }
-        self.set_q(&q)?;
-        self.set_qd(&vec![0.0; self.nv()])
-    }
-
     /// Each limb at rest, on its way from rest to a random pose, or at that pose, in the shares
-    /// `LIMB_POSTURE_SHARES` (limb-perception scenes); the neck natural.
+    /// `LIMB_POSTURE_SHARES` (the scenes of both perception tasks); the neck natural.
     fn pose_limbs_as_in_the_loop(&mut self, rng: &mut SplitMix64) -> SimResult<()> {
         let mut q = self.natural_q.clone();
         let (rest_share, transit_share, _) = LIMB_POSTURE_SHARES;
@@ -442,27 +434,29 @@ mod tests {
     }
 
     #[test]
-    fn limb_scenes_hold_limbs_at_rest_on_the_way_and_at_random_poses_in_their_shares() {
-        // Per arm, the largest joint deviation from the natural posture, over 300 scenes:
-        // within 3σ of the rest jitter = at rest. That share is the rest share plus the few
-        // reaches barely begun (a random pose's angles lie up to 110° from rest), and the other
-        // postures reach across the comfortable ranges (≥ 60° somewhere). (The legs' ranges
-        // lie within 50° of rest, so their postures are not told apart this way.)
-        let (n, mut at_rest, mut far) = (300, 0, 0);
-        let mut s = Simulation::new();
-        for k in 0..n {
-            s.reset();
-            s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(5, k)).unwrap();
-            for limb in ["left_arm", "right_arm"] {
-                let joints = s.group_joints(limb).unwrap();
-                let deviation = joints.iter().map(|&j| (s.q[j] - s.natural_q[j]).abs()).fold(0.0, f64::max).to_degrees();
-                at_rest += (deviation < 3.0 * REST_JITTER_DEG) as usize;
-                far += (deviation > 60.0) as usize;
+    fn perception_scenes_hold_limbs_at_rest_on_the_way_and_at_random_poses_in_their_shares() {
+        // Per arm, the largest joint deviation from the natural posture, over 300 scenes of
+        // each task: within 3σ of the rest jitter = at rest. That share is the rest share plus
+        // the few reaches barely begun (a random pose's angles lie up to 110° from rest), and
+        // the other postures reach across the comfortable ranges (≥ 60° somewhere). (The legs'
+        // ranges lie within 50° of rest, so their postures are not told apart this way.)
+        for task in [PerceptionTask::Foveation, PerceptionTask::Limbs] {
+            let (n, mut at_rest, mut far) = (300, 0, 0);
+            let mut s = Simulation::new();
+            for k in 0..n {
+                s.reset();
+                s.draw_perception_scene(task, &mut sample_rng(5, k)).unwrap();
+                for limb in ["left_arm", "right_arm"] {
+                    let joints = s.group_joints(limb).unwrap();
+                    let deviation = joints.iter().map(|&j| (s.q[j] - s.natural_q[j]).abs()).fold(0.0, f64::max).to_degrees();
+                    at_rest += (deviation < 3.0 * REST_JITTER_DEG) as usize;
+                    far += (deviation > 60.0) as usize;
+                }
             }
+            let share = at_rest as f64 / (2 * n) as f64;
+            let rest = LIMB_POSTURE_SHARES.0;
+            assert!((rest - 0.03..rest + 0.1).contains(&share), "{task:?}: {share} of the arms at rest");
+            assert!(far as f64 / (2 * n) as f64 > 0.3, "{task:?}: {far} limbs far from rest");
         }
-        let share = at_rest as f64 / (2 * n) as f64;
-        let rest = LIMB_POSTURE_SHARES.0;
-        assert!((rest - 0.03..rest + 0.1).contains(&share), "{share} of the arms at rest");
-        assert!(far as f64 / (2 * n) as f64 > 0.3, "{far} limbs far from rest");
     }
 }
