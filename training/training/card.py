@@ -172,11 +172,16 @@ def data_ranges(entry: dict) -> list:
     """Markdown lines: how the network's training samples were drawn (the Rust constants)."""
     kind, dataset = entry["kind"], entry["name"].removeprefix("motor_")
     head = R["HEAD_RANGE_DEG"]
-    limbs = "every limb at uniform random joint angles inside the comfortable ranges (`ARM_RANGES_DEG`, `LEG_RANGES_DEG`)"
+    shares = R["LIMB_POSTURE_SHARES"]
+    postures = (f"each limb, independently: {100 * shares[0]:g} % at rest (the natural posture, each joint ± a Gaussian σ "
+                f"{R['REST_JITTER_DEG']:g}°, `REST_JITTER_DEG`), {100 * shares[1]:g} % on the joint-space line from rest to a random "
+                f"pose at a uniform fraction, {100 * shares[2]:g} % at that random pose — uniform joint angles inside the "
+                "comfortable ranges (`ARM_RANGES_DEG`, `LEG_RANGES_DEG`) (`LIMB_POSTURE_SHARES`)")
     if kind == "foveation":
         return [
             f"- head at a random orientation, yaw within ±{head[0]:g}°, pitch within ±{head[1]:g}° (`HEAD_RANGE_DEG`); "
-            f"both eyes at shared angles |θ|, |φ| ≤ {R['EYE_RANGE_DEG']:g}° (`EYE_RANGE_DEG`), each ± {R['VERGENCE_DEG']:g}° (`VERGENCE_DEG`); {limbs}",
+            f"both eyes at shared angles |θ|, |φ| ≤ {R['EYE_RANGE_DEG']:g}° (`EYE_RANGE_DEG`), each ± {R['VERGENCE_DEG']:g}° (`VERGENCE_DEG`)",
+            f"- {postures}",
             f"- ball radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`), {_range(R['BALL_DISTANCE'], ' m')} from the eyes "
             f"(`BALL_DISTANCE`; {100 * R['NEAR_BALL_SHARE']:g} % of the balls within reach instead, "
             f"{_range(R['NEAR_BALL_DISTANCE'], ' m')}, `NEAR_BALL_SHARE`, `NEAR_BALL_DISTANCE`), "
@@ -187,16 +192,13 @@ def data_ranges(entry: dict) -> list:
             "(`FOVEATION_NO_BALL_FRACTION`)",
         ]
     if kind == "limb_perception":
-        box, shares = R["LIMB_BALL_BOX"], R["LIMB_POSTURE_SHARES"]
+        box = R["LIMB_BALL_BOX"]
         return [
             f"- ball centre uniform in x ∈ {_interval(box[0])}, y ∈ {_interval(box[1])}, z ∈ {_interval(box[2])} m "
             f"(world, `LIMB_BALL_BOX`), radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
             f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
             f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
-            f"- each limb, independently: {100 * shares[0]:g} % at rest (the natural posture, each joint ± a Gaussian σ "
-            f"{R['REST_JITTER_DEG']:g}°, `REST_JITTER_DEG`), {100 * shares[1]:g} % on the joint-space line from rest to a random "
-            f"pose at a uniform fraction, {100 * shares[2]:g} % at that random pose — uniform joint angles inside the "
-            "comfortable ranges (`ARM_RANGES_DEG`, `LEG_RANGES_DEG`) (`LIMB_POSTURE_SHARES`)",
+            f"- {postures}",
             "- label: this limb's end effector → ball centre (m) in the skull frame",
         ]
     ticks = R["TICKS_PER_TARGET"]

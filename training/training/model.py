@@ -25,8 +25,9 @@ class OpponentFeatures(nn.Module):
       red = ReLU(R − max(G, B)) — red against green and blue;
       hue = ReLU(R − max(G, B) − (max(G, B) − min(G, B))) — red, and not orange or brown:
             it also subtracts how far G and B differ.
-    Modes: "red" / "hue" → the 3,600 responses alone; "rgb+red" / "rgb+hue" → the ONV
-    followed by them.
+    Modes: "red" / "hue" / "signed-red" (below) → the 3,600 responses alone; parts joined by
+    "+" are concatenated in that order, "rgb" being the ONV itself ("rgb+red": the ONV, then
+    the red responses).
     Why: a fully connected first layer of tens of units cannot pick the ball's few
     photoreceptors out of a cluttered scene by itself (it sums every receptor linearly); with
     the red responses the foveation net learns several times faster on the same data
@@ -57,7 +58,8 @@ class OpponentFeatures(nn.Module):
     the gaze (to within 5–18°) and the second lands 1–3° off too often: 52 and 47 balls
     foveated (seeds 1, 2) against 62 and 52.
     "red+signed-red" = both, 7,200 responses: the rectified ones for the aim, the signed ones
-    for the faint balls.
+    for the faint balls. It aimed worse still after 25 epochs (28 and 29 balls of 100, seeds
+    1, 2) and was not trained to the end.
     The shipped foveation nets read "red". (Divisive gain control after "hue", h' / (Σ h' + ε),
     sharpened the aim, 4 near misses against 9, but lost more faint balls, 31 unseen against
     21, and was dropped.)"""
@@ -71,21 +73,23 @@ class OpponentFeatures(nn.Module):
         if n_in % 3:
             raise ValueError(f"an ONV has 3 values per photoreceptor; {n_in} inputs is not a multiple of 3")
         self.mode, self.receptors = mode, n_in // 3
-        self.raw = mode.startswith("rgb+")  # the ONV passes through first
-        self.both = mode == "red+signed-red"  # the rectified responses, then the signed ones
-        self.width = (n_in if self.raw else 0) + self.receptors * (2 if self.both else 1)
+        self.parts = mode.split("+")  # in output order; "rgb" = the ONV itself
+        self.raw = self.parts[0] == "rgb"  # the ONV passes through first
+        self.width = sum(n_in if part == "rgb" else self.receptors for part in self.parts)
 
     def forward(self, x):
         rgb = x.reshape(-1, self.receptors, 3)
         r, g, b = rgb[:, :, 0], rgb[:, :, 1], rgb[:, :, 2]
         most = torch.maximum(g, b)
-        kind = self.mode.removeprefix("rgb+")
-        response = r - 2 * most + torch.minimum(g, b) if kind == "hue" else r - most
-        if self.both:
-            return torch.cat([torch.relu(response), response], 1)
-        if kind != "signed-red":
-            response = torch.relu(response)
-        return torch.cat([x, response], 1) if self.raw else response
+        signed = r - most
+        part = {
+            "rgb": lambda: x,
+            "red": lambda: torch.relu(signed),
+            "signed-red": lambda: signed,
+            "hue": lambda: torch.relu(signed - most + torch.minimum(g, b)),
+        }
+        outputs = [part[p]() for p in self.parts]
+        return outputs[0] if len(outputs) == 1 else torch.cat(outputs, 1)
 
 
 class MLP(nn.Module):
