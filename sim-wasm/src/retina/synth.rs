@@ -3,9 +3,9 @@
 //! **Foveation** (§4.3.1): the head at a random orientation over the visual field, the eyes
 //! at random angles in the head, the ball at a random place within
 //! `FOVEATION_ECCENTRICITY_DEG` of the gaze, `BALL_DISTANCE` from the eyes (a share
-//! `NEAR_BALL_SHARE` within reach, at `NEAR_BALL_DISTANCE`). Label per eye: (Δθ, Δφ) = the eye angles that
-//! put the ball's centre on the optical axis (the line through the eye's centre and pupil)
-//! minus the current ones (rad). One scene gives a sample for each eye. A share
+//! `NEAR_BALL_SHARE` within reach, at `NEAR_BALL_DISTANCE`). Label per eye: (Δθ, Δφ) = the
+//! eye angles that put the ball's centre on the optical axis (the line through the eye's
+//! centre and pupil) minus the current ones (rad). One scene gives a sample for each eye. A share
 //! `FOVEATION_NO_BALL_FRACTION` of the scenes has no ball, label (0, 0). The limbs are posed
 //! as in limb-perception scenes (`LIMB_POSTURE_SHARES`, below).
 //!
@@ -71,8 +71,9 @@ pub const LIMB_BALL_BOX: [(f64, f64); 3] = [(-0.7, 0.7), (0.05, 1.5), (0.25, 1.2
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
 /// Foveation error in limb-perception data: Gaussian σ per angle (deg).
 pub const FOVEATION_NOISE_DEG: f64 = 0.5;
-/// Shares of each limb's posture in perception data (foveation and limb scenes): (at rest ± `REST_JITTER_DEG`, on the
-/// joint-space line from rest to a random pose at a uniform fraction, at the random pose). With
+/// Shares of each limb's posture in perception data (foveation and limb scenes): (at rest
+/// ± `REST_JITTER_DEG`, on the joint-space line from rest to a random pose at a uniform
+/// fraction, at the random pose). With
 /// every limb drawn uniformly inside the comfortable ranges alone, the rest posture (arms
 /// hanging, shoulder angles 0, at the edge of those ranges) was never seen, and the left-arm
 /// nets missed a ball by a median 82 cm with the arm hanging against 10 cm with it raised
@@ -288,8 +289,7 @@ impl Simulation {
         let eccentricity = uniform(rng, 0.0, FOVEATION_ECCENTRICITY_DEG.to_radians());
         let azimuth = uniform(rng, 0.0, std::f64::consts::TAU);
         let local = Vec3::new(eccentricity.sin() * azimuth.cos(), eccentricity.sin() * azimuth.sin(), eccentricity.cos());
-        let (near, far) = (NEAR_BALL_DISTANCE, BALL_DISTANCE);
-        let (lo, hi) = if rng.uniform() < NEAR_BALL_SHARE { near } else { far };
+        let (lo, hi) = if rng.uniform() < NEAR_BALL_SHARE { NEAR_BALL_DISTANCE } else { BALL_DISTANCE };
         let ball = mid + frame * local * uniform(rng, lo, hi);
         if ball.y < BALL_RADIUS.1 {
             return Ok(None);
