@@ -9,9 +9,11 @@ import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { loadModels } from '../../web/src/control/model_loader';
 import type { NetworkSet } from '../../web/src/control/network_set';
-import { NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { BallTrack } from '../../web/src/control/ball_track';
+import { interceptPoint } from '../../web/src/control/intercept';
+import { INTERCEPT_MIN_SPEED, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
-import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
+import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
 import { gazeMissDeg } from '../../web/src/control/eval_runner';
 
@@ -183,6 +185,42 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       expect(inputs[1][c]).toBeCloseTo(look[1][c] + NECK_LEAD_S * rate, 6);
     }
     expect(Math.abs(inputs[1][0] - look[1][0]) + Math.abs(inputs[1][1] - look[1][1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
+  }, 60_000);
+
+  it("aims the reaching limb where the perceived flight crosses z = 0.3 m; a bad window is refused", async () => {
+    expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: 2 })).toThrow(/interceptWindow .*got 2/);
+    expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: Number.NaN })).toThrow(/interceptWindow .*NaN/);
+    restInHoldingPose(sim);
+    sim.setBall([0.1, 1.0, 2.6], [0, 1.2, -7], 0.1); // a cannon-like ball, flying at the chest
+    const cycle = new SensorimotorCycle(sim, networks);
+    cycle.setMode('dnn');
+    // The same fit on the perceived positions the cycle reports (end effector + perceived vector, mean over the limbs).
+    const track = new BallTrack(INTERCEPT_WINDOW);
+    let checked = 0;
+    for (let k = 0; k < INTERCEPT_WINDOW + 6; k++) {
+      const effector = Object.fromEntries(LIMBS.map((l) => [l, sim.endEffector(l)]));
+      const steps = k * cycle.periodSteps;
+      await cycle.advance(cycle.periodSteps);
+      const last = cycle.last!;
+      const perceived = [0, 1, 2].map((c) => LIMBS.reduce((sum, l) => sum + (effector[l][c] + last.limbToBall[l][c]) / LIMBS.length, 0));
+      const fit = track.update(perceived, steps, cycle.periodSteps, sim.dt);
+      const limb = last.reachingLimb;
+      if (limb === null) continue;
+      const ahead = fit === null ? [0, 0, 0] : interceptPoint(fit.position, fit.velocity, 0.3, INTERCEPT_MIN_SPEED).map((v, c) => v - fit.position[c]);
+      for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(last.limbToBall[limb][c] + ahead[c], 9);
+      if (ahead.some((v) => Math.abs(v) > 1e-6)) checked++;
+    }
+    expect(checked).toBeGreaterThan(0); // the fit saw the ball come and moved the aim on
+    // Off (window 0): the error is the perceived vector itself.
+    restInHoldingPose(sim);
+    sim.setBall([0.1, 1.0, 2.6], [0, 1.2, -7], 0.1);
+    const plain = new SensorimotorCycle(sim, networks, { interceptWindow: 0 });
+    plain.setMode('dnn');
+    for (let k = 0; k < INTERCEPT_WINDOW + 2; k++) {
+      await plain.advance(plain.periodSteps);
+      const limb = plain.last!.reachingLimb;
+      if (limb !== null) expect(plain.last!.limbError[limb]).toEqual(plain.last!.limbToBall[limb]);
+    }
   }, 60_000);
 
   it('measures the foveation nets open loop: eyes straight ahead, seeded balls in view', async () => {

@@ -24,7 +24,7 @@ import {
   type EvalResult,
   type ShotRecord,
 } from '../../web/src/control/eval_runner';
-import { interceptPoint } from '../../web/src/control/sensorimotor_cycle';
+import { interceptPoint } from '../../web/src/control/intercept';
 import { loadModels } from '../../web/src/control/model_loader';
 import { LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir } from './model_support';

@@ -11,7 +11,10 @@ import torch
 from training.model import OpponentFeatures
 
 BALL, WOOD, SKIN, GREY = (0.9, 0.12, 0.08), (0.416, 0.272, 0.157), (0.933, 0.902, 0.839), (0.6, 0.6, 0.6)
-BACKGROUND = (0.25, 0.28, 0.33)  # sim-wasm retina::shading::Lights::default().background
+# The scene's former blue-grey background, against which "signed-red" was measured (the
+# background is neutral grey now: retina::shading::Lights::default()).
+BACKGROUND = (0.25, 0.28, 0.33)
+NEUTRAL = (0.28, 0.28, 0.28)
 
 
 def responses(mode, *colours):
@@ -55,3 +58,12 @@ def test_rgb_modes_pass_the_onv_through_first():
     assert torch.equal(both, torch.cat([torch.relu(signed), signed], 1))
     with pytest.raises(ValueError, match="'blue'"):
         OpponentFeatures("blue", 30)
+
+
+def test_red_sees_any_cover_of_the_ball_against_the_neutral_background():
+    # R = G = B there: whatever part of an aperture the ball fills raises R above max(G, B).
+    assert responses("red", NEUTRAL)[0].item() == 0.0
+    for f in (0.01, 0.05, 0.2):
+        mixed = tuple(f * b + (1 - f) * g for b, g in zip(BALL, NEUTRAL))
+        assert responses("red", mixed)[0].item() == pytest.approx(f * (BALL[0] - BALL[1]), abs=1e-6)
+

@@ -155,6 +155,34 @@ def test_networks_selects_what_to_train(tiny):
     assert r.stdout.count("kept") == 6 + 5 + 1 and "train: 6 networks" in r.stdout, r.stdout
 
 
+def test_an_export_of_some_networks_keeps_the_others_as_shipped(tiny, tmp_path):
+    """`export --networks` writes those anew and keeps the rest as OUT's manifest has them,
+    after checking each kept file against its sha256 (a retrained net ships without the
+    others' checkpoints)."""
+    import shutil
+
+    out, manifest, _ = tiny
+    copy = tmp_path / "models"
+    shutil.copytree(out, copy, ignore=shutil.ignore_patterns("work"))
+    args = ("export", "--config", "tiny", "--out", str(copy), "--work", str(out / "work"), "--networks", "motor_neck")
+    r = run_training(*args)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    assert "export: 1 networks" in r.stdout and "keeping 14 as shipped" in r.stdout, r.stdout
+    again = json.loads((copy / "manifest.json").read_text())
+    before = {n["name"]: n for n in manifest["networks"]}
+    assert [n["name"] for n in again["networks"]] == list(before)
+    for n in again["networks"]:
+        if n["name"] == "motor_neck":
+            assert n["exported"] == again["created"] > manifest["created"]
+        else:
+            assert n == before[n["name"]] and n["exported"] == manifest["created"]
+    fixtures = json.loads((copy / "parity_fixture.json").read_text())["networks"]
+    assert [f["name"] for f in fixtures] == list(before)
+    (copy / "foveation_left.onnx").write_bytes(b"not a model")
+    r = run_training(*args)
+    assert r.returncode != 0 and "foveation_left.onnx is missing or differs from its manifest sha256" in r.stderr, r.stderr[-2000:]
+
+
 def test_motor_nets_ship_after_their_dagger_round(tiny):
     """Each motor net is refined by one DAgger round (config dagger_rounds) on a fifth more
     data, each perception net polished at a lower learning rate; the manifest tells the round
@@ -206,7 +234,7 @@ def test_the_tiny_config_never_writes_over_the_shipped_models():
 
 
 @pytest.mark.parametrize("args, named", [(["all", "--config", "nope"], "nope"), (["all", "--jobs", "-3"], "-3"), (["all", "--seed", "-1"], "-1"),
-                                         (["train", "--networks", "motor,eyes"], "'eyes'"), (["all", "--networks", "motor"], "step all")])
+                                         (["train", "--networks", "motor,eyes"], "'eyes'"), (["all", "--networks", "motor"], "step all"), (["synth", "--networks", "motor"], "step synth")])
 def test_bad_options_are_refused_with_the_value_named(args, named):
     r = run_training(*args)
     assert r.returncode != 0 and named in r.stderr

@@ -35,8 +35,8 @@ def parse(argv):
     p.add_argument("--jobs", type=int, default=0, help="threads for synthesis and training (0 = every core)")
     p.add_argument("--seed", type=int, help="the datasets' seed (default: the config's)")
     p.add_argument("--fresh", action="store_true", help="discard this config's datasets and checkpoints first")
-    p.add_argument("--networks", help="train only these: comma-separated names or kinds (motor, foveation, "
-                   "limb_perception), e.g. --networks motor; export needs all 15")
+    p.add_argument("--networks", help="train or export only these: comma-separated names or kinds (motor, foveation, "
+                   "limb_perception), e.g. --networks motor; an export of some keeps the others as OUT ships them")
     p.add_argument("--ship", action="store_true", help="allow a tiny run to write over public/models")
     return p.parse_args(argv)
 
@@ -56,8 +56,8 @@ def main(argv=None):
     if args.jobs < 0:
         sys.exit(f"error: --jobs must be ≥ 0, got {args.jobs}")
     jobs = args.jobs or os.cpu_count() or 1
-    if args.networks is not None and args.step != "train":
-        sys.exit(f"error: --networks is for the train step (synth writes every dataset; export and all the whole set of 15), got step {args.step}")
+    if args.networks is not None and args.step not in ("train", "export"):
+        sys.exit(f"error: --networks is for the train and export steps (synth writes every dataset; all the whole set of 15), got step {args.step}")
 
     if args.step == "sweep":
         from .sweep import run_sweep
@@ -106,7 +106,10 @@ def main(argv=None):
         checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs)
     if args.step in ("export", "all"):
         if checkpoints is None:
-            checkpoints = train_all(specs, config, data_dir, checkpoint_dir, human=human, jobs=jobs)  # loads the finished ones
-        export_all(specs, config, checkpoints, data_dir, out)
+            checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs)  # loads the finished ones
+        try:
+            export_all(specs, config, checkpoints, data_dir, out, only=None if args.networks is None else {s.name for s in chosen})
+        except (FileNotFoundError, ValueError) as e:
+            sys.exit(f"error: {e}")
     print(f"done in {time.time() - started:.0f} s: {out}", flush=True)
     return 0

@@ -7,6 +7,12 @@ same rounded weights) → the accuracy cost of the rounding on validation rows �
 loss-curve PNG per network and a markdown report.
 
     python -m training export --config tiny --out /tmp/models     # after train
+    python -m training export --config full --networks limb_perception   # re-export some, keep the rest
+
+Re-exporting some networks (`--networks`) writes their files anew and keeps the others as
+OUT's manifest lists them, checked first (same config, each file there with its sha256 and
+its input and output sizes): a retrained net can ship without the checkpoints of the rest.
+Each manifest entry says when its file was exported.
 """
 
 import base64
@@ -170,12 +176,15 @@ def loss_text(spec, config) -> str:
     return text
 
 
-def check_page_budget(specs, config, checkpoints: dict, budget: int = PAGE_BUDGET_BYTES) -> int:
+def check_page_budget(specs, config, checkpoints: dict, budget: int = PAGE_BUDGET_BYTES, kept: dict = None) -> int:
     """The weights' bytes as stored ({float16: 2, float32: 4} per weight; the files add a few
-    kB each); raises before anything is written when they exceed the page's budget."""
-    per_weight = 2 if config.weights_dtype == "float16" else 4
-    weights = {spec.name: checkpoints[spec.name]["weights"] for spec in specs}
-    total = sum(weights.values()) * per_weight
+    kB each), of the networks exported from `checkpoints` and those `kept` (manifest entries,
+    stored as their weights_dtype says); raises before anything is written when they exceed
+    the page's budget."""
+    size = {"float16": 2, "float32": 4}
+    kept = kept or {}
+    weights = {spec.name: (kept[spec.name] if spec.name in kept else checkpoints[spec.name])["weights"] for spec in specs}
+    total = sum(w * size[kept[n]["weights_dtype"] if n in kept else config.weights_dtype] for n, w in weights.items())
     if total > budget:
         largest = sorted(weights.items(), key=lambda kv: -kv[1])[:3]
         raise RuntimeError(f"the {len(specs)} networks' weights take {total / 1e6:.1f} MB as {config.weights_dtype}, over the page budget "
@@ -184,19 +193,57 @@ def check_page_budget(specs, config, checkpoints: dict, budget: int = PAGE_BUDGE
     return total
 
 
-def export_all(specs, config, checkpoints: dict, data_dir: Path, out: Path, log=print) -> Path:
+def kept_networks(specs, config, out: Path) -> tuple:
+    """The manifest entries and parity fixtures of `specs` as OUT ships them, by name, after
+    checking that they can stay: OUT's manifest is of `config`, and each network's file is
+    there with the sha256 and the input and output sizes its entry and the spec say."""
     out = Path(out)
-    check_page_budget(specs, config, checkpoints)
+    try:
+        manifest = json.loads((out / "manifest.json").read_text())
+        fixture_file = json.loads((out / "parity_fixture.json").read_text())
+    except FileNotFoundError as e:
+        raise FileNotFoundError(f"keeping the networks not re-exported needs {e.filename}: export all 15 instead") from None
+    if manifest.get("config") != config.name:
+        raise ValueError(f"{out / 'manifest.json'} is of config {manifest.get('config')!r}, not {config.name!r}: export all 15 instead")
+    shipped = {e["name"]: e for e in manifest["networks"]}
+    fixtures = {f["name"]: f for f in fixture_file["networks"]}
+    entries = {}
+    for spec in specs:
+        entry = shipped.get(spec.name)
+        if entry is None or spec.name not in fixtures:
+            raise ValueError(f"{out / 'manifest.json'} has no network {spec.name!r} to keep: export it too")
+        path = out / entry["file"]
+        if not path.exists() or sha256(path) != entry["sha256"]:
+            raise ValueError(f"{path} is missing or differs from its manifest sha256: export {spec.name} too")
+        if (entry["input"]["shape"][1], entry["output"]["shape"][1]) != (spec.n_in, spec.n_out):
+            raise ValueError(f"{spec.name} ships {entry['input']['shape'][1]} → {entry['output']['shape'][1]}, the model now has "
+                             f"{spec.n_in} → {spec.n_out}: export it too")
+        entries[spec.name] = {**entry, "exported": entry.get("exported", manifest.get("created"))}
+    return entries, fixtures
+
+
+def export_all(specs, config, checkpoints: dict, data_dir: Path, out: Path, log=print, only=None) -> Path:
+    """Exports every network of `specs` — or only those named in `only`, keeping the rest as
+    OUT ships them (kept_networks) — and writes the manifest, fixtures, report and card."""
+    out = Path(out)
+    now = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+    fresh = [spec for spec in specs if only is None or spec.name in only]
+    kept, kept_fixtures = kept_networks([spec for spec in specs if spec not in fresh], config, out) if len(fresh) < len(specs) else ({}, {})
+    check_page_budget(specs, config, checkpoints, kept=kept)
     out.mkdir(parents=True, exist_ok=True)
-    log(f"export: {len(specs)} networks into {out}")
+    log(f"export: {len(fresh)} networks into {out}" + (f", keeping {len(kept)} as shipped ({', '.join(kept)})" if kept else ""))
     entries, fixtures = [], []
     for spec in specs:
-        entry, fixture = export_network(spec, config, checkpoints[spec.name], data_dir, out, log)
+        if spec.name in kept:
+            entry, fixture = kept[spec.name], kept_fixtures[spec.name]
+        else:
+            entry, fixture = export_network(spec, config, checkpoints[spec.name], data_dir, out, log)
+            entry["exported"] = now
         entries.append(entry)
         fixtures.append(fixture)
     manifest = {
         "format": MANIFEST_FORMAT, "config": config.name,
-        "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "created": now,
         "torch": torch.__version__, "onnxruntime": ort.__version__, "total_bytes": sum(e["bytes"] for e in entries),
         "networks": entries,
     }

@@ -43,7 +43,7 @@ class OpponentFeatures(nn.Module):
     nets polished): 57 and 54 balls foveated within 1° in two saccades (seeds 1, 2) against
     70 and 61 for "red", although its validation loss was lower (0.0178 against 0.0185).
     "signed-red" = R − max(G, B) unrectified, a cell with a resting rate that signals both
-    ways. Why: the background (0.25, 0.28, 0.33) answers −0.08, so a far ball that fills a
+    ways. Why: the scene's former blue-grey background (0.25, 0.28, 0.33) answered −0.08, so a far ball that fills a
     tenth of a peripheral aperture against it still leaves R − max(G, B) below zero, and
     "red" answers 0. Of the 38 balls the "red" foveation nets missed in closed loop
     (2026-12-14, 100 placements, seed 1), 22 moved no red response by 0.01, though 15 of
@@ -56,7 +56,8 @@ class OpponentFeatures(nn.Module):
     against 0.39° for "red", 1.20° against 0.94° at 5–15°, but 10° against 13° at 45–60° and
     18.5° against 40° beyond; in closed loop the first saccade now reaches the far balls above
     the gaze (to within 5–18°) and the second lands 1–3° off too often: 52 and 47 balls
-    foveated (seeds 1, 2) against 62 and 52.
+    foveated (seeds 1, 2) against 62 and 52. The background is neutral grey now
+    (retina::shading::Lights), where "red" itself sees any cover of the ball.
     "red+signed-red" = both, 7,200 responses: the rectified ones for the aim, the signed ones
     for the faint balls. It aimed worse still after 25 epochs (28 and 29 balls of 100, seeds
     1, 2) and was not trained to the end.

@@ -58,7 +58,10 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # each limb at rest, on its way from rest, or at a random pose (LIMB_POSTURE_SHARES), not only
 # at random poses. foveation 3: a share of balls within reach (NEAR_BALL_SHARE, NEAR_BALL_DISTANCE).
 # foveation 4: the limbs posed as in limb-perception scenes (LIMB_POSTURE_SHARES), not at random.
-SAMPLE_VERSIONS = {"foveation": 4, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 2}
+# foveation 5 and limb_perception 3: the background neutral grey (retina::shading::Lights), not
+# blue-grey; limb_perception 3 also puts a share of balls on the cannon's way beyond reach
+# (LIMB_FAR_BALL_SHARE, LIMB_FAR_BALL_BOX).
+SAMPLE_VERSIONS = {"foveation": 5, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 3}
 
 
 def _dims(human, name: str) -> dict:

@@ -62,14 +62,18 @@ pub struct Lights {
 impl Default for Lights {
     /// Key light from above, behind the human and to its left (toward the light:
     /// (0.4, 0.8, −0.8)/1.2), so that what the human looks at is lit from the eyes' side;
-    /// key 0.7, ambient 0.3, and a dim blue-grey background against which the white ball
-    /// stands out.
+    /// key 0.7, ambient 0.3, and a dim neutral grey background (R = G = B). Neutral, so a
+    /// photoreceptor that the ball covers even in part answers more red than green or blue:
+    /// against the former blue-grey (0.25, 0.28, 0.33) a far ball covering under about a
+    /// quarter of a peripheral aperture answered bluer than red, and the foveation nets,
+    /// which read the red response, did not see it (22 of 100 seed-1 eval misses; the same
+    /// nets foveate 81 % of the placements against this background, 68 % against that).
     fn default() -> Self {
         Self {
             key_direction: Vec3::new(0.4, 0.8, -0.8).normalize(),
             key: [0.7; 3],
             ambient: [0.3; 3],
-            background: [0.25, 0.28, 0.33],
+            background: [0.28, 0.28, 0.28],
         }
     }
 }

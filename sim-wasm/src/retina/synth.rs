@@ -67,6 +67,15 @@ pub const EYE_RANGE_DEG: f64 = 30.0;
 pub const VERGENCE_DEG: f64 = 2.0;
 /// Ball positions of limb-perception data (world, m): x, y, z ranges, in front of the human.
 pub const LIMB_BALL_BOX: [(f64, f64); 3] = [(-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)];
+/// Share of the limb-perception balls drawn in `LIMB_FAR_BALL_BOX` instead: a cannon ball
+/// leaves the muzzle 2.9 m away, and nets that never saw a ball beyond 1.2 m answered about
+/// 1 m for it until it was that near (a seed-1 trace of 20 shots: perceived z 0.9–1.2 m
+/// while the ball flew from 2.9 m to 1.2 m), so its flight, and where to meet it, stayed
+/// unseen until too late.
+pub const LIMB_FAR_BALL_SHARE: f64 = 0.25;
+/// Ball positions of that share (world, m): the cannon's corridor from the near box to the
+/// muzzle, across the shots' aim box (eval_shots.ts: x ±0.4 m, y 0.3–1.4 m at z = 0.45 m).
+pub const LIMB_FAR_BALL_BOX: [(f64, f64); 3] = [(-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)];
 /// Head aim error in limb-perception data: uniform within ± this of looking at the ball (deg).
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
 /// Foveation error in limb-perception data: Gaussian σ per angle (deg).
@@ -308,7 +317,8 @@ impl Simulation {
     }
 
     fn draw_limb_scene(&mut self, rng: &mut SplitMix64) -> SimResult<Option<Vec<f64>>> {
-        let ball = Vec3::from(LIMB_BALL_BOX.map(|(lo, hi)| uniform(rng, lo, hi)));
+        let region = if rng.uniform() < LIMB_FAR_BALL_SHARE { LIMB_FAR_BALL_BOX } else { LIMB_BALL_BOX };
+        let ball = Vec3::from(region.map(|(lo, hi)| uniform(rng, lo, hi)));
         let (_, centers) = self.head_frame();
         let (th, ph) = direction_angles(&(ball - (centers[0] + centers[1]) * 0.5));
         let n = HEAD_AIM_NOISE_DEG.to_radians();
@@ -406,6 +416,24 @@ mod tests {
         }
         let share = near as f64 / balls as f64;
         assert!((share - NEAR_BALL_SHARE).abs() < 0.06, "{near} of {balls} balls within {} m", NEAR_BALL_DISTANCE.1);
+    }
+
+    #[test]
+    fn a_share_of_the_limb_balls_is_on_the_cannons_way_beyond_reach() {
+        let inside = |b: &[(f64, f64); 3], p: &[f64; 3]| b.iter().zip(p).all(|(&(lo, hi), &v)| (lo..=hi).contains(&v));
+        let (n, mut far) = (400, 0);
+        let mut s = Simulation::new();
+        for k in 0..n {
+            s.reset();
+            s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(8, k)).unwrap();
+            let p: [f64; 3] = s.ball().position.into();
+            let is_far = p[2] > LIMB_BALL_BOX[2].1;
+            assert!(inside(if is_far { &LIMB_FAR_BALL_BOX } else { &LIMB_BALL_BOX }, &p), "sample {k}: ball at {p:?}");
+            far += is_far as usize;
+        }
+        // A far draw whose ball is hidden is drawn again, so the share can fall a little short.
+        let share = far as f64 / n as f64;
+        assert!((LIMB_FAR_BALL_SHARE - 0.07..LIMB_FAR_BALL_SHARE + 0.05).contains(&share), "{far} of {n} balls beyond {} m", LIMB_BALL_BOX[2].1);
     }
 
     #[test]

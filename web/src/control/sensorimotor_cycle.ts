@@ -20,9 +20,14 @@
  *     4. limb perception nets, right eye 2–5 and left eye 7–10 → end effector → ball per limb
  *        in the SKULL frame; the two eyes' answers are averaged per limb and turned into the
  *        world frame with the skull's rotation (world = R_skull · v);
- *     5. the limb choice (below) picks the reaching limb: its error is the perceived vector;
- *        every other limb's error is rest end effector − current end effector (both known
- *        proprioceptively), so it returns to its rest posture;
+ *     5. the intercept, beyond the thesis: the perceived ball (the mean over the limbs of end
+ *        effector + perceived vector) of the last INTERCEPT_WINDOW ticks is fitted to a
+ *        ballistic flight (ball_track.ts); when the fit says the ball comes at the human
+ *        faster than INTERCEPT_MIN_SPEED, every limb's perceived vector is moved on by where
+ *        the ball will cross the plane z = `interceptZ` less where it is now, as the oracle
+ *        aims from the true state; then the limb choice (below) picks the reaching limb, and
+ *        its error is that vector. Every other limb's error is rest end effector − current
+ *        end effector (both known proprioceptively), so it returns to its rest posture;
  *     6. limb motor nets 12–15 on [Δ world, a_limb, limb proprioception] → a_limb ← clamp(a + Δa, 0, 1).
  *   Proprioception (sim.proprioception: the group's joint angles, then their speeds) is not in
  *   the thesis's motor input; the oracle's answer depends on them (sim-wasm/src/control/synth.rs).
@@ -54,6 +59,8 @@
  * Units: SI (m, rad, s); world frame +Y up, the human faces +Z.
  */
 import { EYE_NAMES, LIMBS, type EyeName, type Limb, type Simulation } from '../sim/simulation';
+import { BallTrack } from './ball_track';
+import { interceptPoint } from './intercept';
 import type { NetworkSet } from './network_set';
 
 export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
@@ -73,6 +80,17 @@ export const DEFAULT_REFLEX_GAIN = 0;
  * with a 0.1 s lead, 2.10° (0.15 s: 2.14°, one trial worse).
  */
 export const NECK_LEAD_S = 0.1;
+/**
+ * The DNN's intercept (header, step 5): ticks of perceived ball positions fitted to its
+ * flight. Fewer ticks answer sooner, more scatter less (the perception's RMSE is 9–15 cm per
+ * axis); the choice is measured in README "Where the full set falls short".
+ */
+export const INTERCEPT_WINDOW = 8;
+/**
+ * The DNN aims at the crossing only for a fitted speed above this (m/s): the cannon's balls
+ * fly at 6–8 m/s, the fit on a still ball stays well below (README).
+ */
+export const INTERCEPT_MIN_SPEED = 2;
 /** Smoothing of the gaze target's rate per tick (exponential, weight of the new difference). */
 export const NECK_RATE_SMOOTHING = 0.3;
 /** The gaze target's rate is capped at this (deg/s): a saccade to a new ball is a jump, not a pursuit. */
@@ -128,8 +146,10 @@ export interface CycleOptions {
   maxReach?: number;
   /** Limb choice hysteresis (m, default 0.05). */
   switchMargin?: number;
-  /** Oracle: the plane z (m, world) where it intercepts an incoming ball (default 0.3). */
+  /** The plane z (m, world) where the limbs intercept an incoming ball (default 0.3; the DNN's when interceptWindow > 0). */
   interceptZ?: number;
+  /** DNN: ticks fitted to the perceived ball's flight for the intercept (integer ≥ 3, default INTERCEPT_WINDOW); 0 aims at the perceived ball itself. */
+  interceptWindow?: number;
   /** DNN: the neck's pursuit lead (s, ≥ 0, default NECK_LEAD_S): the head error is ahead by this times the gaze target's rate. */
   neckLeadS?: number;
   /**
@@ -167,6 +187,8 @@ export class SensorimotorCycle {
   private reaching: Limb | null = null;
   /** The gaze target's rate for the neck's pursuit lead. */
   private readonly gazeRate = new GazeRate();
+  /** The perceived ball's fitted flight for the intercept (null: the intercept is off). */
+  private readonly ballTrack: BallTrack | null;
   private readonly groupMuscles: Record<'neck' | Limb, number[]>;
   private readonly opts: Required<Omit<CycleOptions, 'stepper'>>;
   private readonly stepper: { step(n: number): void };
@@ -186,6 +208,7 @@ export class SensorimotorCycle {
       switchMargin: options.switchMargin ?? 0.05,
       interceptZ: options.interceptZ ?? 0.3,
       neckLeadS: options.neckLeadS ?? NECK_LEAD_S,
+      interceptWindow: options.interceptWindow ?? INTERCEPT_WINDOW,
     };
     const { controlRateHz, reflexGain } = this.opts;
     if (!(Number.isFinite(controlRateHz) && controlRateHz > 0)) {
@@ -197,6 +220,11 @@ export class SensorimotorCycle {
     if (!(Number.isFinite(this.opts.neckLeadS) && this.opts.neckLeadS >= 0)) {
       throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${String(this.opts.neckLeadS)}`);
     }
+    const window = this.opts.interceptWindow;
+    if (!(window === 0 || (Number.isInteger(window) && window >= 3))) {
+      throw new RangeError(`interceptWindow must be 0 (off) or an integer ≥ 3 ticks, got ${String(window)}`);
+    }
+    this.ballTrack = window === 0 ? null : new BallTrack(window);
     this.stepper = options.stepper ?? sim;
     const names = sim.muscleGroupNames();
     const ids = sim.muscleGroupIds();
@@ -258,6 +286,7 @@ export class SensorimotorCycle {
     this.steps = 0;
     this.epoch++;
     this.gazeRate.reset();
+    this.ballTrack?.reset();
   }
 
   /**
@@ -340,16 +369,23 @@ export class SensorimotorCycle {
     const r = sim.skullRotation();
     const limbToBall = {} as Record<Limb, Vec3>;
     const effector = {} as Record<Limb, Vec3>;
+    const perceived: Vec3 = [0, 0, 0];
     for (const limb of LIMBS) {
       const v = skull[limb];
       limbToBall[limb] = [0, 1, 2].map((i) => r[3 * i] * v[0] + r[3 * i + 1] * v[1] + r[3 * i + 2] * v[2]) as Vec3;
       effector[limb] = sim.endEffector(limb);
+      for (let c = 0; c < 3; c++) perceived[c] += (effector[limb][c] + limbToBall[limb][c]) / LIMBS.length;
     }
-    const reaching = this.chooseLimb(limbToBall, effector);
+    // The intercept (header, step 5): each limb's vector moved on to where the ball will cross.
+    const fit = this.ballTrack?.update(perceived, this.steps, this.periodSteps, sim.dt) ?? null;
+    const ahead: Vec3 = fit === null ? [0, 0, 0] : sub(interceptPoint(fit.position, fit.velocity, this.opts.interceptZ, INTERCEPT_MIN_SPEED), fit.position);
+    const toAim = {} as Record<Limb, Vec3>;
+    for (const limb of LIMBS) toAim[limb] = [0, 1, 2].map((c) => limbToBall[limb][c] + ahead[c]) as Vec3;
+    const reaching = this.chooseLimb(toAim, effector);
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
     for (const limb of LIMBS) {
-      const error = limb === reaching ? limbToBall[limb] : sub(sim.restEndEffector(limb), effector[limb]);
+      const error = limb === reaching ? toAim[limb] : sub(sim.restEndEffector(limb), effector[limb]);
       limbError[limb] = error;
       const input = this.motorInput(limb, error);
       limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
@@ -465,19 +501,4 @@ function sub(a: readonly number[], b: readonly number[]): Vec3 {
 /** clamp(a + Δa, 0, 1) per muscle. */
 function addClamped(a: Float64Array, delta: Float32Array): Float64Array {
   return Float64Array.from(a, (v, i) => Math.min(1, Math.max(0, v + delta[i])));
-}
-
-/** Gravity (m/s², −Y), as the model's (sim-wasm/src/dynamics/model.rs) that the ball falls under. */
-const GRAVITY = 9.81;
-
-/**
- * Where a ball at `pos` (m) with velocity `vel` (m/s) crosses the plane z = `planeZ` on its
- * ballistic path (no drag, no bounce) — or `pos` itself when it is slower than 0.5 m/s, not
- * coming toward the human (v_z ≥ 0) or already past the plane.
- */
-export function interceptPoint(pos: readonly number[], vel: readonly number[], planeZ: number): Vec3 {
-  const here: Vec3 = [pos[0], pos[1], pos[2]];
-  if (!(Math.hypot(vel[0], vel[1], vel[2]) > 0.5 && vel[2] < 0 && pos[2] > planeZ)) return here;
-  const t = (planeZ - pos[2]) / vel[2];
-  return [pos[0] + vel[0] * t, Math.max(0, pos[1] + vel[1] * t - 0.5 * GRAVITY * t * t), planeZ];
 }

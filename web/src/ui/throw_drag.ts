@@ -19,6 +19,7 @@
 import * as THREE from 'three/webgpu';
 import { cameraFacingPlane, intersectPlane, pointerRay, type Plane, type Ray } from '../render/drag_plane';
 import type { Stage } from '../render/stage';
+import { GRAVITY } from '../control/intercept';
 
 type Vec3 = [number, number, number];
 
@@ -26,8 +27,8 @@ type Vec3 = [number, number, number];
 export const THROW_AIM: Vec3 = [0, 0.95, 0.15];
 /** How far in front of the chest, toward the camera, the ball starts (m). */
 export const LAUNCH_DISTANCE = 1.5;
-/** Gravity's magnitude (m/s², along −Y), as the Rust model's. */
-export const GRAVITY = 9.81;
+/** Gravity's magnitude (m/s², along −Y), as the Rust model's: the intercept's constant. */
+export { GRAVITY };
 /** Speed range of a throw (m/s) and its gain per CSS pixel of drag. */
 export const THROW_SPEED = { min: 3, max: 15, perPixel: 0.04 };
 

@@ -1,0 +1,83 @@
+/**
+ * The perceived ball's flight, for the DNN's intercept (sensorimotor_cycle.ts, step 5): the
+ * last `window` control ticks' perceived ball positions (world, m) fitted by least squares to
+ * a ballistic path under the model's gravity,
+ *
+ *   x(t) = x₀ + vₓ t,   y(t) = y₀ + v_y t − ½ g t²,   z(t) = z₀ + v_z t      (t ≤ 0, now = 0),
+ *
+ * two unknowns per axis, so the fitted (x₀, y₀, z₀) is the ball now with the perception's
+ * tick-to-tick scatter averaged out, and (vₓ, v_y, v_z) its velocity. The perception nets
+ * see the ball, not its speed; the fit turns their answers into the ball's flight, so the
+ * reaching limb can aim where the ball will cross its plane (`interceptPoint`), as the oracle
+ * does from the true state. Only perceived figures enter: no peeking at the ball.
+ *
+ * A gap between ticks (a reset, a mode change, a tick without stepping) starts a new fit.
+ *
+ * Units: SI (m, s); world frame +Y up, the human faces +Z.
+ */
+import { GRAVITY } from './intercept';
+
+type Vec3 = [number, number, number];
+
+/** Fitted flight of the ball: where it is now (m) and its velocity (m/s). */
+export interface BallFit {
+  position: Vec3;
+  velocity: Vec3;
+  /** How many ticks the fit is over. */
+  ticks: number;
+}
+
+export class BallTrack {
+  private readonly times: number[] = [];
+  private readonly positions: Vec3[] = [];
+  private step = -1;
+
+  /**
+   * @param window ticks fitted (≥ 3: two unknowns per axis and one to spare), the newest kept.
+   */
+  constructor(readonly window: number) {
+    if (!Number.isInteger(window) || window < 3) throw new Error(`BallTrack: window must be an integer ≥ 3 ticks, got ${window}`);
+  }
+
+  /**
+   * Add the perceived position (m) of the tick at `step` (physics steps, ticks every `period`
+   * of `dt` s); returns the fit over the kept ticks, or null while fewer than `window` are kept.
+   */
+  update(position: readonly number[], step: number, period: number, dt: number): BallFit | null {
+    if (!position.every(Number.isFinite)) throw new Error(`BallTrack: perceived position must be finite, got [${position.join(', ')}]`);
+    if (this.step !== step - period) this.reset();
+    this.step = step;
+    this.times.push(step * dt);
+    this.positions.push([position[0], position[1], position[2]]);
+    if (this.times.length > this.window) {
+      this.times.shift();
+      this.positions.shift();
+    }
+    return this.times.length < this.window ? null : this.fit();
+  }
+
+  reset(): void {
+    this.times.length = 0;
+    this.positions.length = 0;
+    this.step = -1;
+  }
+
+  /** Least squares per axis for p(t) + [0, ½ g t², 0] = p₀ + v t, t relative to the newest tick. */
+  private fit(): BallFit {
+    const now = this.times[this.times.length - 1];
+    const t = this.times.map((time) => time - now);
+    const n = t.length;
+    const mean = t.reduce((a, b) => a + b, 0) / n;
+    const spread = t.reduce((a, b) => a + (b - mean) * (b - mean), 0);
+    const position: Vec3 = [0, 0, 0];
+    const velocity: Vec3 = [0, 0, 0];
+    for (let c = 0; c < 3; c++) {
+      const value = this.positions.map((p, k) => p[c] + (c === 1 ? 0.5 * GRAVITY * t[k] * t[k] : 0));
+      const valueMean = value.reduce((a, b) => a + b, 0) / n;
+      const slope = value.reduce((a, v, k) => a + (t[k] - mean) * (v - valueMean), 0) / spread;
+      velocity[c] = slope;
+      position[c] = valueMean - slope * mean;
+    }
+    return { position, velocity, ticks: n };
+  }
+}
