@@ -20,6 +20,21 @@ CHROMEDRIVER=${CHROMEDRIVER:-/usr/bin/chromedriver}
 log() { printf '\033[1m[homunculus]\033[0m %s\n' "$*" >&2; }
 die() { printf '\033[1;31m[homunculus] error:\033[0m %s\n' "$*" >&2; exit 1; }
 
+# The cargo target dir is shared by every checkout (a fresh clone reuses the dependencies'
+# builds), but cargo judges a workspace member up to date by file times alone: once another
+# checkout has built sim-wasm there, edits made here before that build look built. So when
+# another checkout built last, this one's sim-wasm files are touched (their contents stay):
+# sim-wasm rebuilds, about 20 s per profile, and the dependencies stay built.
+claim_target_dir() {
+  local stamp=$CARGO_TARGET_DIR/.homunculus-checkout
+  mkdir -p "$CARGO_TARGET_DIR"
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$ROOT" ]; then
+    find sim-wasm -path sim-wasm/pkg -prune -o -type f -print0 | xargs -0 touch
+    echo "$ROOT" > "$stamp"
+  fi
+}
+claim_target_dir
+
 need() { command -v "$1" >/dev/null 2>&1 || die "$1 not found: $2"; }
 
 # Runs a command with its output in a log file; on failure shows the log and stops.
