@@ -11,7 +11,7 @@ import { loadModels } from '../../web/src/control/model_loader';
 import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
-import { INTERCEPT_MIN_SPEED, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
@@ -190,31 +190,51 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
   it("aims the reaching limb where the perceived flight crosses z = 0.3 m; a bad window is refused", async () => {
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: 2 })).toThrow(/interceptWindow .*got 2/);
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: Number.NaN })).toThrow(/interceptWindow .*NaN/);
+    // Limb perception that answers the truth (the skull-frame end effector → ball), the
+    // shipped nets for the rest: what is checked is the intercept, not the perception's skill.
+    const exact = {
+      run: async (name: string, input: Float32Array) => {
+        const limb = LIMBS.find((l) => name.endsWith(`_eye_${l}`));
+        if (limb === undefined) return networks.run(name, input);
+        const [b, e, r] = [sim.ball().pos, sim.endEffector(limb), sim.skullRotation()];
+        const d = [0, 1, 2].map((i) => b[i] - e[i]);
+        return Float32Array.from([0, 1, 2], (j) => r[j] * d[0] + r[3 + j] * d[1] + r[6 + j] * d[2]);
+      },
+    } as unknown as NetworkSet;
     restInHoldingPose(sim);
-    sim.setBall([0.1, 1.0, 2.6], [0, 1.2, -7], 0.1); // a cannon-like ball, flying at the chest
-    const cycle = new SensorimotorCycle(sim, networks);
+    const [from, velocity]: [[number, number, number], [number, number, number]] = [[0.1, 1.0, 2.6], [0, 1.2, -7]]; // cannon-like, at the chest
+    sim.setBall(from, velocity, 0.1);
+    const cycle = new SensorimotorCycle(sim, exact);
     cycle.setMode('dnn');
-    // The same fit on the perceived positions the cycle reports (end effector + perceived vector, mean over the limbs).
-    const track = new BallTrack(INTERCEPT_WINDOW);
-    let checked = 0;
-    for (let k = 0; k < INTERCEPT_WINDOW + 6; k++) {
+    // The same fit on the perceived positions the cycle reports (end effector + perceived
+    // vector, mean over the limbs), of the ticks whose foveation answers are within INTERCEPT_FOVEATED_DEG.
+    const track = new BallTrack(INTERCEPT_WINDOW, INTERCEPT_MIN_TICKS);
+    const crossing = interceptPoint(from, velocity, 0.3);
+    let aimed = 0;
+    for (let k = 0; k < INTERCEPT_WINDOW + 4; k++) {
       const effector = Object.fromEntries(LIMBS.map((l) => [l, sim.endEffector(l)]));
       const steps = k * cycle.periodSteps;
       await cycle.advance(cycle.periodSteps);
       const last = cycle.last!;
       const perceived = [0, 1, 2].map((c) => LIMBS.reduce((sum, l) => sum + (effector[l][c] + last.limbToBall[l][c]) / LIMBS.length, 0));
-      const fit = track.update(perceived, steps, cycle.periodSteps, sim.dt);
+      const foveated = EYE_NAMES.every((eye) => Math.hypot(...last.foveation[eye]) <= (INTERCEPT_FOVEATED_DEG * Math.PI) / 180);
+      const fit = track.update(foveated ? perceived : null, steps, cycle.periodSteps, sim.dt);
       const limb = last.reachingLimb;
       if (limb === null) continue;
       const ahead = fit === null ? [0, 0, 0] : interceptPoint(fit.position, fit.velocity, 0.3, INTERCEPT_MIN_SPEED).map((v, c) => v - fit.position[c]);
       for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(last.limbToBall[limb][c] + ahead[c], 9);
-      if (ahead.some((v) => Math.abs(v) > 1e-6)) checked++;
+      if (fit !== null) {
+        // Exact positions: the aim is the ball's own crossing (the ball flies free until then).
+        const aim = [0, 1, 2].map((c) => effector[limb][c] + last.limbError[limb]![c]);
+        expect(Math.hypot(aim[0] - crossing[0], aim[1] - crossing[1], aim[2] - crossing[2])).toBeLessThan(1e-6);
+        aimed++;
+      }
     }
-    expect(checked).toBeGreaterThan(0); // the fit saw the ball come and moved the aim on
+    expect(aimed).toBeGreaterThan(0);
     // Off (window 0): the error is the perceived vector itself.
     restInHoldingPose(sim);
-    sim.setBall([0.1, 1.0, 2.6], [0, 1.2, -7], 0.1);
-    const plain = new SensorimotorCycle(sim, networks, { interceptWindow: 0 });
+    sim.setBall(from, velocity, 0.1);
+    const plain = new SensorimotorCycle(sim, exact, { interceptWindow: 0 });
     plain.setMode('dnn');
     for (let k = 0; k < INTERCEPT_WINDOW + 2; k++) {
       await plain.advance(plain.periodSteps);

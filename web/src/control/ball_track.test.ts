@@ -56,6 +56,25 @@ describe('BallTrack', () => {
     for (const e of velocityError) expect(Math.abs(e)).toBeLessThan(0.15);
   });
 
+  it('answers from minTicks on, goes on over ticks without a position, and forgets positions 2 × window ticks old', () => {
+    const track = new BallTrack(8, 4);
+    const at = (k: number) => flight(p0, v0, k * PERIOD * DT);
+    for (let k = 0; k < 3; k++) expect(track.update(at(k), k * PERIOD, PERIOD, DT)).toBeNull();
+    const fit = track.update(at(3), 3 * PERIOD, PERIOD, DT)!;
+    expect(fit.ticks).toBe(4);
+    expect(fit.velocity[2]).toBeCloseTo(v0[2], 10);
+    // No position for two ticks: the fit is over the four kept, its "now" the tick's time.
+    track.update(null, 4 * PERIOD, PERIOD, DT);
+    const later = track.update(null, 5 * PERIOD, PERIOD, DT)!;
+    expect(later.ticks).toBe(4);
+    for (let c = 0; c < 3; c++) expect(later.position[c]).toBeCloseTo(flight(p0, v0, 5 * PERIOD * DT)[c], 10);
+    // 16 ticks on (2 × window), the first position is dropped: three left, no fit.
+    for (let k = 6; k < 16; k++) track.update(null, k * PERIOD, PERIOD, DT);
+    expect(track.update(null, 16 * PERIOD, PERIOD, DT)).toBeNull();
+    expect(() => new BallTrack(8, 2)).toThrow(/minTicks must be an integer in 3…8 \(the window\), got 2/);
+    expect(() => new BallTrack(8, 9)).toThrow(/got 9/);
+  });
+
   it('starts a new fit after a gap in the ticks, and refuses a bad window or position', () => {
     const track = new BallTrack(3);
     for (let k = 0; k < 3; k++) track.update(flight(p0, v0, k * PERIOD * DT), k * PERIOD, PERIOD, DT);

@@ -11,7 +11,10 @@
  * reaching limb can aim where the ball will cross its plane (`interceptPoint`), as the oracle
  * does from the true state. Only perceived figures enter: no peeking at the ball.
  *
- * A gap between ticks (a reset, a mode change, a tick without stepping) starts a new fit.
+ * A tick may bring no position (the caller judged it unreliable): the fit goes on over the
+ * positions kept, which stay for at most 2 × `window` ticks. The fit answers once it has
+ * `minTicks`, so a ball is met early with a rougher fit that firms up as ticks come. A gap
+ * between ticks (a reset, a mode change, a tick without stepping) starts a new fit.
  *
  * Units: SI (m, s); world frame +Y up, the human faces +Z.
  */
@@ -33,27 +36,41 @@ export class BallTrack {
   private step = -1;
 
   /**
-   * @param window ticks fitted (≥ 3: two unknowns per axis and one to spare), the newest kept.
+   * @param window most positions fitted, the newest kept (integer ≥ 3).
+   * @param minTicks fewest positions that give a fit (integer, 3 ≤ minTicks ≤ window; default window):
+   *   two unknowns per axis and one to spare.
    */
-  constructor(readonly window: number) {
+  constructor(
+    readonly window: number,
+    readonly minTicks = window,
+  ) {
     if (!Number.isInteger(window) || window < 3) throw new Error(`BallTrack: window must be an integer ≥ 3 ticks, got ${window}`);
+    if (!Number.isInteger(minTicks) || minTicks < 3 || minTicks > window) {
+      throw new Error(`BallTrack: minTicks must be an integer in 3…${window} (the window), got ${minTicks}`);
+    }
   }
 
   /**
    * Add the perceived position (m) of the tick at `step` (physics steps, ticks every `period`
-   * of `dt` s); returns the fit over the kept ticks, or null while fewer than `window` are kept.
+   * of `dt` s), or null for none this tick; returns the fit over the positions kept, or null
+   * while fewer than `minTicks` are kept.
    */
-  update(position: readonly number[], step: number, period: number, dt: number): BallFit | null {
-    if (!position.every(Number.isFinite)) throw new Error(`BallTrack: perceived position must be finite, got [${position.join(', ')}]`);
+  update(position: readonly number[] | null, step: number, period: number, dt: number): BallFit | null {
+    if (position !== null && !position.every(Number.isFinite)) {
+      throw new Error(`BallTrack: perceived position must be finite, got [${position.join(', ')}]`);
+    }
     if (this.step !== step - period) this.reset();
     this.step = step;
-    this.times.push(step * dt);
-    this.positions.push([position[0], position[1], position[2]]);
-    if (this.times.length > this.window) {
+    if (position !== null) {
+      this.times.push(step * dt);
+      this.positions.push([position[0], position[1], position[2]]);
+    }
+    const oldest = (step - 2 * this.window * period) * dt;
+    while (this.times.length > this.window || (this.times.length > 0 && this.times[0] <= oldest)) {
       this.times.shift();
       this.positions.shift();
     }
-    return this.times.length < this.window ? null : this.fit();
+    return this.times.length < this.minTicks ? null : this.fit(step * dt);
   }
 
   reset(): void {
@@ -62,9 +79,8 @@ export class BallTrack {
     this.step = -1;
   }
 
-  /** Least squares per axis for p(t) + [0, ½ g t², 0] = p₀ + v t, t relative to the newest tick. */
-  private fit(): BallFit {
-    const now = this.times[this.times.length - 1];
+  /** Least squares per axis for p(t) + [0, ½ g t², 0] = p₀ + v t, t relative to `now` (s). */
+  private fit(now: number): BallFit {
     const t = this.times.map((time) => time - now);
     const n = t.length;
     const mean = t.reduce((a, b) => a + b, 0) / n;

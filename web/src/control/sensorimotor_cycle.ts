@@ -22,7 +22,10 @@
  *        world frame with the skull's rotation (world = R_skull · v);
  *     5. the intercept, beyond the thesis: the perceived ball (the mean over the limbs of end
  *        effector + perceived vector) of the last INTERCEPT_WINDOW ticks is fitted to a
- *        ballistic flight (ball_track.ts); when the fit says the ball comes at the human
+ *        ballistic flight (ball_track.ts), from INTERCEPT_MIN_TICKS on; a tick whose
+ *        foveation answers put the ball more than INTERCEPT_FOVEATED_DEG off either eye's
+ *        gaze adds nothing (limb perception learnt foveated balls, and a ball the eyes have
+ *        not yet reached is misjudged); when the fit says the ball comes at the human
  *        faster than INTERCEPT_MIN_SPEED, every limb's perceived vector is moved on by where
  *        the ball will cross the plane z = `interceptZ` less where it is now, as the oracle
  *        aims from the true state; then the limb choice (below) picks the reaching limb, and
@@ -86,6 +89,10 @@ export const NECK_LEAD_S = 0.1;
  * axis); the choice is measured in README "Where the full set falls short".
  */
 export const INTERCEPT_WINDOW = 8;
+/** The fit answers from this many ticks on (a rough early aim starts the limb sooner). */
+export const INTERCEPT_MIN_TICKS = 4;
+/** A tick adds its perceived ball to the fit only when both foveation nets put the ball within this of the gaze (deg). */
+export const INTERCEPT_FOVEATED_DEG = 2;
 /**
  * The DNN aims at the crossing only for a fitted speed above this (m/s): the cannon's balls
  * fly at 6–8 m/s, the fit on a still ball stays well below (README).
@@ -224,7 +231,7 @@ export class SensorimotorCycle {
     if (!(window === 0 || (Number.isInteger(window) && window >= 3))) {
       throw new RangeError(`interceptWindow must be 0 (off) or an integer ≥ 3 ticks, got ${String(window)}`);
     }
-    this.ballTrack = window === 0 ? null : new BallTrack(window);
+    this.ballTrack = window === 0 ? null : new BallTrack(window, Math.min(window, INTERCEPT_MIN_TICKS));
     this.stepper = options.stepper ?? sim;
     const names = sim.muscleGroupNames();
     const ids = sim.muscleGroupIds();
@@ -377,7 +384,8 @@ export class SensorimotorCycle {
       for (let c = 0; c < 3; c++) perceived[c] += (effector[limb][c] + limbToBall[limb][c]) / LIMBS.length;
     }
     // The intercept (header, step 5): each limb's vector moved on to where the ball will cross.
-    const fit = this.ballTrack?.update(perceived, this.steps, this.periodSteps, sim.dt) ?? null;
+    const foveated = EYE_NAMES.every((eye) => Math.hypot(...foveation[eye]) <= (INTERCEPT_FOVEATED_DEG * Math.PI) / 180);
+    const fit = this.ballTrack?.update(foveated ? perceived : null, this.steps, this.periodSteps, sim.dt) ?? null;
     const ahead: Vec3 = fit === null ? [0, 0, 0] : sub(interceptPoint(fit.position, fit.velocity, this.opts.interceptZ, INTERCEPT_MIN_SPEED), fit.position);
     const toAim = {} as Record<Limb, Vec3>;
     for (const limb of LIMBS) toAim[limb] = [0, 1, 2].map((c) => limbToBall[limb][c] + ahead[c]) as Vec3;
