@@ -221,7 +221,8 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       const fit = track.update(foveated ? perceived : null, steps, cycle.periodSteps, sim.dt);
       const limb = last.reachingLimb;
       if (limb === null) continue;
-      const ahead = fit === null ? [0, 0, 0] : interceptPoint(fit.position, fit.velocity, 0.3, INTERCEPT_MIN_SPEED).map((v, c) => v - fit.position[c]);
+      const coming = fit !== null && -fit.velocity[2] > INTERCEPT_MIN_SPEED;
+      const ahead = coming ? interceptPoint(fit.position, fit.velocity, 0.3).map((v, c) => v - fit.position[c]) : [0, 0, 0];
       for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(last.limbToBall[limb][c] + ahead[c], 9);
       if (fit !== null) {
         // Exact positions: the aim is the ball's own crossing (the ball flies free until then).

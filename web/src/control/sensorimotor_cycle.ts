@@ -26,7 +26,7 @@
  *        foveation answers put the ball more than INTERCEPT_FOVEATED_DEG off either eye's
  *        gaze adds nothing (limb perception learnt foveated balls, and a ball the eyes have
  *        not yet reached is misjudged); when the fit says the ball comes at the human
- *        faster than INTERCEPT_MIN_SPEED, every limb's perceived vector is moved on by where
+ *        (−v_z) faster than INTERCEPT_MIN_SPEED, every limb's perceived vector is moved on by where
  *        the ball will cross the plane z = `interceptZ` less where it is now, as the oracle
  *        aims from the true state; then the limb choice (below) picks the reaching limb, and
  *        its error is that vector. Every other limb's error is rest end effector − current
@@ -94,10 +94,11 @@ export const INTERCEPT_MIN_TICKS = 4;
 /** A tick adds its perceived ball to the fit only when both foveation nets put the ball within this of the gaze (deg). */
 export const INTERCEPT_FOVEATED_DEG = 2;
 /**
- * The DNN aims at the crossing only for a fitted speed above this (m/s): the cannon's balls
- * fly at 6–8 m/s, the fit on a still ball stays well below (README).
+ * The DNN aims at the crossing only when the fit has the ball coming at the human (−v_z)
+ * faster than this (m/s): the cannon's balls fly at 6–8 m/s, and the perception's scatter
+ * on a still ball within reach gives the fit speeds of about 1–2 m/s (README).
  */
-export const INTERCEPT_MIN_SPEED = 2;
+export const INTERCEPT_MIN_SPEED = 3;
 /** Smoothing of the gaze target's rate per tick (exponential, weight of the new difference). */
 export const NECK_RATE_SMOOTHING = 0.3;
 /** The gaze target's rate is capped at this (deg/s): a saccade to a new ball is a jump, not a pursuit. */
@@ -386,7 +387,8 @@ export class SensorimotorCycle {
     // The intercept (header, step 5): each limb's vector moved on to where the ball will cross.
     const foveated = EYE_NAMES.every((eye) => Math.hypot(...foveation[eye]) <= (INTERCEPT_FOVEATED_DEG * Math.PI) / 180);
     const fit = this.ballTrack?.update(foveated ? perceived : null, this.steps, this.periodSteps, sim.dt) ?? null;
-    const ahead: Vec3 = fit === null ? [0, 0, 0] : sub(interceptPoint(fit.position, fit.velocity, this.opts.interceptZ, INTERCEPT_MIN_SPEED), fit.position);
+    const coming = fit !== null && -fit.velocity[2] > INTERCEPT_MIN_SPEED;
+    const ahead: Vec3 = coming ? sub(interceptPoint(fit.position, fit.velocity, this.opts.interceptZ), fit.position) : [0, 0, 0];
     const toAim = {} as Record<Limb, Vec3>;
     for (const limb of LIMBS) toAim[limb] = [0, 1, 2].map((c) => limbToBall[limb][c] + ahead[c]) as Vec3;
     const reaching = this.chooseLimb(toAim, effector);
