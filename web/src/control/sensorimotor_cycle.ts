@@ -85,7 +85,7 @@ export const DEFAULT_REFLEX_GAIN = 0;
 export const NECK_LEAD_S = 0.1;
 /**
  * The DNN's intercept (header, step 5): ticks of perceived ball positions fitted to its
- * flight. Fewer ticks answer sooner, more scatter less (the perception's RMSE is 9–15 cm per
+ * flight. Fewer ticks answer sooner, more scatter less (the perception's RMSE is 10–17 cm per
  * axis); the choice is measured in README "Where the full set falls short".
  */
 export const INTERCEPT_WINDOW = 8;
