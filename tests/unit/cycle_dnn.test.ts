@@ -11,6 +11,7 @@ import { loadModels } from '../../web/src/control/model_loader';
 import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
+import { saccadeTarget } from '../../web/src/control/gaze';
 import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
@@ -66,7 +67,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     let ticks = 0;
     const misses: number[] = [];
     const startMiss: number[] = [];
-    // How the foveation nets' answers compare with the exact (Δθ, Δφ) at each tick.
+    // How the foveation nets' answers compare with the exact retinal angles at each tick.
     let sameSign = 0;
     let compared = 0;
     let squared = 0;
@@ -77,11 +78,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
         startMiss.push(...EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball)));
       }
       const time = sim.time;
-      const exact = EYE_NAMES.map((eye) => {
-        const [theta, phi] = sim.eyeAngles(eye);
-        const [thetaBall, phiBall] = sim.foveatingAngles(eye, balls[Math.floor(t / 50)]);
-        return [thetaBall - theta, phiBall - phi];
-      });
+      const exact = EYE_NAMES.map((eye) => sim.retinalAngles(eye, balls[Math.floor(t / 50)]));
       const start = performance.now();
       await cycle.advance(period); // one tick, then one period of physics
       tickMs.push(performance.now() - start);
@@ -144,10 +141,10 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     const m = ofGroup('neck').length;
     expect(neck.length).toBe(networks.inputWidth('motor_neck'));
     expect(neck.length).toBe(2 + m + proprioception.neck.length);
-    for (const c of [0, 1] as const) {
-      const lookAfter = (eyes.left[c] + report.foveation.left[c] + eyes.right[c] + report.foveation.right[c]) / 2;
-      expect(neck[c]).toBeCloseTo(lookAfter, 6);
-    }
+    // Where the eyes will look: each eye's answer turned into a saccade target from its angles (gaze.ts).
+    const targets = { left: saccadeTarget(...eyes.left, ...report.foveation.left), right: saccadeTarget(...eyes.right, ...report.foveation.right) };
+    expect(report.eyeTargets).toEqual(targets);
+    for (const c of [0, 1] as const) expect(neck[c]).toBeCloseTo((targets.left[c] + targets.right[c]) / 2, 6);
     expect(Array.from(neck.subarray(2, 2 + m))).toEqual(Array.from(Float32Array.from(ofGroup('neck'))));
     expect(Array.from(neck.subarray(2 + m))).toEqual(Array.from(Float32Array.from(proprioception.neck)));
     const arm = inputs.get('motor_right_arm')!;
@@ -174,7 +171,8 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       const eyes = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') };
       await cycle.advance(cycle.periodSteps);
       const f = cycle.last!.foveation;
-      const after = [0, 1].map((c) => (eyes.left[c] + f.left[c] + eyes.right[c] + f.right[c]) / 2) as [number, number];
+      const [tl, tr] = [saccadeTarget(...eyes.left, ...f.left), saccadeTarget(...eyes.right, ...f.right)];
+      const after = [0, 1].map((c) => (tl[c] + tr[c]) / 2) as [number, number];
       look.push(after);
       gaze.push([head[0] + after[0], head[1] + after[1]]);
     }
@@ -254,7 +252,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       sim.setBall(ball, [0, 0, 0], 0.1);
       for (const eye of EYE_NAMES) {
         sim.setEyeAngles(eye, 0, 0);
-        const exact = sim.foveatingAngles(eye, ball);
+        const exact = sim.retinalAngles(eye, ball);
         const out = await networks.run(`foveation_${eye}`, sim.onv(eye));
         for (let c = 0; c < 2; c++) {
           n++;

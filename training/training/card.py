@@ -38,11 +38,13 @@ RUST_RANGES = {
         "NEAR_BALL_SHARE": 0.15,
         "NEAR_BALL_DISTANCE": (0.25, 0.5),
         "BALL_RADIUS": (0.08, 0.12),
-        "EYE_RANGE_DEG": 30.0,
+        "EYE_RANGE_DEG": 45.0,
         "VERGENCE_DEG": 2.0,
         "LIMB_BALL_BOX": ((-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)),
         "LIMB_FAR_BALL_SHARE": 0.25,
         "LIMB_FAR_BALL_BOX": ((-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)),
+        "LIMB_NEAR_HAND_SHARE": 0.3,
+        "LIMB_NEAR_HAND_DISTANCE": (0.05, 0.35),
         "HEAD_AIM_NOISE_DEG": 10.0,
         "FOVEATION_NOISE_DEG": 0.5,
         "LIMB_POSTURE_SHARES": (0.3, 0.3, 0.4),
@@ -189,7 +191,9 @@ def data_ranges(entry: dict) -> list:
             f"{_range(R['NEAR_BALL_DISTANCE'], ' m')}, `NEAR_BALL_SHARE`, `NEAR_BALL_DISTANCE`), "
             f"0–{R['FOVEATION_ECCENTRICITY_DEG']:g}° from the shared gaze, uniform in angle and azimuth "
             f"(`FOVEATION_ECCENTRICITY_DEG`); redrawn unless its centre is the first thing both pupils see",
-            "- label: the (Δθ, Δφ) (rad) that puts the ball's centre on this eye's optical axis",
+            "- label: where the ball's centre lies on this eye's retina, the retinal angles (Δθ, Δφ) (rad) an eye "
+            "at (0, 0) would turn by, in the eye's own frame (`Eye::retinal_angles`); the page turns them into a "
+            "saccade target from the eye's angles (web/src/control/gaze.ts)",
             f"- {100 * R['FOVEATION_NO_BALL_FRACTION']:g} % of the scenes have no ball, label (0, 0): hold the gaze "
             "(`FOVEATION_NO_BALL_FRACTION`)",
         ]
@@ -199,7 +203,9 @@ def data_ranges(entry: dict) -> list:
             f"- ball centre uniform in x ∈ {_interval(box[0])}, y ∈ {_interval(box[1])}, z ∈ {_interval(box[2])} m "
             f"(world, `LIMB_BALL_BOX`); {100 * R['LIMB_FAR_BALL_SHARE']:g} % of the balls on the cannon's way beyond reach "
             f"instead, x ∈ {_interval(far[0])}, y ∈ {_interval(far[1])}, z ∈ {_interval(far[2])} m (`LIMB_FAR_BALL_SHARE`, "
-            f"`LIMB_FAR_BALL_BOX`); radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
+            f"`LIMB_FAR_BALL_BOX`); {100 * R['LIMB_NEAR_HAND_SHARE']:g} % instead {_range(R['LIMB_NEAR_HAND_DISTANCE'], ' m')} "
+            "from one limb's end effector in a uniform direction, the last part of a reach (`LIMB_NEAR_HAND_SHARE`, "
+            f"`LIMB_NEAR_HAND_DISTANCE`); shares of the draws, a hidden ball drawn again; radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
             f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
             f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
             f"- {postures}",

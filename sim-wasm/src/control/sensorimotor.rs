@@ -35,10 +35,30 @@ impl Simulation {
     }
 
     /// The eye angles (θ toward the human's left, φ up; rad, in the skull) that put world
-    /// point `point` (m) on eye `eye`'s optical axis through its centre — the definition of
-    /// the foveation labels — clamped to the eye's ±π/2. Errors naming a bad eye, a
-    /// non-finite point or a point at the eye's centre. The state is unchanged.
+    /// point `point` (m) on eye `eye`'s optical axis through its centre — the oracle's saccade
+    /// target — clamped to the eye's ±π/2. Errors naming a bad eye, a non-finite point or a
+    /// point at the eye's centre. The state is unchanged.
     pub fn eye_angles_toward(&mut self, eye: &str, point: [f64; 3]) -> SimResult<(f64, f64)> {
+        let (_, d) = self.skull_direction(eye, point)?;
+        let theta = libm::atan2(d.x, d.z).clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE);
+        let phi = libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()).clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE);
+        Ok((theta, phi))
+    }
+
+    /// Where world point `point` (m) lies as seen by eye `eye` — the definition of the
+    /// foveation labels (`retina::synth`): the angles (α toward the eye's left, β up; rad) an
+    /// eye looking straight ahead in the eye's own frame would turn to put the point on its
+    /// optical axis, `Eye::retinal_angles`. At eye angles (0, 0) they are the saccade
+    /// `eye_angles_toward` − the eye angles; elsewhere the saccade target composes them with
+    /// the eye's rotation (`Eye::target_after`), which the retina alone does not see. Errors
+    /// as `eye_angles_toward`. The state is unchanged.
+    pub fn retinal_angles_toward(&mut self, eye: &str, point: [f64; 3]) -> SimResult<(f64, f64)> {
+        let (i, d) = self.skull_direction(eye, point)?;
+        Ok(self.vision.eyes[i].retinal_angles(&d))
+    }
+
+    /// Eye `eye`'s index and the skull-frame vector from its centre to world point `point`.
+    fn skull_direction(&mut self, eye: &str, point: [f64; 3]) -> SimResult<(usize, Vec3)> {
         let i = self.eye_index(eye)?;
         if let Some(v) = point.iter().find(|v| !v.is_finite()) {
             return Err(SimError::invalid("foveation point", format!("[{}, {}, {}] (component {v})", point[0], point[1], point[2]), "a finite point (m)"));
@@ -50,9 +70,7 @@ impl Simulation {
         if d.norm() < 1e-6 {
             return Err(SimError::invalid("foveation point", format!("[{}, {}, {}]", point[0], point[1], point[2]), &format!("a point away from the {eye} eye's centre")));
         }
-        let theta = libm::atan2(d.x, d.z).clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE);
-        let phi = libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()).clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE);
-        Ok((theta, phi))
+        Ok((i, d))
     }
 
     /// World position (m) of `limb`'s end effector at its natural (rest) posture: the limbs

@@ -27,7 +27,8 @@ impl Human {
     /// synth_foveation(n, seed, start=0, jobs=0, progress=False) -> (onv_left, onv_right, Y):
     /// samples start … start+n−1 of the foveation set of `seed` (each reproducible on its
     /// own). ONVs (n, 10800) uint8 = round(255·v); Y (n, 4) float32 = Δθ_L, Δφ_L, Δθ_R, Δφ_R
-    /// (rad) that foveate the ball. The state is unchanged.
+    /// (rad): where the ball lies on each retina, the retinal angles an eye at (0, 0) would
+    /// turn by in the eye's own frame (`Eye::retinal_angles`). The state is unchanged.
     #[pyo3(signature = (n, seed, start = 0, jobs = 0, progress = false))]
     fn synth_foveation<'py>(&self, py: Python<'py>, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Perception<'py>> {
         perception(self, py, PerceptionTask::Foveation, n, seed, start, jobs, progress)

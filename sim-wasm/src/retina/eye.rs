@@ -73,6 +73,23 @@ impl Eye {
         }
     }
 
+    /// The retinal angles (α, β; rad) of skull-frame direction `d`: the angles an eye at
+    /// (0, 0) would turn to, applied in this eye's own frame — what the retina sees of where
+    /// `d` lies, whatever the eye's angles. At (θ, φ) = (0, 0) they are the eye angles of `d`.
+    pub fn retinal_angles(&self, d: &Vec3) -> (f64, f64) {
+        let e = self.rotation().transpose() * d;
+        (libm::atan2(e.x, e.z), libm::atan2(e.y, (e.x * e.x + e.z * e.z).sqrt()))
+    }
+
+    /// The eye angles (θ, φ; rad, in the skull, not clamped) that look along retinal angles
+    /// (α, β) of this eye: the inverse of `retinal_angles`, the saccade target of a foveation
+    /// answer (web: `saccadeTarget` in control/gaze.ts).
+    pub fn target_after(&self, alpha: f64, beta: f64) -> (f64, f64) {
+        let (sa, ca, sb, cb) = (libm::sin(alpha), libm::cos(alpha), libm::sin(beta), libm::cos(beta));
+        let d = self.rotation() * Vec3::new(sa * cb, sb, ca * cb);
+        (libm::atan2(d.x, d.z), libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()))
+    }
+
     /// R(θ, φ): eye frame → skull frame (columns: left, up, gaze).
     pub fn rotation(&self) -> Mat3 {
         let (st, ct) = (libm::sin(self.theta), libm::cos(self.theta));
@@ -81,5 +98,33 @@ impl Eye {
         let up = Vec3::new(-st * sp, cp, -ct * sp);
         let gaze = Vec3::new(st * cp, sp, ct * cp);
         Mat3::from_columns(&[left, up, gaze])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn retinal_angles_are_the_eye_angles_at_rest_and_target_after_inverts_them() {
+        let rest = Eye::default();
+        let mut eye = Eye::default();
+        for (k, d) in [[0.3, 0.2, 1.0], [-0.8, -0.4, 0.5], [0.1, 0.9, 0.4], [-0.2, 0.1, -0.3]].iter().enumerate() {
+            let d = Vec3::from(*d);
+            let (t, p) = (libm::atan2(d.x, d.z), libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()));
+            let (a, b) = rest.retinal_angles(&d);
+            assert!((a - t).abs() < 1e-12 && (b - p).abs() < 1e-12, "direction {k}");
+            for (theta, phi) in [(0.0, 0.0), (0.7, -0.3), (-1.0, 0.9), (0.2, 1.2)] {
+                eye.set_angles(theta, phi).unwrap();
+                let (a, b) = eye.retinal_angles(&d);
+                let (t2, p2) = eye.target_after(a, b);
+                assert!((t2 - t).abs() < 1e-9 && (p2 - p).abs() < 1e-9, "direction {k} from ({theta}, {phi}): ({t2}, {p2}) against ({t}, {p})");
+            }
+        }
+        // Away from (0, 0) the retinal offset is not the change of angles: at φ = 60° a
+        // horizontal retinal offset α needs about α / cos φ = 2α of θ.
+        eye.set_angles(0.0, 60f64.to_radians()).unwrap();
+        let (t, p) = eye.target_after(0.05, 0.0);
+        assert!((t / 0.05 - 2.0).abs() < 0.01 && (p - 60f64.to_radians()).abs() < 5e-3, "({t}, {p})");
     }
 }

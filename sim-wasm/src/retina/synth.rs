@@ -3,9 +3,12 @@
 //! **Foveation** (§4.3.1): the head at a random orientation over the visual field, the eyes
 //! at random angles in the head, the ball at a random place within
 //! `FOVEATION_ECCENTRICITY_DEG` of the gaze, `BALL_DISTANCE` from the eyes (a share
-//! `NEAR_BALL_SHARE` within reach, at `NEAR_BALL_DISTANCE`). Label per eye: (Δθ, Δφ) = the
-//! eye angles that put the ball's centre on the optical axis (the line through the eye's
-//! centre and pupil) minus the current ones (rad). One scene gives a sample for each eye. A share
+//! `NEAR_BALL_SHARE` within reach, at `NEAR_BALL_DISTANCE`). Label per eye: (Δθ, Δφ) = where
+//! the ball's centre lies on the retina, the retinal angles (rad) an eye at (0, 0) would turn
+//! by to put it on the optical axis (the line through the eye's centre and pupil), taken in
+//! the eye's own frame (`Eye::retinal_angles`): at eye angles (0, 0) the change of eye angles
+//! that foveates the ball, elsewhere what the retina alone can tell (the saccade target
+//! composes it with the eye's angles, `Eye::target_after`). One scene gives a sample for each eye. A share
 //! `FOVEATION_NO_BALL_FRACTION` of the scenes has no ball, label (0, 0). The limbs are posed
 //! as in limb-perception scenes (`LIMB_POSTURE_SHARES`, below).
 //!
@@ -61,8 +64,11 @@ pub const NEAR_BALL_SHARE: f64 = 0.15;
 pub const NEAR_BALL_DISTANCE: (f64, f64) = (0.25, 0.5);
 /// Ball radius range (m).
 pub const BALL_RADIUS: (f64, f64) = (0.08, 0.12);
-/// Eye-in-head angles of foveation data: |θ|, |φ| ≤ this (deg).
-pub const EYE_RANGE_DEG: f64 = 30.0;
+/// Eye-in-head angles of foveation data: |θ|, |φ| ≤ this (deg). A first saccade to a ball 60°
+/// off leaves the eyes 45–60° in the head when the head does not follow (the closed-loop
+/// foveation scenario); nets trained at ≤ 30° aimed the second saccade from there 1–4° off,
+/// and 19 of the 21 misses of 100 placements were balls 45–60° off (seed 1, 2026-12-16).
+pub const EYE_RANGE_DEG: f64 = 45.0;
 /// Independent jitter of each eye around the shared angles (deg): vergence.
 pub const VERGENCE_DEG: f64 = 2.0;
 /// Ball positions of limb-perception data (world, m): x, y, z ranges, in front of the human.
@@ -76,6 +82,15 @@ pub const LIMB_FAR_BALL_SHARE: f64 = 0.25;
 /// Ball positions of that share (world, m): the cannon's corridor from the near box to the
 /// muzzle, across the shots' aim box (eval_shots.ts: x ±0.4 m, y 0.3–1.4 m at z = 0.45 m).
 pub const LIMB_FAR_BALL_BOX: [(f64, f64); 3] = [(-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)];
+/// Share of the limb-perception balls placed near one limb's end effector instead (the limb
+/// drawn uniformly): the last part of a reach, where the palm must come within 3 cm of the
+/// ball's surface. With balls anywhere in the boxes, 3 % of the scenes had a limb within
+/// 0.3 m of the ball, and the shipped nets misjudged those by a median 15 cm — as much as at
+/// 1 m (3,000 v3 scenes, 2026-12-16) — so a hand near the ball was steered by noise.
+pub const LIMB_NEAR_HAND_SHARE: f64 = 0.3;
+/// Distance of that share's ball centre from the end effector (m), uniform, in a uniform
+/// direction: from the palm in the ball (radius 0.08–0.12 m) to a hand's length away.
+pub const LIMB_NEAR_HAND_DISTANCE: (f64, f64) = (0.05, 0.35);
 /// Head aim error in limb-perception data: uniform within ± this of looking at the ball (deg).
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
 /// Foveation error in limb-perception data: Gaussian σ per angle (deg).
@@ -307,18 +322,33 @@ impl Simulation {
         if !self.ball_visible() {
             return Ok(None);
         }
+        // The label: where the ball lies on each retina (`Eye::retinal_angles`), not the change
+        // of eye angles that foveates it — the retina does not see the eye's angles, and
+        // away from (0, 0) the same retinal offset needs another change (1 / cos φ of it in θ).
         let mut label = Vec::with_capacity(4);
         for (eye, center) in centers.iter().enumerate() {
-            let (t, p) = self.foveating_angles(&head, center, &ball);
-            let e = self.vision.eyes[eye];
-            label.extend([t - e.theta, p - e.phi]);
+            let (a, b) = self.vision.eyes[eye].retinal_angles(&(head.transpose() * (ball - center)));
+            label.extend([a, b]);
         }
         Ok(Some(label))
     }
 
     fn draw_limb_scene(&mut self, rng: &mut SplitMix64) -> SimResult<Option<Vec<f64>>> {
-        let region = if rng.uniform() < LIMB_FAR_BALL_SHARE { LIMB_FAR_BALL_BOX } else { LIMB_BALL_BOX };
-        let ball = Vec3::from(region.map(|(lo, hi)| uniform(rng, lo, hi)));
+        let share = rng.uniform();
+        let ball = if share < LIMB_NEAR_HAND_SHARE {
+            let limb = LIMBS[((rng.uniform() * LIMBS.len() as f64) as usize).min(LIMBS.len() - 1)];
+            let (z, azimuth) = (uniform(rng, -1.0, 1.0), uniform(rng, 0.0, std::f64::consts::TAU));
+            let r = (1.0 - z * z).sqrt();
+            let direction = Vec3::new(r * azimuth.cos(), r * azimuth.sin(), z);
+            let ball = Vec3::from(self.end_effector(limb)?) + direction * uniform(rng, LIMB_NEAR_HAND_DISTANCE.0, LIMB_NEAR_HAND_DISTANCE.1);
+            if ball.y < BALL_RADIUS.1 {
+                return Ok(None); // in the floor
+            }
+            ball
+        } else {
+            let region = if share < LIMB_NEAR_HAND_SHARE + LIMB_FAR_BALL_SHARE { LIMB_FAR_BALL_BOX } else { LIMB_BALL_BOX };
+            Vec3::from(region.map(|(lo, hi)| uniform(rng, lo, hi)))
+        };
         let (_, centers) = self.head_frame();
         let (th, ph) = direction_angles(&(ball - (centers[0] + centers[1]) * 0.5));
         let n = HEAD_AIM_NOISE_DEG.to_radians();
@@ -359,8 +389,8 @@ mod tests {
         let data = sim.synth_perception(PerceptionTask::Foveation, 0, 8, 3, 1, false).unwrap();
         assert_eq!(data.onv[0].len(), 8 * data.onv_len);
         assert_eq!(data.labels.len(), 8 * 4);
-        // Applying the label centres the ball: re-create the first sample with a ball (sample 5
-        // of seed 3, unless it is one of the scenes without) and turn the eyes.
+        // Turning each eye to where its label says the ball lies centres the ball: re-create the
+        // last sample with a ball and turn the eyes.
         let mut s = sim.clone();
         let k = (0..8).rev().find(|&k| data.labels[4 * k..4 * k + 4].iter().any(|&l| l != 0.0)).expect("a sample with a ball");
         s.reset();
@@ -372,8 +402,8 @@ mod tests {
         assert!(s.ball().radius > 0.0);
         let ball = Vec3::from(s.ball().position);
         for eye in 0..2 {
-            let e = s.vision.eyes[eye];
-            s.vision.eyes[eye].set_angles(e.theta + label[2 * eye], e.phi + label[2 * eye + 1]).unwrap();
+            let (t, p) = s.vision.eyes[eye].target_after(label[2 * eye], label[2 * eye + 1]);
+            s.vision.eyes[eye].set_angles(t, p).unwrap();
             let name = if eye == 0 { "left" } else { "right" };
             let (pupil, gaze) = (Vec3::from(s.pupil(name).unwrap()), Vec3::from(s.gaze(name).unwrap()));
             let to_ball = (ball - pupil).normalize();
@@ -419,21 +449,28 @@ mod tests {
     }
 
     #[test]
-    fn a_share_of_the_limb_balls_is_on_the_cannons_way_beyond_reach() {
+    fn limb_balls_lie_near_a_hand_on_the_cannons_way_or_in_front_in_their_shares() {
         let inside = |b: &[(f64, f64); 3], p: &[f64; 3]| b.iter().zip(p).all(|(&(lo, hi), &v)| (lo..=hi).contains(&v));
-        let (n, mut far) = (400, 0);
+        let (n, mut far, mut near) = (400, 0, 0);
         let mut s = Simulation::new();
         for k in 0..n {
             s.reset();
-            s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(8, k)).unwrap();
+            let label = s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(8, k)).unwrap();
             let p: [f64; 3] = s.ball().position.into();
-            let is_far = p[2] > LIMB_BALL_BOX[2].1;
-            assert!(inside(if is_far { &LIMB_FAR_BALL_BOX } else { &LIMB_BALL_BOX }, &p), "sample {k}: ball at {p:?}");
+            let nearest = (0..4).map(|l| Vec3::new(label[3 * l], label[3 * l + 1], label[3 * l + 2]).norm()).fold(f64::INFINITY, f64::min);
+            let is_near = nearest <= LIMB_NEAR_HAND_DISTANCE.1 + 1e-9;
+            let is_far = inside(&LIMB_FAR_BALL_BOX, &p) && p[2] > LIMB_BALL_BOX[2].1;
+            assert!(is_near || is_far || inside(&LIMB_BALL_BOX, &p), "sample {k}: ball at {p:?}, {nearest} m from the nearest end effector");
             far += is_far as usize;
+            near += is_near as usize;
         }
-        // A far draw whose ball is hidden is drawn again, so the share can fall a little short.
-        let share = far as f64 / n as f64;
-        assert!((LIMB_FAR_BALL_SHARE - 0.07..LIMB_FAR_BALL_SHARE + 0.05).contains(&share), "{far} of {n} balls beyond {} m", LIMB_BALL_BOX[2].1);
+        // A draw whose ball is hidden is drawn again, and a ball near a hand is hidden more
+        // often (by the hand, or the legs' in the floor), so the far share comes out larger
+        // (0.34 of these 400) and the near one a little short (0.28, of which about 0.03 are
+        // balls of the boxes that happen to lie near a hand).
+        let (far_share, near_share) = (far as f64 / n as f64, near as f64 / n as f64);
+        assert!((LIMB_FAR_BALL_SHARE - 0.07..LIMB_FAR_BALL_SHARE + 0.12).contains(&far_share), "{far} of {n} balls beyond {} m", LIMB_BALL_BOX[2].1);
+        assert!((LIMB_NEAR_HAND_SHARE - 0.08..LIMB_NEAR_HAND_SHARE + 0.08).contains(&near_share), "{near} of {n} balls within {} m of an end effector", LIMB_NEAR_HAND_DISTANCE.1);
     }
 
     #[test]

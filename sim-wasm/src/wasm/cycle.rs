@@ -13,11 +13,16 @@ impl Simulation {
         self.core.skull_rotation().to_vec()
     }
     /// The [θ, φ] (rad, in the skull, clamped to ±π/2) that put world point `xyz` (m, 3
-    /// numbers) on `eye`'s optical axis through its centre (the foveation labels' definition).
+    /// numbers) on `eye`'s optical axis through its centre (the oracle's saccade target).
     pub fn foveating_angles(&mut self, eye: &str, xyz: &[f64]) -> Result<Vec<f64>, JsError> {
-        let point = <[f64; 3]>::try_from(xyz).map_err(|_| JsError::new(&format!("foveation point must have 3 entries (x, y, z), got {}", xyz.len())))?;
-        let (t, p) = self.core.eye_angles_toward(eye, point).map_err(js_error)?;
+        let (t, p) = self.core.eye_angles_toward(eye, point3(xyz)?).map_err(js_error)?;
         Ok(vec![t, p])
+    }
+    /// The [α, β] (rad) at which world point `xyz` (m, 3 numbers) lies on `eye`'s retina: the
+    /// foveation labels' definition (`retinal_angles_toward`).
+    pub fn retinal_angles(&mut self, eye: &str, xyz: &[f64]) -> Result<Vec<f64>, JsError> {
+        let (a, b) = self.core.retinal_angles_toward(eye, point3(xyz)?).map_err(js_error)?;
+        Ok(vec![a, b])
     }
     /// World position (m) of `limb`'s end effector at its natural (rest) posture.
     pub fn rest_end_effector(&mut self, limb: &str) -> Result<Vec<f64>, JsError> {
@@ -33,4 +38,8 @@ impl Simulation {
     pub fn set_group_voluntary(&mut self, group: &str, activations: &[f64], reflex_gain: f64) -> Result<(), JsError> {
         self.core.set_group_voluntary(group, activations, reflex_gain).map_err(js_error)
     }
+}
+
+fn point3(xyz: &[f64]) -> Result<[f64; 3], JsError> {
+    <[f64; 3]>::try_from(xyz).map_err(|_| JsError::new(&format!("foveation point must have 3 entries (x, y, z), got {}", xyz.len())))
 }

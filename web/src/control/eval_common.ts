@@ -9,7 +9,7 @@
  */
 import { EYE_NAMES, POSE_STRIDE, SHAPE_STRIDE, SUPPORT_STRIDE, type Simulation } from '../sim/simulation';
 import { SETTLE_S, distance, mean, median, processCpuSeconds, type EvalController } from './eval_runner';
-import { MAX_EYE_ANGLE, type CycleMode, type CycleOptions, type SensorimotorCycle } from './sensorimotor_cycle';
+import { type CycleMode, type CycleOptions, type SensorimotorCycle } from './sensorimotor_cycle';
 
 export type Vec3 = [number, number, number];
 
@@ -215,10 +215,6 @@ export function segmentDistance(p0: readonly number[], p1: readonly number[], q0
     }
   }
   return distance(add(p0, scale(d1, s)), add(q0, scale(d2, t)));
-}
-
-export function clampEye(x: number): number {
-  return Math.min(MAX_EYE_ANGLE, Math.max(-MAX_EYE_ANGLE, x));
 }
 
 function clamp01(x: number): number {

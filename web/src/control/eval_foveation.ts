@@ -24,9 +24,10 @@
  *      redraw count is reported;
  *   3. up to two saccades. A saccade: for each eye the controller's answer on the current view
  *      — dnn: the foveation net (`foveation_left` / `foveation_right`) on the eye's ONV,
- *      (Δθ, Δφ); oracle: the exact angles (sim.foveatingAngles); none: no movement — both
- *      views taken before either eye moves, as in the cycle; the eye's target = its angles +
- *      Δ, clamped to ±π/2; then physics steps, the ball re-placed at rest before every step
+ *      (Δθ, Δφ), where the ball lies on the retina, and the eye's target = where that
+ *      points from the eye's angles (`saccadeTarget`, gaze.ts), clamped to ±π/2; oracle: the
+ *      exact angles (sim.retinalAngles; target sim.foveatingAngles); none: no movement —
+ *      both views taken before either eye moves, as in the cycle; then physics steps, the ball re-placed at rest before every step
  *      (it would fall), until both eyes are within 1e-6 rad of their targets or 0.25 s have
  *      passed. After each saccade each eye's miss: the angle between its gaze and the
  *      direction from its pupil to the ball's centre (`gazeMissDeg`); a trial's miss is the
@@ -40,7 +41,6 @@ import {
   DEG,
   add,
   ballInPlainView,
-  clampEye,
   cross,
   dot,
   lerp,
@@ -58,6 +58,7 @@ import {
   type Vec3,
 } from './eval_common';
 import { gazeMissDeg, seededRandom, type EvalController } from './eval_runner';
+import { saccadeTarget } from './gaze';
 import type { NetworkSet } from './network_set';
 
 // ---- Targets (the issues' thresholds) ----
@@ -224,8 +225,7 @@ async function foveationTrial(sim: Simulation, networks: NetworkSet | null, cont
     for (const e of EYE_NAMES) delta[e] = await foveationAnswer(sim, networks, controller, e, centre);
     const target = {} as Record<EyeName, [number, number]>;
     for (const e of EYE_NAMES) {
-      const [theta, phi] = sim.eyeAngles(e);
-      target[e] = [clampEye(theta + delta[e][0]), clampEye(phi + delta[e][1])];
+      target[e] = controller === 'oracle' ? sim.foveatingAngles(e, centre) : saccadeTarget(...sim.eyeAngles(e), ...delta[e]);
       sim.setEyeTarget(e, target[e][0], target[e][1]);
     }
     const arrived = () =>
@@ -250,14 +250,10 @@ async function foveationTrial(sim: Simulation, networks: NetworkSet | null, cont
   return { index, placement, redraws, missDeg, missByEye, foveated: first >= 0, saccades: first >= 0 ? first + 1 : null, capped };
 }
 
-/** The controller's (Δθ, Δφ) for an eye on its current view (rad). */
+/** The controller's answer for an eye on its current view: where the ball lies on its retina (rad, gaze.ts). */
 async function foveationAnswer(sim: Simulation, networks: NetworkSet | null, controller: EvalController, eye: EyeName, ball: Vec3): Promise<[number, number]> {
   if (controller === 'none') return [0, 0];
-  if (controller === 'oracle') {
-    const [theta, phi] = sim.eyeAngles(eye);
-    const [t, p] = sim.foveatingAngles(eye, ball);
-    return [t - theta, p - phi];
-  }
+  if (controller === 'oracle') return sim.retinalAngles(eye, ball);
   const out = await (networks as NetworkSet).run(`foveation_${eye}`, sim.onv(eye));
   return [out[0], out[1]];
 }

@@ -6,10 +6,11 @@
  * Modes:
  * - 'dnn': the 15 networks (the sim's controller is 'external'). One tick:
  *     1. raycast both retinas → ONV_L, ONV_R (10,800 values each);
- *     2. foveation nets 1 (left) / 6 (right) → (Δθ, Δφ) per eye; saccade target of each eye
- *        = its current angles + Δ, clamped to ±90°;
+ *     2. foveation nets 1 (left) / 6 (right) → (Δθ, Δφ) per eye: where the ball lies on the
+ *        eye's retina (retinal angles, gaze.ts); saccade target of each eye = where those
+ *        angles point from its current angles (`saccadeTarget`), clamped to ±90°;
  *     3. neck net 11 on [head error, a_neck, neck proprioception] → a_neck ← clamp(a + Δa, 0, 1),
- *        the head error = the mean over the two eyes of (eye angles + their (Δθ, Δφ)): where
+ *        the head error = the mean over the two eyes' saccade targets: where
  *        the eyes will look after the saccade, in the skull frame (θ + left, φ + up), which
  *        is the head's error toward the ball once it is foveated. The thesis feeds the mean
  *        (Δθ, Δφ) alone; that is zero as soon as the eyes are on the ball, and the head then
@@ -61,6 +62,7 @@
  *
  * Units: SI (m, rad, s); world frame +Y up, the human faces +Z.
  */
+import { saccadeTarget } from './gaze';
 import { EYE_NAMES, LIMBS, type EyeName, type Limb, type Simulation } from '../sim/simulation';
 import { BallTrack } from './ball_track';
 import { interceptPoint } from './intercept';
@@ -69,8 +71,7 @@ import type { NetworkSet } from './network_set';
 export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
 export type CycleMode = (typeof CYCLE_MODES)[number];
 
-/** Largest eye angle, |θ|, |φ| (rad): the eye's limit in the Rust model. */
-export const MAX_EYE_ANGLE = Math.PI / 2;
+export { MAX_EYE_ANGLE } from './gaze';
 /** Default control rate (Hz), as the Rust oracle's CONTROL_RATE_HZ. */
 export const DEFAULT_CONTROL_RATE_HZ = 50;
 /** Default reflex gain s under the DNN: 0, as the motor training data (Rust DNN_REFLEX_GAIN). */
@@ -172,7 +173,7 @@ export interface TickReport {
   mode: CycleMode;
   /** Simulated time of the tick (s). */
   time: number;
-  /** Foveation outputs per eye [Δθ, Δφ] (rad): the nets' under the DNN, the exact ones under the oracle. */
+  /** Foveation outputs per eye [Δθ, Δφ] (rad): retinal angles of the ball (gaze.ts), the nets' under the DNN, the exact ones under the oracle. */
   foveation: Record<EyeName, [number, number]>;
   /** Saccade targets set per eye [θ, φ] (rad). */
   eyeTargets: Record<EyeName, [number, number]>;
@@ -364,7 +365,9 @@ export class SensorimotorCycle {
       skull[limb] = sum;
     }
     const eyeAngles = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') } as Record<EyeName, [number, number]>;
-    const lookAfter = (c: 0 | 1) => EYE_NAMES.reduce((sum, eye) => sum + clampAngle(eyeAngles[eye][c] + foveation[eye][c]) / EYE_NAMES.length, 0);
+    const eyeTargets = {} as Record<EyeName, [number, number]>;
+    for (const eye of EYE_NAMES) eyeTargets[eye] = saccadeTarget(...eyeAngles[eye], ...foveation[eye]);
+    const lookAfter = (c: 0 | 1) => EYE_NAMES.reduce((sum, eye) => sum + eyeTargets[eye][c] / EYE_NAMES.length, 0);
     // The pursuit lead (header, step 3): the gaze target's direction = head angles + where the eyes will look.
     const head = sim.headOrientation();
     const look: [number, number] = [lookAfter(0), lookAfter(1)];
@@ -400,16 +403,10 @@ export class SensorimotorCycle {
       const input = this.motorInput(limb, error);
       limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
     }
-    if (epoch !== this.epoch) return this.report('dnn', time, foveation, foveation, limbToBall, reaching, limbError, outputs);
+    if (epoch !== this.epoch) return this.report('dnn', time, foveation, eyeTargets, limbToBall, reaching, limbError, outputs);
 
     // Apply: saccade targets, then every group's activations with the reflex.
-    const eyeTargets = {} as Record<EyeName, [number, number]>;
-    for (const eye of EYE_NAMES) {
-      const [theta, phi] = eyeAngles[eye];
-      const target: [number, number] = [clampAngle(theta + foveation[eye][0]), clampAngle(phi + foveation[eye][1])];
-      sim.setEyeTarget(eye, target[0], target[1]);
-      eyeTargets[eye] = target;
-    }
+    for (const eye of EYE_NAMES) sim.setEyeTarget(eye, ...eyeTargets[eye]);
     sim.setGroupVoluntary('neck', addClamped(neckInput.activations, neckDelta), this.opts.reflexGain);
     for (const [limb, input, delta] of limbResults) {
       sim.setGroupVoluntary(limb, addClamped(input.activations, delta), this.opts.reflexGain);
@@ -448,10 +445,9 @@ export class SensorimotorCycle {
     let reaching: Limb | null = null;
     if (ball.radius > 0) {
       for (const eye of EYE_NAMES) {
-        const [theta, phi] = sim.eyeAngles(eye);
         const target = sim.foveatingAngles(eye, ball.pos);
         sim.setEyeTarget(eye, target[0], target[1]);
-        foveation[eye] = [target[0] - theta, target[1] - phi];
+        foveation[eye] = sim.retinalAngles(eye, ball.pos);
         eyeTargets[eye] = target;
       }
       try {
@@ -498,10 +494,6 @@ export class SensorimotorCycle {
     this.last = { mode, time, foveation, eyeTargets, limbToBall, reachingLimb, limbError, outputs };
     return this.last;
   }
-}
-
-function clampAngle(x: number): number {
-  return Math.min(MAX_EYE_ANGLE, Math.max(-MAX_EYE_ANGLE, x));
 }
 
 function sub(a: readonly number[], b: readonly number[]): Vec3 {

@@ -359,12 +359,21 @@ export class Simulation {
   }
   /**
    * The eye angles [θ, φ] (rad, in the skull, clamped to ±π/2) that put world point p (m)
-   * on `eye`'s optical axis through its centre: what the foveation labels are defined by.
-   * Throws naming a bad eye or point.
+   * on `eye`'s optical axis through its centre: the oracle's saccade target. Throws naming a
+   * bad eye or point.
    */
   foveatingAngles(eye: string, p: readonly number[]): [number, number] {
     const [theta, phi] = guard(() => this.live().foveating_angles(checkedString('eye', eye), Float64Array.from(p)));
     return [theta, phi];
+  }
+  /**
+   * Where world point p (m) lies on `eye`'s retina: the retinal angles [α, β] (rad) an eye at
+   * (0, 0) would turn by, in the eye's own frame — what the foveation labels are defined by
+   * (control/gaze.ts turns them into a saccade target). Throws naming a bad eye or point.
+   */
+  retinalAngles(eye: string, p: readonly number[]): [number, number] {
+    const [alpha, beta] = guard(() => this.live().retinal_angles(checkedString('eye', eye), Float64Array.from(p)));
+    return [alpha, beta];
   }
   /** World position (m) of a limb's end effector at its natural (rest) posture. Throws naming a bad limb. */
   restEndEffector(limb: string): [number, number, number] {
