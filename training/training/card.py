@@ -33,6 +33,8 @@ SCENARIOS = ("foveation", "neck", "reach", "cannon")
 RUST_RANGES = {
     "sim-wasm/src/retina/synth.rs": {
         "FOVEATION_ECCENTRICITY_DEG": 65.0,
+        "FOVEATION_NEAR_GAZE_SHARE": 0.3,
+        "FOVEATION_NEAR_GAZE_DEG": 15.0,
         "FOVEATION_NO_BALL_FRACTION": 0.1,
         "BALL_DISTANCE": (0.5, 4.0),
         "NEAR_BALL_SHARE": 0.15,
@@ -190,7 +192,9 @@ def data_ranges(entry: dict) -> list:
             f"(`BALL_DISTANCE`; {100 * R['NEAR_BALL_SHARE']:g} % of the balls within reach instead, "
             f"{_range(R['NEAR_BALL_DISTANCE'], ' m')}, `NEAR_BALL_SHARE`, `NEAR_BALL_DISTANCE`), "
             f"0–{R['FOVEATION_ECCENTRICITY_DEG']:g}° from the shared gaze, uniform in angle and azimuth "
-            f"(`FOVEATION_ECCENTRICITY_DEG`); redrawn unless its centre is the first thing both pupils see",
+            f"(`FOVEATION_ECCENTRICITY_DEG`; {100 * R['FOVEATION_NEAR_GAZE_SHARE']:g} % within {R['FOVEATION_NEAR_GAZE_DEG']:g}° instead, "
+            "where a second saccade starts, `FOVEATION_NEAR_GAZE_SHARE`, `FOVEATION_NEAR_GAZE_DEG`); "
+            "redrawn unless its centre is the first thing both pupils see",
             "- label: where the ball's centre lies on this eye's retina, the retinal angles (Δθ, Δφ) (rad) an eye "
             "at (0, 0) would turn by, in the eye's own frame (`Eye::retinal_angles`); the page turns them into a "
             "saccade target from the eye's angles (web/src/control/gaze.ts)",

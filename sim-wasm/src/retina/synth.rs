@@ -2,7 +2,8 @@
 //!
 //! **Foveation** (§4.3.1): the head at a random orientation over the visual field, the eyes
 //! at random angles in the head, the ball at a random place within
-//! `FOVEATION_ECCENTRICITY_DEG` of the gaze, `BALL_DISTANCE` from the eyes (a share
+//! `FOVEATION_ECCENTRICITY_DEG` of the gaze (a share `FOVEATION_NEAR_GAZE_SHARE` within
+//! `FOVEATION_NEAR_GAZE_DEG`), `BALL_DISTANCE` from the eyes (a share
 //! `NEAR_BALL_SHARE` within reach, at `NEAR_BALL_DISTANCE`). Label per eye: (Δθ, Δφ) = where
 //! the ball's centre lies on the retina, the retinal angles (rad) an eye at (0, 0) would turn
 //! by to put it on the optical axis (the line through the eye's centre and pupil), taken in
@@ -47,6 +48,14 @@ use crate::world::geometry::Ray;
 /// red-opponent response has median 0.07 at 60–75° against 0.78 within 5°), so samples there
 /// teach little and dominate the MSE; 65° keeps a margin past the target.
 pub const FOVEATION_ECCENTRICITY_DEG: f64 = 65.0;
+/// Share of the foveation balls drawn within `FOVEATION_NEAR_GAZE_DEG` of the gaze instead:
+/// where a second saccade starts. The first lands a median 4° off a ball 45–60° out (p90
+/// 17°), and with balls uniform over 0–65° the nets answered more than 1° off for 16–22 % of
+/// the balls 4–8° out and half of those 8–15° out (data version 6, 4,000 scenes,
+/// 2026-12-16), so such second saccades stopped 1.0–1.6° off.
+pub const FOVEATION_NEAR_GAZE_SHARE: f64 = 0.3;
+/// Largest angle between the gaze and the ball of that share (deg).
+pub const FOVEATION_NEAR_GAZE_DEG: f64 = 15.0;
 /// Share of foveation samples with no ball in the scene (radius 0), labelled (0, 0): with
 /// nothing to look at, hold the gaze. Without them the nets answered a constant (2–3°) on an
 /// empty view, the eyes drifted by it every tick to their ±90° limits and the head followed
@@ -310,7 +319,8 @@ impl Simulation {
         let mid = (centers[0] + centers[1]) * 0.5;
         let shared = crate::retina::Eye { theta: te, phi: pe, target_theta: te, target_phi: pe }.rotation();
         let frame = head * shared; // columns: left, up, gaze (world)
-        let eccentricity = uniform(rng, 0.0, FOVEATION_ECCENTRICITY_DEG.to_radians());
+        let widest = if rng.uniform() < FOVEATION_NEAR_GAZE_SHARE { FOVEATION_NEAR_GAZE_DEG } else { FOVEATION_ECCENTRICITY_DEG };
+        let eccentricity = uniform(rng, 0.0, widest.to_radians());
         let azimuth = uniform(rng, 0.0, std::f64::consts::TAU);
         let local = Vec3::new(eccentricity.sin() * azimuth.cos(), eccentricity.sin() * azimuth.sin(), eccentricity.cos());
         let (lo, hi) = if rng.uniform() < NEAR_BALL_SHARE { NEAR_BALL_DISTANCE } else { BALL_DISTANCE };
@@ -446,6 +456,20 @@ mod tests {
         }
         let share = near as f64 / balls as f64;
         assert!((share - NEAR_BALL_SHARE).abs() < 0.06, "{near} of {balls} balls within {} m", NEAR_BALL_DISTANCE.1);
+    }
+
+    #[test]
+    fn a_share_of_the_foveation_balls_lies_near_the_gaze() {
+        // The labels' angle: the near-gaze share within FOVEATION_NEAR_GAZE_DEG, plus the
+        // rest's balls that fall there (15/65 of them); none beyond the widest angle by more
+        // than the vergence (the labels are per eye, the draw around the shared gaze).
+        let data = Simulation::new().synth_perception(PerceptionTask::Foveation, 0, 400, 12, 2, false).unwrap();
+        let angles: Vec<f64> = data.labels.chunks(2).map(|l| (l[0] as f64).hypot(l[1] as f64).to_degrees()).filter(|&a| a > 0.0).collect();
+        let near = angles.iter().filter(|&&a| a < FOVEATION_NEAR_GAZE_DEG).count() as f64 / angles.len() as f64;
+        let expected = FOVEATION_NEAR_GAZE_SHARE + (1.0 - FOVEATION_NEAR_GAZE_SHARE) * FOVEATION_NEAR_GAZE_DEG / FOVEATION_ECCENTRICITY_DEG;
+        assert!((near - expected).abs() < 0.08, "{near} of the balls within {FOVEATION_NEAR_GAZE_DEG}°, expected about {expected}");
+        let widest = angles.iter().cloned().fold(0.0, f64::max);
+        assert!(widest < FOVEATION_ECCENTRICITY_DEG + 2.0 * VERGENCE_DEG + 5.0, "a ball {widest}° off");
     }
 
     #[test]
