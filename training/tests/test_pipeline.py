@@ -295,7 +295,7 @@ def test_a_motor_net_predicts_the_desired_activations_and_returns_the_change():
         build_model(specs["motor_right_arm"], dataclasses.replace(config, motor_output="sum"))
 
 
-def test_the_perception_losses_weigh_errors_relative_to_the_eccentricity_or_distance():
+def test_the_foveation_loss_weighs_errors_relative_to_the_eccentricity():
     import torch
 
     from training.config import get_config
@@ -316,11 +316,6 @@ def test_the_perception_losses_weigh_errors_relative_to_the_eccentricity_or_dist
     torch.testing.assert_close(weighted_mse(pred, target, torch.ones(3)), torch.nn.functional.mse_loss(pred, target))
     rows = ((pred - target) ** 2).mean(1)
     torch.testing.assert_close(weighted_mse(pred, target, w), (w * rows).sum() / w.sum())
-    # Limb perception: by the end effector → ball distance (m), the far balls still weighed.
-    v = torch.tensor([[0.0, 0.0, 0.1], [0.0, 0.6, 0.8], [0.0, 0.0, 2.0]])
-    c = config.limb_perception_relative_loss_m
-    torch.testing.assert_close(row_weights(specs["perception_left_eye_left_arm"], config, v), 1 / (torch.tensor([0.1, 1.0, 2.0]) + c) ** 2)
-    assert row_weights(specs["perception_left_eye_left_arm"], dataclasses.replace(config, limb_perception_relative_loss_m=0.0), v) is None
 
 
 def test_the_limb_perception_nets_of_one_eye_train_together():

@@ -45,8 +45,6 @@ RUST_RANGES = {
         "LIMB_BALL_BOX": ((-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)),
         "LIMB_FAR_BALL_SHARE": 0.25,
         "LIMB_FAR_BALL_BOX": ((-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)),
-        "LIMB_NEAR_HAND_SHARE": 0.3,
-        "LIMB_NEAR_HAND_DISTANCE": (0.05, 0.35),
         "HEAD_AIM_NOISE_DEG": 10.0,
         "FOVEATION_NOISE_DEG": 0.5,
         "LIMB_POSTURE_SHARES": (0.3, 0.3, 0.4),
@@ -207,9 +205,7 @@ def data_ranges(entry: dict) -> list:
             f"- ball centre uniform in x ∈ {_interval(box[0])}, y ∈ {_interval(box[1])}, z ∈ {_interval(box[2])} m "
             f"(world, `LIMB_BALL_BOX`); {100 * R['LIMB_FAR_BALL_SHARE']:g} % of the balls on the cannon's way beyond reach "
             f"instead, x ∈ {_interval(far[0])}, y ∈ {_interval(far[1])}, z ∈ {_interval(far[2])} m (`LIMB_FAR_BALL_SHARE`, "
-            f"`LIMB_FAR_BALL_BOX`); {100 * R['LIMB_NEAR_HAND_SHARE']:g} % instead {_range(R['LIMB_NEAR_HAND_DISTANCE'], ' m')} "
-            "from one limb's end effector in a uniform direction, the last part of a reach (`LIMB_NEAR_HAND_SHARE`, "
-            f"`LIMB_NEAR_HAND_DISTANCE`); shares of the draws, a hidden ball drawn again; radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
+            f"`LIMB_FAR_BALL_BOX`); radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
             f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
             f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
             f"- {postures}",

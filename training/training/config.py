@@ -40,11 +40,6 @@ class Config:
     # … and a scene without a ball (label (0, 0)) as a ball this far off (deg).
     foveation_no_ball_weight_deg: float = 10.0
     limb_perception_features: str = "rgb+red"
-    # Limb-perception loss: each sample weighted by 1 / (|v| + c)², |v| the label's length and
-    # c in metres (train.row_weights), so the answer is good relative to the distance — a palm
-    # within 3 cm of the ball needs a few cm of error at 0.1–0.3 m, not at 2 m; 0 = plain MSE.
-    # The far balls keep a weight: at c = 0.3 a ball 2 m off weighs 1/40 of one at the hand.
-    limb_perception_relative_loss_m: float = 0.3
     # What a motor net's layers predict: "absolute" = the desired activations a_d, the model
     # returning Δa = a_d − a_c (model.MLP.current); "delta" = Δa itself (the thesis). Same
     # input and output either way. On 60,000 right-arm pairs (15 epochs, 300 × 6) "absolute"

@@ -173,8 +173,6 @@ def loss_text(spec, config) -> str:
         text = "MSE of the normalised desired activations a_d = a_c + Δa, 1.0 = predicting their mean"
     if spec.kind == "foveation" and config.foveation_relative_loss_deg:
         text += f"; rows weighted by 1/(|Δ| + {config.foveation_relative_loss_deg:g}°)², so not comparable with an unweighted loss"
-    if spec.kind == "limb_perception" and config.limb_perception_relative_loss_m:
-        text += f"; rows weighted by 1/(|v| + {config.limb_perception_relative_loss_m:g} m)², so not comparable with an unweighted loss"
     return text
 
 

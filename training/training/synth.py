@@ -62,10 +62,9 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # blue-grey; limb_perception 3 also puts a share of balls on the cannon's way beyond reach
 # (LIMB_FAR_BALL_SHARE, LIMB_FAR_BALL_BOX). foveation 6: the label is where the ball lies on
 # each retina (Eye::retinal_angles), not the change of eye angles, and the eyes turn up to
-# EYE_RANGE_DEG = 45° in the head, not 30°. limb_perception 4: a share of the balls near one limb's end
-# effector (LIMB_NEAR_HAND_SHARE, LIMB_NEAR_HAND_DISTANCE). foveation 7: a share of the balls near the
+# EYE_RANGE_DEG = 45° in the head, not 30°. foveation 7: a share of the balls near the
 # gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG).
-SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 4}
+SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 3}
 
 
 def _dims(human, name: str) -> dict:

@@ -99,8 +99,7 @@ _KIND_KEYS = {
     "motor": ("motor_hidden", "motor_output"),
     "foveation": ("perception_hidden", "foveation_samples", "foveation_features", "foveation_relative_loss_deg",
                   "foveation_no_ball_weight_deg"),
-    "limb_perception": ("limb_perception_hidden", "limb_perception_samples", "limb_perception_features",
-                        "limb_perception_relative_loss_m"),
+    "limb_perception": ("limb_perception_hidden", "limb_perception_samples", "limb_perception_features"),
 }
 
 
@@ -152,12 +151,7 @@ def row_weights(spec, config, y):
     Foveation with `foveation_relative_loss_deg` = c > 0: w = 1 / (|Δ| + c)², |Δ| the label's
     angle — the error relative to the eccentricity. Two saccades land within 1° of a ball at
     60° only if the answer is good to about 10 % everywhere; plain MSE is dominated by the
-    large eccentricities and left the net 0.9° off at 0–2° and 1.3° at 2–5° (median).
-    Limb perception with `limb_perception_relative_loss_m` = c > 0: w = 1 / (|v| + c)², |v|
-    the end effector → ball distance (m), for the same reason at the end of a reach."""
-    if spec.kind == "limb_perception":
-        c = config.limb_perception_relative_loss_m
-        return 1.0 / (y.norm(dim=1) + c) ** 2 if c else None
+    large eccentricities and left the net 0.9° off at 0–2° and 1.3° at 2–5° (median)."""
     c = config.foveation_relative_loss_deg
     if spec.kind != "foveation" or not c:
         return None

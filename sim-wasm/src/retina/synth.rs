@@ -91,15 +91,6 @@ pub const LIMB_FAR_BALL_SHARE: f64 = 0.25;
 /// Ball positions of that share (world, m): the cannon's corridor from the near box to the
 /// muzzle, across the shots' aim box (eval_shots.ts: x ±0.4 m, y 0.3–1.4 m at z = 0.45 m).
 pub const LIMB_FAR_BALL_BOX: [(f64, f64); 3] = [(-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)];
-/// Share of the limb-perception balls placed near one limb's end effector instead (the limb
-/// drawn uniformly): the last part of a reach, where the palm must come within 3 cm of the
-/// ball's surface. With balls anywhere in the boxes, 3 % of the scenes had a limb within
-/// 0.3 m of the ball, and the shipped nets misjudged those by a median 15 cm — as much as at
-/// 1 m (3,000 v3 scenes, 2026-12-16) — so a hand near the ball was steered by noise.
-pub const LIMB_NEAR_HAND_SHARE: f64 = 0.3;
-/// Distance of that share's ball centre from the end effector (m), uniform, in a uniform
-/// direction: from the palm in the ball (radius 0.08–0.12 m) to a hand's length away.
-pub const LIMB_NEAR_HAND_DISTANCE: (f64, f64) = (0.05, 0.35);
 /// Head aim error in limb-perception data: uniform within ± this of looking at the ball (deg).
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
 /// Foveation error in limb-perception data: Gaussian σ per angle (deg).
@@ -344,21 +335,8 @@ impl Simulation {
     }
 
     fn draw_limb_scene(&mut self, rng: &mut SplitMix64) -> SimResult<Option<Vec<f64>>> {
-        let share = rng.uniform();
-        let ball = if share < LIMB_NEAR_HAND_SHARE {
-            let limb = LIMBS[((rng.uniform() * LIMBS.len() as f64) as usize).min(LIMBS.len() - 1)];
-            let (z, azimuth) = (uniform(rng, -1.0, 1.0), uniform(rng, 0.0, std::f64::consts::TAU));
-            let r = (1.0 - z * z).sqrt();
-            let direction = Vec3::new(r * azimuth.cos(), r * azimuth.sin(), z);
-            let ball = Vec3::from(self.end_effector(limb)?) + direction * uniform(rng, LIMB_NEAR_HAND_DISTANCE.0, LIMB_NEAR_HAND_DISTANCE.1);
-            if ball.y < BALL_RADIUS.1 {
-                return Ok(None); // in the floor
-            }
-            ball
-        } else {
-            let region = if share < LIMB_NEAR_HAND_SHARE + LIMB_FAR_BALL_SHARE { LIMB_FAR_BALL_BOX } else { LIMB_BALL_BOX };
-            Vec3::from(region.map(|(lo, hi)| uniform(rng, lo, hi)))
-        };
+        let region = if rng.uniform() < LIMB_FAR_BALL_SHARE { LIMB_FAR_BALL_BOX } else { LIMB_BALL_BOX };
+        let ball = Vec3::from(region.map(|(lo, hi)| uniform(rng, lo, hi)));
         let (_, centers) = self.head_frame();
         let (th, ph) = direction_angles(&(ball - (centers[0] + centers[1]) * 0.5));
         let n = HEAD_AIM_NOISE_DEG.to_radians();
@@ -473,28 +451,21 @@ mod tests {
     }
 
     #[test]
-    fn limb_balls_lie_near_a_hand_on_the_cannons_way_or_in_front_in_their_shares() {
+    fn a_share_of_the_limb_balls_is_on_the_cannons_way_beyond_reach() {
         let inside = |b: &[(f64, f64); 3], p: &[f64; 3]| b.iter().zip(p).all(|(&(lo, hi), &v)| (lo..=hi).contains(&v));
-        let (n, mut far, mut near) = (400, 0, 0);
+        let (n, mut far) = (400, 0);
         let mut s = Simulation::new();
         for k in 0..n {
             s.reset();
-            let label = s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(8, k)).unwrap();
+            s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(8, k)).unwrap();
             let p: [f64; 3] = s.ball().position.into();
-            let nearest = (0..4).map(|l| Vec3::new(label[3 * l], label[3 * l + 1], label[3 * l + 2]).norm()).fold(f64::INFINITY, f64::min);
-            let is_near = nearest <= LIMB_NEAR_HAND_DISTANCE.1 + 1e-9;
-            let is_far = inside(&LIMB_FAR_BALL_BOX, &p) && p[2] > LIMB_BALL_BOX[2].1;
-            assert!(is_near || is_far || inside(&LIMB_BALL_BOX, &p), "sample {k}: ball at {p:?}, {nearest} m from the nearest end effector");
+            let is_far = p[2] > LIMB_BALL_BOX[2].1;
+            assert!(inside(if is_far { &LIMB_FAR_BALL_BOX } else { &LIMB_BALL_BOX }, &p), "sample {k}: ball at {p:?}");
             far += is_far as usize;
-            near += is_near as usize;
         }
-        // A draw whose ball is hidden is drawn again, and a ball near a hand is hidden more
-        // often (by the hand, or the legs' in the floor), so the far share comes out larger
-        // (0.34 of these 400) and the near one a little short (0.28, of which about 0.03 are
-        // balls of the boxes that happen to lie near a hand).
-        let (far_share, near_share) = (far as f64 / n as f64, near as f64 / n as f64);
-        assert!((LIMB_FAR_BALL_SHARE - 0.07..LIMB_FAR_BALL_SHARE + 0.12).contains(&far_share), "{far} of {n} balls beyond {} m", LIMB_BALL_BOX[2].1);
-        assert!((LIMB_NEAR_HAND_SHARE - 0.08..LIMB_NEAR_HAND_SHARE + 0.08).contains(&near_share), "{near} of {n} balls within {} m of an end effector", LIMB_NEAR_HAND_DISTANCE.1);
+        // A far draw whose ball is hidden is drawn again, so the share can fall a little short.
+        let share = far as f64 / n as f64;
+        assert!((LIMB_FAR_BALL_SHARE - 0.07..LIMB_FAR_BALL_SHARE + 0.05).contains(&share), "{far} of {n} balls beyond {} m", LIMB_BALL_BOX[2].1);
     }
 
     #[test]
