@@ -27,11 +27,11 @@
  *      (Δθ, Δφ), where the ball lies on the retina, and the eye's target = where that
  *      points from the eye's angles (`saccadeTarget`, gaze.ts), clamped to ±π/2; oracle: the
  *      exact angles (sim.retinalAngles; target sim.foveatingAngles); none: no movement —
- *      both views taken before either eye moves, as in the cycle; then physics steps, the ball re-placed at rest before every step
- *      (it would fall), until both eyes are within 1e-6 rad of their targets or 0.25 s have
- *      passed. After each saccade each eye's miss: the angle between its gaze and the
- *      direction from its pupil to the ball's centre (`gazeMissDeg`); a trial's miss is the
- *      worse eye's. Success: both eyes within 1° after saccade 1 or 2.
+ *      both views taken before either eye moves, as in the cycle; then physics steps, the
+ *      ball re-placed at rest before every step (it would fall), until both eyes are within
+ *      1e-6 rad of their targets or 0.25 s have passed. After each saccade each eye's miss:
+ *      the angle between its gaze and the direction from its pupil to the ball's centre
+ *      (`gazeMissDeg`); a trial's miss is the worse eye's. Success: both eyes within 1° after saccade 1 or 2.
  *
  * Units: SI (m, s), angles in the JSON in degrees where the key says so.
  */

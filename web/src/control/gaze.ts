@@ -10,6 +10,7 @@
  * Angles as sim-wasm/src/retina/eye.rs: gaze = (sin θ cos φ, sin φ, cos θ cos φ) in the
  * skull, eye frame columns (left, up, gaze) = R_y(θ)·R_x(−φ).
  */
+
 /** Largest eye angle, |θ|, |φ| (rad): the eye's limit in the Rust model (`MAX_EYE_ANGLE`). */
 export const MAX_EYE_ANGLE = Math.PI / 2;
 
