@@ -8,15 +8,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { MAX_EYE_ANGLE, saccadeTarget } from '../../web/src/control/gaze';
-import { gazeMissDeg } from '../../web/src/control/eval_runner';
+import { gazeMissDeg, seededRandom } from '../../web/src/control/eval_runner';
 import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
-
-function lcg(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => (s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32;
-}
 
 describe('saccadeTarget', () => {
   it('is the identity of angles at rest and clamps to the eye range', () => {
@@ -29,7 +24,7 @@ describe('saccadeTarget', () => {
 
   it('turns the eye onto the point from any eye angles (parity with the Rust definition)', async () => {
     const sim = await Simulation.load(bytes);
-    const random = lcg(7);
+    const random = seededRandom(7);
     let worstRad = 0;
     let worstMissDeg = 0;
     let naiveWorstDeg = 0;

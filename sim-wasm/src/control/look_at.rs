@@ -7,6 +7,7 @@
 use super::oracle::HEAD_TARGET_LIMITS;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::error::{SimError, SimResult};
+use crate::retina::eye::angles_of;
 use crate::sim::Simulation;
 use crate::spatial::Vec3;
 
@@ -20,9 +21,8 @@ pub const MIN_LOOK_DISTANCE: f64 = 0.01;
 /// `task::head_angles`.
 pub fn direction_angles(d: &Vec3) -> (f64, f64) {
     let (tl, pl) = HEAD_TARGET_LIMITS;
-    let theta = libm::atan2(d.x, d.z).clamp(-tl, tl);
-    let phi = libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()).clamp(-pl, pl);
-    (theta, phi)
+    let (theta, phi) = angles_of(d);
+    (theta.clamp(-tl, tl), phi.clamp(-pl, pl))
 }
 
 impl Simulation {

@@ -10,7 +10,7 @@
 
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::error::{SimError, SimResult};
-use crate::retina::eye::MAX_EYE_ANGLE;
+use crate::retina::eye::{angles_of, MAX_EYE_ANGLE};
 use crate::sim::Simulation;
 use crate::spatial::{Mat3, Vec3};
 
@@ -39,10 +39,8 @@ impl Simulation {
     /// target — clamped to the eye's ±π/2. Errors naming a bad eye, a non-finite point or a
     /// point at the eye's centre. The state is unchanged.
     pub fn eye_angles_toward(&mut self, eye: &str, point: [f64; 3]) -> SimResult<(f64, f64)> {
-        let (_, d) = self.skull_direction(eye, point)?;
-        let theta = libm::atan2(d.x, d.z).clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE);
-        let phi = libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()).clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE);
-        Ok((theta, phi))
+        let (theta, phi) = angles_of(&self.skull_direction(eye, point)?.1);
+        Ok((theta.clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE), phi.clamp(-MAX_EYE_ANGLE, MAX_EYE_ANGLE)))
     }
 
     /// Where world point `point` (m) lies as seen by eye `eye` — the definition of the

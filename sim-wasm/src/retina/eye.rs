@@ -20,6 +20,12 @@ pub const MAX_SACCADE_SPEED: f64 = 900.0 * std::f64::consts::PI / 180.0;
 /// Accepted range of θ and φ (rad): ±90°.
 pub const MAX_EYE_ANGLE: f64 = std::f64::consts::FRAC_PI_2;
 
+/// The eye angles (θ, φ; rad, not clamped) whose gaze g = (sin θ cos φ, sin φ, cos θ cos φ)
+/// points along `d` (any length, not zero).
+pub fn angles_of(d: &Vec3) -> (f64, f64) {
+    (libm::atan2(d.x, d.z), libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()))
+}
+
 /// One eye's orientation and saccade target.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Eye {
@@ -77,8 +83,7 @@ impl Eye {
     /// (0, 0) would turn to, applied in this eye's own frame — what the retina sees of where
     /// `d` lies, whatever the eye's angles. At (θ, φ) = (0, 0) they are the eye angles of `d`.
     pub fn retinal_angles(&self, d: &Vec3) -> (f64, f64) {
-        let e = self.rotation().transpose() * d;
-        (libm::atan2(e.x, e.z), libm::atan2(e.y, (e.x * e.x + e.z * e.z).sqrt()))
+        angles_of(&(self.rotation().transpose() * d))
     }
 
     /// The eye angles (θ, φ; rad, in the skull, not clamped) that look along retinal angles
@@ -86,8 +91,7 @@ impl Eye {
     /// answer (web: `saccadeTarget` in control/gaze.ts).
     pub fn target_after(&self, alpha: f64, beta: f64) -> (f64, f64) {
         let (sa, ca, sb, cb) = (libm::sin(alpha), libm::cos(alpha), libm::sin(beta), libm::cos(beta));
-        let d = self.rotation() * Vec3::new(sa * cb, sb, ca * cb);
-        (libm::atan2(d.x, d.z), libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()))
+        angles_of(&(self.rotation() * Vec3::new(sa * cb, sb, ca * cb)))
     }
 
     /// R(θ, φ): eye frame → skull frame (columns: left, up, gaze).
@@ -111,7 +115,7 @@ mod tests {
         let mut eye = Eye::default();
         for (k, d) in [[0.3, 0.2, 1.0], [-0.8, -0.4, 0.5], [0.1, 0.9, 0.4], [-0.2, 0.1, -0.3]].iter().enumerate() {
             let d = Vec3::from(*d);
-            let (t, p) = (libm::atan2(d.x, d.z), libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()));
+            let (t, p) = angles_of(&d);
             let (a, b) = rest.retinal_angles(&d);
             assert!((a - t).abs() < 1e-12 && (b - p).abs() < 1e-12, "direction {k}");
             for (theta, phi) in [(0.0, 0.0), (0.7, -0.3), (-1.0, 0.9), (0.2, 1.2)] {

@@ -30,7 +30,7 @@
 //! samples is reproducible on its own: the pipeline writes datasets in resumable pieces.
 //! ONVs are stored as u8 (round(255·v), v ∈ [0, 1]).
 
-use super::eye::MAX_EYE_ANGLE;
+use super::eye::{angles_of, MAX_EYE_ANGLE};
 use super::layout::SplitMix64;
 use super::onv::render_onv;
 use crate::control::look_at::direction_angles;
@@ -155,10 +155,6 @@ fn sample_rng(seed: u64, index: u64) -> SplitMix64 {
     SplitMix64(base ^ SplitMix64(index.wrapping_mul(0x9e37_79b9_7f4a_7c15)).next_u64())
 }
 
-/// (θ, φ) with g = (sin θ cos φ, sin φ, cos θ cos φ) along `d` (the eye's convention).
-fn eye_angles_of(d: &Vec3) -> (f64, f64) {
-    (libm::atan2(d.x, d.z), libm::atan2(d.y, (d.x * d.x + d.z * d.z).sqrt()))
-}
 
 impl Simulation {
     /// Samples `start .. start + n` of the perception dataset `task` for `seed`, rendered at
@@ -271,7 +267,7 @@ impl Simulation {
 
     /// The eye angles (in the skull) that put `point` on eye `i`'s optical axis.
     fn foveating_angles(&self, head: &Mat3, center: &Vec3, point: &Vec3) -> (f64, f64) {
-        eye_angles_of(&(head.transpose() * (point - center)))
+        angles_of(&(head.transpose() * (point - center)))
     }
 
     /// Whether the ball's centre is the first thing seen from both pupils.

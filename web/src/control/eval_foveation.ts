@@ -26,7 +26,7 @@
  *      — dnn: the foveation net (`foveation_left` / `foveation_right`) on the eye's ONV,
  *      (Δθ, Δφ), where the ball lies on the retina, and the eye's target = where that
  *      points from the eye's angles (`saccadeTarget`, gaze.ts), clamped to ±π/2; oracle: the
- *      exact angles (sim.retinalAngles; target sim.foveatingAngles); none: no movement —
+ *      exact angles (sim.retinalAngles), turned alike; none: no movement —
  *      both views taken before either eye moves, as in the cycle; then physics steps, the
  *      ball re-placed at rest before every step (it would fall), until both eyes are within
  *      1e-6 rad of their targets or 0.25 s have passed. After each saccade each eye's miss:
@@ -225,7 +225,7 @@ async function foveationTrial(sim: Simulation, networks: NetworkSet | null, cont
     for (const e of EYE_NAMES) delta[e] = await foveationAnswer(sim, networks, controller, e, centre);
     const target = {} as Record<EyeName, [number, number]>;
     for (const e of EYE_NAMES) {
-      target[e] = controller === 'oracle' ? sim.foveatingAngles(e, centre) : saccadeTarget(...sim.eyeAngles(e), ...delta[e]);
+      target[e] = saccadeTarget(...sim.eyeAngles(e), ...delta[e]);
       sim.setEyeTarget(e, target[e][0], target[e][1]);
     }
     const arrived = () =>
