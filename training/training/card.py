@@ -45,11 +45,6 @@ RUST_RANGES = {
         "LIMB_BALL_BOX": ((-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)),
         "LIMB_FAR_BALL_SHARE": 0.25,
         "LIMB_FAR_BALL_BOX": ((-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)),
-        "LIMB_REACH_SHARE": 0.3,
-        "LIMB_REACH_ARM_BOX": ((-0.15, 0.5), (0.7, 1.35), (0.25, 0.6)),
-        "LIMB_REACH_LEG_BOX": ((-0.1, 0.45), (0.1, 0.7), (0.25, 0.8)),
-        "LIMB_REACH_ARRIVED_SHARE": 0.4,
-        "LIMB_REACH_ARRIVED_M": 0.15,
         "HEAD_AIM_NOISE_DEG": 10.0,
         "FOVEATION_NOISE_DEG": 0.5,
         "LIMB_POSTURE_SHARES": (0.3, 0.3, 0.4),
@@ -206,7 +201,6 @@ def data_ranges(entry: dict) -> list:
         ]
     if kind == "limb_perception":
         box, far = R["LIMB_BALL_BOX"], R["LIMB_FAR_BALL_BOX"]
-        arm, leg = R["LIMB_REACH_ARM_BOX"], R["LIMB_REACH_LEG_BOX"]
         return [
             f"- ball centre uniform in x ∈ {_interval(box[0])}, y ∈ {_interval(box[1])}, z ∈ {_interval(box[2])} m "
             f"(world, `LIMB_BALL_BOX`); {100 * R['LIMB_FAR_BALL_SHARE']:g} % of the balls on the cannon's way beyond reach "
@@ -215,12 +209,6 @@ def data_ranges(entry: dict) -> list:
             f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
             f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
             f"- {postures}",
-            f"- {100 * R['LIMB_REACH_SHARE']:g} % of the scenes show a reach under way instead (`LIMB_REACH_SHARE`): every "
-            f"limb at rest but one, drawn uniformly, with the ball in its box (left arm x ∈ {_interval(arm[0])}, "
-            f"y ∈ {_interval(arm[1])}, z ∈ {_interval(arm[2])} m, left leg x ∈ {_interval(leg[0])}, y ∈ {_interval(leg[1])}, "
-            f"z ∈ {_interval(leg[2])} m, mirrored for the right limbs: `LIMB_REACH_ARM_BOX`, `LIMB_REACH_LEG_BOX`), posed by "
-            f"the oracle's inverse kinematics from rest: arrived ({100 * R['LIMB_REACH_ARRIVED_SHARE']:g} %, aimed within "
-            f"{R['LIMB_REACH_ARRIVED_M']:g} m of the centre: `LIMB_REACH_ARRIVED_SHARE`, `LIMB_REACH_ARRIVED_M`) or on its way",
             "- label: this limb's end effector → ball centre (m) in the skull frame",
         ]
     ticks = R["TICKS_PER_TARGET"]

@@ -63,10 +63,8 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # (LIMB_FAR_BALL_SHARE, LIMB_FAR_BALL_BOX). foveation 6: the label is where the ball lies on
 # each retina (Eye::retinal_angles), not the change of eye angles, and the eyes turn up to
 # EYE_RANGE_DEG = 45° in the head, not 30°. foveation 7: a share of the balls near the
-# gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG). limb_perception 5: a share of
-# reaches under way (LIMB_REACH_SHARE: one limb on its way to the ball or at it, the rest at
-# rest). (Version 4 was an unmerged try, balls near a randomly posed limb, branch limb-near-hand.)
-SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 5}
+# gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG).
+SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 3}
 
 
 def _dims(human, name: str) -> dict:

@@ -19,9 +19,7 @@
 //! holds it in (`LIMB_POSTURE_SHARES`): at rest (the natural posture, where the cycle returns
 //! every limb that is not reaching) ± `REST_JITTER_DEG`, on the joint-space line from rest to
 //! a random pose (a reach under way), or at random joint angles inside the comfortable ranges
-//! of the motor synthesis. A share `LIMB_REACH_SHARE` of the scenes shows a reach under way
-//! instead (`pose_a_reach`): the limbs at rest but one, which the oracle's inverse kinematics
-//! has brought toward a ball in its reach box, or to it. Label: for each limb (in `LIMBS` order), the
+//! of the motor synthesis. Label: for each limb (in `LIMBS` order), the
 //! vector from its end effector to the ball's centre in the **skull frame** (m) — axes +X
 //! toward the human's left, +Y up, +Z forward when the head is level; the world vector is
 //! R_skull · label. Both eyes share the label.
@@ -93,26 +91,6 @@ pub const LIMB_FAR_BALL_SHARE: f64 = 0.25;
 /// Ball positions of that share (world, m): the cannon's corridor from the near box to the
 /// muzzle, across the shots' aim box (eval_shots.ts: x ±0.4 m, y 0.3–1.4 m at z = 0.45 m).
 pub const LIMB_FAR_BALL_BOX: [(f64, f64); 3] = [(-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)];
-/// Share of the limb-perception scenes that show a reach under way (`pose_a_reach`): every
-/// limb at rest but one, which is on its way to the ball or at it. Drawn with the limbs and
-/// the ball independent, a limb was within 0.3 m of the ball in 3 % of the scenes, and along
-/// the reach scenario's own reaches (limb perception replaced by the truth, so the hand got
-/// there: 20 of 20, seed 1) the reaching arm's nets answered a median 20 cm off with the
-/// hand within 0.15 m of the ball, 20 cm too high on average (2026-12-16).
-pub const LIMB_REACH_SHARE: f64 = 0.3;
-/// Ball centres of a reach scene (world, m) for the left arm and the left leg (+X left); the
-/// right limbs' are mirrored. The arms' box holds the reach scenario's (`REACH_BOX`, x ±0.3,
-/// y 0.8–1.2, z 0.3–0.45 m) and the cannon's intercept plane (z = 0.3 m) at chest height, a
-/// little across the midline; the legs' the low balls in front of the shins. Both lie inside
-/// `LIMB_BALL_BOX`.
-pub const LIMB_REACH_ARM_BOX: [(f64, f64); 3] = [(-0.15, 0.5), (0.7, 1.35), (0.25, 0.6)];
-pub const LIMB_REACH_LEG_BOX: [(f64, f64); 3] = [(-0.1, 0.45), (0.1, 0.7), (0.25, 0.8)];
-/// Of the reach scenes, the share whose limb has arrived: its end effector aimed (by the
-/// oracle's inverse kinematics) at a point within `LIMB_REACH_ARRIVED_M` of the ball's
-/// centre, where a reach ends; the rest lie at a uniform fraction of the joint-space line
-/// from rest to the pose that puts the end effector on the centre.
-pub const LIMB_REACH_ARRIVED_SHARE: f64 = 0.4;
-pub const LIMB_REACH_ARRIVED_M: f64 = 0.15;
 /// Head aim error in limb-perception data: uniform within ± this of looking at the ball (deg).
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
 /// Foveation error in limb-perception data: Gaussian σ per angle (deg).
@@ -353,14 +331,8 @@ impl Simulation {
     }
 
     fn draw_limb_scene(&mut self, rng: &mut SplitMix64) -> SimResult<Option<Vec<f64>>> {
-        let draw = rng.uniform();
-        let ball = if draw < LIMB_FAR_BALL_SHARE {
-            draw_in(&LIMB_FAR_BALL_BOX, rng)
-        } else if draw < LIMB_FAR_BALL_SHARE + LIMB_REACH_SHARE {
-            self.pose_a_reach(rng)?.1
-        } else {
-            draw_in(&LIMB_BALL_BOX, rng)
-        };
+        let region = if rng.uniform() < LIMB_FAR_BALL_SHARE { LIMB_FAR_BALL_BOX } else { LIMB_BALL_BOX };
+        let ball = Vec3::from(region.map(|(lo, hi)| uniform(rng, lo, hi)));
         let (_, centers) = self.head_frame();
         let (th, ph) = direction_angles(&(ball - (centers[0] + centers[1]) * 0.5));
         let n = HEAD_AIM_NOISE_DEG.to_radians();
@@ -389,51 +361,6 @@ impl Simulation {
         }
         Ok(Some(label))
     }
-
-    /// A reach under way (`LIMB_REACH_SHARE`): every limb at rest ± `REST_JITTER_DEG`, as the
-    /// cycle holds those not reaching, but one, drawn uniformly, with the ball in its box
-    /// (`LIMB_REACH_ARM_BOX`, `LIMB_REACH_LEG_BOX`, mirrored for the right limbs) and the limb
-    /// posed by the oracle's inverse kinematics from rest: arrived (`LIMB_REACH_ARRIVED_SHARE`,
-    /// aimed within `LIMB_REACH_ARRIVED_M` of the centre) or on its way to the centre. Returns
-    /// the reaching limb and the ball's centre (world, m).
-    fn pose_a_reach(&mut self, rng: &mut SplitMix64) -> SimResult<(&'static str, Vec3)> {
-        let limb = LIMBS[((rng.uniform() * LIMBS.len() as f64) as usize).min(LIMBS.len() - 1)];
-        let mut ball = draw_in(if limb.ends_with("arm") { &LIMB_REACH_ARM_BOX } else { &LIMB_REACH_LEG_BOX }, rng);
-        if limb.starts_with("right") {
-            ball.x = -ball.x;
-        }
-        let mut q = self.natural_q.clone();
-        let jitter = REST_JITTER_DEG.to_radians();
-        for other in LIMBS {
-            for j in self.group_joints(other)? {
-                q[j] += jitter * rng.normal_pair().0;
-            }
-        }
-        self.set_q(&q)?;
-        self.set_qd(&vec![0.0; self.nv()])?;
-        let (aim, fraction) = if rng.uniform() < LIMB_REACH_ARRIVED_SHARE {
-            let offset = loop {
-                let v = Vec3::new(uniform(rng, -1.0, 1.0), uniform(rng, -1.0, 1.0), uniform(rng, -1.0, 1.0));
-                if v.norm() <= 1.0 {
-                    break v * LIMB_REACH_ARRIVED_M;
-                }
-            };
-            (ball + offset, 1.0)
-        } else {
-            (ball, rng.uniform())
-        };
-        let target = self.limb_ik(limb, aim.into())?;
-        for j in self.group_joints(limb)? {
-            q[j] += fraction * (target[j] - q[j]);
-        }
-        self.set_q(&q)?;
-        Ok((limb, ball))
-    }
-}
-
-/// A point uniform in the box `b` (per axis (lo, hi)).
-fn draw_in(b: &[(f64, f64); 3], rng: &mut SplitMix64) -> Vec3 {
-    Vec3::from(b.map(|(lo, hi)| uniform(rng, lo, hi)))
 }
 
 #[cfg(test)]
@@ -538,26 +465,6 @@ mod tests {
     }
 
     #[test]
-    fn a_reach_scene_rests_three_limbs_and_brings_one_to_the_ball() {
-        let (n, mut arrived) = (200, 0);
-        let mut s = Simulation::new();
-        for k in 0..n {
-            s.reset();
-            let (limb, ball) = s.pose_a_reach(&mut sample_rng(3, k)).unwrap();
-            for other in LIMBS.iter().filter(|&&l| l != limb) {
-                let deviation = s.group_joints(other).unwrap().iter().map(|&j| (s.q[j] - s.natural_q[j]).abs()).fold(0.0, f64::max).to_degrees();
-                assert!(deviation < 5.0 * REST_JITTER_DEG, "sample {k}: {other} {deviation}° from rest while {limb} reaches");
-            }
-            let side = if limb.starts_with("left") { 1.0 } else { -1.0 };
-            assert!(side * ball.x > -0.15, "sample {k}: {limb} reaches for a ball at x = {}", ball.x);
-            arrived += ((Vec3::from(s.end_effector(limb).unwrap()) - ball).norm() <= LIMB_REACH_ARRIVED_M + 0.05) as usize;
-        }
-        // The arrived share, and the last stretch of the reaches on their way.
-        let share = arrived as f64 / n as f64;
-        assert!((LIMB_REACH_ARRIVED_SHARE - 0.1..LIMB_REACH_ARRIVED_SHARE + 0.25).contains(&share), "{arrived} of {n} reaches at the ball");
-    }
-
-    #[test]
     fn any_range_of_samples_is_reproducible() {
         let sim = Simulation::new();
         let all = sim.synth_perception(PerceptionTask::Limbs, 0, 6, 9, 2, false).unwrap();
@@ -603,14 +510,9 @@ mod tests {
                 }
             }
             let share = at_rest as f64 / (2 * n) as f64;
-            // In a reach scene (limb perception) three limbs of four rest.
-            let rest = match task {
-                PerceptionTask::Foveation => LIMB_POSTURE_SHARES.0,
-                PerceptionTask::Limbs => (1.0 - LIMB_REACH_SHARE) * LIMB_POSTURE_SHARES.0 + LIMB_REACH_SHARE * 0.75,
-            };
+            let rest = LIMB_POSTURE_SHARES.0;
             assert!((rest - 0.03..rest + 0.1).contains(&share), "{task:?}: {share} of the arms at rest");
-            let elsewhere = if task == PerceptionTask::Limbs { 1.0 - LIMB_REACH_SHARE } else { 1.0 };
-            assert!(far as f64 / (2 * n) as f64 > 0.3 * elsewhere, "{task:?}: {far} limbs far from rest");
+            assert!(far as f64 / (2 * n) as f64 > 0.3, "{task:?}: {far} limbs far from rest");
         }
     }
 }
