@@ -103,18 +103,21 @@ try {
       log(`loaded ${networks.manifest.networks.length} networks (config ${networks.manifest.config ?? '?'})`);
     }
     const { runAllEval, runEvalScenario } = await runner.import('/web/src/control/eval_scenarios.ts');
+    // A diagnostic limb perception (--limb-perception) reaches every scenario's cycle.
+    if (args.limbPerception !== 'nets') log(`limb perception: ${args.limbPerception} (a diagnostic, not the product)`);
+    args.cycle = () => ({ limbPerception: args.limbPerception });
     const newSimulation = () => Simulation.load(wasm);
     let result;
     if (args.scenario === 'all') {
       const figures = await runAllEval(newSimulation, networks, args, log);
-      result = { ...(await provenance(args, networks, dir)), ...figures };
+      result = { ...(await provenance(args, networks, dir)), limb_perception: args.limbPerception, ...figures };
       const pass = Object.entries(figures.pass).map(([s, p]) => `${s} ${p ? 'pass' : 'FAIL'}`).join(', ');
       const tick = figures.compute_per_control_tick.cpu_ms_per_tick;
       log(`all: ${pass}; ${tick === null ? 'no control ticks' : `${tick.toFixed(2)} CPU ms per control tick`}`);
     } else {
       const unit = { cannon: 'cannon shots', foveation: 'foveation placements', neck: 'neck trials', reach: 'reach trials' }[args.scenario];
       log(`${args.shots} ${unit}, seed ${args.seed}, controller ${args.controller}`);
-      result = await runEvalScenario(args.scenario, newSimulation, networks, args, log);
+      result = { limb_perception: args.limbPerception, ...(await runEvalScenario(args.scenario, newSimulation, networks, args, log)) };
     }
     await networks?.release();
     if (args.out !== undefined) {

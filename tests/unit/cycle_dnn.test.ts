@@ -12,7 +12,7 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle, vergencePoint } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
@@ -39,6 +39,23 @@ describe('sensorimotor cycle without networks', () => {
     expect(() => cycle.setMode('Oracle' as never)).toThrow("Unknown cycle mode 'Oracle'");
     expect(() => new SensorimotorCycle(sim, null, { controlRateHz: 0 })).toThrow('controlRateHz');
     sim.free();
+  });
+});
+
+describe('vergencePoint', () => {
+  it('is where two gaze lines meet, midway between their closest points; null when parallel or behind', () => {
+    const norm = (v: number[]) => v.map((x) => x / Math.hypot(...v)) as [number, number, number];
+    const ball: [number, number, number] = [0.1, 1.1, 0.4];
+    const pl: [number, number, number] = [0.032, 1.6, 0.08];
+    const pr: [number, number, number] = [-0.032, 1.6, 0.08];
+    const toBall = (p: number[]) => norm(ball.map((b, k) => b - p[k]));
+    const met = vergencePoint(pl, toBall(pl), pr, toBall(pr))!;
+    for (let k = 0; k < 3; k++) expect(met[k]).toBeCloseTo(ball[k], 12);
+    // Skew lines 2 cm apart at their closest: the midpoint.
+    const skew = vergencePoint([-1, 0, 0], [1, 0, 0], [0, 0.02, 1], [0, 0, -1])!;
+    for (const [k, v] of [0, 0.01, 0].entries()) expect(skew[k]).toBeCloseTo(v, 12);
+    expect(vergencePoint(pl, [0, 0, 1], pr, [0, 0, 1])).toBeNull();
+    expect(vergencePoint(pl, toBall(pl).map((v) => -v) as [number, number, number], pr, toBall(pr).map((v) => -v) as [number, number, number])).toBeNull();
   });
 });
 
@@ -152,6 +169,29 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(arm.length).toBe(3 + ma + 14);
     expect(Array.from(arm.subarray(0, 3))).toEqual(Array.from(Float32Array.from(report.limbError.right_arm!)));
     expect(Array.from(arm.subarray(3 + ma))).toEqual(Array.from(Float32Array.from(proprioception.right_arm)));
+  }, 60_000);
+
+  it("takes the limbs' vectors from the nets, or for diagnostics from the truth or the eyes' vergence", async () => {
+    expect(() => new SensorimotorCycle(sim, networks, { limbPerception: 'oracle' as never })).toThrow("limbPerception must be one of nets, truth, vergence, got oracle");
+    const ball: [number, number, number] = [-0.15, 1.0, 0.4];
+    const reports: Record<string, Record<string, [number, number, number]>> = {};
+    for (const source of ['nets', 'truth', 'vergence'] as const) {
+      restInHoldingPose(sim);
+      sim.setBall(ball, [0, 0, 0], 0.1);
+      // Both eyes exactly on the ball: their gaze lines meet at its centre.
+      for (const eye of EYE_NAMES) sim.setEyeAngles(eye, ...sim.foveatingAngles(eye, ball));
+      const effectors = Object.fromEntries(LIMBS.map((limb) => [limb, sim.endEffector(limb)]));
+      const cycle = new SensorimotorCycle(sim, networks, { limbPerception: source });
+      cycle.setMode('dnn');
+      await cycle.advance(1);
+      reports[source] = cycle.last!.limbToBall;
+      if (source === 'nets') continue;
+      for (const limb of LIMBS) {
+        for (let k = 0; k < 3; k++) expect(cycle.last!.limbToBall[limb][k]).toBeCloseTo(ball[k] - effectors[limb][k], 6);
+      }
+    }
+    // The nets' own answer is another thing (and no copy of the truth).
+    expect(Math.max(...LIMBS.map((limb) => Math.hypot(...reports.nets[limb].map((v, k) => v - reports.truth[limb][k]))))).toBeGreaterThan(1e-3);
   }, 60_000);
 
   it('leads the neck error by NECK_LEAD_S times the gaze target\'s rate from the last tick; a bad lead is refused', async () => {

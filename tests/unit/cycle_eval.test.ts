@@ -53,9 +53,14 @@ describe('eval command line', () => {
       seed: 7,
       controller: 'oracle',
       models: '/tmp/m',
+      limbPerception: 'nets',
       help: false,
     });
     expect(parseEvalArgs(['--controller=dnn']).controller).toBe('dnn');
+    for (const source of ['nets', 'truth', 'vergence'] as const) {
+      expect(parseEvalArgs(['--limb-perception', source]).limbPerception).toBe(source);
+    }
+    expect(EVAL_USAGE).toContain('--limb-perception nets|truth|vergence');
     expect(parseEvalArgs(['--help']).help).toBe(true);
   });
 
@@ -107,7 +112,9 @@ describe('eval command line', () => {
       [['--seed', '4294967296'], "got '4294967296'"],
       [['--shots'], '--shots needs a value'],
       [['--models', ''], "--models needs a directory, got ''"],
-      [['--shot', '3'], "unknown argument '--shot' (expected --scenario, --shots, --seed, --controller, --models, --out or --help)"],
+      [['--shot', '3'], "unknown argument '--shot' (expected --scenario, --shots, --seed, --controller, --models, --out, --limb-perception or --help)"],
+      [['--limb-perception', 'oracle'], "unknown --limb-perception 'oracle' (expected one of nets, truth, vergence)"],
+      [['--limb-perception', 'truth', '--controller', 'oracle'], "--limb-perception truth replaces the DNN's limb perception: it needs --controller dnn, got 'oracle'"],
       [['cannon'], "unknown argument 'cannon'"],
     ];
     for (const [argv, message] of bad) expect(() => parseEvalArgs(argv), argv.join(' ')).toThrow(message);

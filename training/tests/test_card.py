@@ -192,6 +192,12 @@ def test_missing_records_are_said_with_the_command_and_stale_ones_are_not_used(m
     # Records given directly take the place of the files.
     card = write_model_card(manifest, out, closed_loop={"dnn": None, "oracle": None}).read_text()
     assert "**pass**" not in card
+    # A record made with a diagnostic limb perception (eval --limb-perception) is not the networks' own.
+    diagnostic = {**fake_record("dnn", {s: True for s in SCENARIOS}, sha), "limb_perception": "truth"}
+    card = write_model_card(manifest, out, closed_loop={"dnn": diagnostic, "oracle": None}).read_text()
+    assert "measured with a diagnostic limb perception ('truth'" in card and "**pass**" not in card
+    mended = {**diagnostic, "limb_perception": "nets"}
+    assert "**pass**" in write_model_card(manifest, out, closed_loop={"dnn": mended, "oracle": None}).read_text()
 
 
 def test_the_card_step_rewrites_the_card_from_a_directory(models, tmp_path_factory):

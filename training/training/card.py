@@ -299,6 +299,9 @@ def closed_loop_status(controller: str, record, sha):
     if record.get("format") != CLOSED_LOOP_FORMAT or record.get("scenario") != "all" or record.get("controller") != controller:
         return (f"{CLOSED_LOOP_FILES[controller]} is not a `--scenario all --controller {controller}` record "
                 f"(format {record.get('format')!r}, scenario {record.get('scenario')!r}, controller {record.get('controller')!r})")
+    if record.get("limb_perception", "nets") != "nets":
+        return (f"measured with a diagnostic limb perception ({record.get('limb_perception')!r}, `--limb-perception`), "
+                "not the networks' own")
     if controller == "dnn":
         measured = (record.get("models") or {}).get("manifest_sha256")
         if sha is not None and measured != sha:

@@ -65,7 +65,7 @@
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
 import type { NetworkSet } from './network_set';
-import { SensorimotorCycle, type CycleMode, type CycleOptions } from './sensorimotor_cycle';
+import { LIMB_PERCEPTION_SOURCES, SensorimotorCycle, type CycleMode, type CycleOptions, type LimbPerceptionSource } from './sensorimotor_cycle';
 import { angleToPoint } from '../sim/gaze';
 import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from './eval_shots';
 
@@ -110,12 +110,14 @@ export interface EvalArgs {
   models: string;
   /** Also write the JSON object to this file (undefined: stdout only). */
   out?: string;
+  /** Where the DNN's end effector → ball vectors come from: 'nets' (the product) or a diagnostic (sensorimotor_cycle.ts). */
+  limbPerception: LimbPerceptionSource;
   help: boolean;
 }
 
-export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: DEFAULT_SHOTS.cannon, seed: 1, controller: 'dnn', models: 'public/models' };
+export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: DEFAULT_SHOTS.cannon, seed: 1, controller: 'dnn', models: 'public/models', limbPerception: 'nets' };
 
-export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE]
+export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE] [--limb-perception nets|truth|vergence]
   --scenario    cannon (default): cannon shots to deflect; foveation: a static ball within 60° of the gaze,
                 two saccades; neck: the head follows a slowly moving ball for 10 s; reach: a hand to a
                 static ball in front of the chest within 1 s (web/src/control/eval_*.ts);
@@ -128,6 +130,10 @@ export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|n
   --models      directory with manifest.json and the 15 .onnx files (default ${EVAL_DEFAULTS.models})
   --out         also write the JSON object to FILE, e.g. public/models/closed_loop_dnn.json for the model
                 card (python -m training card); relative paths are from the repository root
+  --limb-perception  where the DNN's end effector → ball vectors come from: nets (the limb-perception
+                networks, default); truth (the simulator's ball: what perfect perception would give) or
+                vergence (where the two gaze lines meet), diagnostics only, with --controller dnn; the
+                JSON says which (limb_perception), and the model card takes only nets
 Prints progress on stderr and one JSON object last on stdout: scenario, controller, seed and the figures
 (foveation, neck and reach add pass and thresholds; all adds the command line, the date, the models'
 config and manifest sha256, each scenario's figures and pass, and compute_per_control_tick).`;
@@ -147,8 +153,10 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
       args.help = true;
       continue;
     }
-    const match = /^--(scenario|shots|seed|controller|models|out)(?:=(.*))?$/s.exec(arg);
-    if (match === null) throw new EvalArgumentError(`unknown argument '${arg}' (expected --scenario, --shots, --seed, --controller, --models, --out or --help)`);
+    const match = /^--(scenario|shots|seed|controller|models|out|limb-perception)(?:=(.*))?$/s.exec(arg);
+    if (match === null) {
+      throw new EvalArgumentError(`unknown argument '${arg}' (expected --scenario, --shots, --seed, --controller, --models, --out, --limb-perception or --help)`);
+    }
     const key = match[1];
     let value = match[2];
     if (value === undefined) {
@@ -183,7 +191,16 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
         if (value === '') throw new EvalArgumentError("--out needs a file, got ''");
         args.out = value;
         break;
+      case 'limb-perception':
+        if (!(LIMB_PERCEPTION_SOURCES as readonly string[]).includes(value)) {
+          throw new EvalArgumentError(`unknown --limb-perception '${value}' (expected one of ${LIMB_PERCEPTION_SOURCES.join(', ')})`);
+        }
+        args.limbPerception = value as LimbPerceptionSource;
+        break;
     }
+  }
+  if (args.limbPerception !== 'nets' && args.controller !== 'dnn') {
+    throw new EvalArgumentError(`--limb-perception ${args.limbPerception} replaces the DNN's limb perception: it needs --controller dnn, got '${args.controller}'`);
   }
   if (!shotsGiven) args.shots = args.scenario === 'all' ? null : DEFAULT_SHOTS[args.scenario];
   return args;

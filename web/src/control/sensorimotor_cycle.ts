@@ -20,7 +20,9 @@
  *        which takes out most of the head's lag behind a moving ball;
  *     4. limb perception nets, right eye 2–5 and left eye 7–10 → end effector → ball per limb
  *        in the SKULL frame; the two eyes' answers are averaged per limb and turned into the
- *        world frame with the skull's rotation (world = R_skull · v);
+ *        world frame with the skull's rotation (world = R_skull · v); for diagnostics
+ *        (`limbPerception`, `npm run eval -- --limb-perception`) the truth or the eyes'
+ *        vergence replaces them (LIMB_PERCEPTION_SOURCES);
  *     5. the intercept, beyond the thesis: the perceived ball (the mean over the limbs of end
  *        effector + perceived vector) of the last INTERCEPT_WINDOW ticks is fitted to a
  *        ballistic flight (ball_track.ts), from INTERCEPT_MIN_TICKS on; a tick whose
@@ -144,6 +146,35 @@ const motorNet = (group: 'neck' | Limb): string => `motor_${group}`;
 
 type Vec3 = [number, number, number];
 
+/**
+ * Where the DNN's end effector → ball vectors come from (step 4 of the header):
+ * - 'nets': the limb-perception nets (the product);
+ * - 'truth': ball − end effector from the simulator's state, which the body cannot know: a
+ *   diagnostic of how much the perception nets cost (`npm run eval -- --limb-perception truth`);
+ * - 'vergence': the ball where the two gaze lines pass closest (`vergencePoint`, the eyes
+ *   aimed by the foveation nets) − end effector, from what the body does know (its eyes' and
+ *   limbs' poses); the nets' vector where the lines do not meet in front of the eyes. A
+ *   diagnostic of what depth from vergence would give; the limb-perception nets are not used.
+ */
+export const LIMB_PERCEPTION_SOURCES = ['nets', 'truth', 'vergence'] as const;
+export type LimbPerceptionSource = (typeof LIMB_PERCEPTION_SOURCES)[number];
+
+/**
+ * The point (world, m) midway between the closest points of the two gaze lines p + t·g
+ * (t > 0), or null where they are parallel or meet behind an eye.
+ */
+export function vergencePoint(pl: Vec3, gl: Vec3, pr: Vec3, gr: Vec3): Vec3 | null {
+  const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const w = sub(pl, pr);
+  const a = dot(gl, gl), b = dot(gl, gr), c = dot(gr, gr), d = dot(gl, w), e = dot(gr, w);
+  const den = a * c - b * b;
+  if (den <= 1e-12 * a * c) return null;
+  const t = (b * e - c * d) / den;
+  const u = (a * e - b * d) / den;
+  if (!(t > 0 && u > 0)) return null;
+  return [0, 1, 2].map((k) => (pl[k] + t * gl[k] + pr[k] + u * gr[k]) / 2) as Vec3;
+}
+
 export interface CycleOptions {
   /** Control ticks per second (default 50); the period is round(1 / (rate · dt)) ≥ 1 steps. */
   controlRateHz?: number;
@@ -161,6 +192,8 @@ export interface CycleOptions {
   interceptWindow?: number;
   /** DNN: the neck's pursuit lead (s, ≥ 0, default NECK_LEAD_S): the head error is ahead by this times the gaze target's rate. */
   neckLeadS?: number;
+  /** DNN: where the limbs' end effector → ball vectors come from (default 'nets'; the others are diagnostics, see LIMB_PERCEPTION_SOURCES). */
+  limbPerception?: LimbPerceptionSource;
   /**
    * What advances the physics (default the sim itself): the page passes its ScenePlayer,
    * so a scene's timeline still runs at its own simulated times.
@@ -218,7 +251,11 @@ export class SensorimotorCycle {
       interceptZ: options.interceptZ ?? 0.3,
       neckLeadS: options.neckLeadS ?? NECK_LEAD_S,
       interceptWindow: options.interceptWindow ?? INTERCEPT_WINDOW,
+      limbPerception: options.limbPerception ?? 'nets',
     };
+    if (!(LIMB_PERCEPTION_SOURCES as readonly unknown[]).includes(this.opts.limbPerception)) {
+      throw new RangeError(`limbPerception must be one of ${LIMB_PERCEPTION_SOURCES.join(', ')}, got ${String(this.opts.limbPerception)}`);
+    }
     const { controlRateHz, reflexGain } = this.opts;
     if (!(Number.isFinite(controlRateHz) && controlRateHz > 0)) {
       throw new RangeError(`controlRateHz must be a finite number of Hz > 0, got ${String(controlRateHz)}`);
@@ -381,10 +418,12 @@ export class SensorimotorCycle {
     const limbToBall = {} as Record<Limb, Vec3>;
     const effector = {} as Record<Limb, Vec3>;
     const perceived: Vec3 = [0, 0, 0];
+    const source = this.opts.limbPerception;
+    const ball = source === 'truth' ? sim.ball().pos : source === 'vergence' ? vergencePoint(sim.pupil('left'), sim.gaze('left'), sim.pupil('right'), sim.gaze('right')) : null;
     for (const limb of LIMBS) {
       const v = skull[limb];
-      limbToBall[limb] = [0, 1, 2].map((i) => r[3 * i] * v[0] + r[3 * i + 1] * v[1] + r[3 * i + 2] * v[2]) as Vec3;
       effector[limb] = sim.endEffector(limb);
+      limbToBall[limb] = ball !== null ? sub(ball as Vec3, effector[limb]) : ([0, 1, 2].map((i) => r[3 * i] * v[0] + r[3 * i + 1] * v[1] + r[3 * i + 2] * v[2]) as Vec3);
       for (let c = 0; c < 3; c++) perceived[c] += (effector[limb][c] + limbToBall[limb][c]) / LIMBS.length;
     }
     // The intercept (header, step 5): each limb's vector moved on to where the ball will cross.
