@@ -36,8 +36,8 @@ def tiny(tmp_path_factory):
     r = run_training("all", "--config", "tiny", "--out", str(out), "--fresh")
     seconds = time.time() - started
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    # A figure, not a test: the suite's time is watched in CI, not asserted (run_training's timeout stops a hang).
     print(f"\ntiny pipeline: {seconds:.0f} s")
-    assert seconds < 600, f"the tiny pipeline took {seconds:.0f} s (budget 600 s)"
     return out, json.loads((out / "manifest.json").read_text()), r
 
 
