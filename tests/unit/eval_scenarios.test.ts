@@ -238,6 +238,9 @@ describe('eval scenarios in closed loop', () => {
     expect(result.by_limb.left_arm + result.by_limb.right_arm).toBe(ORACLE_REACH.trials);
     expect(result.time_to_reach_s_median).toBeLessThanOrEqual(1);
     expect(result.sim_warnings).toBe(0);
+    // The perception figures are the DNN's: none under the oracle.
+    expect(result.perceived_error_m_median).toBeNull();
+    expect(result.perceived_error_along_sight_m_median).toBeNull();
   }, 60_000);
 
   it(`neck, oracle: the head follows with RMS < ${ORACLE_NECK_MAX_RMS_DEG}°; 'none' does not follow`, async () => {
@@ -309,6 +312,13 @@ describe('eval scenarios in closed loop', () => {
         for (const v of Object.values(q)) expect(Number.isFinite(v)).toBe(true);
       }
       expect(foveation.trials).toBe(2);
+      // The reaching limb's perception error, and its part along the line of sight (no larger).
+      const [error, along] = [reach.perceived_error_m_median, reach.perceived_error_along_sight_m_median];
+      expect(Number.isFinite(error) && Number.isFinite(along)).toBe(true);
+      expect(along!).toBeLessThanOrEqual(error! + 1e-12);
+      // Given the true ball (the diagnostic), the vectors are exact up to float32.
+      const truth = await runReachEval(newSim, networks, { shots: 1, seed: 1, controller: 'dnn', cycle: () => ({ limbPerception: 'truth' }) });
+      expect(truth.perceived_error_m_median!).toBeLessThan(1e-6);
       for (const v of [reach.closest_surface_m_median, reach.closest_centre_m_median, reach.closest_hand_gap_m_median, neck.rms_deg_mean, neck.max_error_deg]) {
         expect(Number.isFinite(v)).toBe(true);
       }

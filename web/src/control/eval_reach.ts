@@ -23,7 +23,11 @@
  * ball; a touch with the fingertips alone leaves the palm ≈ 10 cm off. Also reported: the
  * least palm distances to the surface (< 0: inside) and the centre, the least gap between a
  * hand's capsule and the ball (< 0: overlapping), the time to reach, and which limb the
- * cycle chose (the one reaching at most control ticks).
+ * cycle chose (the one reaching at most control ticks). Under the DNN, at every control tick
+ * with a limb reaching: how far its perceived end effector → ball vector (the limb
+ * perception's, or `--limb-perception`'s) is from the true one, and that error's component
+ * along the line of sight from the eyes' midpoint (the pupils') to the ball, where one eye's
+ * image tells least (medians over the trial's ticks and over all ticks).
  *
  * Units: SI (m, s), angles in the JSON in degrees where the key says so.
  */
@@ -78,6 +82,10 @@ export interface ReachRecord {
   chosen: Limb | null;
   /** Not reached, but a hand that was not reaching came within REACH_WITHIN_M. */
   byOtherHand: boolean;
+  /** DNN: |perceived − true| end effector → ball of the reaching limb at each tick (m); [] otherwise. */
+  perceivedError: number[];
+  /** DNN: |that error's component along the line of sight| at each tick (m). */
+  perceivedErrorAlongSight: number[];
 }
 
 export interface ReachResult extends RunFigures {
@@ -95,6 +103,10 @@ export interface ReachResult extends RunFigures {
   by_limb: Record<Limb | 'none', number>;
   /** Trials not reached in which a hand that was not reaching came within REACH_WITHIN_M. */
   within_by_other_hand: number;
+  /** DNN: median over all ticks with a limb reaching of |perceived − true| end effector → ball (m); null otherwise. */
+  perceived_error_m_median: number | null;
+  /** DNN: median of that error's component along the line of sight, in absolute value (m); null otherwise. */
+  perceived_error_along_sight_m_median: number | null;
   pass: boolean;
   thresholds: { within_m: number; time_s: number; rate: number };
   ball_box_m: typeof REACH_BOX;
@@ -131,11 +143,22 @@ export async function runReachEval(
     closest_hand_gap_m_median: median(records.map((r) => r.closestHandGap)),
     by_limb: byLimb,
     within_by_other_hand: records.filter((r) => r.byOtherHand).length,
+    ...perceptionFigures(records),
     pass: rate >= REACH_RATE,
     thresholds: { within_m: REACH_WITHIN_M, time_s: REACH_TIME_S, rate: REACH_RATE },
     ball_box_m: REACH_BOX,
     ball_radius_m: REACH_RADIUS_M,
     ...clock.figures(),
+  };
+}
+
+/** The pooled perception errors of the trials' ticks (module header), null where none was measured. */
+function perceptionFigures(records: readonly ReachRecord[]): Pick<ReachResult, 'perceived_error_m_median' | 'perceived_error_along_sight_m_median'> {
+  const all = records.flatMap((r) => r.perceivedError);
+  const along = records.flatMap((r) => r.perceivedErrorAlongSight);
+  return {
+    perceived_error_m_median: all.length > 0 ? median(all) : null,
+    perceived_error_along_sight_m_median: along.length > 0 ? median(along) : null,
   };
 }
 
@@ -159,12 +182,24 @@ async function reachTrial(sim: Simulation, cycle: SensorimotorCycle, controller:
   let hand: Limb | null = null;
   let byOther = false;
   const ticksBy = new Map<Limb, number>();
+  const perceivedError: number[] = [];
+  const perceivedErrorAlongSight: number[] = [];
   for (let k = 0; k < steps; k++) {
     sim.setBall(ball, [0, 0, 0], r);
     const before = cycle.last;
+    // A tick comes before the step: the end effectors and the eyes as the tick sees them.
+    const seen = controller === 'dnn' ? { effector: Object.fromEntries(LIMBS.map((l) => [l, sim.endEffector(l)])) as Record<Limb, Vec3>, pupils: [sim.pupil('left'), sim.pupil('right')] } : null;
     await cycle.advance(1);
     const reaching = cycle.reachingLimb;
     if (cycle.last !== before && reaching !== null) ticksBy.set(reaching, (ticksBy.get(reaching) ?? 0) + 1);
+    if (seen !== null && cycle.last !== null && cycle.last !== before && cycle.last.reachingLimb !== null) {
+      const limb = cycle.last.reachingLimb;
+      const error = [0, 1, 2].map((c) => cycle.last!.limbToBall[limb][c] - (ball[c] - seen.effector[limb][c]));
+      const sight = [0, 1, 2].map((c) => ball[c] - (seen.pupils[0][c] + seen.pupils[1][c]) / 2);
+      const length = Math.hypot(...sight);
+      perceivedError.push(Math.hypot(...error));
+      perceivedErrorAlongSight.push(Math.abs(error.reduce((sum, e, c) => sum + (e * sight[c]) / length, 0)));
+    }
     sim.takeBallEvents();
     const poses = sim.bodyPoses();
     const shapes = sim.bodyShapes();
@@ -195,6 +230,8 @@ async function reachTrial(sim: Simulation, cycle: SensorimotorCycle, controller:
     closestHandGap: gap,
     chosen,
     byOtherHand: timeToReach === null && byOther,
+    perceivedError,
+    perceivedErrorAlongSight,
   };
 }
 
