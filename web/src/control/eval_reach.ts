@@ -33,7 +33,7 @@
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { LIMBS, type Limb, type Simulation } from '../sim/simulation';
-import { bodyCapsule, lerp, ratio, segmentDistance, runTrials, settle, startClock, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
+import { add, bodyCapsule, dot, lerp, normalise, ratio, scale, segmentDistance, runTrials, settle, startClock, sub, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
 import { distance, median, seededRandom, type EvalController } from './eval_runner';
 import type { NetworkSet } from './network_set';
 import { SensorimotorCycle } from './sensorimotor_cycle';
@@ -187,18 +187,16 @@ async function reachTrial(sim: Simulation, cycle: SensorimotorCycle, controller:
   for (let k = 0; k < steps; k++) {
     sim.setBall(ball, [0, 0, 0], r);
     const before = cycle.last;
-    // A tick comes before the step: the end effectors and the eyes as the tick sees them.
-    const seen = controller === 'dnn' ? { effector: Object.fromEntries(LIMBS.map((l) => [l, sim.endEffector(l)])) as Record<Limb, Vec3>, pupils: [sim.pupil('left'), sim.pupil('right')] } : null;
     await cycle.advance(1);
     const reaching = cycle.reachingLimb;
-    if (cycle.last !== before && reaching !== null) ticksBy.set(reaching, (ticksBy.get(reaching) ?? 0) + 1);
-    if (seen !== null && cycle.last !== null && cycle.last !== before && cycle.last.reachingLimb !== null) {
-      const limb = cycle.last.reachingLimb;
-      const error = [0, 1, 2].map((c) => cycle.last!.limbToBall[limb][c] - (ball[c] - seen.effector[limb][c]));
-      const sight = [0, 1, 2].map((c) => ball[c] - (seen.pupils[0][c] + seen.pupils[1][c]) / 2);
-      const length = Math.hypot(...sight);
+    const tick = cycle.last !== before ? cycle.last : null;
+    if (tick !== null && reaching !== null) ticksBy.set(reaching, (ticksBy.get(reaching) ?? 0) + 1);
+    if (tick !== null && tick.mode === 'dnn' && reaching !== null) {
+      // Against the end effector the tick read; the line of sight from the pupils one step later (sub-mm apart).
+      const error = sub(tick.limbToBall[reaching], sub(ball, tick.effector[reaching]));
+      const sight = normalise(sub(ball, scale(add(sim.pupil('left'), sim.pupil('right')), 0.5)));
       perceivedError.push(Math.hypot(...error));
-      perceivedErrorAlongSight.push(Math.abs(error.reduce((sum, e, c) => sum + (e * sight[c]) / length, 0)));
+      perceivedErrorAlongSight.push(Math.abs(dot(error, sight)));
     }
     sim.takeBallEvents();
     const poses = sim.bodyPoses();

@@ -212,6 +212,8 @@ export interface TickReport {
   eyeTargets: Record<EyeName, [number, number]>;
   /** Perceived end effector → ball per limb, world frame (m) (the true ones under the oracle). */
   limbToBall: Record<Limb, Vec3>;
+  /** The end effectors (world, m) the tick read, before the step after it. */
+  effector: Record<Limb, Vec3>;
   /** The limb reaching for the ball, or null (all rest). */
   reachingLimb: Limb | null;
   /** The error given to each limb's motor net (m, world), DNN only. */
@@ -442,7 +444,7 @@ export class SensorimotorCycle {
       const input = this.motorInput(limb, error);
       limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
     }
-    if (epoch !== this.epoch) return this.report('dnn', time, foveation, eyeTargets, limbToBall, reaching, limbError, outputs);
+    if (epoch !== this.epoch) return this.report('dnn', time, foveation, eyeTargets, limbToBall, effector, reaching, limbError, outputs);
 
     // Apply: saccade targets, then every group's activations with the reflex.
     for (const eye of EYE_NAMES) sim.setEyeTarget(eye, ...eyeTargets[eye]);
@@ -451,7 +453,7 @@ export class SensorimotorCycle {
       sim.setGroupVoluntary(limb, addClamped(input.activations, delta), this.opts.reflexGain);
     }
     this.reaching = reaching;
-    return this.report('dnn', time, foveation, eyeTargets, limbToBall, reaching, limbError, outputs);
+    return this.report('dnn', time, foveation, eyeTargets, limbToBall, effector, reaching, limbError, outputs);
   }
 
   /** A motor net's input row [error…, a_group…, proprioception…] and the group's current activations. */
@@ -501,7 +503,7 @@ export class SensorimotorCycle {
       else sim.clearLimbTarget(limb);
     }
     this.reaching = reaching;
-    return this.report('oracle', sim.time, foveation, eyeTargets, limbToBall, reaching, {}, {});
+    return this.report('oracle', sim.time, foveation, eyeTargets, limbToBall, effector, reaching, {}, {});
   }
 
   // ---- The limb choice (see the module header) ----
@@ -526,11 +528,12 @@ export class SensorimotorCycle {
     foveation: Record<EyeName, [number, number]>,
     eyeTargets: Record<EyeName, [number, number]>,
     limbToBall: Record<Limb, Vec3>,
+    effector: Record<Limb, Vec3>,
     reachingLimb: Limb | null,
     limbError: Partial<Record<Limb, Vec3>>,
     outputs: Record<string, Float32Array>,
   ): TickReport {
-    this.last = { mode, time, foveation, eyeTargets, limbToBall, reachingLimb, limbError, outputs };
+    this.last = { mode, time, foveation, eyeTargets, limbToBall, effector, reachingLimb, limbError, outputs };
     return this.last;
   }
 }
