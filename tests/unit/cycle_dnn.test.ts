@@ -12,7 +12,7 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle, vergencePoint } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
@@ -38,6 +38,30 @@ describe('sensorimotor cycle without networks', () => {
     expect(cycle.mode).toBe('none');
     expect(() => cycle.setMode('Oracle' as never)).toThrow("Unknown cycle mode 'Oracle'");
     expect(() => new SensorimotorCycle(sim, null, { controlRateHz: 0 })).toThrow('controlRateHz');
+    sim.free();
+  });
+});
+
+describe('the limb-perception input', () => {
+  it('is [ONV, eye angles, q] for nets of that width, the ONV for ONV-only nets, refused otherwise', async () => {
+    const sim = await Simulation.load(bytes);
+    sim.setEyeAngles('left', 0.1, -0.2);
+    sim.setEyeAngles('right', -0.05, 0.3);
+    const q = sim.q();
+    q[3] = 0.25;
+    sim.setQ(q);
+    const pose = posture(sim);
+    expect(pose.length).toBe(4 + q.length);
+    expect(Array.from(pose.slice(0, 4))).toEqual(Array.from(Float32Array.of(0.1, -0.2, -0.05, 0.3)));
+    expect(Array.from(pose.slice(4))).toEqual(Array.from(Float32Array.from(q)));
+    const onv = sim.onv('left');
+    const row = limbPerceptionInput('perception_left_eye_left_arm', onv.length + pose.length, onv, pose);
+    expect(Array.from(row.slice(0, onv.length))).toEqual(Array.from(onv));
+    expect(Array.from(row.slice(onv.length))).toEqual(Array.from(pose));
+    expect(limbPerceptionInput('perception_left_eye_left_arm', onv.length, onv, pose)).toBe(onv);
+    expect(() => limbPerceptionInput('perception_left_eye_left_arm', onv.length + 3, onv, pose)).toThrow(
+      `perception_left_eye_left_arm takes ${onv.length + 3} inputs; the page gives the ONV (${onv.length}) and the posture (${pose.length})`,
+    );
     sim.free();
   });
 });

@@ -67,3 +67,29 @@ def test_red_sees_any_cover_of_the_ball_against_the_neutral_background():
         mixed = tuple(f * b + (1 - f) * g for b, g in zip(BALL, NEUTRAL))
         assert responses("red", mixed)[0].item() == pytest.approx(f * (BALL[0] - BALL[1]), abs=1e-6)
 
+
+
+def test_joined_posture_columns_skip_the_features_and_join_after_the_first_layer():
+    """MLP(joined=k): the last k inputs (the posture) are not read as photoreceptors, reach the
+    output through the layers after the first, and are normalised like the image features."""
+    from training.model import MLP
+
+    torch.manual_seed(0)
+    onv, joined = 3 * 20, 5
+    net = MLP(onv + joined, (8, 6), 3, features="rgb+red", joined=joined).eval()
+    assert net.first[0].in_features == onv + onv // 3  # the ONV and its red responses only
+    assert net.net[0].in_features == 8 + joined
+    assert net.in_mean.shape == (onv + onv // 3 + joined,)
+    x = torch.rand(4, onv + joined)
+    staged = net.stage(x)
+    torch.testing.assert_close(staged[:, -joined:], x[:, -joined:])  # passed through as they are
+    torch.testing.assert_close(staged[:, :-joined], OpponentFeatures("rgb+red", onv)(x[:, :onv]))
+    y = net(x)
+    moved = x.clone()
+    moved[:, -1] += 1.0
+    assert not torch.allclose(net(moved), y)  # a posture angle changes the answer
+    # Without joined columns the layers are one Sequential, as checkpoints before them stored.
+    plain = MLP(onv, (8, 6), 3, features="rgb+red")
+    assert plain.first is None and {k for k in plain.state_dict() if k.startswith("net.0")} == {"net.0.weight", "net.0.bias"}
+    with pytest.raises(ValueError, match="joined"):
+        MLP(onv, (), 3, joined=2)

@@ -24,14 +24,27 @@ def test_foveation_set_shapes_and_coding(human):
 
 
 def test_samples_are_addressed_by_index(human):
-    _, right, y = human.synth_limb_perception(6, seed=2, jobs=2)
-    _, right_tail, y_tail = human.synth_limb_perception(2, seed=2, start=4, jobs=1)
+    _, right, y, posture = human.synth_limb_perception(6, seed=2, jobs=2)
+    _, right_tail, y_tail, posture_tail = human.synth_limb_perception(2, seed=2, start=4, jobs=1)
     np.testing.assert_array_equal(y[4:], y_tail)
     np.testing.assert_array_equal(right[4:], right_tail)
+    np.testing.assert_array_equal(posture[4:], posture_tail)
+
+
+def test_limb_samples_carry_the_posture_they_were_seen_in(human):
+    """[θ_L, φ_L, θ_R, φ_R, q…]: eye angles within their limits that differ per eye (each
+    foveates the ball from its own place), and joint angles that vary across scenes."""
+    _, _, _, posture = human.synth_limb_perception(20, seed=4, jobs=2)
+    assert posture.shape == (20, 4 + len(human.q)) and posture.dtype == np.float32
+    eyes = posture[:, :4]
+    assert np.abs(eyes).max() <= np.pi / 2 and np.all(np.abs(eyes[:, 0] - eyes[:, 2]) > 1e-4)
+    assert (posture[:, 4:].std(axis=0) > 1e-3).mean() > 0.9  # the head turned, the limbs posed
+    # The human's own state is unchanged by the synthesis: q is still the natural posture.
+    np.testing.assert_array_equal(human.q, hs.Human(seed=0).q)
 
 
 def test_limb_labels_are_in_reach_range(human):
-    _, _, y = human.synth_limb_perception(30, seed=4, jobs=2)
+    _, _, y, _ = human.synth_limb_perception(30, seed=4, jobs=2)
     assert y.shape == (30, 12)
     distances = np.linalg.norm(y.reshape(30, 4, 3), axis=2)
     assert distances.max() < 3.0 and distances.min() > 0.0

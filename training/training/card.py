@@ -209,6 +209,8 @@ def data_ranges(entry: dict) -> list:
             f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
             f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
             f"- {postures}",
+            "- input beside the ONV: the posture the scene was seen in, both eyes' angles and every joint angle q "
+            "(`Simulation::posture`), joined after the first hidden layer",
             "- label: this limb's end effector → ball centre (m) in the skull frame",
         ]
     ticks = R["TICKS_PER_TARGET"]

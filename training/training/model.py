@@ -3,6 +3,11 @@ exported ONNX takes raw inputs (ONV in [0, 1], radians, metres, activations) and
 outputs: y = net((f(x) − μx) / σx) · σy + μy, where f is the identity or, for perception
 nets, a fixed colour-opponent stage per photoreceptor (OpponentFeatures, no weights).
 
+A limb-perception net's input ends in `joined` posture columns (eye and joint angles): they
+skip the fixed stage and join the network after its first hidden layer, beside that layer's
+units, so the wide image layer stays what it was and a few angles are not lost among 14,400
+image inputs (MLP.joined).
+
 A motor net may predict the desired activations a_d and return Δa = a_d − a_c, a_c read from
 its own input (`current`, the input columns holding a_c): the same interface as the thesis's
 Δa net, but the layers need not learn to cancel a_c (config.motor_output = "absolute")."""
@@ -94,7 +99,8 @@ class OpponentFeatures(nn.Module):
 
 
 class MLP(nn.Module):
-    def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu", features: str = "rgb", current=None):
+    def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu", features: str = "rgb", current=None,
+                 joined: int = 0):
         super().__init__()
         # (start, stop) of the input columns that the output is taken relative to, or None.
         self.current = None if current is None else (int(current[0]), int(current[1]))
@@ -102,20 +108,29 @@ class MLP(nn.Module):
             raise ValueError(f"current columns {self.current} must be {n_out} of the {n_in} inputs")
         if features not in FEATURES:
             raise ValueError(f"features must be one of {', '.join(FEATURES)}, got {features!r}")
-        self.features = nn.Identity() if features == "rgb" else OpponentFeatures(features, n_in)
-        n_in = n_in if features == "rgb" else self.features.width
-        layers, width = [], n_in
-        for h in hidden:
-            layers += [nn.Linear(width, h), ACTIVATIONS[activation]()]
-            width = h
-        layers.append(nn.Linear(width, n_out))
-        self.net = nn.Sequential(*layers)
-        for layer in self.net:
+        # The last `joined` inputs bypass the features stage and join after the first hidden layer.
+        self.joined = int(joined)
+        if not 0 <= self.joined < n_in or (self.joined and not hidden):
+            raise ValueError(f"joined inputs must be 0 or fewer than the {n_in} inputs, after a hidden layer; got {joined}")
+        image = n_in - self.joined
+        self.features = nn.Identity() if features == "rgb" else OpponentFeatures(features, image)
+        self.feature_width = image if features == "rgb" else self.features.width
+        act = ACTIVATIONS[activation]
+        widths = [self.feature_width, *hidden]
+        layers = []
+        for k, h in enumerate(hidden):
+            layers += [nn.Linear(widths[k] + (self.joined if k == 1 else 0), h), act()]
+        layers.append(nn.Linear(widths[-1] + (self.joined if len(hidden) == 1 else 0), n_out))
+        # joined: the first layer on its own (`first`), the rest (`net`) on [its units, posture].
+        self.first = nn.Sequential(*layers[:2]) if self.joined else None
+        self.net = nn.Sequential(*(layers[2:] if self.joined else layers))
+        for layer in self.modules():
             if isinstance(layer, nn.Linear):
                 nn.init.kaiming_normal_(layer.weight, nonlinearity="relu")  # He normal
                 nn.init.zeros_(layer.bias)
-        self.register_buffer("in_mean", torch.zeros(n_in))
-        self.register_buffer("in_std", torch.ones(n_in))
+        width = self.feature_width + self.joined
+        self.register_buffer("in_mean", torch.zeros(width))
+        self.register_buffer("in_std", torch.ones(width))
         self.register_buffer("out_mean", torch.zeros(n_out))
         self.register_buffer("out_std", torch.ones(n_out))
 
@@ -123,13 +138,22 @@ class MLP(nn.Module):
         for name, value in (("in_mean", in_mean), ("in_std", in_std), ("out_mean", out_mean), ("out_std", out_std)):
             getattr(self, name).copy_(torch.as_tensor(value, dtype=torch.float32))
 
+    def stage(self, x):
+        """Raw inputs → what is normalised: f(image columns), then the joined columns as they are."""
+        if not self.joined:
+            return self.features(x)
+        return torch.cat([self.features(x[:, :-self.joined]), x[:, -self.joined:]], 1)
+
     def normalise(self, x):
-        """Raw inputs → the bare network's inputs: (f(x) − μx) / σx."""
-        return (self.features(x) - self.in_mean) / self.in_std
+        """Raw inputs → the bare network's inputs: (stage(x) − μx) / σx."""
+        return (self.stage(x) - self.in_mean) / self.in_std
 
     def normalised(self, x_normalised):
         """The bare network on normalised inputs (training works here)."""
-        return self.net(x_normalised)
+        if not self.joined:
+            return self.net(x_normalised)
+        w = self.feature_width
+        return self.net(torch.cat([self.first(x_normalised[:, :w]), x_normalised[:, w:]], 1))
 
     def normalised_target(self, x, y):
         """A dataset's target y for x (raw) → what the bare network is trained to output."""
@@ -138,7 +162,7 @@ class MLP(nn.Module):
         return (y - self.out_mean) / self.out_std
 
     def forward(self, x):
-        y = self.net(self.normalise(x)) * self.out_std + self.out_mean
+        y = self.normalised(self.normalise(x)) * self.out_std + self.out_mean
         return y if self.current is None else y - x[:, self.current[0]:self.current[1]]
 
     def weight_count(self) -> int:

@@ -23,6 +23,7 @@ class NetworkSpec:
     output_layout: str
     eye: str = ""  # perception nets: which eye's ONV
     label_columns: tuple = ()  # perception nets: columns of the dataset's labels
+    posture: int = 0  # limb perception: the input's last columns, the dataset's posture (model.MLP.joined)
 
     def as_dict(self):
         return asdict(self)
@@ -31,15 +32,21 @@ class NetworkSpec:
 def human_specs(human) -> list:
     """The 15 specs for a `homunculus_sim.Human` (its muscle groups and their joints)."""
     groups = human.muscle_groups()
-    return network_specs({g: len(v) for g, v in groups.items()}, {g: len(human.proprioception(g)) // 2 for g in groups})
+    return network_specs({g: len(v) for g, v in groups.items()}, {g: len(human.proprioception(g)) // 2 for g in groups},
+                         joints=len(human.q))
 
 
-def network_specs(muscle_counts: dict, joint_counts: dict) -> list:
+def network_specs(muscle_counts: dict, joint_counts: dict, joints: int | None = None) -> list:
     """All 15 specs, in thesis order. `muscle_counts` maps group → muscle count (from
     `homunculus_sim.Human().muscle_groups()`), `joint_counts` group → the joints its muscles
-    cross (half the length of `proprioception(group)`)."""
+    cross (half the length of `proprioception(group)`), `joints` the length of q (default: the
+    sum of `joint_counts`, as the groups cover the body's joints once each)."""
     specs = []
     onv_layout = "ONV: 3,600 photoreceptors × (R, G, B) in [0, 1], interleaved, ring-major (homunculus_sim onv())"
+    joints = sum(joint_counts.values()) if joints is None else joints
+    posture = 4 + joints
+    posture_layout = (f"then the posture ({posture}): θ_L, φ_L, θ_R, φ_R (rad, eye_angles of both eyes), "
+                      f"q ({joints}, rad, joint_names order), as the ONV was seen")
     for eye, number in (("left", 1), ("right", 6)):
         column = 0 if eye == "left" else 2
         specs.append(NetworkSpec(
@@ -52,11 +59,11 @@ def network_specs(muscle_counts: dict, joint_counts: dict) -> list:
         for k, limb in enumerate(LIMBS):
             specs.append(NetworkSpec(
                 name=f"perception_{eye}_eye_{limb}", number=first + k, kind="limb_perception",
-                dataset="limb_perception", n_in=ONV_SIZE, n_out=3, input_name="onv",
+                dataset="limb_perception", n_in=ONV_SIZE + posture, n_out=3, input_name="onv_posture",
                 output_name="limb_to_ball",
-                input_layout=f"{eye} eye {onv_layout}, ball foveated",
+                input_layout=f"{eye} eye {onv_layout}, ball foveated; {posture_layout}",
                 output_layout=f"[Δx, Δy, Δz] (m): {limb} end effector → ball, skull frame (+X left, +Y up, +Z forward)",
-                eye=eye, label_columns=(3 * k, 3 * k + 1, 3 * k + 2)))
+                eye=eye, label_columns=(3 * k, 3 * k + 1, 3 * k + 2), posture=posture))
     # Motor nets (thesis eq. 3.11, plus proprioception: sim-wasm/src/control/synth.rs).
     m, j = muscle_counts["neck"], joint_counts["neck"]
     specs.append(NetworkSpec(

@@ -71,7 +71,7 @@ def run_one(examples, train_rows, val_rows, config, settings, log):
     spec = examples.spec
     model = build_model(spec, config, hidden=settings.get("hidden", BASE), activation=settings.get("activation", "relu"),
                         features=settings.get("features", "rgb"))
-    model.set_normalisation(*normalisation(examples, train_rows, config, model.features, model.current))
+    model.set_normalisation(*normalisation(examples, train_rows, config, model))
     started = time.time()
     history = fit(model, examples, train_rows, val_rows, config, learning_rate=settings.get("learning_rate"), log=log,
                   label=json.dumps(settings))

@@ -3,8 +3,9 @@
 Motor sets (thesis eq. 3.11): `synth_neck` / `synth_limb` → X = [e, a_c, q_g, q̇_g] (error,
 activations, the group's proprioception), Y = Δa (float32).
 Perception sets (thesis 4.3): `synth_foveation` / `synth_limb_perception` → ONVs of both eyes
-(uint8 = round(255·v)) and labels (float32); `sim-wasm/src/retina/synth.rs` documents the
-sampling and the label frames.
+(uint8 = round(255·v)) and labels (float32), and for limb perception each scene's posture
+(float32: eye angles and q); `sim-wasm/src/retina/synth.rs` documents the sampling and the
+label frames.
 
 Each set is a directory of memory-mapped .npy files written in pieces of `config.piece`
 samples; `progress.json` records the pieces done, so an interrupted run resumes where it
@@ -43,11 +44,14 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
     """Shapes and dtypes of a set's files."""
     if name in MOTOR_SETS:
         return {"X": ((n, dims["n_in"]), np.float32), "Y": ((n, dims["n_out"]), np.float32)}
-    return {
+    shapes = {
         "onv_left": ((n, dims["onv"]), np.uint8),
         "onv_right": ((n, dims["onv"]), np.uint8),
         "labels": ((n, dims["labels"]), np.float32),
     }
+    if dims.get("posture"):  # limb perception: eye and joint angles as each scene was seen
+        shapes["posture"] = ((n, dims["posture"]), np.float32)
+    return shapes
 
 
 # What a set's samples are, beyond its shapes: bumped when the Rust sampler changes what it
@@ -63,8 +67,9 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # (LIMB_FAR_BALL_SHARE, LIMB_FAR_BALL_BOX). foveation 6: the label is where the ball lies on
 # each retina (Eye::retinal_angles), not the change of eye angles, and the eyes turn up to
 # EYE_RANGE_DEG = 45° in the head, not 30°. foveation 7: a share of the balls near the
-# gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG).
-SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 3}
+# gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG). limb_perception 4: each sample's
+# posture (eye angles and q) beside the ONVs (its new array and dims tell that too).
+SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 4}
 
 
 def _dims(human, name: str) -> dict:
@@ -72,7 +77,9 @@ def _dims(human, name: str) -> dict:
     if name in MOTOR_SETS:
         error = 2 if name == "neck" else 3
         return {"n_in": error + len(groups[name]) + len(human.proprioception(name)), "n_out": len(groups[name])}
-    return {"onv": 3 * human.retina_layout("left").shape[0], "labels": 4 if name == "foveation" else 12}
+    if name == "foveation":
+        return {"onv": 3 * human.retina_layout("left").shape[0], "labels": 4}
+    return {"onv": 3 * human.retina_layout("left").shape[0], "labels": 12, "posture": 4 + len(human.q)}
 
 
 def _generate(human, name: str, n: int, seed: int, start: int, piece: int, jobs: int):

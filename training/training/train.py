@@ -32,19 +32,29 @@ class Examples:
 
     def __init__(self, spec, arrays, in_memory: bool = True):
         self.spec = spec
+        self.posture = None  # limb perception: the posture columns after the ONV (spec.posture)
         if spec.kind == "motor":
             self.x, self.y, self.onv = arrays["X"], arrays["Y"], False
         else:
             self.x, self.y, self.onv = arrays[f"onv_{spec.eye}"], arrays["labels"][:, list(spec.label_columns)], True
+            if spec.posture:
+                posture = arrays.get("posture")
+                if posture is None or posture.shape[1] != spec.posture:
+                    raise ValueError(f"{spec.name} reads {spec.posture} posture columns; the {spec.dataset} set has "
+                                     f"{'none' if posture is None else posture.shape[1]}: synthesise it again")
+                self.posture = np.array(posture) if in_memory and isinstance(posture, np.memmap) else posture
         if in_memory and isinstance(self.x, np.memmap) and self.x.nbytes <= IN_MEMORY_BYTES:
             self.x = np.array(self.x)
         self.y = np.array(self.y)
         self.n = self.x.shape[0]
 
     def inputs(self, index):
-        x = np.asarray(self.x[np.sort(index)], dtype=np.float32)
+        rows = np.sort(index)
+        x = np.asarray(self.x[rows], dtype=np.float32)
         if self.onv:
             x *= 1.0 / 255.0
+        if self.posture is not None:
+            x = np.concatenate([x, np.asarray(self.posture[rows], dtype=np.float32)], 1)
         return torch.from_numpy(x)
 
     def labels(self, index):
@@ -61,24 +71,25 @@ def split(n: int, fraction: float, seed: int):
     return order[n_val:], order[:n_val]
 
 
-def normalisation(examples, rows, config, features=None, current=None):
+def normalisation(examples, rows, config, model):
     """Per-input and per-output mean and std of the training rows (inputs after the model's
-    fixed `features` stage, if any). The stds are floored so near-constant columns
-    (photoreceptors that always see the wall, muscles the oracle never recruits) do not turn
-    rare values into huge normalised ones."""
+    fixed stage, MLP.stage). The stds are floored so near-constant columns (photoreceptors
+    that always see the wall, muscles the oracle never recruits) do not turn rare values into
+    huge normalised ones."""
     pick = rows[: config.normalisation_rows]
     x, y = examples.batch(pick)
+    current = model.current
     if current is not None:  # the net outputs a_d = Δa + a_c (MLP.current)
         y = y + x[:, current[0]:current[1]]
-    if features is not None:
-        with torch.no_grad():
-            x = features(x)
+    with torch.no_grad():
+        x = model.stage(x)
     if examples.onv:
         # One scale for all raw photoreceptor values: per-receptor stds would blow up the ones
         # that almost always see the same wall, and the first layer's ReLUs would die. The
         # opponent (red) responses are zero but for the ball and red things: each gets its own
-        # std, floored at 0.01, which lifts the faint peripheral ball (it learns faster).
-        raw = examples.x.shape[1] if _raw_first(features) else 0  # leading raw ONV columns
+        # std, floored at 0.01, which lifts the faint peripheral ball (it learns faster); so
+        # does each posture angle.
+        raw = examples.x.shape[1] if _raw_first(model.features) else 0  # leading raw ONV columns
         x_std = torch.empty(x.shape[1])
         if raw:
             x_std[:raw] = x[:, :raw].std().clamp_min(1e-3)
@@ -118,7 +129,7 @@ def training_key(spec, config) -> dict:
 
 def _raw_first(features) -> bool:
     """Whether the features stage passes the raw ONV through first (identity, 'rgb+red', 'rgb+hue')."""
-    return features is None or getattr(features, "raw", True)
+    return getattr(features, "raw", True)
 
 
 def features_of(spec, config) -> str:
@@ -143,7 +154,7 @@ def current_columns(spec, config):
 
 def build_model(spec, config, hidden=None, activation="relu", features=None):
     return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation,
-               features=features or features_of(spec, config), current=current_columns(spec, config))
+               features=features or features_of(spec, config), current=current_columns(spec, config), joined=spec.posture)
 
 
 def row_weights(spec, config, y):
@@ -240,7 +251,7 @@ def _same_input(models, examples_list) -> bool:
     """Whether the models read the same input array through the same fixed stage and the same
     normalisation, so one normalised batch serves them all."""
     first, ex0 = models[0], examples_list[0]
-    return all(ex.x is ex0.x and type(m.features) is type(first.features) and getattr(m.features, "mode", None) == getattr(first.features, "mode", None)
+    return all(ex.x is ex0.x and ex.posture is ex0.posture and type(m.features) is type(first.features) and getattr(m.features, "mode", None) == getattr(first.features, "mode", None)
                and torch.equal(m.in_mean, first.in_mean) and torch.equal(m.in_std, first.in_std)
                for m, ex in zip(models, examples_list))
 
@@ -306,9 +317,9 @@ def group_examples(specs, data_dir: Path) -> list:
         raise ValueError(f"a training group reads one dataset, got {sorted(datasets)}")
     arrays = dict(load_set(data_dir, specs[0].dataset))  # memory maps
     for spec in specs:
-        source = "X" if spec.kind == "motor" else f"onv_{spec.eye}"
-        if isinstance(arrays[source], np.memmap) and arrays[source].nbytes <= IN_MEMORY_BYTES:
-            arrays[source] = np.array(arrays[source])
+        for source in ("X",) if spec.kind == "motor" else (f"onv_{spec.eye}",) + (("posture",) if spec.posture else ()):
+            if isinstance(arrays[source], np.memmap) and arrays[source].nbytes <= IN_MEMORY_BYTES:
+                arrays[source] = np.array(arrays[source])
     return [Examples(spec, arrays) for spec in specs]
 
 
@@ -363,7 +374,7 @@ def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) 
     models = []
     for (spec, *_), ex in zip(pending, examples_list):
         model = build_model(spec, config)
-        model.set_normalisation(*normalisation(ex, train_rows, config, model.features, model.current))
+        model.set_normalisation(*normalisation(ex, train_rows, config, model))
         models.append(model)
     if len(pending) > 1:
         log(f"  training together ({'one shared input batch' if _same_input(models, examples_list) else 'separate inputs'}): "

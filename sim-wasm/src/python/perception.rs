@@ -8,10 +8,11 @@ use super::{value_error, Human};
 use crate::retina::synth::PerceptionTask;
 
 type Perception<'py> = (Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<f32>>);
+type LimbPerception<'py> = (Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<f32>>, Bound<'py, PyArray2<f32>>);
 
 /// Runs a perception synthesis with the GIL released (`jobs` = 0: every core) and returns
-/// (ONV_left, ONV_right, labels).
-fn perception<'py>(human: &Human, py: Python<'py>, task: PerceptionTask, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Perception<'py>> {
+/// (ONV_left, ONV_right, labels, postures).
+fn perception<'py>(human: &Human, py: Python<'py>, task: PerceptionTask, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<LimbPerception<'py>> {
     let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
     let sim = &human.sim;
     let s = py.detach(|| sim.synth_perception(task, start, n, seed, threads, progress)).map_err(value_error)?;
@@ -19,7 +20,8 @@ fn perception<'py>(human: &Human, py: Python<'py>, task: PerceptionTask, n: usiz
     let left = PyArray1::from_vec(py, left).reshape([n, s.onv_len])?;
     let right = PyArray1::from_vec(py, right).reshape([n, s.onv_len])?;
     let labels = PyArray1::from_vec(py, s.labels).reshape([n, s.label_dim])?;
-    Ok((left, right, labels))
+    let posture = PyArray1::from_vec(py, s.posture).reshape([n, s.posture_dim])?;
+    Ok((left, right, labels, posture))
 }
 
 #[pymethods]
@@ -31,14 +33,17 @@ impl Human {
     /// turn by in the eye's own frame (`Eye::retinal_angles`). The state is unchanged.
     #[pyo3(signature = (n, seed, start = 0, jobs = 0, progress = false))]
     fn synth_foveation<'py>(&self, py: Python<'py>, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Perception<'py>> {
-        perception(self, py, PerceptionTask::Foveation, n, seed, start, jobs, progress)
+        let (left, right, labels, _) = perception(self, py, PerceptionTask::Foveation, n, seed, start, jobs, progress)?;
+        Ok((left, right, labels))
     }
     /// synth_limb_perception(n, seed, start=0, jobs=0, progress=False) -> (onv_left,
-    /// onv_right, Y): the ball foveated, the limbs at random angles; Y (n, 12) float32 =
-    /// end effector → ball (m, skull frame: +X left, +Y up, +Z forward) for left_arm,
-    /// right_arm, left_leg, right_leg. The state is unchanged.
+    /// onv_right, Y, posture): the ball foveated, the limbs at rest, on the way or at random
+    /// poses; Y (n, 12) float32 = end effector → ball (m, skull frame: +X left, +Y up,
+    /// +Z forward) for left_arm, right_arm, left_leg, right_leg; posture (n, 4 + nv) float32
+    /// = [θ_L, φ_L, θ_R, φ_R, q…] (rad: eye_angles of both eyes, then q in joint_names
+    /// order) as the scene was rendered. The state is unchanged.
     #[pyo3(signature = (n, seed, start = 0, jobs = 0, progress = false))]
-    fn synth_limb_perception<'py>(&self, py: Python<'py>, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Perception<'py>> {
+    fn synth_limb_perception<'py>(&self, py: Python<'py>, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<LimbPerception<'py>> {
         perception(self, py, PerceptionTask::Limbs, n, seed, start, jobs, progress)
     }
 }

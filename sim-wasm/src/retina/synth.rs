@@ -22,7 +22,17 @@
 //! of the motor synthesis. Label: for each limb (in `LIMBS` order), the
 //! vector from its end effector to the ball's centre in the **skull frame** (m) — axes +X
 //! toward the human's left, +Y up, +Z forward when the head is level; the world vector is
-//! R_skull · label. Both eyes share the label.
+//! R_skull · label. Both eyes share the label. Beside each sample's ONVs, its **posture**:
+//! what the body knows of its own pose when it looks, [θ_L, φ_L, θ_R, φ_R (the eye angles in
+//! the skull, rad), q (every joint angle, rad, `joint_names` order)] (`Simulation::posture`;
+//! the page reads the same from `eyeAngles` and `q()`). The ONV alone tells where the ball lies on each retina but
+//! hardly how far, nor where the limbs are that it does not see. Measured 2026-12-16 (one
+//! left-eye, left-arm net of the shipped widths, 54,000 scenes, 16 epochs, the extra inputs
+//! joined after the first layer), median error with the hand within 0.3 m / 0.3–0.8 m /
+//! beyond 0.8 m of the ball: 16.4 / 13.4 / 22.9 cm on the ONV alone, 16.1 / 13.3 / 19.6 cm
+//! with the eye angles, 7.2 / 7.8 / 12.2 cm with the eye angles and the arm's and neck's
+//! joint angles, 7.4 / 8.5 / 16.8 cm from those angles alone (the two gaze lines meet at the
+//! ball: vergence is depth; the ONV helps far away, where vergence is weak).
 //!
 //! In both, the other limbs and the head pose vary, the ball's radius varies over
 //! `BALL_RADIUS`, and a draw whose ball centre is hidden from either pupil (inside or behind
@@ -117,7 +127,7 @@ pub enum PerceptionTask {
     /// Labels (n × 4): Δθ_left, Δφ_left, Δθ_right, Δφ_right (rad).
     Foveation,
     /// Labels (n × 12): end effector → ball for left_arm, right_arm, left_leg, right_leg,
-    /// each (x, y, z) in the skull frame (m).
+    /// each (x, y, z) in the skull frame (m); with each sample's posture (module header).
     Limbs,
 }
 
@@ -131,17 +141,22 @@ impl PerceptionTask {
     }
 }
 
-/// A perception dataset: both eyes' ONVs (u8, n × onv_len each) and the labels.
+/// A perception dataset: both eyes' ONVs (u8, n × onv_len each), the labels and, for limb
+/// perception, the postures.
 #[derive(Clone, Debug, Default)]
 pub struct PerceptionSamples {
     /// ONVs of the left and the right eye, row-major n × onv_len, round(255·v).
     pub onv: [Vec<u8>; 2],
     /// Row-major n × label_dim labels (see `PerceptionTask`).
     pub labels: Vec<f32>,
+    /// Row-major n × posture_dim: [θ_L, φ_L, θ_R, φ_R, q…] (rad; module header); empty for foveation.
+    pub posture: Vec<f32>,
     /// 3 × photoreceptors.
     pub onv_len: usize,
     /// 4 (foveation) or 12 (limbs).
     pub label_dim: usize,
+    /// 0 (foveation) or 4 + nv (limbs).
+    pub posture_dim: usize,
 }
 
 fn uniform(rng: &mut SplitMix64, lo: f64, hi: f64) -> f64 {
@@ -170,6 +185,7 @@ impl Simulation {
         let mut template = self.clone();
         template.reset();
         let onv_len = 3 * template.vision.layouts[0].len();
+        let posture_dim = if task == PerceptionTask::Limbs { 4 + template.nv() } else { 0 };
         let chunks = n.div_ceil(CHUNK);
         let label = match task {
             PerceptionTask::Foveation => "synth foveation",
@@ -179,12 +195,22 @@ impl Simulation {
             let mut sim = template.clone();
             let first = k * CHUNK;
             let count = CHUNK.min(n - first);
-            let mut out = PerceptionSamples { onv: [vec![0; count * onv_len], vec![0; count * onv_len]], labels: Vec::with_capacity(count * task.label_dim()), onv_len, label_dim: task.label_dim() };
+            let mut out = PerceptionSamples {
+                onv: [vec![0; count * onv_len], vec![0; count * onv_len]],
+                labels: Vec::with_capacity(count * task.label_dim()),
+                posture: Vec::with_capacity(count * posture_dim),
+                onv_len,
+                label_dim: task.label_dim(),
+                posture_dim,
+            };
             let mut buffer = vec![0.0f32; onv_len];
             for s in 0..count {
                 let mut rng = sample_rng(seed, start + (first + s) as u64);
                 let labels = sim.draw_perception_scene(task, &mut rng)?;
                 out.labels.extend(labels.iter().map(|&v| v as f32));
+                if posture_dim > 0 {
+                    out.posture.extend(sim.posture()?.iter().map(|&v| v as f32));
+                }
                 for eye in 0..2 {
                     let v = sim.prepare_view(eye);
                     render_onv(v.scene, v.view, &v.eye_to_world, v.layout, v.ball, &mut buffer);
@@ -196,13 +222,33 @@ impl Simulation {
             Ok(out)
         };
         let parts = crate::parallel::run_chunks(chunks, threads, progress.then_some((label, CHUNK, n)), &run)?;
-        let mut out = PerceptionSamples { onv: [Vec::with_capacity(n * onv_len), Vec::with_capacity(n * onv_len)], labels: Vec::with_capacity(n * task.label_dim()), onv_len, label_dim: task.label_dim() };
+        let mut out = PerceptionSamples {
+            onv: [Vec::with_capacity(n * onv_len), Vec::with_capacity(n * onv_len)],
+            labels: Vec::with_capacity(n * task.label_dim()),
+            posture: Vec::with_capacity(n * posture_dim),
+            onv_len,
+            label_dim: task.label_dim(),
+            posture_dim,
+        };
         for p in parts {
             out.onv[0].extend(p.onv[0].iter());
             out.onv[1].extend(p.onv[1].iter());
             out.labels.extend(p.labels);
+            out.posture.extend(p.posture);
         }
         Ok(out)
+    }
+
+    /// What the body knows of its pose when it looks: [θ_L, φ_L, θ_R, φ_R, q…] (rad; the
+    /// limb-perception nets' input beside the ONV, module header).
+    pub fn posture(&self) -> SimResult<Vec<f64>> {
+        let mut posture = Vec::with_capacity(4 + self.nv());
+        for eye in ["left", "right"] {
+            let (theta, phi) = self.eye_angles(eye)?;
+            posture.extend([theta, phi]);
+        }
+        posture.extend(self.q.iter());
+        Ok(posture)
     }
 
     /// Poses the body, the eyes and the ball for one sample of `task` and returns its label.
@@ -473,6 +519,29 @@ mod tests {
         assert_eq!(&all.onv[1][4 * all.onv_len..], &tail.onv[1][..]);
         // The ball is in view: some photoreceptors see its colour.
         assert!(all.onv[0].iter().any(|&v| v > 0));
+    }
+
+    #[test]
+    fn limb_samples_carry_the_eye_angles_and_joint_angles_they_were_rendered_at() {
+        let sim = Simulation::new();
+        let data = sim.synth_perception(PerceptionTask::Limbs, 0, 3, 9, 1, false).unwrap();
+        assert_eq!(data.posture_dim, 4 + sim.nv());
+        assert_eq!(data.posture.len(), 3 * data.posture_dim);
+        let foveation = sim.synth_perception(PerceptionTask::Foveation, 0, 2, 9, 1, false).unwrap();
+        assert!(foveation.posture.is_empty() && foveation.posture_dim == 0);
+        let mut s = sim.clone();
+        for k in 0..3 {
+            s.reset();
+            s.draw_perception_scene(PerceptionTask::Limbs, &mut sample_rng(9, k as u64)).unwrap();
+            let row = &data.posture[k * data.posture_dim..(k + 1) * data.posture_dim];
+            let (tl, pl) = s.eye_angles("left").unwrap();
+            let (tr, pr) = s.eye_angles("right").unwrap();
+            for (i, want) in [tl, pl, tr, pr].into_iter().chain(s.q.iter().copied()).enumerate() {
+                assert_eq!(row[i], want as f32, "sample {k}, posture[{i}]");
+            }
+            // The eyes foveate the ball, each on its own line: they are not parallel.
+            assert!((tl - tr).abs() > 1e-4, "sample {k}: θ_L = θ_R = {tl}");
+        }
     }
 
     #[test]

@@ -18,11 +18,14 @@
  *        the thesis, a pursuit lead: the error is ahead by NECK_LEAD_S × the rate of the gaze
  *        target (head angles + that mean, from the last tick; both the body's own figures),
  *        which takes out most of the head's lag behind a moving ball;
- *     4. limb perception nets, right eye 2–5 and left eye 7–10 → end effector → ball per limb
- *        in the SKULL frame; the two eyes' answers are averaged per limb and turned into the
- *        world frame with the skull's rotation (world = R_skull · v); for diagnostics
- *        (`limbPerception`, `npm run eval -- --limb-perception`) the truth or the eyes'
- *        vergence replaces them (LIMB_PERCEPTION_SOURCES);
+ *     4. limb perception nets, right eye 2–5 and left eye 7–10, on [ONV, posture] → end
+ *        effector → ball per limb in the SKULL frame. The posture is what the body knows of
+ *        its own pose as it looks: [θ_L, φ_L, θ_R, φ_R (sim.eyeAngles), q (sim.q())], as the
+ *        training scenes recorded it (`limbPerceptionInput`; nets trained on the ONV alone,
+ *        whose input is the ONV's width, get the ONV). The two eyes' answers are averaged per
+ *        limb and turned into the world frame with the skull's rotation (world = R_skull · v);
+ *        for diagnostics (`limbPerception`, `npm run eval -- --limb-perception`) the truth or
+ *        the eyes' vergence replaces them (LIMB_PERCEPTION_SOURCES);
  *     5. the intercept, beyond the thesis: the perceived ball (the mean over the limbs of end
  *        effector + perceived vector) of the last INTERCEPT_WINDOW ticks is fitted to a
  *        ballistic flight (ball_track.ts), from INTERCEPT_MIN_TICKS on; a tick whose
@@ -158,6 +161,36 @@ type Vec3 = [number, number, number];
  */
 export const LIMB_PERCEPTION_SOURCES = ['nets', 'truth', 'vergence'] as const;
 export type LimbPerceptionSource = (typeof LIMB_PERCEPTION_SOURCES)[number];
+
+/**
+ * What the body knows of its own pose as it looks (the limb-perception nets' posture input,
+ * Rust `Simulation::posture`): [θ_L, φ_L, θ_R, φ_R (rad), q (rad, jointNames order)].
+ */
+export function posture(sim: Pick<Simulation, 'eyeAngles' | 'q'>): Float32Array {
+  const q = sim.q();
+  const row = new Float32Array(4 + q.length);
+  row.set(sim.eyeAngles('left'));
+  row.set(sim.eyeAngles('right'), 2);
+  row.set(q, 4);
+  return row;
+}
+
+/**
+ * A limb-perception net's input row of `width` values: [ONV, posture] — or the ONV alone for
+ * nets trained on it (limb-perception data before version 4). Throws naming the net when its
+ * width is neither.
+ */
+export function limbPerceptionInput(name: string, width: number, onv: Float32Array, pose: Float32Array): Float32Array {
+  if (width === onv.length) return onv;
+  if (width !== onv.length + pose.length) {
+    throw new Error(`${name} takes ${width} inputs; the page gives the ONV (${onv.length}) and the posture (${pose.length}): ` +
+      `${onv.length + pose.length}, or the ONV alone`);
+  }
+  const row = new Float32Array(width);
+  row.set(onv);
+  row.set(pose, onv.length);
+  return row;
+}
 
 /**
  * The point (world, m) midway between the closest points of the two gaze lines p + t·g
@@ -395,10 +428,16 @@ export class SensorimotorCycle {
       foveation[eye] = [d[0], d[1]];
     }
     const skull: Record<Limb, Vec3> = {} as Record<Limb, Vec3>;
+    const pose = posture(sim);
+    const seen = {} as Record<EyeName, Float32Array>; // [ONV, posture] per eye, shared by its four nets
+    for (const eye of EYE_NAMES) {
+      const name = perceptionNet(eye, LIMBS[0]);
+      seen[eye] = limbPerceptionInput(name, nets.inputWidth(name), onv[eye], pose);
+    }
     for (const limb of LIMBS) {
       const sum: Vec3 = [0, 0, 0];
       for (const eye of EYE_NAMES) {
-        const v = await run(perceptionNet(eye, limb), onv[eye]);
+        const v = await run(perceptionNet(eye, limb), seen[eye]);
         for (let c = 0; c < 3; c++) sum[c] += v[c] / EYE_NAMES.length;
       }
       skull[limb] = sum;
