@@ -46,7 +46,8 @@ RUST_RANGES = {
         "LIMB_FAR_BALL_SHARE": 0.25,
         "LIMB_FAR_BALL_BOX": ((-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)),
         "HEAD_AIM_NOISE_DEG": 10.0,
-        "FOVEATION_NOISE_DEG": 0.5,
+        "FOVEATION_NOISE_DEG": 1.5,
+        "NECK_JITTER_DEG": 1.5,
         "LIMB_POSTURE_SHARES": (0.3, 0.3, 0.4),
         "REST_JITTER_DEG": 4.0,
     },
@@ -206,7 +207,8 @@ def data_ranges(entry: dict) -> list:
             f"(world, `LIMB_BALL_BOX`); {100 * R['LIMB_FAR_BALL_SHARE']:g} % of the balls on the cannon's way beyond reach "
             f"instead, x ∈ {_interval(far[0])}, y ∈ {_interval(far[1])}, z ∈ {_interval(far[2])} m (`LIMB_FAR_BALL_SHARE`, "
             f"`LIMB_FAR_BALL_BOX`); radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
-            f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°; "
+            f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°, "
+            f"then each neck joint ± a Gaussian σ {R['NECK_JITTER_DEG']:g}° (`NECK_JITTER_DEG`); "
             f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
             f"- {postures}",
             "- input beside the ONV: the posture the scene was seen in, both eyes' angles and every joint angle q "

@@ -68,7 +68,8 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # each retina (Eye::retinal_angles), not the change of eye angles, and the eyes turn up to
 # EYE_RANGE_DEG = 45° in the head, not 30°. foveation 7: a share of the balls near the
 # gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG). limb_perception 4: each sample's
-# posture (eye angles and q) beside the ONVs (its new array and dims tell that too).
+# posture (eye angles and q) beside the ONVs (its new array and dims tell that too), the
+# foveation error σ 1.5° (was 0.5°) and each neck joint jittered (NECK_JITTER_DEG).
 SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 4}
 
 

@@ -14,8 +14,8 @@
 //! as in limb-perception scenes (`LIMB_POSTURE_SHARES`, below).
 //!
 //! **Limb perception** (§4.3.2): the ball at a random place in front of the human
-//! (`LIMB_BALL_BOX`), the head turned toward it (± `HEAD_AIM_NOISE_DEG`), each eye foveating
-//! it (ground truth ± `FOVEATION_NOISE_DEG`), each limb in one of the postures the closed loop
+//! (`LIMB_BALL_BOX`), the head turned toward it (± `HEAD_AIM_NOISE_DEG`, each neck joint then
+//! ± `NECK_JITTER_DEG`), each eye foveating it (ground truth ± `FOVEATION_NOISE_DEG`), each limb in one of the postures the closed loop
 //! holds it in (`LIMB_POSTURE_SHARES`): at rest (the natural posture, where the cycle returns
 //! every limb that is not reaching) ± `REST_JITTER_DEG`, on the joint-space line from rest to
 //! a random pose (a reach under way), or at random joint angles inside the comfortable ranges
@@ -103,8 +103,18 @@ pub const LIMB_FAR_BALL_SHARE: f64 = 0.25;
 pub const LIMB_FAR_BALL_BOX: [(f64, f64); 3] = [(-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)];
 /// Head aim error in limb-perception data: uniform within ± this of looking at the ball (deg).
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
-/// Foveation error in limb-perception data: Gaussian σ per angle (deg).
-pub const FOVEATION_NOISE_DEG: f64 = 0.5;
+/// Foveation error in limb-perception data: Gaussian σ per angle (deg). In closed loop the
+/// foveation nets hold each eye 1.1–2.5° off a ball within reach (two seed-1 reaches,
+/// 2026-12-18), and nets that had learnt the posture with σ 0.5° trusted the eye angles as if
+/// foveation were exact: their perceived ball lay 10–22 cm to the side of the true one all
+/// through those reaches. With the error in the data the retina's own offset of the ball
+/// must be read too.
+pub const FOVEATION_NOISE_DEG: f64 = 1.5;
+/// Jitter of each neck joint after the head is turned toward the ball in limb-perception
+/// data: Gaussian σ (deg). The head IK puts the 24 neck joints on one smooth family of poses;
+/// the neck motor net in closed loop does not, and the nets read the neck's joint angles to
+/// place the limbs relative to the skull.
+pub const NECK_JITTER_DEG: f64 = 1.5;
 /// Shares of each limb's posture in perception data (foveation and limb scenes): (at rest
 /// ± `REST_JITTER_DEG`, on the joint-space line from rest to a random pose at a uniform
 /// fraction, at the random pose). With
@@ -385,6 +395,12 @@ impl Simulation {
         let (tl, pl) = crate::control::synth::HEAD_RANGE_DEG;
         let clamp = |v: f64, l: f64| v.clamp(-l.to_radians(), l.to_radians());
         self.turn_head(clamp(th + uniform(rng, -n, n), tl), clamp(ph + uniform(rng, -n, n), pl))?;
+        let jitter = NECK_JITTER_DEG.to_radians();
+        let mut q = self.q.clone();
+        for j in self.group_joints("neck")? {
+            q[j] += jitter * rng.normal_pair().0;
+        }
+        self.set_q(&q)?;
         let (head, centers) = self.head_frame();
         let sigma = FOVEATION_NOISE_DEG.to_radians();
         for (eye, center) in centers.iter().enumerate() {
