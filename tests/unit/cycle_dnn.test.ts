@@ -167,10 +167,14 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     sim.setEyeAngles('right', 0.12, -0.04);
     sim.setBall([0.3, 1.2, 0.9], [0, 0, 0], 0.1);
     const inputs = new Map<string, Float32Array>();
-    const recording = { run: async (name: string, input: Float32Array) => (inputs.set(name, input.slice()), networks.run(name, input)) } as unknown as NetworkSet;
+    const recording = {
+      run: async (name: string, input: Float32Array) => (inputs.set(name, input.slice()), networks.run(name, input)),
+      inputWidth: (name: string) => networks.inputWidth(name),
+    } as unknown as NetworkSet;
     const cycle = new SensorimotorCycle(sim, recording);
     cycle.setMode('dnn');
     const eyes = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') };
+    const pose = posture(sim);
     const proprioception = { neck: sim.proprioception('neck'), right_arm: sim.proprioception('right_arm') };
     const activations = sim.activations();
     const groups = sim.muscleGroupNames();
@@ -178,6 +182,16 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     const ofGroup = (g: string) => [...ids.keys()].filter((i) => groups[ids[i]] === g).map((i) => activations[i]);
     await cycle.advance(cycle.periodSteps);
     const report = cycle.last!;
+    // Limb perception: the eye's ONV (as its foveation net got it), then the posture when the net is that wide.
+    for (const eye of EYE_NAMES) {
+      const onv = inputs.get(`foveation_${eye}`)!;
+      for (const limb of LIMBS) {
+        const seen = inputs.get(`perception_${eye}_eye_${limb}`)!;
+        expect(seen.length).toBe(networks.inputWidth(`perception_${eye}_eye_${limb}`));
+        expect(Array.from(seen.subarray(0, onv.length))).toEqual(Array.from(onv));
+        if (seen.length > onv.length) expect(Array.from(seen.subarray(onv.length))).toEqual(Array.from(pose));
+      }
+    }
     const neck = inputs.get('motor_neck')!;
     const m = ofGroup('neck').length;
     expect(neck.length).toBe(networks.inputWidth('motor_neck'));
@@ -224,7 +238,10 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     restInHoldingPose(sim);
     sim.setBall([0.3, 1.2, 0.9], [0, 0, 0], 0.1);
     const inputs: Float32Array[] = [];
-    const recording = { run: async (name: string, input: Float32Array) => (name === 'motor_neck' && inputs.push(input.slice()), networks.run(name, input)) } as unknown as NetworkSet;
+    const recording = {
+      run: async (name: string, input: Float32Array) => (name === 'motor_neck' && inputs.push(input.slice()), networks.run(name, input)),
+      inputWidth: (name: string) => networks.inputWidth(name),
+    } as unknown as NetworkSet;
     const cycle = new SensorimotorCycle(sim, recording);
     cycle.setMode('dnn');
     const period = cycle.periodSteps * sim.dt;
@@ -262,6 +279,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
         const d = [0, 1, 2].map((i) => b[i] - e[i]);
         return Float32Array.from([0, 1, 2], (j) => r[j] * d[0] + r[3 + j] * d[1] + r[6 + j] * d[2]);
       },
+      inputWidth: (name: string) => networks.inputWidth(name),
     } as unknown as NetworkSet;
     restInHoldingPose(sim);
     const [from, velocity]: [[number, number, number], [number, number, number]] = [[0.1, 1.0, 2.6], [0, 1.2, -7]]; // cannon-like, at the chest
