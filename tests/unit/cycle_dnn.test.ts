@@ -12,7 +12,7 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle, limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
@@ -63,6 +63,20 @@ describe('the limb-perception input', () => {
       `perception_left_eye_left_arm takes ${onv.length + 3} inputs; the page gives the ONV (${onv.length}) and the posture (${pose.length})`,
     );
     sim.free();
+  });
+});
+
+describe('limbConsensus', () => {
+  it('is the per-axis median of the limbs\' places for the ball: one limb far off does not move it', () => {
+    const effector = { left_arm: [0.2, 1, 0.1], right_arm: [-0.2, 1, 0.1], left_leg: [0.1, 0.3, 0.5], right_leg: [-0.1, 0.3, 0.5] } as const;
+    const ball = [0.05, 1.1, 0.4];
+    const toBall = Object.fromEntries(LIMBS.map((limb) => [limb, ball.map((b, k) => b - effector[limb][k])])) as Record<(typeof LIMBS)[number], [number, number, number]>;
+    toBall.left_arm = [toBall.left_arm[0] + 0.3, toBall.left_arm[1] - 0.2, toBall.left_arm[2]]; // the reaching arm misjudges
+    toBall.right_leg = [toBall.right_leg[0] + 0.02, toBall.right_leg[1], toBall.right_leg[2] - 0.02];
+    const agreed = limbConsensus(effector as never, toBall);
+    expect(agreed[0]).toBeCloseTo(ball[0] + 0.01, 12); // middle two of (0, 0, 0.02, 0.3)
+    expect(agreed[1]).toBeCloseTo(ball[1], 12);
+    expect(agreed[2]).toBeCloseTo(ball[2], 12); // middle two of (−0.02, 0, 0, 0)
   });
 });
 
@@ -210,10 +224,11 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
   }, 60_000);
 
   it("takes the limbs' vectors from the nets, or for diagnostics from the truth or the eyes' vergence", async () => {
-    expect(() => new SensorimotorCycle(sim, networks, { limbPerception: 'oracle' as never })).toThrow("limbPerception must be one of nets, truth, vergence, got oracle");
+    expect(() => new SensorimotorCycle(sim, networks, { limbPerception: 'oracle' as never })).toThrow("limbPerception must be one of nets, nets-per-limb, truth, vergence, got oracle");
     const ball: [number, number, number] = [-0.15, 1.0, 0.4];
-    const reports: Record<string, Record<string, [number, number, number]>> = {};
-    for (const source of ['nets', 'truth', 'vergence'] as const) {
+    const reports: Record<string, Record<(typeof LIMBS)[number], [number, number, number]>> = {};
+    const read: typeof reports = {}; // the end effectors each tick read
+    for (const source of ['nets', 'nets-per-limb', 'truth', 'vergence'] as const) {
       restInHoldingPose(sim);
       sim.setBall(ball, [0, 0, 0], 0.1);
       // Both eyes exactly on the ball: their gaze lines meet at its centre.
@@ -223,13 +238,20 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       cycle.setMode('dnn');
       await cycle.advance(1);
       reports[source] = cycle.last!.limbToBall;
-      if (source === 'nets') continue;
+      read[source] = cycle.last!.effector;
+      if (source === 'nets' || source === 'nets-per-limb') continue;
       for (const limb of LIMBS) {
         for (let k = 0; k < 3; k++) expect(cycle.last!.limbToBall[limb][k]).toBeCloseTo(ball[k] - effectors[limb][k], 6);
       }
     }
     // The nets' own answer is another thing (and no copy of the truth).
-    expect(Math.max(...LIMBS.map((limb) => Math.hypot(...reports.nets[limb].map((v, k) => v - reports.truth[limb][k]))))).toBeGreaterThan(1e-3);
+    expect(Math.max(...LIMBS.map((limb) => Math.hypot(...reports['nets-per-limb'][limb].map((v, k) => v - reports.truth[limb][k]))))).toBeGreaterThan(1e-3);
+    // In consensus every limb points at one ball: the per-axis median of the per-limb places
+    // (the same scene, the same nets' answers).
+    const agreed = limbConsensus(read['nets-per-limb'], reports['nets-per-limb']);
+    for (const limb of LIMBS) {
+      for (let k = 0; k < 3; k++) expect(reports.nets[limb][k]).toBeCloseTo(agreed[k] - read.nets[limb][k], 6);
+    }
   }, 60_000);
 
   it('leads the neck error by NECK_LEAD_S times the gaze target\'s rate from the last tick; a bad lead is refused', async () => {

@@ -57,10 +57,10 @@ describe('eval command line', () => {
       help: false,
     });
     expect(parseEvalArgs(['--controller=dnn']).controller).toBe('dnn');
-    for (const source of ['nets', 'truth', 'vergence'] as const) {
+    for (const source of ['nets', 'nets-per-limb', 'truth', 'vergence'] as const) {
       expect(parseEvalArgs(['--limb-perception', source]).limbPerception).toBe(source);
     }
-    expect(EVAL_USAGE).toContain('--limb-perception nets|truth|vergence');
+    expect(EVAL_USAGE).toContain('--limb-perception nets|nets-per-limb|truth|vergence');
     expect(parseEvalArgs(['--help']).help).toBe(true);
   });
 
@@ -113,7 +113,7 @@ describe('eval command line', () => {
       [['--shots'], '--shots needs a value'],
       [['--models', ''], "--models needs a directory, got ''"],
       [['--shot', '3'], "unknown argument '--shot' (expected --scenario, --shots, --seed, --controller, --models, --out, --limb-perception or --help)"],
-      [['--limb-perception', 'oracle'], "unknown --limb-perception 'oracle' (expected one of nets, truth, vergence)"],
+      [['--limb-perception', 'oracle'], "unknown --limb-perception 'oracle' (expected one of nets, nets-per-limb, truth, vergence)"],
       [['--limb-perception', 'truth', '--controller', 'oracle'], "--limb-perception truth replaces the DNN's limb perception: it needs --controller dnn, got 'oracle'"],
       [['cannon'], "unknown argument 'cannon'"],
     ];

@@ -117,7 +117,7 @@ export interface EvalArgs {
 
 export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: DEFAULT_SHOTS.cannon, seed: 1, controller: 'dnn', models: 'public/models', limbPerception: 'nets' };
 
-export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE] [--limb-perception nets|truth|vergence]
+export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE] [--limb-perception nets|nets-per-limb|truth|vergence]
   --scenario    cannon (default): cannon shots to deflect; foveation: a static ball within 60° of the gaze,
                 two saccades; neck: the head follows a slowly moving ball for 10 s; reach: a hand to a
                 static ball in front of the chest within 1 s (web/src/control/eval_*.ts);
@@ -131,7 +131,8 @@ export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|n
   --out         also write the JSON object to FILE, e.g. public/models/closed_loop_dnn.json for the model
                 card (python -m training card); relative paths are from the repository root
   --limb-perception  where the DNN's end effector → ball vectors come from: nets (the limb-perception
-                networks, default); truth (the simulator's ball: what perfect perception would give) or
+                networks, the limbs agreeing on one ball, default); nets-per-limb (each limb its own nets'
+                vector, as in the thesis), truth (the simulator's ball: what perfect perception would give) or
                 vergence (where the two gaze lines meet), diagnostics only, with --controller dnn; the
                 JSON says which (limb_perception), and the model card takes only nets
 Prints progress on stderr and one JSON object last on stdout: scenario, controller, seed and the figures

@@ -23,12 +23,15 @@
  *        its own pose as it looks: [θ_L, φ_L, θ_R, φ_R (sim.eyeAngles), q (sim.q())], as the
  *        training scenes recorded it (`limbPerceptionInput`; nets trained on the ONV alone,
  *        whose input is the ONV's width, get the ONV). The two eyes' answers are averaged per
- *        limb and turned into the world frame with the skull's rotation (world = R_skull · v);
- *        for diagnostics (`limbPerception`, `npm run eval -- --limb-perception`) the truth or
- *        the eyes' vergence replaces them (LIMB_PERCEPTION_SOURCES);
- *     5. the intercept, beyond the thesis: the perceived ball (the mean over the limbs of end
- *        effector + perceived vector) of the last INTERCEPT_WINDOW ticks is fitted to a
- *        ballistic flight (ball_track.ts), from INTERCEPT_MIN_TICKS on; a tick whose
+ *        limb and turned into the world frame with the skull's rotation (world = R_skull · v).
+ *        Beyond the thesis, the limbs then agree on one ball: the per-axis median of their
+ *        end effectors + vectors (`limbConsensus`), and each limb's vector runs from its end
+ *        effector to it (LIMB_PERCEPTION_SOURCES 'nets'). For diagnostics (`limbPerception`,
+ *        `npm run eval -- --limb-perception`) each limb keeps its own nets' vector, or the
+ *        truth or the eyes' vergence replaces them;
+ *     5. the intercept, beyond the thesis: the perceived ball (the limbs' consensus) of the
+ *        last INTERCEPT_WINDOW ticks is fitted to a ballistic flight (ball_track.ts), from
+ *        INTERCEPT_MIN_TICKS on; a tick whose
  *        foveation answers put the ball more than INTERCEPT_FOVEATED_DEG off either eye's
  *        gaze adds nothing (limb perception learnt foveated balls, and a ball the eyes have
  *        not yet reached is misjudged); when the fit says the ball comes at the human
@@ -151,7 +154,16 @@ type Vec3 = [number, number, number];
 
 /**
  * Where the DNN's end effector → ball vectors come from (step 4 of the header):
- * - 'nets': the limb-perception nets (the product);
+ * - 'nets': the limb-perception nets, in consensus (the product): each limb's answer (both
+ *   eyes' mean) put at its end effector says where the ball is; the ball is the per-axis
+ *   median of those four places (`limbConsensus`), and each limb's vector runs from its end
+ *   effector to it. A limb's own net is worst where it matters most, with its hand near the
+ *   ball, where the scenes it learnt from are few: in a seed-1 reach the reaching left arm's
+ *   ball drifted 11–17 cm off as the hand came within 0.2 m while the three resting limbs'
+ *   stayed within 0.3–5 cm (2026-12-18). Reach seeds 1–3: 18, 20, 18 of 20 in consensus
+ *   against 13, –, – each limb on its own (the mid-training nets of that day);
+ * - 'nets-per-limb': each limb's vector from its own two nets, as the thesis has it (a
+ *   diagnostic: `npm run eval -- --limb-perception nets-per-limb`);
  * - 'truth': ball − end effector from the simulator's state, which the body cannot know: a
  *   diagnostic of how much the perception nets cost (`npm run eval -- --limb-perception truth`);
  * - 'vergence': the ball where the two gaze lines pass closest (`vergencePoint`, the eyes
@@ -159,8 +171,20 @@ type Vec3 = [number, number, number];
  *   limbs' poses); the nets' vector where the lines do not meet in front of the eyes. A
  *   diagnostic of what depth from vergence would give; the limb-perception nets are not used.
  */
-export const LIMB_PERCEPTION_SOURCES = ['nets', 'truth', 'vergence'] as const;
+export const LIMB_PERCEPTION_SOURCES = ['nets', 'nets-per-limb', 'truth', 'vergence'] as const;
 export type LimbPerceptionSource = (typeof LIMB_PERCEPTION_SOURCES)[number];
+
+/**
+ * Where the limbs together put the ball (world, m): the per-axis median of each limb's end
+ * effector + its perceived vector (with four limbs, the mean of the middle two).
+ */
+export function limbConsensus(effector: Record<Limb, Vec3>, toBall: Record<Limb, Vec3>): Vec3 {
+  return [0, 1, 2].map((c) => {
+    const v = LIMBS.map((limb) => effector[limb][c] + toBall[limb][c]).sort((a, b) => a - b);
+    const m = v.length >> 1;
+    return v.length % 2 === 1 ? v[m] : (v[m - 1] + v[m]) / 2;
+  }) as Vec3;
+}
 
 /**
  * What the body knows of its own pose as it looks (the limb-perception nets' posture input,
@@ -458,15 +482,16 @@ export class SensorimotorCycle {
     const r = sim.skullRotation();
     const limbToBall = {} as Record<Limb, Vec3>;
     const effector = {} as Record<Limb, Vec3>;
-    const perceived: Vec3 = [0, 0, 0];
     const source = this.opts.limbPerception;
     const ball = source === 'truth' ? sim.ball().pos : source === 'vergence' ? vergencePoint(sim.pupil('left'), sim.gaze('left'), sim.pupil('right'), sim.gaze('right')) : null;
     for (const limb of LIMBS) {
       const v = skull[limb];
       effector[limb] = sim.endEffector(limb);
       limbToBall[limb] = ball !== null ? sub(ball as Vec3, effector[limb]) : ([0, 1, 2].map((i) => r[3 * i] * v[0] + r[3 * i + 1] * v[1] + r[3 * i + 2] * v[2]) as Vec3);
-      for (let c = 0; c < 3; c++) perceived[c] += (effector[limb][c] + limbToBall[limb][c]) / LIMBS.length;
     }
+    // The perceived ball: the limbs' consensus (for 'truth' and a met 'vergence', the one ball).
+    const perceived = limbConsensus(effector, limbToBall);
+    if (source === 'nets') for (const limb of LIMBS) limbToBall[limb] = sub(perceived, effector[limb]);
     // The intercept (header, step 5): each limb's vector moved on to where the ball will cross.
     const foveated = EYE_NAMES.every((eye) => Math.hypot(...foveation[eye]) <= (INTERCEPT_FOVEATED_DEG * Math.PI) / 180);
     const fit = this.ballTrack?.update(foveated ? perceived : null, this.steps, this.periodSteps, sim.dt) ?? null;
