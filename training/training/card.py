@@ -145,6 +145,11 @@ def measured_text(scenario: str, r: dict) -> str:
     return text
 
 
+def _stopped(how: str) -> str:
+    """How a training ended, as a clause: "stopped by early stopping", or a sentence that says it itself."""
+    return how if how.startswith(("stopped", "early stopping after")) else f"stopped by {how}"
+
+
 def _verdict(passed: bool) -> str:
     return "**pass**" if passed else "**FAIL**"
 
@@ -454,7 +459,7 @@ def network_section(entry: dict) -> list:
         f"- network: {entry['activation']} MLP, hidden {hidden}, {entry['weights']:,} weights; {entry['normalisation']}",
         f"- dataset: {t['samples']:,} samples ({t['train_samples']:,} training, {t['validation_samples']:,} validation), drawn as follows:",
         *["  " + line for line in data_ranges(entry)],
-        f"- training: {t['epochs']} epochs, stopped by {t['stopped']}, {t['seconds']:g} s",
+        f"- training: {t['epochs']} epochs, {_stopped(t['stopped'])}, {t['seconds']:g} s",
         *refinement_lines(t),
         f"- validation loss ({t.get('loss', 'MSE of normalised outputs, 1.0 = predicting the mean')}): {t['validation_loss']:.4g}",
         f"- validation RMSE: {rmse_text(entry)}",
