@@ -12,7 +12,8 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle, limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/limb_perception';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
@@ -50,7 +51,7 @@ describe('the limb-perception input', () => {
     const q = sim.q();
     q[3] = 0.25;
     sim.setQ(q);
-    const pose = posture(sim);
+    const pose = posture({ left: sim.eyeAngles('left'), right: sim.eyeAngles('right') }, sim.q());
     expect(pose.length).toBe(4 + q.length);
     expect(Array.from(pose.slice(0, 4))).toEqual(Array.from(Float32Array.of(0.1, -0.2, -0.05, 0.3)));
     expect(Array.from(pose.slice(4))).toEqual(Array.from(Float32Array.from(q)));
@@ -188,7 +189,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     const cycle = new SensorimotorCycle(sim, recording);
     cycle.setMode('dnn');
     const eyes = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') };
-    const pose = posture(sim);
+    const pose = posture(eyes, sim.q());
     const proprioception = { neck: sim.proprioception('neck'), right_arm: sim.proprioception('right_arm') };
     const activations = sim.activations();
     const groups = sim.muscleGroupNames();

@@ -65,7 +65,8 @@
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, LIMBS, type Limb, type Simulation } from '../sim/simulation';
 import type { NetworkSet } from './network_set';
-import { LIMB_PERCEPTION_SOURCES, SensorimotorCycle, type CycleMode, type CycleOptions, type LimbPerceptionSource } from './sensorimotor_cycle';
+import { LIMB_PERCEPTION_SOURCES, type LimbPerceptionSource } from './limb_perception';
+import { SensorimotorCycle, type CycleMode, type CycleOptions } from './sensorimotor_cycle';
 import { angleToPoint } from '../sim/gaze';
 import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from './eval_shots';
 

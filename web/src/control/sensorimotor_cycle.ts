@@ -21,7 +21,7 @@
  *     4. limb perception nets, right eye 2–5 and left eye 7–10, on [ONV, posture] → end
  *        effector → ball per limb in the SKULL frame. The posture is what the body knows of
  *        its own pose as it looks: [θ_L, φ_L, θ_R, φ_R (sim.eyeAngles), q (sim.q())], as the
- *        training scenes recorded it (`limbPerceptionInput`; nets trained on the ONV alone,
+ *        training scenes recorded it (limb_perception.ts `limbPerceptionInput`; nets trained on the ONV alone,
  *        whose input is the ONV's width, get the ONV). The two eyes' answers are averaged per
  *        limb and turned into the world frame with the skull's rotation (world = R_skull · v).
  *        Beyond the thesis, the limbs then agree on one ball: the per-axis median of their
@@ -73,6 +73,7 @@
 import { saccadeTarget } from './gaze';
 import { EYE_NAMES, LIMBS, type EyeName, type Limb, type Simulation } from '../sim/simulation';
 import { BallTrack } from './ball_track';
+import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, vergencePoint, type LimbPerceptionSource } from './limb_perception';
 import { interceptPoint } from './intercept';
 import type { NetworkSet } from './network_set';
 
@@ -151,86 +152,6 @@ const perceptionNet = (eye: EyeName, limb: Limb): string => `perception_${eye}_e
 const motorNet = (group: 'neck' | Limb): string => `motor_${group}`;
 
 type Vec3 = [number, number, number];
-
-/**
- * Where the DNN's end effector → ball vectors come from (step 4 of the header):
- * - 'nets': the limb-perception nets, in consensus (the product): each limb's answer (both
- *   eyes' mean) put at its end effector says where the ball is; the ball is the per-axis
- *   median of those four places (`limbConsensus`), and each limb's vector runs from its end
- *   effector to it. A limb's own net is worst where it matters most, with its hand near the
- *   ball, where the scenes it learnt from are few: in a seed-1 reach the reaching left arm's
- *   ball drifted 11–17 cm off as the hand came within 0.2 m while the three resting limbs'
- *   stayed within 0.3–5 cm (2026-12-18). Reach seeds 1–3: 18, 20, 18 of 20 in consensus
- *   against 13, –, – each limb on its own (the mid-training nets of that day);
- * - 'nets-per-limb': each limb's vector from its own two nets, as the thesis has it (a
- *   diagnostic: `npm run eval -- --limb-perception nets-per-limb`);
- * - 'truth': ball − end effector from the simulator's state, which the body cannot know: a
- *   diagnostic of how much the perception nets cost (`npm run eval -- --limb-perception truth`);
- * - 'vergence': the ball where the two gaze lines pass closest (`vergencePoint`, the eyes
- *   aimed by the foveation nets) − end effector, from what the body does know (its eyes' and
- *   limbs' poses); the nets' vector where the lines do not meet in front of the eyes. A
- *   diagnostic of what depth from vergence would give; the limb-perception nets are not used.
- */
-export const LIMB_PERCEPTION_SOURCES = ['nets', 'nets-per-limb', 'truth', 'vergence'] as const;
-export type LimbPerceptionSource = (typeof LIMB_PERCEPTION_SOURCES)[number];
-
-/**
- * Where the limbs together put the ball (world, m): the per-axis median of each limb's end
- * effector + its perceived vector (with four limbs, the mean of the middle two).
- */
-export function limbConsensus(effector: Record<Limb, Vec3>, toBall: Record<Limb, Vec3>): Vec3 {
-  return [0, 1, 2].map((c) => {
-    const v = LIMBS.map((limb) => effector[limb][c] + toBall[limb][c]).sort((a, b) => a - b);
-    const m = v.length >> 1;
-    return v.length % 2 === 1 ? v[m] : (v[m - 1] + v[m]) / 2;
-  }) as Vec3;
-}
-
-/**
- * What the body knows of its own pose as it looks (the limb-perception nets' posture input,
- * Rust `Simulation::posture`): [θ_L, φ_L, θ_R, φ_R (rad), q (rad, jointNames order)].
- */
-export function posture(sim: Pick<Simulation, 'eyeAngles' | 'q'>): Float32Array {
-  const q = sim.q();
-  const row = new Float32Array(4 + q.length);
-  row.set(sim.eyeAngles('left'));
-  row.set(sim.eyeAngles('right'), 2);
-  row.set(q, 4);
-  return row;
-}
-
-/**
- * A limb-perception net's input row of `width` values: [ONV, posture] — or the ONV alone for
- * nets trained on it (limb-perception data before version 4). Throws naming the net when its
- * width is neither.
- */
-export function limbPerceptionInput(name: string, width: number, onv: Float32Array, pose: Float32Array): Float32Array {
-  if (width === onv.length) return onv;
-  if (width !== onv.length + pose.length) {
-    throw new Error(`${name} takes ${width} inputs; the page gives the ONV (${onv.length}) and the posture (${pose.length}): ` +
-      `${onv.length + pose.length}, or the ONV alone`);
-  }
-  const row = new Float32Array(width);
-  row.set(onv);
-  row.set(pose, onv.length);
-  return row;
-}
-
-/**
- * The point (world, m) midway between the closest points of the two gaze lines p + t·g
- * (t > 0), or null where they are parallel or meet behind an eye.
- */
-export function vergencePoint(pl: Vec3, gl: Vec3, pr: Vec3, gr: Vec3): Vec3 | null {
-  const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  const w = sub(pl, pr);
-  const a = dot(gl, gl), b = dot(gl, gr), c = dot(gr, gr), d = dot(gl, w), e = dot(gr, w);
-  const den = a * c - b * b;
-  if (den <= 1e-12 * a * c) return null;
-  const t = (b * e - c * d) / den;
-  const u = (a * e - b * d) / den;
-  if (!(t > 0 && u > 0)) return null;
-  return [0, 1, 2].map((k) => (pl[k] + t * gl[k] + pr[k] + u * gr[k]) / 2) as Vec3;
-}
 
 export interface CycleOptions {
   /** Control ticks per second (default 50); the period is round(1 / (rate · dt)) ≥ 1 steps. */
@@ -451,8 +372,9 @@ export class SensorimotorCycle {
       const d = await run(FOVEATION_NET[eye], onv[eye]);
       foveation[eye] = [d[0], d[1]];
     }
+    const eyeAngles = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') } as Record<EyeName, [number, number]>;
     const skull: Record<Limb, Vec3> = {} as Record<Limb, Vec3>;
-    const pose = posture(sim);
+    const pose = posture(eyeAngles, sim.q());
     const seen = {} as Record<EyeName, Float32Array>; // [ONV, posture] per eye, shared by its four nets
     for (const eye of EYE_NAMES) {
       const name = perceptionNet(eye, LIMBS[0]);
@@ -466,7 +388,6 @@ export class SensorimotorCycle {
       }
       skull[limb] = sum;
     }
-    const eyeAngles = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') } as Record<EyeName, [number, number]>;
     const eyeTargets = {} as Record<EyeName, [number, number]>;
     for (const eye of EYE_NAMES) eyeTargets[eye] = saccadeTarget(...eyeAngles[eye], ...foveation[eye]);
     const lookAfter = (c: 0 | 1) => EYE_NAMES.reduce((sum, eye) => sum + eyeTargets[eye][c] / EYE_NAMES.length, 0);
