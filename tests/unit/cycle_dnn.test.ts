@@ -12,7 +12,7 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/limb_perception';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
@@ -289,9 +289,11 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(Math.abs(inputs[1][0] - look[1][0]) + Math.abs(inputs[1][1] - look[1][1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
   }, 60_000);
 
-  it("aims the reaching limb where the perceived flight crosses z = 0.3 m; a bad window is refused", async () => {
+  it("aims the reaching limb where the perceived flight crosses z = 0.3 m, with urgency while the ball comes; bad settings are refused", async () => {
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: 2 })).toThrow(/interceptWindow .*got 2/);
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: Number.NaN })).toThrow(/interceptWindow .*NaN/);
+    expect(() => new SensorimotorCycle(sim, networks, { interceptUrgency: 0.5 })).toThrow(/interceptUrgency must be a finite gain ≥ 1, got 0.5/);
+    expect(() => new SensorimotorCycle(sim, networks, { interceptUrgency: Infinity })).toThrow(/interceptUrgency .*Infinity/);
     // Limb perception that answers the truth (the skull-frame end effector → ball), the
     // shipped nets for the rest: what is checked is the intercept, not the perception's skill.
     const exact = {
@@ -311,9 +313,10 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     cycle.setMode('dnn');
     // The same fit on the perceived positions the cycle reports (end effector + perceived
     // vector, mean over the limbs), of the ticks whose foveation answers are within INTERCEPT_FOVEATED_DEG.
-    const track = new BallTrack(INTERCEPT_WINDOW, INTERCEPT_MIN_TICKS);
+    const track = new BallTrack(INTERCEPT_WINDOW, INTERCEPT_MIN_TICKS, INTERCEPT_JUMP_M);
     const crossing = interceptPoint(from, velocity, 0.3);
     let aimed = 0;
+    let urged = 0;
     for (let k = 0; k < INTERCEPT_WINDOW + 4; k++) {
       const effector = Object.fromEntries(LIMBS.map((l) => [l, sim.endEffector(l)]));
       const steps = k * cycle.periodSteps;
@@ -326,15 +329,20 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       if (limb === null) continue;
       const coming = fit !== null && -fit.velocity[2] > INTERCEPT_MIN_SPEED;
       const ahead = coming ? interceptPoint(fit.position, fit.velocity, 0.3).map((v, c) => v - fit.position[c]) : [0, 0, 0];
-      for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(last.limbToBall[limb][c] + ahead[c], 9);
+      // The motor net gets the aimed vector, times the urgency while the ball is coming.
+      const gain = coming ? INTERCEPT_URGENCY : 1;
+      if (coming) urged++;
+      for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(gain * (last.limbToBall[limb][c] + ahead[c]), 9);
       if (fit !== null) {
         // Exact positions: the aim is the ball's own crossing (the ball flies free until then).
-        const aim = [0, 1, 2].map((c) => effector[limb][c] + last.limbError[limb]![c]);
+        const aim = [0, 1, 2].map((c) => effector[limb][c] + last.limbError[limb]![c] / gain);
         expect(Math.hypot(aim[0] - crossing[0], aim[1] - crossing[1], aim[2] - crossing[2])).toBeLessThan(1e-6);
         aimed++;
       }
     }
     expect(aimed).toBeGreaterThan(0);
+    expect(urged).toBeGreaterThan(0);
+    expect(INTERCEPT_URGENCY).toBeGreaterThan(1);
     // Off (window 0): the error is the perceived vector itself.
     restInHoldingPose(sim);
     sim.setBall(from, velocity, 0.1);

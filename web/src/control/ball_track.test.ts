@@ -75,6 +75,32 @@ describe('BallTrack', () => {
     expect(() => new BallTrack(8, 9)).toThrow(/got 9/);
   });
 
+  it('starts a new fit when a position jumps farther than `jump` from the fitted flight: a ball that appears', () => {
+    // Before the ball: answers scattered about one point of the empty scene, 3 m off.
+    const random = seededRandom(3);
+    const stale = () => [0, 1.1, 3.05].map((x) => x + 0.02 * (random() - 0.5));
+    const at = (k: number) => flight([0.1, 0.9, 0.4], [0.2, 1, -6], k * PERIOD * DT); // then a flying ball
+    const gated = new BallTrack(8, 4, 0.5);
+    const plain = new BallTrack(8, 4);
+    for (let k = 0; k < 6; k++) {
+      const p = stale();
+      gated.update(p, k * PERIOD, PERIOD, DT);
+      plain.update(p, k * PERIOD, PERIOD, DT);
+    }
+    // The first ticks of the ball: without the restart the fit has it coming at metres per second.
+    const first = plain.update(at(6), 6 * PERIOD, PERIOD, DT)!;
+    expect(first.velocity[2]).toBeLessThan(-3);
+    expect(gated.update(at(6), 6 * PERIOD, PERIOD, DT)).toBeNull(); // a new fit: one position
+    let fit = null;
+    for (let k = 7; k < 10; k++) fit = gated.update(at(k), k * PERIOD, PERIOD, DT);
+    expect(fit!.ticks).toBe(4);
+    for (const [c, v] of [0.2, 1 - GRAVITY * 9 * PERIOD * DT, -6].entries()) expect(fit!.velocity[c]).toBeCloseTo(v, 9); // the ball's alone
+    // Scatter within `jump` keeps the fit going.
+    expect(gated.update(at(10).map((x) => x + 0.1), 10 * PERIOD, PERIOD, DT)!.ticks).toBe(5);
+    expect(() => new BallTrack(8, 4, 0)).toThrow(/jump must be a distance > 0 m \(or Infinity\), got 0/);
+    expect(() => new BallTrack(8, 4, Number.NaN)).toThrow(/got NaN/);
+  });
+
   it('starts a new fit after a gap in the ticks, and refuses a bad window or position', () => {
     const track = new BallTrack(3);
     for (let k = 0; k < 3; k++) track.update(flight(p0, v0, k * PERIOD * DT), k * PERIOD, PERIOD, DT);

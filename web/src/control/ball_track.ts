@@ -14,7 +14,12 @@
  * A tick may bring no position (the caller judged it unreliable): the fit goes on over the
  * positions kept, which stay for at most 2 × `window` ticks. The fit answers once it has
  * `minTicks`, so a ball is met early with a rougher fit that firms up as ticks come. A gap
- * between ticks (a reset, a mode change, a tick without stepping) starts a new fit.
+ * between ticks (a reset, a mode change, a tick without stepping) starts a new fit, and so
+ * does a position farther than `jump` from where the fit so far puts the ball at that tick:
+ * a new ball, or one that bounced. The limb-perception nets cannot say "no ball", and
+ * before a ball appears they answer a point of the empty scene; without the restart those
+ * answers stayed in the fit and a ball shown 0.4 m in front of the chest was fitted as
+ * coming at 9–10 m/s for its first 4–7 ticks (reach scenario, seed 1, 2026-12-20).
  *
  * Units: SI (m, s); world frame +Y up, the human faces +Z.
  */
@@ -39,15 +44,19 @@ export class BallTrack {
    * @param window most positions fitted, the newest kept (integer ≥ 3).
    * @param minTicks fewest positions that give a fit (integer, 3 ≤ minTicks ≤ window; default window):
    *   two unknowns per axis and one to spare.
+   * @param jump a position farther than this (m, > 0) from the fit's prediction starts a new fit
+   *   (default Infinity: never).
    */
   constructor(
     readonly window: number,
     readonly minTicks = window,
+    readonly jump = Infinity,
   ) {
     if (!Number.isInteger(window) || window < 3) throw new Error(`BallTrack: window must be an integer ≥ 3 ticks, got ${window}`);
     if (!Number.isInteger(minTicks) || minTicks < 3 || minTicks > window) {
       throw new Error(`BallTrack: minTicks must be an integer in 3…${window} (the window), got ${minTicks}`);
     }
+    if (!(jump > 0)) throw new Error(`BallTrack: jump must be a distance > 0 m (or Infinity), got ${jump}`);
   }
 
   /**
@@ -60,6 +69,7 @@ export class BallTrack {
       throw new Error(`BallTrack: perceived position must be finite, got [${position.join(', ')}]`);
     }
     if (this.step !== step - period) this.reset();
+    if (position !== null && this.times.length >= this.minTicks && distanceTo(this.fit(step * dt), position) > this.jump) this.reset();
     this.step = step;
     if (position !== null) {
       this.times.push(step * dt);
@@ -96,4 +106,9 @@ export class BallTrack {
     }
     return { position, velocity, ticks: n };
   }
+}
+
+/** How far `p` is from where `fit` puts the ball now (its position: the fit is relative to now). */
+function distanceTo(fit: BallFit, p: readonly number[]): number {
+  return Math.hypot(p[0] - fit.position[0], p[1] - fit.position[1], p[2] - fit.position[2]);
 }

@@ -31,14 +31,18 @@
  *        truth or the eyes' vergence replaces them;
  *     5. the intercept, beyond the thesis: the perceived ball (the limbs' consensus) of the
  *        last INTERCEPT_WINDOW ticks is fitted to a ballistic flight (ball_track.ts), from
- *        INTERCEPT_MIN_TICKS on; a tick whose
+ *        INTERCEPT_MIN_TICKS on, and a new fit starts when the ball is perceived more than
+ *        INTERCEPT_JUMP_M from where the fit puts it (a ball that appears); a tick whose
  *        foveation answers put the ball more than INTERCEPT_FOVEATED_DEG off either eye's
  *        gaze adds nothing (limb perception learnt foveated balls, and a ball the eyes have
  *        not yet reached is misjudged); when the fit says the ball comes at the human
  *        (−v_z) faster than INTERCEPT_MIN_SPEED, every limb's perceived vector is moved on by where
  *        the ball will cross the plane z = `interceptZ` less where it is now, as the oracle
  *        aims from the true state; then the limb choice (below) picks the reaching limb, and
- *        its error is that vector. Every other limb's error is rest end effector − current
+ *        its error is that vector — times INTERCEPT_URGENCY while the ball is coming, so the
+ *        limb moves as if the target were that much farther along the same line (the motor
+ *        nets learnt the oracle's pace toward targets held for 0.4 s, and a cannon ball
+ *        leaves about 0.35 s). Every other limb's error is rest end effector − current
  *        end effector (both known proprioceptively), so it returns to its rest posture;
  *     6. limb motor nets 12–15 on [Δ world, a_limb, limb proprioception] → a_limb ← clamp(a + Δa, 0, 1).
  *   Proprioception (sim.proprioception: the group's joint angles, then their speeds) is not in
@@ -101,6 +105,15 @@ export const NECK_LEAD_S = 0.1;
 export const INTERCEPT_WINDOW = 8;
 /** The fit answers from this many ticks on (a rough early aim starts the limb sooner). */
 export const INTERCEPT_MIN_TICKS = 4;
+/**
+ * A perceived ball farther than this (m) from where the fit puts it starts a new fit (BallTrack
+ * `jump`): a ball that appears, or bounces. A cannon ball moves 0.12–0.16 m per tick; the
+ * perception's scatter is a few cm near the hands. Before it, the answers for the empty scene
+ * stayed in the fit, and the first ticks of a shown ball read as a fast approach: that made
+ * (reach, seed 1) 18 of 20 with the urgency, 17 without it, and restarting the fit here takes it back to 17; the
+ * cannon 80 and 78 of 100 (seeds 1, 2) with the stale answers, 78 and 76 with the restart.
+ */
+export const INTERCEPT_JUMP_M = 0.5;
 /** A tick adds its perceived ball to the fit only when both foveation nets put the ball within this of the gaze (deg). */
 export const INTERCEPT_FOVEATED_DEG = 2;
 /**
@@ -109,6 +122,17 @@ export const INTERCEPT_FOVEATED_DEG = 2;
  * on a still ball within reach gives the fit speeds of about 1–2 m/s (README).
  */
 export const INTERCEPT_MIN_SPEED = 3;
+/**
+ * The reaching limb's error is this times the aimed vector while the fit has a ball coming
+ * (header, step 5): urgency. The motor nets bring a hand to a still ball in a median 0.65–0.71 s
+ * (the oracle 0.34 s); a cannon ball crosses z = 0.3 m 0.33–0.44 s after the muzzle. 100 cannon
+ * shots (`npm run eval`, the shipped nets, 2026-12-20), seeds 1, 2, 3: gain 2.5 deflected 78, 76,
+ * 76, gain 1 70 (seed 1). Before the fit restarted on a jump (INTERCEPT_JUMP_M): gain 1 69, 67,
+ * 66; 2: 78 (seed 1); 2.5: 80, 78, 76; 3: 80, 78, 75; 4: 83, 76, 74 — no gain from 2.5 to 4
+ * beyond the seeds' spread. A still ball (reach) is not coming and keeps gain 1: a hand sent
+ * past it would overshoot.
+ */
+export const INTERCEPT_URGENCY = 2.5;
 /** Smoothing of the gaze target's rate per tick (exponential, weight of the new difference). */
 export const NECK_RATE_SMOOTHING = 0.3;
 /** The gaze target's rate is capped at this (deg/s): a saccade to a new ball is a jump, not a pursuit. */
@@ -168,6 +192,8 @@ export interface CycleOptions {
   interceptZ?: number;
   /** DNN: ticks fitted to the perceived ball's flight for the intercept (integer ≥ 3, default INTERCEPT_WINDOW); 0 aims at the perceived ball itself. */
   interceptWindow?: number;
+  /** DNN: the reaching limb's error gain while a ball is coming (finite, ≥ 1; default INTERCEPT_URGENCY; 1 = the aimed vector itself). */
+  interceptUrgency?: number;
   /** DNN: the neck's pursuit lead (s, ≥ 0, default NECK_LEAD_S): the head error is ahead by this times the gaze target's rate. */
   neckLeadS?: number;
   /** DNN: where the limbs' end effector → ball vectors come from (default 'nets'; the others are diagnostics, see LIMB_PERCEPTION_SOURCES). */
@@ -231,6 +257,7 @@ export class SensorimotorCycle {
       interceptZ: options.interceptZ ?? 0.3,
       neckLeadS: options.neckLeadS ?? NECK_LEAD_S,
       interceptWindow: options.interceptWindow ?? INTERCEPT_WINDOW,
+      interceptUrgency: options.interceptUrgency ?? INTERCEPT_URGENCY,
       limbPerception: options.limbPerception ?? 'nets',
     };
     if (!(LIMB_PERCEPTION_SOURCES as readonly unknown[]).includes(this.opts.limbPerception)) {
@@ -246,11 +273,14 @@ export class SensorimotorCycle {
     if (!(Number.isFinite(this.opts.neckLeadS) && this.opts.neckLeadS >= 0)) {
       throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${String(this.opts.neckLeadS)}`);
     }
+    if (!(Number.isFinite(this.opts.interceptUrgency) && this.opts.interceptUrgency >= 1)) {
+      throw new RangeError(`interceptUrgency must be a finite gain ≥ 1, got ${String(this.opts.interceptUrgency)}`);
+    }
     const window = this.opts.interceptWindow;
     if (!(window === 0 || (Number.isInteger(window) && window >= 3))) {
       throw new RangeError(`interceptWindow must be 0 (off) or an integer ≥ 3 ticks, got ${String(window)}`);
     }
-    this.ballTrack = window === 0 ? null : new BallTrack(window, Math.min(window, INTERCEPT_MIN_TICKS));
+    this.ballTrack = window === 0 ? null : new BallTrack(window, Math.min(window, INTERCEPT_MIN_TICKS), INTERCEPT_JUMP_M);
     this.stepper = options.stepper ?? sim;
     const names = sim.muscleGroupNames();
     const ids = sim.muscleGroupIds();
@@ -424,7 +454,7 @@ export class SensorimotorCycle {
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
     for (const limb of LIMBS) {
-      const error = limb === reaching ? toAim[limb] : sub(sim.restEndEffector(limb), effector[limb]);
+      const error = limb !== reaching ? sub(sim.restEndEffector(limb), effector[limb]) : coming ? scale(toAim[limb], this.opts.interceptUrgency) : toAim[limb];
       limbError[limb] = error;
       const input = this.motorInput(limb, error);
       limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
@@ -525,6 +555,10 @@ export class SensorimotorCycle {
 
 function sub(a: readonly number[], b: readonly number[]): Vec3 {
   return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+}
+
+function scale(a: readonly number[], k: number): Vec3 {
+  return [k * a[0], k * a[1], k * a[2]];
 }
 
 /** clamp(a + Δa, 0, 1) per muscle. */
