@@ -108,10 +108,10 @@ export const INTERCEPT_MIN_TICKS = 4;
 /**
  * A perceived ball farther than this (m) from where the fit puts it starts a new fit (BallTrack
  * `jump`): a ball that appears, or bounces. A cannon ball moves 0.12–0.16 m per tick; the
- * perception's scatter is a few cm near the hands. Before it, the answers for the empty scene
- * stayed in the fit, and the first ticks of a shown ball read as a fast approach: that made
- * (reach, seed 1) 18 of 20 with the urgency, 17 without it, and restarting the fit here takes it back to 17; the
- * cannon 80 and 78 of 100 (seeds 1, 2) with the stale answers, 78 and 76 with the restart.
+ * perception's scatter is a few cm near the hands. Without the restart the answers for the
+ * empty scene stayed in the fit and a ball's first ticks read as a fast approach, which with
+ * the urgency hurried every start: reach 18 of 20 (seed 1; 17 with the restart), the cannon
+ * 80 and 78 of 100 (seeds 1, 2; 78 and 76 with the restart).
  */
 export const INTERCEPT_JUMP_M = 0.5;
 /** A tick adds its perceived ball to the fit only when both foveation nets put the ball within this of the gaze (deg). */
