@@ -99,8 +99,8 @@ export const DEFAULT_REFLEX_GAIN = 0;
 export const NECK_LEAD_S = 0.1;
 /**
  * The DNN's intercept (header, step 5): ticks of perceived ball positions fitted to its
- * flight. Fewer ticks answer sooner, more scatter less (the perception's RMSE is 10–17 cm per
- * axis); the choice is measured in README "Where the full set falls short".
+ * flight. Fewer ticks answer sooner, more scatter less (chosen when the perception's RMSE was
+ * 10–17 cm per axis; README "Where the full set falls short" has the measurements).
  */
 export const INTERCEPT_WINDOW = 8;
 /** The fit answers from this many ticks on (a rough early aim starts the limb sooner). */
