@@ -40,8 +40,11 @@ const WEBGPU_FLAGS = [
 export default defineConfig({
   testDir: 'tests/e2e',
   testMatch: '*.spec.ts',
-  timeout: 45_000,
-  expect: { timeout: 15_000 },
+  // Generous: SwiftShader renders on the CPU, and hosts of this machine kind differ in speed.
+  // On a slow one (a physics step 0.19 ms against 0.10 ms, 2026-12-20) the WebGL2 specs took
+  // 21–49 s each and three of them ran past the 45 s this was; the specs assert behaviour, not time.
+  timeout: 120_000,
+  expect: { timeout: 30_000 },
   fullyParallel: false,
   workers: 2, // two CPU cores; each spec opens its own page
   retries: 0,
