@@ -24,8 +24,7 @@
  * Units: SI (m, s); world frame +Y up, the human faces +Z.
  */
 import { GRAVITY } from './intercept';
-
-type Vec3 = [number, number, number];
+import { distance, type Vec3 } from './vec3';
 
 /** Fitted flight of the ball: where it is now (m) and its velocity (m/s). */
 export interface BallFit {
@@ -69,7 +68,7 @@ export class BallTrack {
       throw new Error(`BallTrack: perceived position must be finite, got [${position.join(', ')}]`);
     }
     if (this.step !== step - period) this.reset();
-    if (position !== null && this.times.length >= this.minTicks && distanceTo(this.fit(step * dt), position) > this.jump) this.reset();
+    if (position !== null && this.times.length >= this.minTicks && distance(this.fit(step * dt).position, position) > this.jump) this.reset();
     this.step = step;
     if (position !== null) {
       this.times.push(step * dt);
@@ -106,9 +105,4 @@ export class BallTrack {
     }
     return { position, velocity, ticks: n };
   }
-}
-
-/** How far `p` is from where `fit` puts the ball now (its position: the fit is relative to now). */
-function distanceTo(fit: BallFit, p: readonly number[]): number {
-  return Math.hypot(p[0] - fit.position[0], p[1] - fit.position[1], p[2] - fit.position[2]);
 }

@@ -3,15 +3,14 @@
  * eval_neck.ts, eval_reach.ts; eval_scenarios.ts dispatches): their options and hooks, the
  * capsules of the scene the retina ray-traces (the foveation placement rule, the reaching
  * hand's capsule), the settling before a trial, the run's clock, quantiles, segment distance
- * and small vector helpers. No DOM, no rendering; Node and the browser alike.
+ * and angles (the vector helpers are in vec3.ts). No DOM, no rendering; Node and the browser alike.
  *
  * Units: SI (m, s), angles in the JSON in degrees where the key says so.
  */
 import { EYE_NAMES, POSE_STRIDE, SHAPE_STRIDE, SUPPORT_STRIDE, type Simulation } from '../sim/simulation';
-import { SETTLE_S, distance, mean, median, processCpuSeconds, type EvalController } from './eval_runner';
+import { SETTLE_S, mean, median, processCpuSeconds, type EvalController } from './eval_runner';
 import { type CycleMode, type CycleOptions, type SensorimotorCycle } from './sensorimotor_cycle';
-
-export type Vec3 = [number, number, number];
+import { add, cross, distance, dot, scale, sub, type Vec3 } from './vec3';
 
 export const DEG = Math.PI / 180;
 
@@ -242,26 +241,3 @@ export function angleBetween(a: readonly number[], b: readonly number[]): number
   return Math.acos(Math.min(1, Math.max(-1, cos)));
 }
 
-export function add(a: readonly number[], b: readonly number[]): Vec3 {
-  return [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-}
-
-export function sub(a: readonly number[], b: readonly number[]): Vec3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-}
-
-export function scale(a: readonly number[], k: number): Vec3 {
-  return [a[0] * k, a[1] * k, a[2] * k];
-}
-
-export function dot(a: readonly number[], b: readonly number[]): number {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-export function cross(a: readonly number[], b: readonly number[]): Vec3 {
-  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-}
-
-export function normalise(a: readonly number[]): Vec3 {
-  return scale(a, 1 / Math.hypot(a[0], a[1], a[2]));
-}

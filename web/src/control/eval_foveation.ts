@@ -39,24 +39,18 @@ import { restInHoldingPose } from '../scenes/holding_pose';
 import { EYE_NAMES, type EyeName, type Simulation } from '../sim/simulation';
 import {
   DEG,
-  add,
   ballInPlainView,
-  cross,
-  dot,
   lerp,
-  normalise,
   quantiles,
   ratio,
-  scale,
   runTrials,
   startClock,
-  sub,
   type Quantiles,
   type RunFigures,
   type ScenarioHooks,
   type ScenarioOptions,
-  type Vec3,
 } from './eval_common';
+import { add, cross, dot, normalise, scale, sub, type Vec3 } from './vec3';
 import { gazeMissDeg, seededRandom, type EvalController } from './eval_runner';
 import { saccadeTarget } from './gaze';
 import type { NetworkSet } from './network_set';

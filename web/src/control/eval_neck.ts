@@ -28,7 +28,8 @@
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import type { Simulation } from '../sim/simulation';
-import { DEG, angleBetween, ratio, runTrials, settle, startClock, sub, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
+import { DEG, angleBetween, ratio, runTrials, settle, startClock, type RunFigures, type ScenarioHooks, type ScenarioOptions } from './eval_common';
+import { sub, type Vec3 } from './vec3';
 import { mean, seededRandom, type EvalController } from './eval_runner';
 import type { NetworkSet } from './network_set';
 import { SensorimotorCycle } from './sensorimotor_cycle';

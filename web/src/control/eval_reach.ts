@@ -33,8 +33,9 @@
  */
 import { restInHoldingPose } from '../scenes/holding_pose';
 import { LIMBS, type Limb, type Simulation } from '../sim/simulation';
-import { add, bodyCapsule, dot, lerp, normalise, ratio, scale, segmentDistance, runTrials, settle, startClock, sub, type RunFigures, type ScenarioHooks, type ScenarioOptions, type Vec3 } from './eval_common';
-import { distance, median, seededRandom, type EvalController } from './eval_runner';
+import { bodyCapsule, lerp, ratio, segmentDistance, runTrials, settle, startClock, type RunFigures, type ScenarioHooks, type ScenarioOptions } from './eval_common';
+import { median, seededRandom, type EvalController } from './eval_runner';
+import { add, distance, dot, normalise, scale, sub, type Vec3 } from './vec3';
 import type { NetworkSet } from './network_set';
 import { SensorimotorCycle } from './sensorimotor_cycle';
 

@@ -69,6 +69,7 @@ import { LIMB_PERCEPTION_SOURCES, type LimbPerceptionSource } from './limb_perce
 import { SensorimotorCycle, type CycleMode, type CycleOptions } from './sensorimotor_cycle';
 import { angleToPoint } from '../sim/gaze';
 import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from './eval_shots';
+import { distance } from './vec3';
 
 // The shot stream lives in eval_shots.ts (no wasm: a Playwright spec fires the same shots).
 export { AIM_BOX, SPEED_RANGE, drawShot, seededRandom };
@@ -548,10 +549,6 @@ export function gazeMissDeg(sim: Simulation, eye: string, p: readonly number[]):
   return ((angleToPoint(sim.pupil(eye), sim.gaze(eye), p) ?? 0) * 180) / Math.PI;
 }
 
-/** Euclidean distance between two points (m). */
-export function distance(a: readonly number[], b: readonly number[]): number {
-  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-}
 
 /** Arithmetic mean; NaN for no values. */
 export function mean(values: readonly number[]): number {

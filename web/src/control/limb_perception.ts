@@ -9,7 +9,7 @@
  */
 import { LIMBS, type EyeName, type Limb } from '../sim/simulation';
 
-type Vec3 = [number, number, number];
+import { dot, sub, type Vec3 } from './vec3';
 
 /**
  * Where the DNN's end effector → ball vectors come from (step 4 of the header):
@@ -80,7 +80,6 @@ export function limbPerceptionInput(name: string, width: number, onv: Float32Arr
  * (t > 0), or null where they are parallel or meet behind an eye.
  */
 export function vergencePoint(pl: Vec3, gl: Vec3, pr: Vec3, gr: Vec3): Vec3 | null {
-  const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   const w = sub(pl, pr);
   const a = dot(gl, gl), b = dot(gl, gr), c = dot(gr, gr), d = dot(gl, w), e = dot(gr, w);
   const den = a * c - b * b;
@@ -89,8 +88,4 @@ export function vergencePoint(pl: Vec3, gl: Vec3, pr: Vec3, gr: Vec3): Vec3 | nu
   const u = (a * e - b * d) / den;
   if (!(t > 0 && u > 0)) return null;
   return [0, 1, 2].map((k) => (pl[k] + t * gl[k] + pr[k] + u * gr[k]) / 2) as Vec3;
-}
-
-function sub(a: readonly number[], b: readonly number[]): Vec3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 }

@@ -79,6 +79,7 @@ import { EYE_NAMES, LIMBS, type EyeName, type Limb, type Simulation } from '../s
 import { BallTrack } from './ball_track';
 import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, vergencePoint, type LimbPerceptionSource } from './limb_perception';
 import { interceptPoint } from './intercept';
+import { scale, sub, type Vec3 } from './vec3';
 import type { NetworkSet } from './network_set';
 
 export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
@@ -175,7 +176,6 @@ const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 
 const perceptionNet = (eye: EyeName, limb: Limb): string => `perception_${eye}_eye_${limb}`;
 const motorNet = (group: 'neck' | Limb): string => `motor_${group}`;
 
-type Vec3 = [number, number, number];
 
 export interface CycleOptions {
   /** Control ticks per second (default 50); the period is round(1 / (rate · dt)) ≥ 1 steps. */
@@ -551,14 +551,6 @@ export class SensorimotorCycle {
     this.last = { mode, time, foveation, eyeTargets, limbToBall, effector, reachingLimb, limbError, outputs };
     return this.last;
   }
-}
-
-function sub(a: readonly number[], b: readonly number[]): Vec3 {
-  return [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-}
-
-function scale(a: readonly number[], k: number): Vec3 {
-  return [k * a[0], k * a[1], k * a[2]];
 }
 
 /** clamp(a + Δa, 0, 1) per muscle. */
