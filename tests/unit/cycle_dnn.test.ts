@@ -12,7 +12,7 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_LEAD_S, REACH_GAIN, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/limb_perception';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
@@ -289,11 +289,13 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(Math.abs(inputs[1][0] - look[1][0]) + Math.abs(inputs[1][1] - look[1][1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
   }, 60_000);
 
-  it("aims the reaching limb where the perceived flight crosses z = 0.3 m, with urgency while the ball comes; bad settings are refused", async () => {
+  it("aims the reaching limb where the perceived flight crosses z = 0.3 m, with urgency while the ball comes and the reach gain else; bad settings are refused", async () => {
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: 2 })).toThrow(/interceptWindow .*got 2/);
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: Number.NaN })).toThrow(/interceptWindow .*NaN/);
     expect(() => new SensorimotorCycle(sim, networks, { interceptUrgency: 0.5 })).toThrow(/interceptUrgency must be a finite gain ≥ 1, got 0.5/);
     expect(() => new SensorimotorCycle(sim, networks, { interceptUrgency: Infinity })).toThrow(/interceptUrgency .*Infinity/);
+    expect(() => new SensorimotorCycle(sim, networks, { reachGain: 0.9 })).toThrow(/reachGain must be a finite gain ≥ 1, got 0.9/);
+    expect(() => new SensorimotorCycle(sim, networks, { reachGain: Number.NaN })).toThrow(/reachGain .*NaN/);
     // Limb perception that answers the truth (the skull-frame end effector → ball), the
     // shipped nets for the rest: what is checked is the intercept, not the perception's skill.
     const exact = {
@@ -329,8 +331,8 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       if (limb === null) continue;
       const coming = fit !== null && -fit.velocity[2] > INTERCEPT_MIN_SPEED;
       const ahead = coming ? interceptPoint(fit.position, fit.velocity, 0.3).map((v, c) => v - fit.position[c]) : [0, 0, 0];
-      // The motor net gets the aimed vector, times the urgency while the ball is coming.
-      const gain = coming ? INTERCEPT_URGENCY : 1;
+      // The motor net gets the aimed vector, times the urgency while the ball is coming, else times the reach gain.
+      const gain = coming ? INTERCEPT_URGENCY : REACH_GAIN;
       if (coming) urged++;
       for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(gain * (last.limbToBall[limb][c] + ahead[c]), 9);
       if (fit !== null) {
@@ -343,15 +345,22 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(aimed).toBeGreaterThan(0);
     expect(urged).toBeGreaterThan(0);
     expect(INTERCEPT_URGENCY).toBeGreaterThan(1);
-    // Off (window 0): the error is the perceived vector itself.
-    restInHoldingPose(sim);
-    sim.setBall(from, velocity, 0.1);
-    const plain = new SensorimotorCycle(sim, exact, { interceptWindow: 0 });
-    plain.setMode('dnn');
-    for (let k = 0; k < INTERCEPT_WINDOW + 2; k++) {
-      await plain.advance(plain.periodSteps);
-      const limb = plain.last!.reachingLimb;
-      if (limb !== null) expect(plain.last!.limbError[limb]).toEqual(plain.last!.limbToBall[limb]);
+    expect(REACH_GAIN).toBeGreaterThan(1);
+    // Off (window 0): never "coming"; the error is the perceived vector times the reach gain (1: the vector itself).
+    for (const reachGain of [undefined, 1]) {
+      restInHoldingPose(sim);
+      sim.setBall(from, velocity, 0.1);
+      const plain = new SensorimotorCycle(sim, exact, { interceptWindow: 0, reachGain });
+      plain.setMode('dnn');
+      let sent = 0;
+      for (let k = 0; k < INTERCEPT_WINDOW + 8; k++) {
+        await plain.advance(plain.periodSteps);
+        const limb = plain.last!.reachingLimb;
+        if (limb === null) continue;
+        sent++;
+        for (let c = 0; c < 3; c++) expect(plain.last!.limbError[limb]![c]).toBeCloseTo((reachGain ?? REACH_GAIN) * plain.last!.limbToBall[limb][c], 9);
+      }
+      expect(sent).toBeGreaterThan(0);
     }
   }, 60_000);
 

@@ -237,6 +237,8 @@ describe('eval scenarios in closed loop', () => {
     expect(result.reached).toBeGreaterThanOrEqual(ORACLE_REACH.min);
     expect(result.by_limb.left_arm + result.by_limb.right_arm).toBe(ORACLE_REACH.trials);
     expect(result.time_to_reach_s_median).toBeLessThanOrEqual(1);
+    // The hand stays: at the trials' end the reaching palm is still on (or in) the ball.
+    expect(result.final_surface_m_median!).toBeLessThanOrEqual(0.03);
     expect(result.sim_warnings).toBe(0);
     // The perception figures are the DNN's: none under the oracle.
     expect(result.perceived_error_m_median).toBeNull();
@@ -319,7 +321,7 @@ describe('eval scenarios in closed loop', () => {
       // Given the true ball (the diagnostic), the vectors are exact up to float32.
       const truth = await runReachEval(newSim, networks, { shots: 1, seed: 1, controller: 'dnn', cycle: () => ({ limbPerception: 'truth' }) });
       expect(truth.perceived_error_m_median!).toBeLessThan(1e-6);
-      for (const v of [reach.closest_surface_m_median, reach.closest_centre_m_median, reach.closest_hand_gap_m_median, neck.rms_deg_mean, neck.max_error_deg]) {
+      for (const v of [reach.closest_surface_m_median, reach.closest_centre_m_median, reach.closest_hand_gap_m_median, reach.final_surface_m_median, neck.rms_deg_mean, neck.max_error_deg]) {
         expect(Number.isFinite(v)).toBe(true);
       }
       for (const r of [foveation, reach, neck]) {

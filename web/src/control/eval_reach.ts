@@ -22,7 +22,8 @@
  * ≈ 2 cm inside, the hand's capsule ≈ 4 cm). "Within 3 cm" is thus from outside or inside, i.e. a palm on (or in) the
  * ball; a touch with the fingertips alone leaves the palm ≈ 10 cm off. Also reported: the
  * least palm distances to the surface (< 0: inside) and the centre, the least gap between a
- * hand's capsule and the ball (< 0: overlapping), the time to reach, and which limb the
+ * hand's capsule and the ball (< 0: overlapping), the reaching palm's distance to the surface
+ * when the trial ends (whether the hand stays on the ball or went past it), the time to reach, and which limb the
  * cycle chose (the one reaching at most control ticks). Under the DNN, at every control tick
  * with a limb reaching: how far its perceived end effector → ball vector (the limb
  * perception's, or `--limb-perception`'s) is from the true one, and that error's component
@@ -87,6 +88,8 @@ export interface ReachRecord {
   perceivedError: number[];
   /** DNN: |that error's component along the line of sight| at each tick (m). */
   perceivedErrorAlongSight: number[];
+  /** The palm of the hand reaching at the trial's end → the ball's surface then (m; < 0 inside), or null when no hand was reaching then. */
+  finalSurface: number | null;
 }
 
 export interface ReachResult extends RunFigures {
@@ -100,6 +103,8 @@ export interface ReachResult extends RunFigures {
   closest_surface_m_median: number;
   closest_centre_m_median: number;
   closest_hand_gap_m_median: number;
+  /** Median over the trials with a hand reaching at the end of the palm → surface distance then (m), or null. */
+  final_surface_m_median: number | null;
   /** The limb the cycle chose per trial (the one reaching at most ticks). */
   by_limb: Record<Limb | 'none', number>;
   /** Trials not reached in which a hand that was not reaching came within REACH_WITHIN_M. */
@@ -131,6 +136,7 @@ export async function runReachEval(
   const rate = ratio(reached.length, records.length);
   const byLimb = Object.fromEntries([...LIMBS, 'none'].map((l) => [l, 0])) as Record<Limb | 'none', number>;
   for (const r of records) byLimb[r.chosen ?? 'none']++;
+  const finals = records.flatMap((r) => (r.finalSurface === null ? [] : [r.finalSurface]));
   return {
     scenario: 'reach',
     controller,
@@ -142,6 +148,7 @@ export async function runReachEval(
     closest_surface_m_median: median(records.map((r) => r.closestSurface)),
     closest_centre_m_median: median(records.map((r) => r.closestCentre)),
     closest_hand_gap_m_median: median(records.map((r) => r.closestHandGap)),
+    final_surface_m_median: finals.length > 0 ? median(finals) : null,
     by_limb: byLimb,
     within_by_other_hand: records.filter((r) => r.byOtherHand).length,
     ...perceptionFigures(records),
@@ -215,6 +222,8 @@ async function reachTrial(sim: Simulation, cycle: SensorimotorCycle, controller:
     }
   }
   const h = surface[0] <= surface[1] ? 0 : 1;
+  const last = cycle.reachingLimb;
+  const finalSurface = last === 'left_arm' || last === 'right_arm' ? distance(sim.endEffector(last), ball) - r : null;
   let chosen: Limb | null = null;
   for (const [limb, n] of ticksBy) if (chosen === null || n > (ticksBy.get(chosen) ?? 0)) chosen = limb;
   return {
@@ -231,6 +240,7 @@ async function reachTrial(sim: Simulation, cycle: SensorimotorCycle, controller:
     byOtherHand: timeToReach === null && byOther,
     perceivedError,
     perceivedErrorAlongSight,
+    finalSurface,
   };
 }
 

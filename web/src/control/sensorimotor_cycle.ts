@@ -42,7 +42,9 @@
  *        its error is that vector — times INTERCEPT_URGENCY while the ball is coming, so the
  *        limb moves as if the target were that much farther along the same line (the motor
  *        nets learnt the oracle's pace toward targets held for 0.4 s, and a cannon ball
- *        leaves about 0.35 s). Every other limb's error is rest end effector − current
+ *        leaves about 0.35 s), and times REACH_GAIN otherwise (a loop gain: the aim is the
+ *        same point, and the error the net sees still goes to zero there, but the hand no
+ *        longer stops short of it). Every other limb's error is rest end effector − current
  *        end effector (both known proprioceptively), so it returns to its rest posture;
  *     6. limb motor nets 12–15 on [Δ world, a_limb, limb proprioception] → a_limb ← clamp(a + Δa, 0, 1).
  *   Proprioception (sim.proprioception: the group's joint angles, then their speeds) is not in
@@ -100,10 +102,16 @@ export const DEFAULT_REFLEX_GAIN = 0;
 export const NECK_LEAD_S = 0.1;
 /**
  * The DNN's intercept (header, step 5): ticks of perceived ball positions fitted to its
- * flight. Fewer ticks answer sooner, more scatter less (chosen when the perception's RMSE was
- * 10–17 cm per axis; README "Where the full set falls short" has the measurements).
+ * flight. Fewer ticks answer sooner, more scatter less. The perceived depth of a ball 2–3 m
+ * away moves about a quarter as fast as the ball (a trace, seed 1: true z 2.74 → 2.36 m over
+ * four ticks, perceived 2.55 → 2.46), so a fit over those first far ticks has the ball slow,
+ * then falling short, and the limb choice sends a leg for a high ball. 8 ticks were chosen
+ * when the perception's RMSE was 10–17 cm per axis; with the perception now (a median 4 cm
+ * near the hands) 100 cannon shots (`npm run eval`, 2026-12-20, seeds 1–5) deflected 78, 76,
+ * 76, 71, 76 with 8 ticks, 82, 77, 77, 75, 76 with 5 and 83, 78, 77, 74, 78 with 4 (390 of
+ * 500); reach is the same with 4 and 8 (a still ball is not "coming" either way).
  */
-export const INTERCEPT_WINDOW = 8;
+export const INTERCEPT_WINDOW = 4;
 /** The fit answers from this many ticks on (a rough early aim starts the limb sooner). */
 export const INTERCEPT_MIN_TICKS = 4;
 /**
@@ -134,6 +142,18 @@ export const INTERCEPT_MIN_SPEED = 3;
  * past it would overshoot.
  */
 export const INTERCEPT_URGENCY = 2.5;
+/**
+ * The reaching limb's error is this times the aimed vector while no ball is coming (header,
+ * step 5): a loop gain on the motor nets, which bring the palm toward a still ball and stop
+ * 1–6 cm short of where the oracle's palm goes (3 of the 20 reach trials of seed 1 ended
+ * 3.6–6.2 cm from the surface, their hand's capsule touching the ball). The aim is unchanged,
+ * so the error the net sees is zero there as before. Reach (`npm run eval -- --scenario reach`,
+ * 20 trials, the shipped nets, 2026-12-20), seeds 1–5: gain 1 17, 20, 20, 18, 19 (94 of 100);
+ * 1.5 20 in each (100 of 100; the palm's median distance to the surface at 1.0 s 0.2–1.1 cm);
+ * seed 1 with 1.2, 1.3, 2: 16, 19, 20. The cannon is unchanged with 1.5 (seeds 1, 2: 78, 76):
+ * a cannon ball is "coming" from the fit's first ticks.
+ */
+export const REACH_GAIN = 1.5;
 /** Smoothing of the gaze target's rate per tick (exponential, weight of the new difference). */
 export const NECK_RATE_SMOOTHING = 0.3;
 /** The gaze target's rate is capped at this (deg/s): a saccade to a new ball is a jump, not a pursuit. */
@@ -194,6 +214,8 @@ export interface CycleOptions {
   interceptWindow?: number;
   /** DNN: the reaching limb's error gain while a ball is coming (finite, ≥ 1; default INTERCEPT_URGENCY; 1 = the aimed vector itself). */
   interceptUrgency?: number;
+  /** DNN: the reaching limb's error gain while no ball is coming (finite, ≥ 1; default REACH_GAIN; 1 = the aimed vector itself). */
+  reachGain?: number;
   /** DNN: the neck's pursuit lead (s, ≥ 0, default NECK_LEAD_S): the head error is ahead by this times the gaze target's rate. */
   neckLeadS?: number;
   /** DNN: where the limbs' end effector → ball vectors come from (default 'nets'; the others are diagnostics, see LIMB_PERCEPTION_SOURCES). */
@@ -258,6 +280,7 @@ export class SensorimotorCycle {
       neckLeadS: options.neckLeadS ?? NECK_LEAD_S,
       interceptWindow: options.interceptWindow ?? INTERCEPT_WINDOW,
       interceptUrgency: options.interceptUrgency ?? INTERCEPT_URGENCY,
+      reachGain: options.reachGain ?? REACH_GAIN,
       limbPerception: options.limbPerception ?? 'nets',
     };
     if (!(LIMB_PERCEPTION_SOURCES as readonly unknown[]).includes(this.opts.limbPerception)) {
@@ -275,6 +298,9 @@ export class SensorimotorCycle {
     }
     if (!(Number.isFinite(this.opts.interceptUrgency) && this.opts.interceptUrgency >= 1)) {
       throw new RangeError(`interceptUrgency must be a finite gain ≥ 1, got ${String(this.opts.interceptUrgency)}`);
+    }
+    if (!(Number.isFinite(this.opts.reachGain) && this.opts.reachGain >= 1)) {
+      throw new RangeError(`reachGain must be a finite gain ≥ 1, got ${String(this.opts.reachGain)}`);
     }
     const window = this.opts.interceptWindow;
     if (!(window === 0 || (Number.isInteger(window) && window >= 3))) {
@@ -454,7 +480,8 @@ export class SensorimotorCycle {
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
     for (const limb of LIMBS) {
-      const error = limb !== reaching ? sub(sim.restEndEffector(limb), effector[limb]) : coming ? scale(toAim[limb], this.opts.interceptUrgency) : toAim[limb];
+      const gain = coming ? this.opts.interceptUrgency : this.opts.reachGain;
+      const error = limb !== reaching ? sub(sim.restEndEffector(limb), effector[limb]) : scale(toAim[limb], gain);
       limbError[limb] = error;
       const input = this.motorInput(limb, error);
       limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
