@@ -200,6 +200,45 @@ def test_missing_records_are_said_with_the_command_and_stale_ones_are_not_used(m
     assert "**pass**" in write_model_card(manifest, out, closed_loop={"dnn": mended, "oracle": None}).read_text()
 
 
+def seed_record(seed: int, sha: str, passed: dict) -> dict:
+    return {**fake_record("dnn", passed, sha), "seed": seed}
+
+
+def test_other_seeds_get_a_row_each_and_a_pooled_row_judged_against_the_targets(models):
+    out, manifest, sha = models
+    everything = {s: True for s in SCENARIOS}
+    write_records(out, sha, everything)
+    # Without seed records there is no such table, and the status says seed 1 only.
+    card = write_model_card(manifest, out).read_text()
+    assert "The DNN on other seeds" not in card and "pooled" not in card
+    assert "pass **4 of 4** targets on seed 1" in card
+    (out / "closed_loop_dnn_seed2.json").write_text(json.dumps(seed_record(2, sha, everything)))
+    (out / "closed_loop_dnn_seed3.json").write_text(json.dumps(seed_record(3, sha, {**everything, "cannon": False})))
+    (out / "closed_loop_dnn_seed4.json").write_text(json.dumps(seed_record(4, "e" * 64, everything)))  # other networks
+    (out / "closed_loop_dnn_seed5.json").write_text(json.dumps(seed_record(6, sha, everything)))  # named for another seed
+    (out / "closed_loop_dnn_seed7.json").write_text(json.dumps(seed_record(1, sha, everything) | {"seed": 7, "limb_perception": "truth"}))
+    card = write_model_card(manifest, out).read_text()
+    assert "### The DNN on other seeds" in card
+    assert table_row(card, "seed 1") == "| seed 1 | 97/100 pass | RMS 1.40° pass | 19/20 pass | 85/100 pass | 4 of 4 |"
+    assert table_row(card, "seed 2").endswith("| 85/100 pass | 4 of 4 |")
+    assert table_row(card, "seed 3").endswith("| 34/100 FAIL | 3 of 4 |")
+    for seed in ("4", "5", "6", "7"):
+        assert not [line for line in card.splitlines() if line.startswith(f"| seed {seed} |")]
+    assert "`closed_loop_dnn_seed4.json` is left out: measured on other networks (manifest sha256 eeeeeeeeeeee…" in card
+    assert "`closed_loop_dnn_seed5.json` is left out: its seed is 6, not the 5 its name says" in card
+    assert "`closed_loop_dnn_seed7.json` is left out: measured with a diagnostic limb perception ('truth'" in card
+    # Pooled: the counts summed, (85 + 85 + 34) / 300 = 68 % < 80 %; the neck the mean RMS.
+    pooled = table_row(card, "seeds 1, 2, 3 pooled")
+    assert "| 97 % (291/300) — **pass** | RMS 1.40° (mean) — **pass** | 95 % (57/60) — **pass** | 68 % (204/300) — **FAIL** | 3 of 4 |" in pooled
+    assert "Over seeds 1, 2, 3 together the DNN (config `full`) passes 3 of 4 targets; it fails cannon." in card
+    assert "pass **4 of 4** targets on seed 1" in card and "Over seeds 1, 2, 3 pooled they pass **3 of 4** (not cannon)." in card
+    # The same seed twice: the main record's row stands.
+    (out / "closed_loop_dnn_seed1.json").write_text(json.dumps(seed_record(1, sha, everything)))
+    card = write_model_card(manifest, out).read_text()
+    assert "`closed_loop_dnn_seed1.json` is left out: seed 1 is already in the table" in card
+    assert len([line for line in card.splitlines() if line.startswith("| seed 1 |")]) == 1
+
+
 def test_the_card_step_rewrites_the_card_from_a_directory(models, tmp_path_factory):
     out, manifest, sha = models
     write_records(out, sha, {s: False for s in SCENARIOS})

@@ -6,6 +6,11 @@ from the export's manifest.json and the closed-loop records `closed_loop_dnn.jso
     npm run eval -- --scenario all --controller oracle --out public/models/closed_loop_oracle.json
     PYTHONPATH=training python -m training card --out public/models      # or: npm run train -- card
 
+and, for how far seed 1's figures carry, the same DNN run on other seeds of the trial streams,
+`closed_loop_dnn_seed{N}.json` (any number of them; the card's table "The DNN on other seeds"):
+
+    npm run eval -- --scenario all --controller dnn --seed 2 --out public/models/closed_loop_dnn_seed2.json
+
 Export (export.py) writes the card after the report; `python -m training card` rewrites it from
 the files already there, without training. A closed-loop record counts for these networks only
 when its manifest sha256 is this manifest's (a re-export makes the old figures stale); a
@@ -25,6 +30,8 @@ REPO = Path(__file__).resolve().parents[2]
 CARD = "README.md"
 CLOSED_LOOP_FILES = {"dnn": "closed_loop_dnn.json", "oracle": "closed_loop_oracle.json"}
 CLOSED_LOOP_FORMAT = "homunculus-closed-loop v1"
+# The DNN's `--scenario all` records on other seeds: closed_loop_dnn_seed{N}.json.
+SEED_RECORD = re.compile(r"closed_loop_dnn_seed(\d+)\.json")
 SCENARIOS = ("foveation", "neck", "reach", "cannon")
 
 # The training data's sampling ranges. They mirror the Rust constants of the same names in
@@ -301,6 +308,94 @@ def load_closed_loop(out_dir: Path) -> dict:
     return records
 
 
+def load_seed_records(out_dir: Path) -> list:
+    """[(file name, record)] of out_dir's closed_loop_dnn_seed{N}.json, by N."""
+    found = [(int(m.group(1)), p) for p in Path(out_dir).glob("closed_loop_dnn_seed*.json") if (m := SEED_RECORD.fullmatch(p.name))]
+    return [(p.name, json.loads(p.read_text())) for _, p in sorted(found)]
+
+
+def seed_record_status(name: str, record: dict, sha, seeds_taken: set):
+    """Why a seed record cannot join the table (None: it can)."""
+    why = closed_loop_status("dnn", record, sha)
+    if why is not None:
+        return why.replace(CLOSED_LOOP_FILES["dnn"], name)
+    seed = SEED_RECORD.fullmatch(name).group(1)
+    if str(record.get("seed")) != seed:
+        return f"its seed is {record.get('seed')!r}, not the {seed} its name says"
+    if record["seed"] in seeds_taken:
+        return f"seed {record['seed']} is already in the table"
+    return None
+
+
+def _pooled(scenario: str, records: list, target: dict):
+    """(text, passed) of a scenario over several seeds' records: the counts summed (the neck: the mean RMS)."""
+    rs = [r["scenarios"][scenario] for r in records]
+    if scenario == "neck":
+        rms = sum(r["rms_deg_mean"] for r in rs) / len(rs)
+        return f"RMS {rms:.2f}° (mean)", rms <= target["rms_deg"]
+    hit, of = {"foveation": ("foveated", "trials"), "reach": ("reached", "trials"), "cannon": ("deflected", "shots")}[scenario]
+    n, total = sum(r[hit] for r in rs), sum(r[of] for r in rs)
+    return f"{_pct(n / total)} ({n}/{total})", n / total >= target["rate"]
+
+
+def _seed_cell(scenario: str, r: dict) -> str:
+    if scenario == "neck":
+        return f"RMS {r['rms_deg_mean']:.2f}°"
+    hit, of = {"foveation": ("foveated", "trials"), "reach": ("reached", "trials"), "cannon": ("deflected", "shots")}[scenario]
+    return f"{r[hit]}/{r[of]}"
+
+
+def seed_rows(dnn, seed_records: list, sha) -> tuple:
+    """(rows, notes): the main record (`dnn`, usable or None) and each usable seed record, in that order;
+    a line per record left out, saying why."""
+    rows, notes, taken = [], [], set()
+    if dnn is not None:
+        rows.append(dnn)
+        taken.add(dnn["seed"])
+    for name, record in seed_records:
+        why = seed_record_status(name, record, sha, taken)
+        if why is None:
+            rows.append(record)
+            taken.add(record["seed"])
+        else:
+            notes.append(f"- `{name}` is left out: {why}")
+    return rows, notes
+
+
+def pooled_passes(rows: list) -> dict:
+    """{scenario: passed} over the records `rows` pooled (`_pooled`)."""
+    return {sc: _pooled(sc, rows, rows[0]["targets"][sc])[1] for sc in SCENARIOS}
+
+
+def seeds_section(dnn, seed_records: list, sha, label: str) -> list:
+    """The table "The DNN on other seeds": seed 1's record and each usable seed record a row, then the
+    pooled figures (nothing when there are no seed records)."""
+    if not seed_records:
+        return []
+    rows, notes = seed_rows(dnn, seed_records, sha)
+    lines = ["", "### The DNN on other seeds", "",
+             "The same run with other seeds of the trial streams (other shots, placements, paths and balls), to show how far "
+             "one seed's figures carry; each a record of `npm run eval -- --scenario all --controller dnn --seed N --out "
+             "public/models/closed_loop_dnn_seedN.json`. The last row pools them: the counts summed (the neck: the mean of "
+             "the seeds' RMS) and judged against the same targets.", ""]
+    lines += notes + ([""] if notes else [])
+    if not rows:
+        return lines + ["- none usable"]
+    targets = rows[0]["targets"]
+    lines += [f"| trial streams | {' | '.join(SCENARIOS)} | targets passed |", "|---" * (len(SCENARIOS) + 2) + "|"]
+    for r in rows:
+        cells = [f"{_seed_cell(sc, r['scenarios'][sc])} {'pass' if r['pass'][sc] else 'FAIL'}" for sc in SCENARIOS]
+        lines.append(f"| seed {r['seed']} | {' | '.join(cells)} | {sum(bool(r['pass'][sc]) for sc in SCENARIOS)} of {len(SCENARIOS)} |")
+    pooled = {sc: _pooled(sc, rows, targets[sc]) for sc in SCENARIOS}
+    seeds = ", ".join(str(r["seed"]) for r in rows)
+    lines.append(f"| seeds {seeds} pooled | {' | '.join(f'{t} — {_verdict(ok)}' for t, ok in pooled.values())} | "
+                 f"{sum(ok for _, ok in pooled.values())} of {len(SCENARIOS)} |")
+    failed = [sc for sc, (_, ok) in pooled.items() if not ok]
+    lines += ["", f"Over seeds {seeds} together the {label} passes {len(SCENARIOS) - len(failed)} of {len(SCENARIOS)} targets"
+              + (f"; it fails {', '.join(failed)}." if failed else ".")]
+    return lines
+
+
 def closed_loop_status(controller: str, record, sha):
     """Why a record cannot stand for these networks (None: it can)."""
     if record is None:
@@ -319,7 +414,7 @@ def closed_loop_status(controller: str, record, sha):
     return None
 
 
-def closed_loop_section(manifest: dict, out_dir: Path, records: dict) -> list:
+def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seed_records=()) -> list:
     sha = manifest_sha256(out_dir)
     status = {c: closed_loop_status(c, records.get(c), sha) for c in CLOSED_LOOP_FILES}
     usable = {c: records[c] for c in CLOSED_LOOP_FILES if status[c] is None}
@@ -399,13 +494,15 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict) -> list:
         ]
     if not usable:
         lines.append("- none yet")
+    lines += seeds_section(usable.get("dnn"), list(seed_records), sha, label["dnn"])
     return lines
 
 
 # ---- The card ----
 
-def _status_lines(manifest: dict, dnn) -> list:
-    """What these networks are; `dnn`: their closed-loop record when it stands for them, else None."""
+def _status_lines(manifest: dict, dnn, pooled=None, seeds="") -> list:
+    """What these networks are; `dnn`: their closed-loop record when it stands for them, else None;
+    `pooled`: {scenario: passed} over the seeds `seeds` (seeds_section), or None."""
     nets = manifest["networks"]
     samples = [e["training"]["samples"] for e in nets]
     epochs = [e["training"]["epochs"] for e in nets]
@@ -419,7 +516,12 @@ def _status_lines(manifest: dict, dnn) -> list:
         text += " Their closed-loop figures are not measured yet (below)."
     else:
         passed = sum(bool(dnn["pass"][s]) for s in SCENARIOS)
-        text += f" In closed loop they pass **{passed} of {len(SCENARIOS)}** targets (below; the oracle's figures beside them)."
+        text += (f" In closed loop they pass **{passed} of {len(SCENARIOS)}** targets on seed {dnn['seed']} "
+                 "(below; the oracle's figures beside them).")
+        if pooled is not None:
+            failed = [s for s in SCENARIOS if not pooled[s]]
+            text += (f" Over seeds {seeds} pooled they pass **{len(SCENARIOS) - len(failed)} of {len(SCENARIOS)}**"
+                     + (f" (not {', '.join(failed)})." if failed else "."))
     return [text]
 
 
@@ -471,19 +573,25 @@ def network_section(entry: dict) -> list:
     ]
 
 
-def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None) -> str:
+def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, seed_records=None) -> str:
     """The card's markdown. `closed_loop`: {controller: record or None}; None reads out_dir's files.
-    `changes`: range_changes() (None: from git)."""
+    `changes`: range_changes() (None: from git). `seed_records`: [(file name, record)] of the DNN on
+    other seeds; None reads out_dir's closed_loop_dnn_seed{N}.json."""
     records = load_closed_loop(out_dir) if closed_loop is None else closed_loop
+    seed_records = load_seed_records(out_dir) if seed_records is None else seed_records
     nets = manifest["networks"]
-    dnn = records.get("dnn") if closed_loop_status("dnn", records.get("dnn"), manifest_sha256(out_dir)) is None else None
+    sha = manifest_sha256(out_dir)
+    dnn = records.get("dnn") if closed_loop_status("dnn", records.get("dnn"), sha) is None else None
+    rows = seed_rows(dnn, seed_records, sha)[0] if dnn is not None else []
+    pooled = pooled_passes(rows) if len(rows) > 1 else None
+    seeds = ", ".join(str(r["seed"]) for r in rows)
     lines = [
         "<!-- Generated by training/training/card.py from manifest.json and closed_loop_*.json: regenerate with "
         f"`{card_command(out_dir)}`; do not edit by hand. -->", "",
         f"# Model card: the {len(nets)} controller networks", "",
         f"The networks of the sensorimotor cycle (thesis Fig. 4.13; DESIGN.md): exported {manifest['created']} with torch "
         f"{manifest['torch']} and onnxruntime {manifest['onnxruntime']}, {len(nets)} ONNX files, {_mb(manifest['total_bytes'])} in all.", "",
-        *_status_lines(manifest, dnn), "",
+        *_status_lines(manifest, dnn, pooled, seeds), "",
         "| # | network | samples | epochs | validation loss | validation RMSE | file | weights |",
         "|---|---|---|---|---|---|---|---|",
     ]
@@ -493,7 +601,7 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None) ->
                      f"{t['samples']:,} | {t['epochs']} ({t['stopped']}) | {t['validation_loss']:.4g} | {rmse_text(e)} | "
                      f"{_mb(e['bytes'])} | {e.get('weights_dtype') or 'float32'} |")
     lines += [""]
-    lines += closed_loop_section(manifest, out_dir, records)
+    lines += closed_loop_section(manifest, out_dir, records, seed_records)
     lines += ["", "## The networks", "",
               "Per network: the data it learned from (the sampling ranges are the Rust constants named, in "
               "sim-wasm/src/retina/synth.rs and sim-wasm/src/control/synth.rs), its training, its validation error in the "
@@ -504,10 +612,10 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None) ->
     return "\n".join(lines).rstrip() + "\n"
 
 
-def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None) -> Path:
+def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, seed_records=None) -> Path:
     """Write OUT/README.md from the manifest and the closed-loop records (see model_card)."""
     path = Path(out_dir) / CARD
-    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes))
+    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records))
     return path
 
 
