@@ -97,9 +97,12 @@ export const DEFAULT_REFLEX_GAIN = 0;
  * look by this times the gaze target's rate. The neck net was trained on targets that hold
  * still for 0.4 s; on the eval's moving ball the head lagged by 140–190 ms (a least-squares
  * fit of the yaw error to the path's rate, five seed-1 trials) and the RMS error was 3.56°;
- * with a 0.1 s lead, 2.10° (0.15 s: 2.14°, one trial worse).
+ * with a 0.1 s lead, 2.10° (0.15 s: 2.14°, one trial worse). With the shipped nets, over five
+ * seeds of the neck scenario (`npm run eval -- --scenario neck --seed N`, 2026-12-20): a 0.1 s
+ * lead 2.02, 2.56, 2.74, 3.63, 3.41° (seeds 1–5), 0.15 s 1.80, 2.39, 2.90, 3.14, 3.31°,
+ * 0.2 s 2.01, –, –, 3.08, 3.26°.
  */
-export const NECK_LEAD_S = 0.1;
+export const NECK_LEAD_S = 0.15;
 /**
  * The DNN's intercept (header, step 5): ticks of perceived ball positions fitted to its
  * flight. Fewer ticks answer sooner, more scatter less. The perceived depth of a ball 2–3 m
