@@ -12,7 +12,7 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_LEAD_S, REACH_GAIN, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_GAIN, NECK_LEAD_S, REACH_GAIN, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/limb_perception';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
@@ -214,7 +214,8 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     // Where the eyes will look: each eye's answer turned into a saccade target from its angles (gaze.ts).
     const targets = { left: saccadeTarget(...eyes.left, ...report.foveation.left), right: saccadeTarget(...eyes.right, ...report.foveation.right) };
     expect(report.eyeTargets).toEqual(targets);
-    for (const c of [0, 1] as const) expect(neck[c]).toBeCloseTo((targets.left[c] + targets.right[c]) / 2, 6);
+    // The first tick has no rate yet: the error is NECK_GAIN × that look.
+    for (const c of [0, 1] as const) expect(neck[c]).toBeCloseTo((NECK_GAIN * (targets.left[c] + targets.right[c])) / 2, 6);
     expect(Array.from(neck.subarray(2, 2 + m))).toEqual(Array.from(Float32Array.from(ofGroup('neck'))));
     expect(Array.from(neck.subarray(2 + m))).toEqual(Array.from(Float32Array.from(proprioception.neck)));
     const arm = inputs.get('motor_right_arm')!;
@@ -255,9 +256,12 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     }
   }, 60_000);
 
-  it('leads the neck error by NECK_LEAD_S times the gaze target\'s rate from the last tick; a bad lead is refused', async () => {
+  it('leads the neck error by NECK_LEAD_S times the gaze target\'s rate from the last tick, times NECK_GAIN; a bad lead or gain is refused', async () => {
     expect(() => new SensorimotorCycle(sim, networks, { neckLeadS: -0.1 })).toThrow(/neckLeadS .*-0\.1/);
     expect(() => new SensorimotorCycle(sim, networks, { neckLeadS: Number.NaN })).toThrow(/neckLeadS .*NaN/);
+    expect(() => new SensorimotorCycle(sim, networks, { neckGain: 0.5 })).toThrow(/neckGain must be a finite gain ≥ 1, got 0.5/);
+    expect(() => new SensorimotorCycle(sim, networks, { neckGain: Infinity })).toThrow(/neckGain .*Infinity/);
+    expect(NECK_GAIN).toBeGreaterThan(1);
     restInHoldingPose(sim);
     sim.setBall([0.3, 1.2, 0.9], [0, 0, 0], 0.1);
     const inputs: Float32Array[] = [];
@@ -281,12 +285,13 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       gaze.push([head[0] + after[0], head[1] + after[1]]);
     }
     for (const c of [0, 1] as const) {
-      expect(inputs[0][c]).toBeCloseTo(look[0][c], 6); // no rate before a second tick
+      expect(inputs[0][c]).toBeCloseTo(NECK_GAIN * look[0][c], 6); // no rate before a second tick
       const cap = (NECK_RATE_CAP_DEG_S * Math.PI) / 180;
       const rate = NECK_RATE_SMOOTHING * Math.max(-cap, Math.min(cap, (gaze[1][c] - gaze[0][c]) / period));
-      expect(inputs[1][c]).toBeCloseTo(look[1][c] + NECK_LEAD_S * rate, 6);
+      expect(inputs[1][c]).toBeCloseTo(NECK_GAIN * (look[1][c] + NECK_LEAD_S * rate), 6);
     }
-    expect(Math.abs(inputs[1][0] - look[1][0]) + Math.abs(inputs[1][1] - look[1][1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
+    const lead = [0, 1].map((c) => inputs[1][c] / NECK_GAIN - look[1][c]);
+    expect(Math.abs(lead[0]) + Math.abs(lead[1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
   }, 60_000);
 
   it("aims the reaching limb where the perceived flight crosses z = 0.3 m, with urgency while the ball comes and the reach gain else; bad settings are refused", async () => {

@@ -17,7 +17,9 @@
  *        stops short of it (the neck scenario's target is the head on the ball). Beyond
  *        the thesis, a pursuit lead: the error is ahead by NECK_LEAD_S × the rate of the gaze
  *        target (head angles + that mean, from the last tick; both the body's own figures),
- *        which takes out most of the head's lag behind a moving ball;
+ *        which takes out most of the head's lag behind a moving ball; and the net gets
+ *        NECK_GAIN × that error (a loop gain, as REACH_GAIN for the limbs: the head still
+ *        comes to rest where the error is zero, but no longer trails a moving ball by 3–4°);
  *     4. limb perception nets, right eye 2–5 and left eye 7–10, on [ONV, posture] → end
  *        effector → ball per limb in the SKULL frame. The posture is what the body knows of
  *        its own pose as it looks: [θ_L, φ_L, θ_R, φ_R (sim.eyeAngles), q (sim.q())], as the
@@ -103,6 +105,16 @@ export const DEFAULT_REFLEX_GAIN = 0;
  * 0.2 s 2.01, –, –, 3.08, 3.26°.
  */
 export const NECK_LEAD_S = 0.15;
+/**
+ * The neck net's error is this times the led error (header, step 3): a loop gain. With the
+ * lead alone the head trailed the neck scenario's ball by an RMS 1.80, 2.39, 2.90, 3.14,
+ * 3.31° on seeds 1–5 (2026-12-20, `npm run eval -- --scenario neck --seed N`); with gain 1.5
+ * 1.70, 1.92, 1.60, 1.87, 1.72° (1.25: 2.55, 2.47° on seeds 4, 5; 2: 1.45, 2.00° on seeds 1,
+ * 4). Foveation is unchanged (96, 94 % on seeds 1, 2). The cannon, 100 shots on seeds 1–5,
+ * deflected 80, 76, 76, 74, 76 (382 of 500) against 82, 78, 79, 73, 78 (390) with gain 1:
+ * a cost of the size of the seeds' scatter (README "Where the full set falls short").
+ */
+export const NECK_GAIN = 1.5;
 /**
  * The DNN's intercept (header, step 5): ticks of perceived ball positions fitted to its
  * flight. Fewer ticks answer sooner, more scatter less. The perceived depth of a ball 2–3 m
@@ -221,6 +233,8 @@ export interface CycleOptions {
   reachGain?: number;
   /** DNN: the neck's pursuit lead (s, ≥ 0, default NECK_LEAD_S): the head error is ahead by this times the gaze target's rate. */
   neckLeadS?: number;
+  /** DNN: the neck net's error gain (finite, ≥ 1; default NECK_GAIN; 1 = the led error itself). */
+  neckGain?: number;
   /** DNN: where the limbs' end effector → ball vectors come from (default 'nets'; the others are diagnostics, see LIMB_PERCEPTION_SOURCES). */
   limbPerception?: LimbPerceptionSource;
   /**
@@ -281,6 +295,7 @@ export class SensorimotorCycle {
       switchMargin: options.switchMargin ?? 0.05,
       interceptZ: options.interceptZ ?? 0.3,
       neckLeadS: options.neckLeadS ?? NECK_LEAD_S,
+      neckGain: options.neckGain ?? NECK_GAIN,
       interceptWindow: options.interceptWindow ?? INTERCEPT_WINDOW,
       interceptUrgency: options.interceptUrgency ?? INTERCEPT_URGENCY,
       reachGain: options.reachGain ?? REACH_GAIN,
@@ -298,6 +313,9 @@ export class SensorimotorCycle {
     }
     if (!(Number.isFinite(this.opts.neckLeadS) && this.opts.neckLeadS >= 0)) {
       throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${String(this.opts.neckLeadS)}`);
+    }
+    if (!(Number.isFinite(this.opts.neckGain) && this.opts.neckGain >= 1)) {
+      throw new RangeError(`neckGain must be a finite gain ≥ 1, got ${String(this.opts.neckGain)}`);
     }
     if (!(Number.isFinite(this.opts.interceptUrgency) && this.opts.interceptUrgency >= 1)) {
       throw new RangeError(`interceptUrgency must be a finite gain ≥ 1, got ${String(this.opts.interceptUrgency)}`);
@@ -454,8 +472,8 @@ export class SensorimotorCycle {
     const head = sim.headOrientation();
     const look: [number, number] = [lookAfter(0), lookAfter(1)];
     const rate = this.gazeRate.update([head[0] + look[0], head[1] + look[1]], this.steps, this.periodSteps, sim.dt);
-    const lead = this.opts.neckLeadS;
-    const neckInput = this.motorInput('neck', [look[0] + lead * rate[0], look[1] + lead * rate[1]]);
+    const { neckLeadS: lead, neckGain: gain } = this.opts;
+    const neckInput = this.motorInput('neck', [gain * (look[0] + lead * rate[0]), gain * (look[1] + lead * rate[1])]);
     const neckDelta = await run(motorNet('neck'), neckInput.input);
 
     // Proprioception and the limb errors, then the limb nets.
