@@ -327,13 +327,17 @@ def seed_record_status(name: str, record: dict, sha, seeds_taken: set):
     return None
 
 
+# The counted scenarios' (successes, trials) keys in their eval JSON.
+COUNTED = {"foveation": ("foveated", "trials"), "reach": ("reached", "trials"), "cannon": ("deflected", "shots")}
+
+
 def _pooled(scenario: str, records: list, target: dict):
     """(text, passed) of a scenario over several seeds' records: the counts summed (the neck: the mean RMS)."""
     rs = [r["scenarios"][scenario] for r in records]
     if scenario == "neck":
         rms = sum(r["rms_deg_mean"] for r in rs) / len(rs)
         return f"RMS {rms:.2f}° (mean)", rms <= target["rms_deg"]
-    hit, of = {"foveation": ("foveated", "trials"), "reach": ("reached", "trials"), "cannon": ("deflected", "shots")}[scenario]
+    hit, of = COUNTED[scenario]
     n, total = sum(r[hit] for r in rs), sum(r[of] for r in rs)
     return f"{_pct(n / total)} ({n}/{total})", n / total >= target["rate"]
 
@@ -341,7 +345,7 @@ def _pooled(scenario: str, records: list, target: dict):
 def _seed_cell(scenario: str, r: dict) -> str:
     if scenario == "neck":
         return f"RMS {r['rms_deg_mean']:.2f}°"
-    hit, of = {"foveation": ("foveated", "trials"), "reach": ("reached", "trials"), "cannon": ("deflected", "shots")}[scenario]
+    hit, of = COUNTED[scenario]
     return f"{r[hit]}/{r[of]}"
 
 
