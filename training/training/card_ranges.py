@@ -1,0 +1,172 @@
+"""The training data's sampling ranges as the model card (card.py) shows them: the Rust
+constants the synthesis draws from, mirrored here (tests/test_card.py parses the Rust files and
+checks this table), turned into the card's per-network "drawn as follows" lines, and the note
+that says when git shows one changed after the export.
+"""
+
+import datetime
+import re
+import subprocess
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+# The training data's sampling ranges. They mirror the Rust constants of the same names in
+# sim-wasm/src/retina/synth.rs (perception) and sim-wasm/src/control/synth.rs and
+# control/mod.rs (motor); tests/test_card.py parses those files and checks this table.
+RUST_RANGES = {
+    "sim-wasm/src/retina/synth.rs": {
+        "FOVEATION_ECCENTRICITY_DEG": 65.0,
+        "FOVEATION_NEAR_GAZE_SHARE": 0.3,
+        "FOVEATION_NEAR_GAZE_DEG": 15.0,
+        "FOVEATION_NO_BALL_FRACTION": 0.1,
+        "BALL_DISTANCE": (0.5, 4.0),
+        "NEAR_BALL_SHARE": 0.15,
+        "NEAR_BALL_DISTANCE": (0.25, 0.5),
+        "BALL_RADIUS": (0.08, 0.12),
+        "EYE_RANGE_DEG": 45.0,
+        "VERGENCE_DEG": 2.0,
+        "LIMB_BALL_BOX": ((-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)),
+        "LIMB_FAR_BALL_SHARE": 0.25,
+        "LIMB_FAR_BALL_BOX": ((-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)),
+        "HEAD_AIM_NOISE_DEG": 10.0,
+        "FOVEATION_NOISE_DEG": 1.5,
+        "NECK_JITTER_DEG": 1.5,
+        "LIMB_POSTURE_SHARES": (0.3, 0.3, 0.4),
+        "REST_JITTER_DEG": 4.0,
+    },
+    "sim-wasm/src/control/synth.rs": {
+        "HEAD_RANGE_DEG": (45.0, 35.0),
+        "ARM_RANGES_DEG": ((0.0, 110.0), (0.0, 60.0), (-30.0, 30.0), (20.0, 110.0), (0.0, 90.0), (-20.0, 20.0), (-10.0, 10.0)),
+        "LEG_RANGES_DEG": ((92.0, 112.0), (-10.0, 15.0), (-15.0, 15.0), (40.0, 100.0), (-20.0, 10.0), (-10.0, 10.0)),
+        "TICKS_PER_TARGET": 20,
+        "EPISODE_TARGETS": 4,
+        "HOLDABLE_RESIDUAL": 0.5,
+        "PATH_CHECKS": 8,
+        "MIN_FOOT_HEIGHT": 0.08,
+    },
+    "sim-wasm/src/control/mod.rs": {
+        "CONTROL_RATE_HZ": 50.0,
+    },
+}
+R = {name: value for table in RUST_RANGES.values() for name, value in table.items()}
+# Joint order of ARM_RANGES_DEG / LEG_RANGES_DEG (their doc comments in control/synth.rs).
+ARM_JOINTS = ("shoulder flexion", "shoulder abduction", "shoulder rotation", "elbow flexion", "pronation", "wrist flexion", "wrist deviation")
+LEG_JOINTS = ("hip flexion", "hip abduction", "hip rotation", "knee flexion", "ankle dorsiflexion", "ankle inversion")
+
+
+# ---- Formatting ----
+
+def _num(x: float) -> str:
+    return f"{x:g}".replace("-", "−")
+
+
+def _range(lo_hi, unit: str = "") -> str:
+    """A range of non-negative values: 0.5–4 m."""
+    lo, hi = lo_hi
+    return f"{_num(lo)}–{_num(hi)}{unit}"
+
+
+def _interval(lo_hi, unit: str = "") -> str:
+    """A range that may be signed: [−0.7, 0.7] m."""
+    lo, hi = lo_hi
+    return f"[{_num(lo)}, {_num(hi)}]{unit}"
+
+
+
+# ---- The data ranges of each kind of network ----
+
+def data_ranges(entry: dict) -> list:
+    """Markdown lines: how the network's training samples were drawn (the Rust constants)."""
+    kind, dataset = entry["kind"], entry["name"].removeprefix("motor_")
+    head = R["HEAD_RANGE_DEG"]
+    shares = R["LIMB_POSTURE_SHARES"]
+    postures = (f"each limb, independently: {100 * shares[0]:g} % at rest (the natural posture, each joint ± a Gaussian σ "
+                f"{R['REST_JITTER_DEG']:g}°, `REST_JITTER_DEG`), {100 * shares[1]:g} % on the joint-space line from rest to a random "
+                f"pose at a uniform fraction, {100 * shares[2]:g} % at that random pose — uniform joint angles inside the "
+                "comfortable ranges (`ARM_RANGES_DEG`, `LEG_RANGES_DEG`) (`LIMB_POSTURE_SHARES`)")
+    if kind == "foveation":
+        return [
+            f"- head at a random orientation, yaw within ±{head[0]:g}°, pitch within ±{head[1]:g}° (`HEAD_RANGE_DEG`); "
+            f"both eyes at shared angles |θ|, |φ| ≤ {R['EYE_RANGE_DEG']:g}° (`EYE_RANGE_DEG`), each ± {R['VERGENCE_DEG']:g}° (`VERGENCE_DEG`)",
+            f"- {postures}",
+            f"- ball radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`), {_range(R['BALL_DISTANCE'], ' m')} from the eyes "
+            f"(`BALL_DISTANCE`; {100 * R['NEAR_BALL_SHARE']:g} % of the balls within reach instead, "
+            f"{_range(R['NEAR_BALL_DISTANCE'], ' m')}, `NEAR_BALL_SHARE`, `NEAR_BALL_DISTANCE`), "
+            f"0–{R['FOVEATION_ECCENTRICITY_DEG']:g}° from the shared gaze, uniform in angle and azimuth "
+            f"(`FOVEATION_ECCENTRICITY_DEG`; {100 * R['FOVEATION_NEAR_GAZE_SHARE']:g} % within {R['FOVEATION_NEAR_GAZE_DEG']:g}° instead, "
+            "where a second saccade starts, `FOVEATION_NEAR_GAZE_SHARE`, `FOVEATION_NEAR_GAZE_DEG`); "
+            "redrawn unless its centre is the first thing both pupils see",
+            "- label: where the ball's centre lies on this eye's retina, the retinal angles (Δθ, Δφ) (rad) an eye "
+            "at (0, 0) would turn by, in the eye's own frame (`Eye::retinal_angles`); the page turns them into a "
+            "saccade target from the eye's angles (web/src/control/gaze.ts)",
+            f"- {100 * R['FOVEATION_NO_BALL_FRACTION']:g} % of the scenes have no ball, label (0, 0): hold the gaze "
+            "(`FOVEATION_NO_BALL_FRACTION`)",
+        ]
+    if kind == "limb_perception":
+        box, far = R["LIMB_BALL_BOX"], R["LIMB_FAR_BALL_BOX"]
+        return [
+            f"- ball centre uniform in x ∈ {_interval(box[0])}, y ∈ {_interval(box[1])}, z ∈ {_interval(box[2])} m "
+            f"(world, `LIMB_BALL_BOX`); {100 * R['LIMB_FAR_BALL_SHARE']:g} % of the balls on the cannon's way beyond reach "
+            f"instead, x ∈ {_interval(far[0])}, y ∈ {_interval(far[1])}, z ∈ {_interval(far[2])} m (`LIMB_FAR_BALL_SHARE`, "
+            f"`LIMB_FAR_BALL_BOX`); radius {_range(R['BALL_RADIUS'], ' m')} (`BALL_RADIUS`)",
+            f"- head turned toward the ball ± {R['HEAD_AIM_NOISE_DEG']:g}° (`HEAD_AIM_NOISE_DEG`), within ±{head[0]:g}° / ±{head[1]:g}°, "
+            f"then each neck joint ± a Gaussian σ {R['NECK_JITTER_DEG']:g}° (`NECK_JITTER_DEG`); "
+            f"each eye foveating it with a Gaussian error of σ {R['FOVEATION_NOISE_DEG']:g}° per angle (`FOVEATION_NOISE_DEG`)",
+            f"- {postures}",
+            "- input beside the ONV: the posture the scene was seen in, both eyes' angles and every joint angle q "
+            "(`Simulation::posture`), joined after the first hidden layer",
+            "- label: this limb's end effector → ball centre (m) in the skull frame",
+        ]
+    ticks = R["TICKS_PER_TARGET"]
+    episode = (f"{ticks} control ticks per target ({ticks / R['CONTROL_RATE_HZ']:g} s at {R['CONTROL_RATE_HZ']:g} Hz, "
+               f"`TICKS_PER_TARGET`), {R['EPISODE_TARGETS']} targets per episode (`EPISODE_TARGETS`), then a restart from a "
+               "perturbed pose with random activations")
+    pair = "- pairs: input [task error, current activations a_c], output Δa = a_d − a_c from the oracle (thesis eq. 3.11)"
+    if dataset == "neck":
+        return [f"- head targets: yaw within ±{head[0]:g}°, pitch within ±{head[1]:g}° (`HEAD_RANGE_DEG`); {episode}", pair]
+    arm = dataset.endswith("arm")
+    ranges, joints = (R["ARM_RANGES_DEG"], ARM_JOINTS) if arm else (R["LEG_RANGES_DEG"], LEG_JOINTS)
+    joint_text = ", ".join(f"{name} {_interval(r, '°')}" for name, r in zip(joints, ranges))
+    foot = "" if arm else f"; a foot target at least {100 * R['MIN_FOOT_HEIGHT']:g} cm above the floor (`MIN_FOOT_HEIGHT`)"
+    return [
+        f"- targets: the {'hand' if arm else 'foot'} at uniform random joint angles in `{'ARM' if arm else 'LEG'}_RANGES_DEG` — {joint_text} — "
+        f"kept when the muscles can hold the pose and the {R['PATH_CHECKS'] - 1} poses on the way from rest (static residual ≤ "
+        f"{R['HOLDABLE_RESIDUAL']:g} N·m, `HOLDABLE_RESIDUAL`){foot}",
+        f"- {episode}",
+        pair,
+    ]
+
+
+def range_changes() -> list:
+    """[(commit, date, constant)] of the commits that changed one of RUST_RANGES's constants, newest
+    first, from `git log` of their files; [] where git or the history is not there."""
+    try:
+        log = subprocess.run(["git", "log", "--format=commit %h %cI", "-p", "-U0", "--", *RUST_RANGES], cwd=REPO,
+                             capture_output=True, text=True, timeout=60, check=True).stdout
+    except (OSError, subprocess.SubprocessError):
+        return []
+    changes, commit = [], None
+    for line in log.splitlines():
+        if line.startswith("commit "):
+            _, h, date = line.split()
+            commit = (h, datetime.datetime.fromisoformat(date))
+        elif commit and (m := re.match(r"^[-+]pub const (\w+):", line)) and m[1] in R and (*commit, m[1]) not in changes:
+            changes.append((*commit, m[1]))
+    return changes
+
+
+def ranges_note(created: str, changes) -> str:
+    """The caveat on the ranges: read from the Rust source now, not recorded by the export."""
+    note = ("The ranges are read from the Rust source when this card is written; the manifest does not record them, so a set "
+            "exported before they changed was drawn from other ranges.")
+    try:
+        exported = datetime.datetime.fromisoformat(created)
+    except ValueError:
+        return note
+    later = [c for c in changes if c[1] > exported]
+    if later:
+        names = ", ".join(sorted({c[2] for c in later}))
+        commits = ", ".join(sorted({c[0] for c in later}))
+        note += (f" **Here they may differ**: {names} changed in commit(s) {commits}, committed after this export ({created}); "
+                 "`git log -p` of those files gives the values before.")
+    return note
