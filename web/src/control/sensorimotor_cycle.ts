@@ -83,6 +83,7 @@ import { EYE_NAMES, LIMBS, type EyeName, type Limb, type Simulation } from '../s
 import { BallTrack } from './ball_track';
 import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, vergencePoint, type LimbPerceptionSource } from './limb_perception';
 import { interceptPoint } from './intercept';
+import { GazeRate, NECK_GAIN, NECK_LEAD_S } from './neck_pursuit';
 import { scale, sub, type Vec3 } from './vec3';
 import type { NetworkSet } from './network_set';
 
@@ -90,31 +91,11 @@ export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
 export type CycleMode = (typeof CYCLE_MODES)[number];
 
 export { MAX_EYE_ANGLE } from './gaze';
+export { NECK_GAIN, NECK_LEAD_S, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING } from './neck_pursuit';
 /** Default control rate (Hz), as the Rust oracle's CONTROL_RATE_HZ. */
 export const DEFAULT_CONTROL_RATE_HZ = 50;
 /** Default reflex gain s under the DNN: 0, as the motor training data (Rust DNN_REFLEX_GAIN). */
 export const DEFAULT_REFLEX_GAIN = 0;
-/**
- * The neck's pursuit lead under the DNN (s): the head error is ahead of where the eyes will
- * look by this times the gaze target's rate. The neck net was trained on targets that hold
- * still for 0.4 s; on the eval's moving ball the head lagged by 140–190 ms (a least-squares
- * fit of the yaw error to the path's rate, five seed-1 trials) and the RMS error was 3.56°;
- * with a 0.1 s lead, 2.10° (0.15 s: 2.14°, one trial worse). With the shipped nets, over five
- * seeds of the neck scenario (`npm run eval -- --scenario neck --seed N`, 2026-12-20): a 0.1 s
- * lead 2.02, 2.56, 2.74, 3.63, 3.41° (seeds 1–5), 0.15 s 1.80, 2.39, 2.90, 3.14, 3.31°,
- * 0.2 s 2.01, –, –, 3.08, 3.26°.
- */
-export const NECK_LEAD_S = 0.15;
-/**
- * The neck net's error is this times the led error (header, step 3): a loop gain. With the
- * lead alone the head trailed the neck scenario's ball by an RMS 1.80, 2.39, 2.90, 3.14,
- * 3.31° on seeds 1–5 (2026-12-20, `npm run eval -- --scenario neck --seed N`); with gain 1.5
- * 1.70, 1.92, 1.60, 1.87, 1.72° (1.25: 2.55, 2.47° on seeds 4, 5; 2: 1.45, 2.00° on seeds 1,
- * 4). Foveation is unchanged (96, 94 % on seeds 1, 2). The cannon, 100 shots on seeds 1–5,
- * deflected 80, 76, 76, 74, 76 (382 of 500) against 82, 78, 79, 73, 78 (390) with gain 1:
- * a cost of the size of the seeds' scatter (README "Where the full set falls short").
- */
-export const NECK_GAIN = 1.5;
 /**
  * The DNN's intercept (header, step 5): ticks of perceived ball positions fitted to its
  * flight. Fewer ticks answer sooner, more scatter less. The perceived depth of a ball 2–3 m
@@ -169,42 +150,6 @@ export const INTERCEPT_URGENCY = 2.5;
  * a cannon ball is "coming" from the fit's first ticks.
  */
 export const REACH_GAIN = 1.5;
-/** Smoothing of the gaze target's rate per tick (exponential, weight of the new difference). */
-export const NECK_RATE_SMOOTHING = 0.3;
-/** The gaze target's rate is capped at this (deg/s): a saccade to a new ball is a jump, not a pursuit. */
-export const NECK_RATE_CAP_DEG_S = 60;
-
-/**
- * The gaze target's rate (rad/s, θ and φ) between consecutive DNN ticks, capped at
- * NECK_RATE_CAP_DEG_S and smoothed by NECK_RATE_SMOOTHING; zero on a first tick and after a
- * gap (a reset, a mode change, a tick run without stepping).
- */
-class GazeRate {
-  private previous: [number, number] | null = null;
-  private step = -1;
-  private rate: [number, number] = [0, 0];
-
-  /** Take the gaze target (θ, φ, rad) of the tick at `step` (physics steps, ticks every `period`); returns the smoothed rate. */
-  update(target: [number, number], step: number, period: number, dt: number): readonly [number, number] {
-    if (this.previous !== null && this.step === step - period) {
-      const cap = NECK_RATE_CAP_DEG_S * (Math.PI / 180);
-      for (const c of [0, 1] as const) {
-        const rate = Math.max(-cap, Math.min(cap, (target[c] - this.previous[c]) / (period * dt)));
-        this.rate[c] += NECK_RATE_SMOOTHING * (rate - this.rate[c]);
-      }
-    } else {
-      this.rate = [0, 0];
-    }
-    this.previous = target;
-    this.step = step;
-    return this.rate;
-  }
-
-  reset(): void {
-    this.previous = null;
-    this.step = -1;
-  }
-}
 
 /** Foveation and limb-perception network names per eye (DESIGN.md table). */
 const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 'foveation_right' };
@@ -314,15 +259,9 @@ export class SensorimotorCycle {
     if (!(Number.isFinite(this.opts.neckLeadS) && this.opts.neckLeadS >= 0)) {
       throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${String(this.opts.neckLeadS)}`);
     }
-    if (!(Number.isFinite(this.opts.neckGain) && this.opts.neckGain >= 1)) {
-      throw new RangeError(`neckGain must be a finite gain ≥ 1, got ${String(this.opts.neckGain)}`);
-    }
-    if (!(Number.isFinite(this.opts.interceptUrgency) && this.opts.interceptUrgency >= 1)) {
-      throw new RangeError(`interceptUrgency must be a finite gain ≥ 1, got ${String(this.opts.interceptUrgency)}`);
-    }
-    if (!(Number.isFinite(this.opts.reachGain) && this.opts.reachGain >= 1)) {
-      throw new RangeError(`reachGain must be a finite gain ≥ 1, got ${String(this.opts.reachGain)}`);
-    }
+    requireGain('neckGain', this.opts.neckGain);
+    requireGain('interceptUrgency', this.opts.interceptUrgency);
+    requireGain('reachGain', this.opts.reachGain);
     const window = this.opts.interceptWindow;
     if (!(window === 0 || (Number.isInteger(window) && window >= 3))) {
       throw new RangeError(`interceptWindow must be 0 (off) or an integer ≥ 3 ticks, got ${String(window)}`);
@@ -500,9 +439,9 @@ export class SensorimotorCycle {
     const reaching = this.chooseLimb(toAim, effector);
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
+    const reachingGain = coming ? this.opts.interceptUrgency : this.opts.reachGain;
     for (const limb of LIMBS) {
-      const gain = coming ? this.opts.interceptUrgency : this.opts.reachGain;
-      const error = limb !== reaching ? sub(sim.restEndEffector(limb), effector[limb]) : scale(toAim[limb], gain);
+      const error = limb !== reaching ? sub(sim.restEndEffector(limb), effector[limb]) : scale(toAim[limb], reachingGain);
       limbError[limb] = error;
       const input = this.motorInput(limb, error);
       limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
@@ -599,6 +538,11 @@ export class SensorimotorCycle {
     this.last = { mode, time, foveation, eyeTargets, limbToBall, effector, reachingLimb, limbError, outputs };
     return this.last;
   }
+}
+
+/** A gain option must be finite and ≥ 1 (1: the error itself). */
+function requireGain(name: string, value: number): void {
+  if (!(Number.isFinite(value) && value >= 1)) throw new RangeError(`${name} must be a finite gain ≥ 1, got ${String(value)}`);
 }
 
 /** clamp(a + Δa, 0, 1) per muscle. */
