@@ -138,6 +138,16 @@ def test_a_section_per_network_with_data_training_curve_size_and_float16_cost(mo
     assert "at least 8 cm above the floor" in bodies[13] and "floor" not in bodies[11]
 
 
+def test_a_warm_started_motor_net_says_which_file_it_started_from(models):
+    out, manifest, _ = models
+    arm = next(e for e in manifest["networks"] if e["name"] == "motor_right_arm")
+    arm["training"]["initialised_from"] = {"file": "motor_right_arm.onnx", "sha256": "6f181e2ebec71270" + "0" * 48, "validation_loss_before": 1.0121}
+    card = write_model_card(manifest, out).read_text()
+    body = card.split("### DNN 13: `motor_right_arm`")[1].split("### DNN 14")[0]
+    assert "started from the shipped `motor_right_arm.onnx` (sha256 6f181e2ebec71270…; validation loss on this data 1.012 before)" in body
+    assert card.count("started from the shipped") == 1
+
+
 def test_the_dnn_vs_oracle_table_judges_each_target_and_gives_the_compute_per_tick(models):
     out, manifest, sha = models
     dnn_pass = {"foveation": True, "neck": False, "reach": False, "cannon": True}

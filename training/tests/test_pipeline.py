@@ -183,6 +183,40 @@ def test_an_export_of_some_networks_keeps_the_others_as_shipped(tiny, tmp_path):
     assert r.returncode != 0 and "foveation_left.onnx is missing or differs from its manifest sha256" in r.stderr, r.stderr[-2000:]
 
 
+def test_a_motor_net_starts_from_a_shipped_file(tiny, tmp_path):
+    """`train --warm-from DIR --networks …` reads the named motor nets back from DIR's ONNX
+    files (checked against DIR's manifest), fine-tunes them and runs their DAgger rounds;
+    `export` with the same DIR ships them, and the manifest names the file each started
+    from. A file that differs from its manifest, or a perception net, is refused by name."""
+    import shutil
+
+    out, manifest, _ = tiny
+    warm, copy, work = tmp_path / "before", tmp_path / "models", tmp_path / "work"
+    for d in (warm, copy):
+        shutil.copytree(out, d, ignore=shutil.ignore_patterns("work"))
+    shutil.copytree(out / "work" / "data" / "right_arm", work / "data" / "right_arm")
+    common = ("--config", "tiny", "--out", str(copy), "--work", str(work), "--networks", "motor_right_arm", "--warm-from", str(warm))
+    r = run_training("train", *common)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    entry = {n["name"]: n for n in manifest["networks"]}["motor_right_arm"]
+    assert f"from motor_right_arm.onnx (sha256 {entry['sha256'][:12]}" in r.stdout, r.stdout
+    # The weights read back are the shipped net's: its loss on the validation rows it was
+    # trained with, but for the float16 rounding of the file.
+    before = float(r.stdout.split("validation loss ")[1].split(" on the base set")[0])
+    base_loss = entry["training"]["base_validation_loss"]
+    assert abs(before - base_loss) <= 0.5 * base_loss or before < base_loss, (before, base_loss)
+    assert "motor_right_arm DAgger round 1: validation loss" in r.stdout
+    r = run_training("export", *common)
+    assert r.returncode == 0 and "keeping 14 as shipped" in r.stdout, r.stdout[-2000:] + r.stderr[-2000:]
+    shipped = {n["name"]: n for n in json.loads((copy / "manifest.json").read_text())["networks"]}["motor_right_arm"]
+    assert shipped["training"]["initialised_from"]["sha256"] == entry["sha256"] and shipped["sha256"] != entry["sha256"]
+    (warm / "motor_right_arm.onnx").write_bytes(b"not a model")
+    r = run_training("train", *common)
+    assert r.returncode != 0 and "motor_right_arm.onnx (sha256" in r.stderr and "is not the file" in r.stderr, r.stderr[-2000:]
+    r = run_training("train", *common[:-3], "foveation_left", "--warm-from", str(warm))
+    assert r.returncode != 0 and "motor nets only" in r.stderr, r.stderr[-2000:]
+
+
 def test_motor_nets_ship_after_their_dagger_round(tiny):
     """Each motor net is refined by one DAgger round (config dagger_rounds) on a fifth more
     data, each perception net polished at a lower learning rate; the manifest tells the round
@@ -234,7 +268,8 @@ def test_the_tiny_config_never_writes_over_the_shipped_models():
 
 
 @pytest.mark.parametrize("args, named", [(["all", "--config", "nope"], "nope"), (["all", "--jobs", "-3"], "-3"), (["all", "--seed", "-1"], "-1"),
-                                         (["train", "--networks", "motor,eyes"], "'eyes'"), (["all", "--networks", "motor"], "step all"), (["synth", "--networks", "motor"], "step synth")])
+                                         (["train", "--networks", "motor,eyes"], "'eyes'"), (["all", "--networks", "motor"], "step all"), (["sweep", "--networks", "motor"], "step sweep"),
+                                         (["train", "--warm-from", "/tmp"], "--networks"), (["synth", "--networks", "motor", "--warm-from", "/tmp"], "train and export")])
 def test_bad_options_are_refused_with_the_value_named(args, named):
     r = run_training(*args)
     assert r.returncode != 0 and named in r.stderr

@@ -381,10 +381,14 @@ def _anchor(entry: dict) -> str:
 
 
 def refinement_lines(training: dict) -> list:
-    """The card's lines for the refinement after the base training: a motor net's DAgger rounds
-    (training/dagger.py), a perception net's polish (training/polish.py); none for a manifest
-    written before them."""
+    """The card's lines for the refinement after the base training: a motor net's warm start
+    (training/warm_start.py) and DAgger rounds (training/dagger.py), a perception net's polish
+    (training/polish.py); none for a manifest written before them."""
     lines = []
+    start = training.get("initialised_from")
+    if start:  # training/warm_start.py
+        lines.append(f"- started from the shipped `{start['file']}` (sha256 {start['sha256'][:16]}…; validation loss on this data "
+                     f"{start['validation_loss_before']:.4g} before), fine-tuned instead of trained from random weights")
     for d in training.get("dagger") or []:
         lines.append(f"- DAgger round {d['round']}: {d['samples']:,} samples with the net driving (β = {d['beta']:g}) and the oracle "
                      f"labelling; validation loss on the union {d['validation_loss_before']:.4g} before, {d['validation_loss']:.4g} after "

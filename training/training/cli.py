@@ -35,8 +35,11 @@ def parse(argv):
     p.add_argument("--jobs", type=int, default=0, help="threads for synthesis and training (0 = every core)")
     p.add_argument("--seed", type=int, help="the datasets' seed (default: the config's)")
     p.add_argument("--fresh", action="store_true", help="discard this config's datasets and checkpoints first")
-    p.add_argument("--networks", help="train or export only these: comma-separated names or kinds (motor, foveation, "
+    p.add_argument("--networks", help="synthesise, train or export only these: comma-separated names or kinds (motor, foveation, "
                    "limb_perception), e.g. --networks motor; an export of some keeps the others as OUT ships them")
+    p.add_argument("--warm-from", type=Path, metavar="DIR", help="train / export: the named motor nets start from their "
+                   "files in DIR (a models directory, checked against its manifest; e.g. a copy of public/models) and are "
+                   "fine-tuned, not trained from random weights (training/warm_start.py); give the same DIR to export")
     p.add_argument("--ship", action="store_true", help="allow a tiny run to write over public/models")
     return p.parse_args(argv)
 
@@ -56,8 +59,10 @@ def main(argv=None):
     if args.jobs < 0:
         sys.exit(f"error: --jobs must be ≥ 0, got {args.jobs}")
     jobs = args.jobs or os.cpu_count() or 1
-    if args.networks is not None and args.step not in ("train", "export"):
-        sys.exit(f"error: --networks is for the train and export steps (synth writes every dataset; all the whole set of 15), got step {args.step}")
+    if args.networks is not None and args.step not in ("synth", "train", "export"):
+        sys.exit(f"error: --networks is for the synth, train and export steps (all makes the whole set of 15), got step {args.step}")
+    if args.warm_from is not None and (args.step not in ("train", "export") or args.networks is None):
+        sys.exit("error: --warm-from is for the train and export steps with --networks (the motor nets to start from DIR's files)")
 
     if args.step == "sweep":
         from .sweep import run_sweep
@@ -99,14 +104,20 @@ def main(argv=None):
         sys.exit(f"error: {e}")
     data_dir, checkpoint_dir = work / "data", work / "checkpoints"
     started = time.time()
-    if args.step in ("synth", "all"):
-        synthesise(human, config, data_dir, jobs)
+    if args.step in ("synth", "all"):  # --networks: only their datasets
+        synthesise(human, config, data_dir, jobs, names=None if args.networks is None else {s.dataset for s in chosen})
     checkpoints = None
     if args.step in ("train", "all"):
-        checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs)
+        try:
+            checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from)
+        except ValueError as e:
+            sys.exit(f"error: {e}")
     if args.step in ("export", "all"):
         if checkpoints is None:
-            checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs)  # loads the finished ones
+            try:  # loads the finished ones
+                checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from)
+            except ValueError as e:
+                sys.exit(f"error: {e}")
         try:
             export_all(specs, config, checkpoints, data_dir, out, only=None if args.networks is None else {s.name for s in chosen})
         except (FileNotFoundError, ValueError) as e:

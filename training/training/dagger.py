@@ -125,6 +125,7 @@ def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path
             "validation_loss": min(history["validation_loss"]),
             "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),
             "train_seconds": state["train_seconds"] + seconds, "base_validation_loss": base["validation_loss"],
+            "initialised_from": base.get("initialised_from"),  # warm_start.py; None for random weights
             "dagger": rounds,
         }
         torch.save(state, path)

@@ -157,6 +157,8 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             # Perception nets: the polish at a lower learning rate (polish.py), None otherwise.
             "polish": checkpoint.get("polish"),
             "base_validation_loss": checkpoint.get("base_validation_loss"),
+            # Motor nets fine-tuned from a shipped file (warm_start.py): its name and sha256; None otherwise.
+            "initialised_from": checkpoint.get("initialised_from"),
         },
         "parity_onnxruntime_vs_torch": parity,
         "closed_loop": None,  # filled in by `npm run eval` figures (issue: full training)

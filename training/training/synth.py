@@ -70,7 +70,9 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 # gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG). limb_perception 4: each sample's
 # posture (eye angles and q) beside the ONVs (its new array and dims tell that too), the
 # foveation error σ 1.5° (was 0.5°) and each neck joint jittered (NECK_JITTER_DEG).
-SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 1, "right_arm": 1, "left_leg": 1, "right_leg": 1, "limb_perception": 4}
+# left_arm … right_leg 2: the oracle's reflex sampled at the tick is in the activations
+# (Simulation::held_reflex_activations, control/synth.rs).
+SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 2, "right_arm": 2, "left_leg": 2, "right_leg": 2, "limb_perception": 4}
 
 
 def _dims(human, name: str) -> dict:
@@ -181,7 +183,9 @@ def load_set(data_dir: Path, name: str) -> dict:
     return {f.stem: np.load(f, mmap_mode="r") for f in sorted(d.glob("*.npy"))}
 
 
-def synthesise(human, config, data_dir: Path, jobs: int, log=print):
-    log(f"synth: {config.name} datasets into {data_dir}")
-    for name in MOTOR_SETS + PERCEPTION_SETS:
+def synthesise(human, config, data_dir: Path, jobs: int, log=print, names=None):
+    """Writes (or completes) every dataset, or only those named in `names`."""
+    chosen = [n for n in MOTOR_SETS + PERCEPTION_SETS if names is None or n in names]
+    log(f"synth: {config.name} datasets into {data_dir}" + ("" if names is None else f" ({', '.join(chosen)})"))
+    for name in chosen:
         synthesise_set(human, config, name, data_dir, jobs, log)

@@ -426,19 +426,28 @@ def select_networks(specs, names: str | None):
     return [s for s in specs if s.name in wanted or s.kind in wanted]
 
 
-def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, human=None, jobs: int = 1) -> dict:
+def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, human=None, jobs: int = 1, warm_from=None) -> dict:
     """Trains (or resumes, or keeps) `specs`, then refines them: the motor nets by
     `config.dagger_rounds` DAgger rounds (dagger.py; synthesis through `human` on `jobs`
-    threads), the perception nets by a polish at a lower learning rate (polish.py). Returns
-    the finished checkpoints by name — the refined ones."""
+    threads), the perception nets by a polish at a lower learning rate (polish.py). With
+    `warm_from` (a models directory), the motor nets start from their files there
+    (warm_start.py) instead of a base training. Returns the finished checkpoints by name —
+    the refined ones."""
     from .dagger import refine
     from .polish import polish_group
+    from .warm_start import warm_start
+
+    if warm_from is not None and any(spec.kind != "motor" for spec in specs):
+        raise ValueError("--warm-from starts motor nets only; name them with --networks (e.g. --networks motor)")
 
     Path(checkpoint_dir).mkdir(parents=True, exist_ok=True)
     log(f"train: {len(specs)} networks ({config.name}), checkpoints in {checkpoint_dir}")
     results = {}
     for group in training_groups(specs):
-        results.update(train_group(group, config, data_dir, checkpoint_dir, log))
+        if warm_from is not None:
+            results.update({spec.name: warm_start(spec, config, warm_from, data_dir, checkpoint_dir, log) for spec in group})
+        else:
+            results.update(train_group(group, config, data_dir, checkpoint_dir, log))
         if group[0].kind != "motor" and config.polish_epochs > 0:
             results.update(polish_group(group, config, results, data_dir, checkpoint_dir, log))
         for spec in group:

@@ -274,6 +274,45 @@ impl Simulation {
         self.remember_target(group, q_target)
     }
 
+    /// The oracle's activations with its reflex sampled at the tick: per muscle of `group`,
+    /// a = clamp(a_f + s·(kp_r(e − e_d) + kd_r·sat(ė)), 0, 1) (eq. 3.8, `muscle::reflex`), a_f
+    /// the group's `activations`, e and ė the strain and strain rate at the current state, e_d
+    /// the strain at `q_target`, s = ORACLE_REFLEX_GAIN. Held for the tick with no reflex, it
+    /// is what a network (which gives activations at the tick and has no q*) can give; the
+    /// reflex's pull toward q* is what makes the oracle fast on a long move (synth.rs header).
+    /// Does not change the state.
+    pub fn held_reflex_activations(&mut self, group: &str, activations: &[f64], q_target: &[f64]) -> SimResult<Vec<f64>> {
+        let muscles = self.muscle_group(group)?;
+        if activations.len() != muscles.len() || q_target.len() != self.q.len() {
+            return Err(SimError::invalid("held reflex input", format!("{} activations, q of {}", activations.len(), q_target.len()), &format!("{} activations, q of {}", muscles.len(), self.q.len())));
+        }
+        let set = &self.muscles;
+        let mut arms = Vec::new();
+        forward_kinematics(&self.model, &mut self.data, &self.q);
+        let now: Vec<(f64, f64)> = muscles
+            .iter()
+            .map(|&i| {
+                let path = &set.paths[i];
+                arms.resize(path.joints.len(), 0.0);
+                let l = path.length_and_moment_arms(&self.model, &self.data, &mut arms);
+                (l, -path.joints.iter().zip(&arms).map(|(&j, p)| p * self.qd[j]).sum::<f64>())
+            })
+            .collect();
+        forward_kinematics(&self.model, &mut self.data, q_target);
+        let held = muscles
+            .iter()
+            .zip(activations)
+            .zip(&now)
+            .map(|((&i, &a), &(l, ldot))| {
+                let l0 = set.params[i].rest_length;
+                let e_d = (set.paths[i].length(&self.data) - l0) / l0;
+                crate::muscle::reflex::activation(a, ORACLE_REFLEX_GAIN, (l - l0) / l0, ldot / l0, e_d, 0.0)
+            })
+            .collect();
+        forward_kinematics(&self.model, &mut self.data, &self.q); // leave the workspace at the state
+        Ok(held)
+    }
+
     /// Keeps q* of a group's joints: the next tick's limb IK starts from it (`limb_ik_seeded`).
     pub(crate) fn remember_target(&mut self, group: &str, q_target: &[f64]) -> SimResult<()> {
         for j in self.group_joints(group)? {

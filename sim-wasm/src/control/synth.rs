@@ -11,6 +11,13 @@
 //! but absent under the DNN left the nets short of the target. Without that pull the oracle
 //! is slower (right arm: median 1.5 cm from the target after 0.36 s against 0.8 cm; neck
 //! 4.1° against 0.4°; 2,000 samples of seed 5) but the DNN imitates what it saw.
+//! For the limbs the reflex is kept, sampled at the tick: the recorded and applied
+//! activations are `held_reflex_activations` — a_f plus the reflex term toward q* at the
+//! tick's state, held for the tick with no reflex — which a network can give. Without any
+//! reflex the oracle is too slow for a cannon ball. In the cannon scenario (100 shots, seeds
+//! 1 and 2, 2026-12-20) it deflected 58 and 58 balls so, 91 and 90 with the held reflex, and
+//! 89 and 90 with its own (the page's oracle). The neck's data keep a_f alone: its target
+//! moves slowly, and its net meets the neck target.
 //! Targets are drawn over the visual field (head: yaw within ±45°, pitch within ±35°) or the
 //! comfortable reachable workspace (limbs: forward kinematics of random joint angles inside
 //! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`, kept if the limb can statically hold the pose and the
@@ -296,7 +303,8 @@ fn synth_episode(
                 };
                 let current: Vec<f64> = muscles.iter().map(|&i| sim.muscles.excitation[i]).collect();
                 let q_target = sim.oracle_target(group)?;
-                let desired = sim.oracle_activations(group, &q_target)?.a;
+                let voluntary = sim.oracle_activations(group, &q_target)?.a;
+                let desired = if group == "neck" { voluntary } else { sim.held_reflex_activations(group, &voluntary, &q_target)? };
                 let proprioception = sim.proprioception(group)?;
                 let input: Vec<f64> = error.iter().chain(&current).chain(&proprioception).copied().collect();
                 // Under a rollout, the blend of the oracle's and the network's activations.
