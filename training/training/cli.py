@@ -110,13 +110,13 @@ def main(argv=None):
     if args.step in ("train", "all"):
         try:
             checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from)
-        except ValueError as e:
+        except (FileNotFoundError, ValueError) as e:
             sys.exit(f"error: {e}")
     if args.step in ("export", "all"):
         if checkpoints is None:
             try:  # loads the finished ones
                 checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from)
-            except ValueError as e:
+            except (FileNotFoundError, ValueError) as e:
                 sys.exit(f"error: {e}")
         try:
             export_all(specs, config, checkpoints, data_dir, out, only=None if args.networks is None else {s.name for s in chosen})

@@ -348,6 +348,21 @@ def saved_checkpoint(path: Path, key: dict, label: str, log=print):
     return saved
 
 
+def finished_checkpoint(spec, config, model, examples, rows, history, key, seconds, trained_with) -> dict:
+    """A base training's finished checkpoint: the weights, the settings and the figures the
+    export and the card read. `rows` = (training rows, validation rows)."""
+    train_rows, val_rows = rows
+    return {
+        "model": model.state_dict(), "done": True, "config": config.as_dict(), "training_key": key, "spec": spec.as_dict(),
+        "history": history, "hidden": list(hidden_widths(spec, config)),
+        "samples": examples.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
+        "validation_loss": min(history["validation_loss"]),
+        "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),
+        "train_seconds": seconds, "trained_with": trained_with,
+        "weights": model.weight_count(), "validation_rows": val_rows[:16].tolist(),
+    }
+
+
 def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
     """Trains one network (or resumes / keeps it) and returns its finished checkpoint."""
     return train_group([spec], config, data_dir, checkpoint_dir, log)[spec.name]
@@ -385,15 +400,7 @@ def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) 
                           labels=[spec.name for spec, *_ in pending], keys=[key for *_, key in pending])
     seconds = time.time() - started
     for (spec, checkpoint, _, key), model, ex, history in zip(pending, models, examples_list, histories):
-        result = {
-            "model": model.state_dict(), "done": True, "config": config.as_dict(), "training_key": key, "spec": spec.as_dict(),
-            "history": history, "hidden": list(hidden_widths(spec, config)),
-            "samples": ex.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
-            "validation_loss": min(history["validation_loss"]),
-            "validation_rmse": physical_rmse(model, ex, val_rows, config.batch_size),
-            "train_seconds": seconds, "trained_with": [s.name for s, *_ in pending],
-            "weights": model.weight_count(), "validation_rows": val_rows[:16].tolist(),
-        }
+        result = finished_checkpoint(spec, config, model, ex, (train_rows, val_rows), history, key, seconds, [s.name for s, *_ in pending])
         torch.save(result, checkpoint)
         log(f"  {spec.name}: validation loss {result['validation_loss']:.4g}, RMSE {['%.3g' % v for v in result['validation_rmse']]}, "
             f"{len(history['validation_loss'])} epochs ({history['stopped']}), {seconds:.0f} s"

@@ -22,7 +22,7 @@ import onnx
 import torch
 from onnx import numpy_helper
 
-from .train import (build_model, evaluate, fit, group_examples, hidden_widths, physical_rmse, saved_checkpoint, split,
+from .train import (build_model, evaluate, finished_checkpoint, fit, group_examples, hidden_widths, saved_checkpoint, split,
                     training_key)
 
 
@@ -73,13 +73,7 @@ def warm_start(spec, config, models_dir: Path, data_dir: Path, checkpoint_dir: P
                   max_epochs=config.dagger_epochs, checkpoint=path, state=saved, log=log, label=f"{spec.name} warm", key=key)
     seconds = time.time() - started
     result = {
-        "model": model.state_dict(), "done": True, "config": config.as_dict(), "training_key": key, "spec": spec.as_dict(),
-        "history": history, "hidden": list(hidden_widths(spec, config)),
-        "samples": examples.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
-        "validation_loss": min(history["validation_loss"]),
-        "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),
-        "train_seconds": seconds, "trained_with": [spec.name],
-        "weights": model.weight_count(), "validation_rows": val_rows[:16].tolist(),
+        **finished_checkpoint(spec, config, model, examples, (train_rows, val_rows), history, key, seconds, [spec.name]),
         "initialised_from": {"file": f"{spec.name}.onnx", "sha256": digest, "validation_loss_before": before},
     }
     torch.save(result, path)
