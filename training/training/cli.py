@@ -106,18 +106,12 @@ def main(argv=None):
     started = time.time()
     if args.step in ("synth", "all"):  # --networks: only their datasets
         synthesise(human, config, data_dir, jobs, names=None if args.networks is None else {s.dataset for s in chosen})
-    checkpoints = None
-    if args.step in ("train", "all"):
+    if args.step in ("train", "export", "all"):  # export alone: loads the finished checkpoints
         try:
             checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from)
         except (FileNotFoundError, ValueError) as e:
             sys.exit(f"error: {e}")
     if args.step in ("export", "all"):
-        if checkpoints is None:
-            try:  # loads the finished ones
-                checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from)
-            except (FileNotFoundError, ValueError) as e:
-                sys.exit(f"error: {e}")
         try:
             export_all(specs, config, checkpoints, data_dir, out, only=None if args.networks is None else {s.name for s in chosen})
         except (FileNotFoundError, ValueError) as e:

@@ -1,9 +1,9 @@
 """Warm start of a motor net from a shipped ONNX file (`train --warm-from DIR`).
 
-A motor net's base training from He-normal weights takes 1–1.7 h on one core (111–143
-epochs for the arms); when its data change but the task does not (the limbs' teacher, the
-oracle with its reflex sampled at the tick, synth.SAMPLE_VERSIONS), the net shipped before
-already knows most of the answer. Here its weights are read back from the ONNX file the
+A motor net's base training from He-normal weights runs 111–143 epochs (the arms shipped at
+afa14c8); when its data change but the task does not (the limbs' teacher, the oracle with its
+reflex sampled at the tick, synth.SAMPLE_VERSIONS), the net shipped before already knows most
+of the answer. Here its weights are read back from the ONNX file the
 export wrote (the same initialiser names as `model.MLP`'s state dict; float16 layer weights
 cast back to float32) and checked against the manifest's sha256, then fine-tuned on the base
 set at `dagger_learning_rate` for up to `dagger_epochs` (early stopping), its normalisation
