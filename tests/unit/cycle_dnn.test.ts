@@ -12,7 +12,7 @@ import type { NetworkSet } from '../../web/src/control/network_set';
 import { BallTrack } from '../../web/src/control/ball_track';
 import { interceptPoint } from '../../web/src/control/intercept';
 import { saccadeTarget } from '../../web/src/control/gaze';
-import { INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_GAIN, NECK_LEAD_S, REACH_GAIN, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { EARLY_AIM_BEYOND_M, INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_GAIN, NECK_LEAD_S, REACH_GAIN, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
 import { limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/limb_perception';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
@@ -324,6 +324,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     const crossing = interceptPoint(from, velocity, 0.3);
     let aimed = 0;
     let urged = 0;
+    let earlied = 0;
     for (let k = 0; k < INTERCEPT_WINDOW + 4; k++) {
       const effector = Object.fromEntries(LIMBS.map((l) => [l, sim.endEffector(l)]));
       const steps = k * cycle.periodSteps;
@@ -335,10 +336,13 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       const limb = last.reachingLimb;
       if (limb === null) continue;
       const coming = fit !== null && -fit.velocity[2] > INTERCEPT_MIN_SPEED;
-      const ahead = coming ? interceptPoint(fit.position, fit.velocity, 0.3).map((v, c) => v - fit.position[c]) : [0, 0, 0];
-      // The motor net gets the aimed vector, times the urgency while the ball is coming, else times the reach gain.
-      const gain = coming ? INTERCEPT_URGENCY : REACH_GAIN;
+      // Before the fit answers, a far foveated ball is aimed at straight ahead of it: its x, y at the plane.
+      const early = fit === null && foveated && perceived[2] > 0.3 + EARLY_AIM_BEYOND_M;
+      const ahead = coming ? interceptPoint(fit.position, fit.velocity, 0.3).map((v, c) => v - fit.position[c]) : early ? [0, 0, 0.3 - perceived[2]] : [0, 0, 0];
+      // The motor net gets the aimed vector, times the urgency while the ball is coming (or aimed early), else times the reach gain.
+      const gain = coming || early ? INTERCEPT_URGENCY : REACH_GAIN;
       if (coming) urged++;
+      if (early) earlied++;
       for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(gain * (last.limbToBall[limb][c] + ahead[c]), 9);
       if (fit !== null) {
         // Exact positions: the aim is the ball's own crossing (the ball flies free until then).
@@ -349,13 +353,14 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     }
     expect(aimed).toBeGreaterThan(0);
     expect(urged).toBeGreaterThan(0);
+    expect(earlied).toBeGreaterThan(0);
     expect(INTERCEPT_URGENCY).toBeGreaterThan(1);
     expect(REACH_GAIN).toBeGreaterThan(1);
     // Off (window 0): never "coming"; the error is the perceived vector times the reach gain (1: the vector itself).
     for (const reachGain of [undefined, 1]) {
       restInHoldingPose(sim);
       sim.setBall(from, velocity, 0.1);
-      const plain = new SensorimotorCycle(sim, exact, { interceptWindow: 0, reachGain });
+      const plain = new SensorimotorCycle(sim, exact, { interceptWindow: 0, reachGain, earlyAim: false });
       plain.setMode('dnn');
       let sent = 0;
       for (let k = 0; k < INTERCEPT_WINDOW + 8; k++) {

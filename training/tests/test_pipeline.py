@@ -210,6 +210,20 @@ def test_a_motor_net_starts_from_a_shipped_file(tiny, tmp_path):
     assert r.returncode == 0 and "keeping 14 as shipped" in r.stdout, r.stdout[-2000:] + r.stderr[-2000:]
     shipped = {n["name"]: n for n in json.loads((copy / "manifest.json").read_text())["networks"]}["motor_right_arm"]
     assert shipped["training"]["initialised_from"]["sha256"] == entry["sha256"] and shipped["sha256"] != entry["sha256"]
+    assert [d["round"] for d in shipped["training"]["dagger"]] == [1]  # tiny's warm_dagger_rounds
+    # With no rounds after a warm start (the full config's warm_dagger_rounds), the warm
+    # checkpoint itself is the result: kept from the run above, no round synthesised.
+    from training.config import get_config
+    from training.networks import human_specs
+    from training.train import select_networks, train_all
+    import homunculus_sim
+
+    config = dataclasses.replace(get_config("tiny"), warm_dagger_rounds=0)
+    specs = select_networks(human_specs(homunculus_sim.Human(seed=0)), "motor_right_arm")
+    lines = []
+    result = train_all(specs, config, work / "data", work / "checkpoints", log=lines.append, warm_from=warm)["motor_right_arm"]
+    assert result.get("dagger") is None and result["initialised_from"]["sha256"] == entry["sha256"], lines
+    assert not any("DAgger" in line for line in lines), lines
     (warm / "motor_right_arm.onnx").write_bytes(b"not a model")
     r = run_training("train", *common)
     assert r.returncode != 0 and "motor_right_arm.onnx (sha256" in r.stderr and "is not the file" in r.stderr, r.stderr[-2000:]

@@ -55,6 +55,14 @@ class Config:
     dagger_beta: float = 0.0
     dagger_learning_rate: float = 3e-4
     dagger_epochs: int = 40
+    # DAgger rounds after a warm start (train --warm-from, warm_start.py) instead of
+    # dagger_rounds. The arms fine-tuned from the nets shipped at afa14c8 on limb data version 2
+    # deflected 421 of 500 cannon balls (seeds 1–5, 2026-12-21) with no round; after one round
+    # driven by the fine-tuned net 83 and 79 on seeds 1 and 2 (86, 86 with none), after two 384
+    # of 500: the rounds' states (the fine-tuned net's own reaches) pulled the nets off the
+    # fast reaches of the held-reflex teacher (the rounds' validation losses rose, 0.039 →
+    # 0.049 → 0.052 for the left arm).
+    warm_dagger_rounds: int = 0
     # Polish of the perception nets (training/polish.py): from the best weights, Adam at
     # polish_learning_rate for up to polish_epochs, early stopping with polish_patience.
     polish_learning_rate: float = 3e-4
@@ -92,6 +100,7 @@ CONFIGS = {
         max_epochs=12,
         patience=4,
         dagger_epochs=4,
+        warm_dagger_rounds=1,  # so the pipeline's test runs a round after a warm start
         polish_epochs=2,
     ),
     # Two DAgger rounds: after one the neck's closed-loop RMS was 4.5° (target 3°).

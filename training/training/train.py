@@ -6,6 +6,7 @@ finished one is kept, so `train` resumes and skips what is done.
     python -m training train --config tiny --out /tmp/models     # after synth
 """
 
+import dataclasses
 import hashlib
 import json
 import time
@@ -438,8 +439,8 @@ def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, hu
     `config.dagger_rounds` DAgger rounds (dagger.py; synthesis through `human` on `jobs`
     threads), the perception nets by a polish at a lower learning rate (polish.py). With
     `warm_from` (a models directory), the motor nets start from their files there
-    (warm_start.py) instead of a base training. Returns the finished checkpoints by name —
-    the refined ones."""
+    (warm_start.py) instead of a base training, and `config.warm_dagger_rounds` rounds follow.
+    Returns the finished checkpoints by name — the refined ones."""
     from .dagger import refine
     from .polish import polish_group
     from .warm_start import warm_start
@@ -449,6 +450,7 @@ def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, hu
 
     Path(checkpoint_dir).mkdir(parents=True, exist_ok=True)
     log(f"train: {len(specs)} networks ({config.name}), checkpoints in {checkpoint_dir}")
+    refining = config if warm_from is None else dataclasses.replace(config, dagger_rounds=config.warm_dagger_rounds)
     results = {}
     for group in training_groups(specs):
         if warm_from is not None:
@@ -458,8 +460,8 @@ def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, hu
         if group[0].kind != "motor" and config.polish_epochs > 0:
             results.update(polish_group(group, config, results, data_dir, checkpoint_dir, log))
         for spec in group:
-            if spec.kind == "motor" and config.dagger_rounds > 0:
+            if spec.kind == "motor" and refining.dagger_rounds > 0:
                 if human is None:
                     raise ValueError("train_all: DAgger rounds synthesise through the simulator; pass human")
-                results[spec.name] = refine(spec, config, results[spec.name], human, data_dir, checkpoint_dir, jobs, log)
+                results[spec.name] = refine(spec, refining, results[spec.name], human, data_dir, checkpoint_dir, jobs, log)
     return {spec.name: results[spec.name] for spec in specs}

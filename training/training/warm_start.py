@@ -8,8 +8,9 @@ export wrote (the same initialiser names as `model.MLP`'s state dict; float16 la
 cast back to float32) and checked against the manifest's sha256, then fine-tuned on the base
 set at `dagger_learning_rate` for up to `dagger_epochs` (early stopping), its normalisation
 kept. The result stands where the base training's would (<name>.pt, keyed by the file's
-sha256 too), so the DAgger rounds follow as usual; its checkpoint, the manifest and the model
-card say which file it started from.
+sha256 too); `warm_dagger_rounds` DAgger rounds follow (config.py: none in the full config,
+where rounds driven by the fine-tuned arms lowered the cannon). Its checkpoint, the manifest
+and the model card say which file it started from.
 """
 
 import hashlib

@@ -40,8 +40,11 @@
  *        not yet reached is misjudged); when the fit says the ball comes at the human
  *        (−v_z) faster than INTERCEPT_MIN_SPEED, every limb's perceived vector is moved on by where
  *        the ball will cross the plane z = `interceptZ` less where it is now, as the oracle
- *        aims from the true state; then the limb choice (below) picks the reaching limb, and
- *        its error is that vector — times INTERCEPT_URGENCY while the ball is coming, so the
+ *        aims from the true state. Before the fit answers (`earlyAim`, EARLY_AIM_BEYOND_M), a
+ *        foveated ball perceived far out in front is aimed at straight ahead of where it is:
+ *        its x and y at the plane. Then the limb choice (below) picks the reaching limb, and
+ *        its error is that vector — times INTERCEPT_URGENCY while the ball is coming (or aimed
+ *        early), so the
  *        limb moves as if the target were that much farther along the same line (the motor
  *        nets learnt the oracle's pace toward targets held for 0.4 s, and a cannon ball
  *        leaves about 0.35 s), and times REACH_GAIN otherwise (a loop gain: the aim is the
@@ -70,9 +73,12 @@
  *   - ball height estimate h = mean over the four limbs of (end effector + vector).y;
  *   - candidates: the arms when h ≥ `legHeight` (default 0.6 m, about the seated knees),
  *     else the legs;
- *   - the candidate with the smallest perceived distance reaches, unless it is farther than
+ *   - the candidate whose REST end effector is nearest the aimed point (end effector + vector)
+ *     reaches, unless that distance is more than
  *     `maxReach` (default 1.5 m: a hanging hand is up to about that far from a ball it can still
- *     reach): then no limb reaches (all rest);
+ *     reach): then no limb reaches (all rest). From the rest posture, not from where each
+ *     limb is: the reaching limb nears the aim, so by its current distance it stayed chosen
+ *     as the aim moved across (figures at EARLY_AIM_BEYOND_M);
  *   - hysteresis: the limb reaching keeps reaching while its distance is within
  *     `switchMargin` (default 0.05 m) of the best candidate's, so the choice does not flicker.
  *
@@ -84,7 +90,7 @@ import { BallTrack } from './ball_track';
 import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, vergencePoint, type LimbPerceptionSource } from './limb_perception';
 import { interceptPoint } from './intercept';
 import { GazeRate, NECK_GAIN, NECK_LEAD_S } from './neck_pursuit';
-import { scale, sub, type Vec3 } from './vec3';
+import { add, scale, sub, type Vec3 } from './vec3';
 import type { NetworkSet } from './network_set';
 
 export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
@@ -139,6 +145,23 @@ export const INTERCEPT_MIN_SPEED = 3;
  */
 export const INTERCEPT_URGENCY = 2.5;
 /**
+ * The early aim (header, step 5; `earlyAim`): while the fit has no answer yet (fewer than
+ * INTERCEPT_MIN_TICKS foveated ticks of this ball), a foveated ball perceived more than this
+ * (m) beyond the plane z = `interceptZ` is aimed at where it would cross the plane flying
+ * straight at the human (its perceived x and y), with the urgency. The oracle's limb starts at
+ * the first tick after the muzzle; the DNN's waited for the fit, 0.10–0.12 s later, with a
+ * cannon ball 0.4–0.6 s in the air (a trace of seed 1's shot 2: the oracle's hand rose from
+ * t = 0.20 s, the DNN's from 0.32 s). 100 cannon shots (`npm run eval`, seeds 1–5,
+ * 2026-12-21, arms of a first test fine-tuned on limb data version 2, /tmp scripts): with the
+ * early aim and the limb choice from the rest posture 432 of 500; without the early aim 388;
+ * with it but the choice by the current distance 410, the left arm taking 43–58 of each
+ * seed's deflections and the right 4–15. The nets shipped before (limb data version 1) gained
+ * nothing from either (384 against 382). A ball at rest far away gets those few ticks of a
+ * start before the fit says it is not coming; a still ball within reach (z ≤ interceptZ +
+ * this) never.
+ */
+export const EARLY_AIM_BEYOND_M = 1.0;
+/**
  * The reaching limb's error is this times the aimed vector while no ball is coming (header,
  * step 5): a loop gain on the motor nets, which bring the palm toward a still ball and stop
  * 1–6 cm short of where the oracle's palm goes (3 of the 20 reach trials of seed 1 ended
@@ -174,6 +197,8 @@ export interface CycleOptions {
   interceptWindow?: number;
   /** DNN: the reaching limb's error gain while a ball is coming (finite, ≥ 1; default INTERCEPT_URGENCY; 1 = the aimed vector itself). */
   interceptUrgency?: number;
+  /** DNN: aim early at a far foveated ball before the fit answers (default true; header, step 5, EARLY_AIM_BEYOND_M). */
+  earlyAim?: boolean;
   /** DNN: the reaching limb's error gain while no ball is coming (finite, ≥ 1; default REACH_GAIN; 1 = the aimed vector itself). */
   reachGain?: number;
   /** DNN: the neck's pursuit lead (s, ≥ 0, default NECK_LEAD_S): the head error is ahead by this times the gaze target's rate. */
@@ -244,6 +269,7 @@ export class SensorimotorCycle {
       interceptWindow: options.interceptWindow ?? INTERCEPT_WINDOW,
       interceptUrgency: options.interceptUrgency ?? INTERCEPT_URGENCY,
       reachGain: options.reachGain ?? REACH_GAIN,
+      earlyAim: options.earlyAim ?? true,
       limbPerception: options.limbPerception ?? 'nets',
     };
     if (!(LIMB_PERCEPTION_SOURCES as readonly unknown[]).includes(this.opts.limbPerception)) {
@@ -433,13 +459,15 @@ export class SensorimotorCycle {
     const foveated = EYE_NAMES.every((eye) => Math.hypot(...foveation[eye]) <= (INTERCEPT_FOVEATED_DEG * Math.PI) / 180);
     const fit = this.ballTrack?.update(foveated ? perceived : null, this.steps, this.periodSteps, sim.dt) ?? null;
     const coming = fit !== null && -fit.velocity[2] > INTERCEPT_MIN_SPEED;
-    const ahead: Vec3 = coming ? sub(interceptPoint(fit.position, fit.velocity, this.opts.interceptZ), fit.position) : [0, 0, 0];
+    const interceptZ = this.opts.interceptZ;
+    const early = this.opts.earlyAim && fit === null && foveated && perceived[2] > interceptZ + EARLY_AIM_BEYOND_M;
+    const ahead: Vec3 = coming ? sub(interceptPoint(fit.position, fit.velocity, interceptZ), fit.position) : early ? [0, 0, interceptZ - perceived[2]] : [0, 0, 0];
     const toAim = {} as Record<Limb, Vec3>;
     for (const limb of LIMBS) toAim[limb] = [0, 1, 2].map((c) => limbToBall[limb][c] + ahead[c]) as Vec3;
     const reaching = this.chooseLimb(toAim, effector);
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
-    const reachingGain = coming ? this.opts.interceptUrgency : this.opts.reachGain;
+    const reachingGain = coming || early ? this.opts.interceptUrgency : this.opts.reachGain;
     for (const limb of LIMBS) {
       const error = limb !== reaching ? sub(sim.restEndEffector(limb), effector[limb]) : scale(toAim[limb], reachingGain);
       limbError[limb] = error;
@@ -515,7 +543,8 @@ export class SensorimotorCycle {
     const { legHeight, maxReach, switchMargin } = this.opts;
     const height = LIMBS.reduce((sum, limb) => sum + effector[limb][1] + toBall[limb][1], 0) / LIMBS.length;
     const candidates: Limb[] = height >= legHeight ? ['left_arm', 'right_arm'] : ['left_leg', 'right_leg'];
-    const distance = (limb: Limb): number => Math.hypot(...toBall[limb]);
+    // From the rest end effector (header): the aimed point is end effector + vector.
+    const distance = (limb: Limb): number => Math.hypot(...sub(add(effector[limb], toBall[limb]), this.sim.restEndEffector(limb)));
     let best = candidates[0];
     for (const limb of candidates) if (distance(limb) < distance(best)) best = limb;
     if (!(distance(best) <= maxReach)) return null;
