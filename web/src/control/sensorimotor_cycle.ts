@@ -152,11 +152,11 @@ export const INTERCEPT_URGENCY = 2.5;
  * the first tick after the muzzle; the DNN's waited for the fit, 0.10–0.12 s later, with a
  * cannon ball 0.4–0.6 s in the air (a trace of seed 1's shot 2: the oracle's hand rose from
  * t = 0.20 s, the DNN's from 0.32 s). 100 cannon shots (`npm run eval`, seeds 1–5,
- * 2026-12-21, arms of a first test fine-tuned on limb data version 2, /tmp scripts): with the
- * early aim and the limb choice from the rest posture 432 of 500; without the early aim 388;
- * with it but the choice by the current distance 410, the left arm taking 43–58 of each
- * seed's deflections and the right 4–15. The nets shipped before (limb data version 1) gained
- * nothing from either (384 against 382). A ball at rest far away gets those few ticks of a
+ * 2026-12-21, the shipped arms, fine-tuned on limb data version 2): with the early aim and
+ * the limb choice from the rest posture 421 of 500; the choice from rest alone 390; neither
+ * 391; the early aim with the choice by each limb's current distance 380, the left arm taking
+ * 37–48 of each seed's deflections and the right 6–15. The arms shipped before (limb data
+ * version 1) gained nothing from the two (384 against 382). A ball at rest far away gets those few ticks of a
  * start before the fit says it is not coming; a still ball within reach (z ≤ interceptZ +
  * this) never.
  */
