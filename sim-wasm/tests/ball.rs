@@ -9,6 +9,9 @@
 //! the value with the state kept; and a ball that never touches the body leaves the body's
 //! physics bit-identical.
 
+mod common;
+
+use common::natural_human;
 use homunculus_sim::dynamics::crba::crba;
 use homunculus_sim::dynamics::jacobian::point_jacobian;
 use homunculus_sim::dynamics::kinematics::forward_kinematics;
@@ -20,14 +23,6 @@ use homunculus_sim::Simulation;
 
 const G: f64 = 9.81;
 
-/// The human at rest in its natural seated pose (arms hanging, elbows slightly bent).
-fn natural() -> Simulation {
-    let mut sim = Simulation::new();
-    let q = sim.natural_q().to_vec();
-    sim.set_q(&q).unwrap();
-    sim.set_qd(&vec![0.0; sim.nv()]).unwrap();
-    sim
-}
 
 fn body(sim: &Simulation, name: &str) -> usize {
     sim.model().bodies.iter().position(|b| b.name == name).unwrap()
@@ -52,7 +47,7 @@ fn throw_from_the_right(sim: &mut Simulation, target: Vec3, distance: f64, speed
 
 /// Where the right forearm's axis is, `fraction` along it, after `steps` steps of the undisturbed body.
 fn forearm_point_after(steps: u64, fraction: f64) -> Vec3 {
-    let mut control = natural();
+    let mut control = natural_human();
     control.set_ball([0.0; 3], [0.0; 3], 0.0).unwrap();
     control.step(steps).unwrap();
     let (a, b, _) = capsule(&control, body(&control, "right_forearm"));
@@ -113,12 +108,12 @@ fn dropped_ball_rebounds_to_e_squared_h_once_per_bounce_then_rests() {
 #[test]
 fn ball_thrown_at_the_right_forearm_deflects_and_moves_the_arm_with_balanced_impulse() {
     let speed = 8.0;
-    let mut sim = natural();
+    let mut sim = natural_human();
     let steps = throw_from_the_right(&mut sim, Vec3::zeros(), 1.0, speed);
     let target = forearm_point_after(steps, 0.5);
-    let mut sim = natural();
+    let mut sim = natural_human();
     throw_from_the_right(&mut sim, target, 1.0, speed);
-    let mut control = natural();
+    let mut control = natural_human();
     control.set_ball([0.0; 3], [0.0; 3], 0.0).unwrap();
     let mut events = Vec::new();
     let mut balance = None;
@@ -185,10 +180,10 @@ fn impulse_balance(before: &Simulation, after: &Simulation, e: &BallEventRecord)
 fn fifteen_metres_per_second_never_tunnels_through_the_forearm() {
     let speed = 15.0;
     for fraction in [0.1, 0.3, 0.5, 0.7, 0.9] {
-        let mut sim = natural();
+        let mut sim = natural_human();
         let steps = throw_from_the_right(&mut sim, Vec3::zeros(), 0.9, speed);
         let target = forearm_point_after(steps, fraction);
-        let mut sim = natural();
+        let mut sim = natural_human();
         throw_from_the_right(&mut sim, target, 0.9, speed);
         let forearm = body(&sim, "right_forearm");
         let mut deepest = f64::INFINITY;
@@ -237,10 +232,10 @@ fn wide_cannon_shot_is_one_miss_behind() {
     assert!(misses[0].reason == "behind" && misses[0].shot == 1 && misses[0].point[2] < -0.25, "{:?}", misses[0]);
     assert!(events.iter().all(|e| !["left_arm", "right_arm", "left_leg", "right_leg"].contains(&e.part)), "{events:?}");
     // A ball that hits a limb is not a miss: fired at the right forearm.
-    let mut sim = natural();
+    let mut sim = natural_human();
     let steps = throw_from_the_right(&mut sim, Vec3::zeros(), 1.0, 8.0);
     let target = forearm_point_after(steps, 0.5);
-    let mut sim = natural();
+    let mut sim = natural_human();
     throw_from_the_right(&mut sim, target, 1.0, 8.0);
     sim.step(3000).unwrap();
     let events = sim.take_ball_events();
@@ -321,7 +316,7 @@ fn cannon_capsules_follow_the_aim_and_are_seen() {
 /// The cannon scene whose digest native and wasm must share (`tests/wasm.rs`): from the
 /// natural pose, a 9 m/s shot at the right arm.
 pub fn golden_ball_scene() -> Simulation {
-    let mut sim = natural();
+    let mut sim = natural_human();
     let (yaw, pitch) = sim.aim_cannon_at([-0.2, 0.8, 0.0], 9.0).unwrap();
     sim.fire_cannon(9.0, yaw, pitch).unwrap();
     sim.step(1500).unwrap();

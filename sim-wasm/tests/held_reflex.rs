@@ -4,22 +4,17 @@
 //! than at the target; the state is left as it was; and the arm driven so, with no reflex in
 //! the step, reaches its synthesis targets.
 
+mod common;
+
+use common::natural_human;
 use homunculus_sim::control::oracle::ORACLE_REFLEX_GAIN;
 use homunculus_sim::control::synth::{EPISODE_TARGETS, TICKS_PER_TARGET};
 use homunculus_sim::muscle::reflex::KP;
 use homunculus_sim::Simulation;
 
-fn at_rest() -> Simulation {
-    let mut sim = Simulation::new();
-    let natural = sim.natural_q().to_vec();
-    sim.set_q(&natural).unwrap();
-    sim.set_qd(&vec![0.0; sim.nv()]).unwrap();
-    sim
-}
-
 #[test]
 fn at_the_target_and_at_rest_the_reflex_adds_nothing() {
-    let mut sim = at_rest();
+    let mut sim = natural_human();
     let m = sim.muscle_group("right_arm").unwrap().len();
     let voluntary: Vec<f64> = (0..m).map(|i| i as f64 / m as f64).collect();
     let q = sim.q().to_vec();
@@ -31,7 +26,7 @@ fn at_the_target_and_at_rest_the_reflex_adds_nothing() {
 
 #[test]
 fn away_from_the_target_the_muscles_longer_than_there_are_activated() {
-    let mut sim = at_rest();
+    let mut sim = natural_human();
     let muscles = sim.muscle_group("right_arm").unwrap();
     let elbow = sim.joint_names().iter().position(|n| n == "right_elbow_flexion").unwrap();
     let mut target = sim.q().to_vec();
@@ -41,7 +36,7 @@ fn away_from_the_target_the_muscles_longer_than_there_are_activated() {
     assert!(sim.q() == &before_q[..] && sim.qd() == &before_qd[..], "the state changed");
     let now = sim.muscle_lengths();
     let rest: Vec<f64> = sim.muscles().params.iter().map(|p| p.rest_length).collect();
-    let mut there_sim = at_rest();
+    let mut there_sim = natural_human();
     there_sim.set_q(&target).unwrap();
     let there = there_sim.muscle_lengths();
     let mut pulled = 0;

@@ -1,9 +1,19 @@
-//! Small models shared by the integration tests.
+//! Small models, and the human at rest, shared by the integration tests.
 #![allow(dead_code)]
 
 use homunculus_sim::body::skeleton::Skeleton;
 use homunculus_sim::dynamics::{Body, Capsule, JointSpring, ModelBuilder};
 use homunculus_sim::spatial::{Mat3, RigidInertia, Transform, Vec3};
+use homunculus_sim::Simulation;
+
+/// The human at rest in its natural seated pose (arms hanging, elbows slightly bent).
+pub fn natural_human() -> Simulation {
+    let mut sim = Simulation::new();
+    let q = sim.natural_q().to_vec();
+    sim.set_q(&q).unwrap();
+    sim.set_qd(&vec![0.0; sim.nv()]).unwrap();
+    sim
+}
 
 /// A 3-link spatial pendulum (links 0.3 m, 1 kg, thin rods) hanging from a fixed pivot, with
 /// non-parallel joint axes so that it moves in 3-D. `damping` in N·m·s/rad, `stiffness` in N·m/rad.

@@ -156,9 +156,9 @@ export const INTERCEPT_URGENCY = 2.5;
  * the limb choice from the rest posture 421 of 500; the choice from rest alone 390; neither
  * 391; the early aim with the choice by each limb's current distance 380, the left arm taking
  * 37–48 of each seed's deflections and the right 6–15. The arms shipped before (limb data
- * version 1) gained nothing from the two (384 against 382). A ball at rest far away gets those few ticks of a
- * start before the fit says it is not coming; a still ball within reach (z ≤ interceptZ +
- * this) never.
+ * version 1) gained nothing from the two (384 against 382). A ball at rest far away gets
+ * those few ticks of a start before the fit says it is not coming; a still ball within reach
+ * (z ≤ interceptZ + this) never.
  */
 export const EARLY_AIM_BEYOND_M = 1.0;
 /**
@@ -464,7 +464,7 @@ export class SensorimotorCycle {
     const ahead: Vec3 = coming ? sub(interceptPoint(fit.position, fit.velocity, interceptZ), fit.position) : early ? [0, 0, interceptZ - perceived[2]] : [0, 0, 0];
     const toAim = {} as Record<Limb, Vec3>;
     for (const limb of LIMBS) toAim[limb] = [0, 1, 2].map((c) => limbToBall[limb][c] + ahead[c]) as Vec3;
-    const reaching = this.chooseLimb(toAim, effector);
+    const reaching = this.chooseLimb(Object.fromEntries(LIMBS.map((limb) => [limb, add(effector[limb], toAim[limb])])) as Record<Limb, Vec3>);
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
     const reachingGain = coming || early ? this.opts.interceptUrgency : this.opts.reachGain;
@@ -526,7 +526,7 @@ export class SensorimotorCycle {
       } catch {
         // The ball at the eyes: no direction to look in; keep the last head target.
       }
-      reaching = this.chooseLimb(limbToBall, effector);
+      reaching = this.chooseLimb({ left_arm: aim, right_arm: aim, left_leg: aim, right_leg: aim });
     }
     for (const limb of LIMBS) {
       if (limb === reaching) sim.setLimbTarget(limb, aim);
@@ -539,17 +539,19 @@ export class SensorimotorCycle {
   // ---- The limb choice (see the module header) ----
 
 
-  private chooseLimb(toBall: Record<Limb, Vec3>, effector: Record<Limb, Vec3>): Limb | null {
+  /** The reaching limb for each limb's aimed point (world, m), or null (header: the limb choice). */
+  private chooseLimb(aimed: Record<Limb, Vec3>): Limb | null {
     const { legHeight, maxReach, switchMargin } = this.opts;
-    const height = LIMBS.reduce((sum, limb) => sum + effector[limb][1] + toBall[limb][1], 0) / LIMBS.length;
+    const height = LIMBS.reduce((sum, limb) => sum + aimed[limb][1], 0) / LIMBS.length;
     const candidates: Limb[] = height >= legHeight ? ['left_arm', 'right_arm'] : ['left_leg', 'right_leg'];
-    // From the rest end effector (header): the aimed point is end effector + vector.
-    const distance = (limb: Limb): number => Math.hypot(...sub(add(effector[limb], toBall[limb]), this.sim.restEndEffector(limb)));
+    // From the rest end effector (header), once per candidate: each is a forward-kinematics pass in the sim.
+    const away = {} as Record<Limb, number>;
+    for (const limb of candidates) away[limb] = Math.hypot(...sub(aimed[limb], this.sim.restEndEffector(limb)));
     let best = candidates[0];
-    for (const limb of candidates) if (distance(limb) < distance(best)) best = limb;
-    if (!(distance(best) <= maxReach)) return null;
+    for (const limb of candidates) if (away[limb] < away[best]) best = limb;
+    if (!(away[best] <= maxReach)) return null;
     const kept = this.reaching;
-    if (kept !== null && candidates.includes(kept) && distance(kept) <= distance(best) + switchMargin) return kept;
+    if (kept !== null && candidates.includes(kept) && away[kept] <= away[best] + switchMargin) return kept;
     return best;
   }
 
