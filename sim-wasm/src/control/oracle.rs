@@ -295,7 +295,7 @@ impl Simulation {
                 let path = &set.paths[i];
                 arms.resize(path.joints.len(), 0.0);
                 let l = path.length_and_moment_arms(&self.model, &self.data, &mut arms);
-                (l, -path.joints.iter().zip(&arms).map(|(&j, p)| p * self.qd[j]).sum::<f64>())
+                (l, path.speed(&arms, &self.qd))
             })
             .collect();
         forward_kinematics(&self.model, &mut self.data, q_target);

@@ -110,7 +110,7 @@ impl Muscles {
         for i in 0..self.len() {
             let l = self.paths[i].length_and_moment_arms(model, data, &mut self.moment_arms[i]);
             self.length[i] = l;
-            self.velocity[i] = -self.paths[i].joints.iter().zip(&self.moment_arms[i]).map(|(&j, p)| p * qd[j]).sum::<f64>();
+            self.velocity[i] = self.paths[i].speed(&self.moment_arms[i], qd);
         }
     }
 

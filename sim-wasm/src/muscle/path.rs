@@ -118,6 +118,12 @@ impl MusclePath {
         length
     }
 
+    /// Lengthening speed l̇ = −Σ_j P_j q̇_j (m/s), from the moment arms `length_and_moment_arms`
+    /// wrote and the joint speeds `qd`.
+    pub fn speed(&self, moment_arms: &[f64], qd: &[f64]) -> f64 {
+        -self.joints.iter().zip(moment_arms).map(|(&j, p)| p * qd[j]).sum::<f64>()
+    }
+
     /// Path length (m) only (needs `forward_kinematics`).
     pub fn length(&self, data: &Data) -> f64 {
         (0..self.points.len() - 1).map(|k| (self.world_point(data, k + 1) - self.world_point(data, k)).norm()).sum()
