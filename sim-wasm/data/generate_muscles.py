@@ -2,8 +2,8 @@
 
     python3 sim-wasm/data/generate_muscles.py      # rewrites sim-wasm/data/muscles.json
 
-The set is data, loaded by the simulator (`muscle::MuscleSet::from_json`); this script is how
-the default file was made and the place to change it. 352 Hill-type muscles, bilaterally
+The set is data, loaded by the simulator (`muscle::Muscles::from_json`); this script is how
+the default file is made and the place to change it. 352 Hill-type muscles, bilaterally
 symmetric: 216 neck (108 per side in deep, intermediate and superficial layers, after the
 layout of Lee & Terzopoulos 2006 used by the thesis), 29 per arm and 39 per leg (the muscle
 lists of Lee et al. 2009). Attachment and via points were placed by hand from standard

@@ -1,10 +1,12 @@
 //! # homunculus_sim
 //!
 //! The simulator of Homunculus, a biomimetic virtual human: the musculoskeletal dynamics of a
-//! seated body (Featherstone algorithms, linearised implicit Euler) and, in later stages, its
-//! muscles and retinas. One physics for every user: the browser reaches it through the
-//! `wasm` bindings, training through the `python` bindings (feature `python`, built with
-//! maturin). The core never imports either binding.
+//! seated body (Featherstone algorithms, linearised implicit Euler), its Hill-type muscles and
+//! reflexes, its eyes and retinas, the world it sees (ball, cannon, room), the oracle
+//! controller and the training-data synthesis. One physics for every user: the browser
+//! reaches it through the `wasm` bindings, training through the `python` bindings (feature
+//! `python`, built with maturin). The core never imports either binding. The constants both
+//! other languages need come from one place, `constants::shared_constants`.
 //!
 //! Units are SI throughout (m, kg, s, rad, N); the world frame is right-handed with +Y up and
 //! the human facing +Z.
@@ -12,6 +14,7 @@
 #![warn(missing_docs)]
 
 pub mod body;
+pub mod constants;
 pub mod control;
 pub mod dynamics;
 pub mod error;

@@ -42,7 +42,7 @@ pub struct Simulation {
     pub(crate) warnings: Vec<String>,
     /// Eyes, retinas, ball and room (`crate::retina::vision`); never read by the dynamics.
     pub(crate) vision: Vision,
-    /// The ball's contacts, events and body-impulse workspace (`crate::world::ball_dynamics`).
+    /// The ball's contacts, events and body-impulse workspace (`world::ball_data`; stepped by `world::ball_dynamics`).
     pub(crate) ball_dynamics: BallDynamics,
 }
 
@@ -392,8 +392,8 @@ impl Simulation {
         mechanical_energy(&self.model, &mut self.data, &self.q, &self.qd)
     }
 
-    /// Names of the limbs with end effectors.
-    pub const LIMBS: [&'static str; 4] = ["left_arm", "right_arm", "left_leg", "right_leg"];
+    /// Names of the limbs with end effectors (`control::LIMBS`).
+    pub const LIMBS: [&'static str; 4] = crate::control::LIMBS;
 
     /// World position (m) of `limb`'s end effector (palm centre or ball of the foot).
     pub fn end_effector(&mut self, limb: &str) -> SimResult<[f64; 3]> {

@@ -15,14 +15,12 @@ use common::natural_human;
 use homunculus_sim::dynamics::crba::crba;
 use homunculus_sim::dynamics::jacobian::point_jacobian;
 use homunculus_sim::dynamics::kinematics::forward_kinematics;
+use homunculus_sim::dynamics::model::GRAVITY as G;
 use homunculus_sim::dynamics::Data;
 use homunculus_sim::spatial::Vec3;
 use homunculus_sim::world::ball::{BALL_MASS, HARD_RESTITUTION};
 use homunculus_sim::world::BallEventRecord;
 use homunculus_sim::Simulation;
-
-const G: f64 = 9.81;
-
 
 fn body(sim: &Simulation, name: &str) -> usize {
     sim.model().bodies.iter().position(|b| b.name == name).unwrap()

@@ -6,6 +6,7 @@
 
 mod common;
 
+use homunculus_sim::dynamics::model::GRAVITY;
 use homunculus_sim::Simulation;
 
 /// Energy of `sim` sampled after every step for `seconds`.
@@ -28,7 +29,7 @@ fn undamped_pendulum_energy_drift_is_bounded_over_ten_seconds() {
     let swing = trace.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max);
     // Stated bound: |E(t) − E(0)| ≤ 1e-4 of the pendulum's energy scale m g ℓ (≈ 8.8 J), i.e.
     // 0.9 mJ, at dt = 1 ms over 10 s of fast (≈ 18 rad/s) chaotic swinging.
-    let scale = 3.0 * 9.81 * 0.3;
+    let scale = 3.0 * GRAVITY * 0.3;
     assert!(swing <= 1e-4 * scale, "energy error {swing:.3e} J exceeds bound {:.3e} J", 1e-4 * scale);
     // No secular drift: the last second's mean is as close to E0 as the bound.
     let tail = &trace[trace.len() - 1000..];

@@ -54,8 +54,7 @@ fn away_from_the_target_the_muscles_longer_than_there_are_activated() {
 #[test]
 fn driven_by_it_the_arm_reaches_its_synthesis_targets() {
     // Synthesis applies the held activations with no reflex in the step; by a target's last
-    // tick (0.4 s) the hand is within about a centimetre of it (2026-12-20: median 0.8 cm, 88 %
-    // of first targets within 3 cm; without the reflex term the median was 1.5 cm at 0.36 s).
+    // tick (0.4 s) the hand is within about a centimetre of it.
     let sim = Simulation::new();
     let n = 20 * EPISODE_TARGETS * TICKS_PER_TARGET;
     let data = sim.synth_limb("right_arm", n, 2, 2, false).unwrap();

@@ -131,8 +131,8 @@ fn synthesis_does_not_depend_on_the_thread_count() {
 
 /// A hard state must not abort a long synthesis: this seed (the tiny config's left_leg piece 0
 /// with `--seed 3`) reaches a tick whose muscle QP does not converge ("muscle optimisation did
-/// not converge (MaxIterations)" aborted the whole `python -m training synth` before); the
-/// episode now ends there and the chunk carries on, producing every sample asked for.
+/// not converge (MaxIterations)"); the episode ends there and the chunk carries on, producing
+/// every sample asked for.
 #[test]
 fn synthesis_survives_an_oracle_failure() {
     let sim = Simulation::new();

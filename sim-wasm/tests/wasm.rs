@@ -63,3 +63,41 @@ fn ball_digest_matches_native() {
     let digest = format!("{:016x} {:016x}{:016x}{:016x}", sim.state_digest(), p.x.to_bits(), p.y.to_bits(), p.z.to_bits());
     assert_eq!(digest, GOLDEN_BALL_DIGEST.trim());
 }
+
+/// The constants the page reads arrive as a JSON string that parses to the Rust values.
+#[wasm_bindgen_test]
+fn shared_constants_parse_to_the_rust_values() {
+    let text = homunculus_sim::wasm::shared_constants();
+    let parsed: serde_json::Value = serde_json::from_str(&text).expect("shared_constants() is JSON");
+    assert_same_numbers("shared_constants", &parsed, &homunculus_sim::constants::shared_constants());
+    assert_eq!(parsed["CONTROL_RATE_HZ"].as_f64(), Some(homunculus_sim::control::CONTROL_RATE_HZ));
+    assert_eq!(parsed["RETINA_RINGS"].as_u64(), Some(homunculus_sim::retina::layout::RETINA_RINGS as u64));
+    assert_eq!(parsed["RETINA_ANGLES"].as_u64(), Some(homunculus_sim::retina::layout::RETINA_ANGLES as u64));
+    assert_eq!(parsed["GRAVITY"].as_f64(), Some(homunculus_sim::dynamics::model::GRAVITY));
+}
+
+/// `a` and `b` have the same keys, shapes and numbers (serde_json's default float parser may
+/// round a 17-digit number 1 ulp off; JSON.parse and Python's json read it exactly).
+fn assert_same_numbers(path: &str, a: &serde_json::Value, b: &serde_json::Value) {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            assert_eq!(x.keys().collect::<Vec<_>>(), y.keys().collect::<Vec<_>>(), "{path}");
+            for (k, v) in x {
+                assert_same_numbers(&format!("{path}.{k}"), v, &y[k]);
+            }
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{path}");
+            for (i, (u, v)) in x.iter().zip(y).enumerate() {
+                assert_same_numbers(&format!("{path}[{i}]"), u, v);
+            }
+        }
+        (Value::Number(x), Value::Number(y)) => {
+            let (u, v) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!((u - v).abs() <= 1e-15 * v.abs(), "{path}: {u} vs {v}");
+            assert_eq!(x.is_u64(), y.is_u64(), "{path}: integer vs float");
+        }
+        _ => panic!("{path}: {a} vs {b}"),
+    }
+}

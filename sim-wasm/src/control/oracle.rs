@@ -14,7 +14,7 @@
 
 use super::ik::dls_step;
 use super::task::{end_effector_jacobian, head_angles, head_jacobian};
-use super::{ControllerKind, CONTROL_RATE_HZ, LIMBS};
+use super::controller::{ControllerKind, CONTROL_RATE_HZ, LIMBS};
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::rnea::rnea;
 use crate::error::{SimError, SimResult};

@@ -17,7 +17,7 @@ use crate::error::{SimError, SimResult};
 /// The hidden layers' nonlinearity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Activation {
-    /// max(0, x), the design's (DESIGN.md "The 15 networks").
+    /// max(0, x), the shipped networks' nonlinearity.
     Relu,
     /// tanh x (a sweep alternative).
     Tanh,

@@ -14,10 +14,10 @@ use crate::retina::eye::{angles_of, MAX_EYE_ANGLE};
 use crate::sim::Simulation;
 use crate::spatial::{Mat3, Vec3};
 
-/// The reflex gain under the DNN controller (web: `DEFAULT_REFLEX_GAIN`), and so in the motor
-/// training data (`control::synth`): 0, no reflex. The reflex around the pose at the tick is a
-/// brake on every movement (it slowed the oracle's neck to 6.5° from the target after 0.36 s,
-/// against 4.1° without it), and the DNN has no q* to set the reflex toward.
+/// The reflex gain under the DNN controller (the page's default `reflexGain`, read through
+/// `shared_constants`), and so in the motor training data (`control::synth`): 0, no reflex.
+/// A reflex around the pose at the tick brakes every movement, and the DNN has no q* to set
+/// the reflex toward.
 pub const DNN_REFLEX_GAIN: f64 = 0.0;
 
 impl Simulation {

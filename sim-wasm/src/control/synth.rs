@@ -1,47 +1,46 @@
 //! Training-data synthesis for the motor networks (thesis §3.3, eq. 3.11): the oracle drives
 //! one body part toward random targets along trajectories, and every control tick yields one
 //! pair — input [e, a_c, q_g, q̇_g] (the task error, the current activations and the group's
-//! proprioception, `Simulation::proprioception`), output Δa = a_d − a_c. The thesis's input is
-//! [e, a_c]; the oracle's a_d also depends on the pose and its speed (its PD law), so without
-//! them the pairs do not determine Δa (a net trained on [e, a_c] alone reached within
-//! 10–30 cm, and its head drifted 30–45° off the target, measured 2026-12-13).
-//! The oracle's activations are applied as the DNN controller applies its own
-//! (`set_group_voluntary` with `DNN_REFLEX_GAIN`, no reflex), not with the oracle's reflex
-//! setpoints at its q*: the DNN has no q*, and a pull toward q* that is in the data's dynamics
-//! but absent under the DNN left the nets short of the target. Without that pull the oracle
-//! is slower (right arm: median 1.5 cm from the target after 0.36 s against 0.8 cm; neck
-//! 4.1° against 0.4°; 2,000 samples of seed 5) but the DNN imitates what it saw.
-//! For the limbs the reflex is kept, sampled at the tick: the recorded and applied
-//! activations are `held_reflex_activations` — a_f plus the reflex term toward q* at the
-//! tick's state, held for the tick with no reflex — which a network can give. Without any
-//! reflex the oracle is too slow for a cannon ball. In the cannon scenario (100 shots, seeds
-//! 1 and 2, 2026-12-20) it deflected 58 and 58 balls so, 91 and 90 with the held reflex, and
-//! 89 and 90 with its own (the page's oracle). The neck's data keep a_f alone: its target
-//! moves slowly, and its net meets the neck target.
-//! Targets are drawn over the visual field (head: yaw within ±45°, pitch within ±35°) or the
-//! comfortable reachable workspace (limbs: forward kinematics of random joint angles inside
-//! `ARM_RANGES_DEG` / `LEG_RANGES_DEG`, kept if the limb can statically hold the pose and the
-//! poses on the way to it from rest). Every `EPISODE_TARGETS` targets the part restarts
+//! proprioception, `Simulation::proprioception`), output Δa = a_d − a_c.
+//!
+//! **Proprioception in the input.** The thesis's input is [e, a_c]; the oracle's a_d also
+//! depends on the pose and its speed (its PD law), so without q_g and q̇_g the pairs do not
+//! determine Δa.
+//!
+//! **Applied as the DNN applies them.** The oracle's activations go to the muscles through
+//! `set_group_voluntary` with `DNN_REFLEX_GAIN` (no reflex), not through the oracle's reflex
+//! setpoints at its q*: the DNN has no q*, and a pull that is in the data's dynamics but absent
+//! under the DNN leaves the nets short of the target. For the limbs the reflex is sampled at
+//! the tick instead: the recorded and applied activations are `held_reflex_activations` — a_f
+//! plus the reflex term toward q* at the tick's state, held for the tick — which a network can
+//! give, and which keeps the oracle fast enough for a cannon ball. The neck's data keep a_f
+//! alone: its target moves slowly.
+//!
+//! **Targets and episodes.** Targets are drawn over the visual field (head: `HEAD_RANGE_DEG`)
+//! or the comfortable reachable workspace (limbs: forward kinematics of random joint angles
+//! inside `ARM_RANGES_DEG` / `LEG_RANGES_DEG`, kept if the limb can statically hold the pose and
+//! the poses on the way to it from rest). Every `EPISODE_TARGETS` targets the part restarts
 //! from a perturbed pose with random activations, so the data cover varied states.
-//! Natively the work is split into fixed chunks run on all cores; the chunking, not the
-//! thread count, fixes the random streams, so a dataset depends only on (n, seed).
-//! A tick whose oracle fails (the muscle QP not converging, no reachable target found) ends
-//! its episode: the pairs before it stand, nothing is recorded for it, and a new episode
-//! starts from the same random stream — so one hard state never aborts a long synthesis.
-//! More than `MAX_FAILED_EPISODES_PER_CHUNK` such failures in one chunk is an error.
+//!
+//! **Reproducibility.** Natively the work is split into fixed chunks run on all cores; the
+//! chunking, not the thread count, fixes the random streams, so a dataset depends only on
+//! (n, seed). A tick whose oracle fails (the muscle QP not converging, no reachable target
+//! found) ends its episode: the pairs before it stand, nothing is recorded for it, and a new
+//! episode starts from the same random stream, so one hard state never aborts a long
+//! synthesis. More than `MAX_FAILED_EPISODES_PER_CHUNK` such failures in one chunk is an error.
 //!
 //! **DAgger** (Ross, Gordon & Bagnell 2011; `synth_dagger`): a net trained on the oracle's
 //! trajectories meets states the oracle never visits — its own small errors add up — and
-//! there it has no data. Measured on the neck net (500,000 pairs, validation loss 0.065) with
-//! the true head error as its input: the head stopped 10° short of a target at (17°, 6°) and
-//! 6° beside one at (0°, 17°) (2026-12-13). `synth_dagger` runs the same episodes with the
-//! NETWORK driving the group (`MotorPolicy`; blend β·oracle + (1 − β)·network) and records at
-//! every tick the oracle's answer for the state the network reached; training on the union
-//! teaches the corrections.
+//! there it has no data. `synth_dagger` runs the same episodes with the network driving the
+//! group (`MotorPolicy`; blend β·oracle + (1 − β)·network) and records at every tick the
+//! oracle's answer for the state the network reached; training on the union teaches the
+//! corrections.
+//!
+//! The measurements behind these choices are in docs/journal/simulator-notes.md.
 
 use super::policy::MotorPolicy;
 use super::sensorimotor::DNN_REFLEX_GAIN;
-use super::{ControllerKind, LIMBS};
+use super::controller::{ControllerKind, CONTROL_RATE_HZ, LIMBS};
 use crate::error::{SimError, SimResult};
 use crate::retina::layout::SplitMix64;
 use crate::sim::Simulation;
@@ -233,7 +232,7 @@ fn synth_chunk(template: &Simulation, group: &str, count: usize, seed: u64, roll
     let joints = sim.group_joints(group)?;
     let natural = sim.natural_q.clone();
     sim.controller.kind = ControllerKind::None; // ticks are driven here, one sample each
-    let period = ((1.0 / (super::CONTROL_RATE_HZ * sim.dt)).round() as u64).max(1);
+    let period = ((1.0 / (CONTROL_RATE_HZ * sim.dt)).round() as u64).max(1);
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
     let (mut produced, mut failures) = (0, 0);
     while produced < count {

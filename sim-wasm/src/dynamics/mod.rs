@@ -11,6 +11,7 @@ pub mod ltdl;
 pub mod model;
 pub mod point_impulse;
 pub mod rnea;
+pub mod support;
 
-pub use contact::{ContactPoint, Support};
+pub use support::{ContactPoint, Support};
 pub use model::{Body, Capsule, Data, EndEffector, EyeMount, JointSpring, Model, ModelBuilder};

@@ -6,13 +6,16 @@
 //! number of bodies, and parents always precede children (`parent[i] < i`), which the
 //! recursive algorithms and the tree-sparse factorisation rely on.
 
-use super::contact::{ContactPoint, Support};
+use super::support::{ContactPoint, Support};
 use crate::spatial::{Force, Motion, RigidInertia, SpatialMatrix, Transform, Vec3};
 
 /// Stiffness of the smooth range-of-motion limits (N·m/rad): beyond a joint's anatomical range
 /// a stiff linear spring pushes it back (force continuous at the boundary, implicit like the
 /// joint springs so it stays stable at Δt = 1 ms).
 pub const LIMIT_STIFFNESS: f64 = 300.0;
+
+/// Gravitational acceleration (m/s²), its magnitude along −Y (world +Y is up).
+pub const GRAVITY: f64 = 9.81;
 
 /// Passive joint behaviour: a damped rotational spring τ = −ks(q − q0) − kd·q̇ (thesis eq. 3.1)
 /// plus the range-of-motion limit spring.
@@ -208,12 +211,12 @@ impl ModelBuilder {
         assert!(e.body < self.bodies.len());
         self.end_effectors.push(e);
     }
-    /// The finished model, with gravity −9.81 m/s² along Y.
+    /// The finished model, with gravity `GRAVITY` (m/s²) along −Y.
     pub fn build(self) -> Model {
         let spatial_inertia = self.bodies.iter().map(|b| b.inertia.spatial()).collect();
         Model {
             bodies: self.bodies,
-            gravity: Vec3::new(0.0, -9.81, 0.0),
+            gravity: Vec3::new(0.0, -GRAVITY, 0.0),
             spatial_inertia,
             fixed_shapes: self.fixed_shapes,
             contacts: self.contacts,

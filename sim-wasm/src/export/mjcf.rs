@@ -6,7 +6,7 @@
 //! become spatial tendons through sites with MuJoCo `muscle` actuators of the same peak force
 //! and optimal length (MuJoCo's muscle curves are its own, not thesis eq. 3.6–3.7). Joint springs (`stiffness`, `springref`), damping and the
 //! range-of-motion limits (`range`, soft) are included; the seat and floor are planes and
-//! boxes with MuJoCo's own contact model. Gravity is −9.81 m/s² along Y.
+//! boxes with MuJoCo's own contact model. Gravity is the model's, `GRAVITY` (9.81 m/s²) along −Y.
 
 use std::fmt::Write;
 
@@ -45,7 +45,8 @@ pub fn to_mjcf(model: &Model, muscles: Option<&Muscles>) -> String {
     let mut out = String::new();
     out.push_str("<!-- Homunculus seated human, exported by homunculus_sim. SI units; world +Y up, the human faces +Z. -->\n");
     out.push_str("<mujoco model=\"homunculus\">\n  <compiler angle=\"radian\" inertiafromgeom=\"false\" autolimits=\"true\"/>\n");
-    out.push_str("  <option timestep=\"0.001\" gravity=\"0 -9.81 0\" integrator=\"implicitfast\"/>\n");
+    let g = model.gravity;
+    let _ = writeln!(out, r#"  <option timestep="0.001" gravity="{} {} {}" integrator="implicitfast"/>"#, g.x, g.y, g.z);
     out.push_str("  <default><geom rgba=\"0.9 0.87 0.8 1\"/></default>\n  <worldbody>\n");
     out.push_str("    <light pos=\"0 3 2\" dir=\"0 -1 -0.5\"/>\n");
     for s in &model.supports {

@@ -4,8 +4,8 @@
 //! range is unbounded); a 3-DOF joint is therefore three revolute joints through one point
 //! with massless links between them, exactly as the simulator models it, so joint names and
 //! q order match one to one. The fixed torso, pelvis and shoulder girdle are the root link
-//! `torso`, fixed to the world. Gravity is not part of URDF: the simulator's is −9.81 m/s²
-//! along +Y's opposite (world +Y up), so a Pinocchio user sets `model.gravity.linear =
+//! `torso`, fixed to the world. Gravity is not part of URDF: the simulator's is `GRAVITY`
+//! = 9.81 m/s² along −Y (world +Y up), so a Pinocchio user sets `model.gravity.linear =
 //! [0, −9.81, 0]`. The range-of-motion limits are written as joint limits; joint springs,
 //! damping and contacts have no URDF element and are omitted.
 

@@ -63,7 +63,7 @@ fn with_residual(a: &[f64], rows: usize, cols: usize, tau: &[f64], x: Vec<f64>) 
 }
 
 /// Farkas' lemma for A a = τ, 0 ≤ a ≤ 1: infeasible if some y has yᵀτ > Σ max(0, (Aᵀy)_j).
-/// Tried with y = τ − A a of the slack solution (`residual` = A a − τ), the unmet torques.
+/// The certificate tried is y = τ − A a of the slack solution (`residual` = A a − τ), the unmet torques.
 fn certified_infeasible(a: &[f64], rows: usize, cols: usize, tau: &[f64], residual: &[f64]) -> bool {
     let y: Vec<f64> = residual.iter().map(|r| -r).collect();
     let demand: f64 = y.iter().zip(tau).map(|(y, t)| y * t).sum();

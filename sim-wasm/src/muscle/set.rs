@@ -14,7 +14,7 @@ pub const DEFAULT_MUSCLES_JSON: &str = include_str!("../../data/muscles.json");
 pub const FORMAT: &str = "homunculus-muscles";
 /// The newest format version this crate reads.
 pub const VERSION: u64 = 1;
-/// The muscle groups, in the order of API.md's `muscle_groups()`.
+/// The muscle groups, in the order of `muscle_groups()` (docs/api.md).
 pub const GROUPS: [&str; 5] = ["neck", "left_arm", "right_arm", "left_leg", "right_leg"];
 
 /// One attachment or via point: a body (None = the fixed torso, world coordinates) and a point

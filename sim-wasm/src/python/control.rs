@@ -1,10 +1,10 @@
-//! Python API of the controllers and the training-data synthesis (API.md).
+//! Python API of the controllers and the training-data synthesis (docs/api.md).
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use super::{value_error, Human};
+use super::human::{value_error, Human};
 use crate::control::policy::{Activation, Layer, MotorPolicy};
 
 fn point3(v: &PyReadonlyArray1<'_, f64>, what: &str) -> PyResult<[f64; 3]> {

@@ -1,4 +1,4 @@
-//! Python API of the muscles (API.md): names, groups, activations, lengths, moment arms.
+//! Python API of the muscles (docs/api.md): names, groups, activations, lengths, moment arms.
 
 use std::collections::HashMap;
 
@@ -6,7 +6,7 @@ use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use super::{value_error, Human};
+use super::human::{value_error, Human};
 
 #[pymethods]
 impl Human {

@@ -4,7 +4,7 @@
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
-use super::{value_error, Human};
+use super::human::{value_error, Human};
 use crate::retina::synth::PerceptionTask;
 
 type Perception<'py> = (Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<u8>>, Bound<'py, PyArray2<f32>>);

@@ -1,12 +1,12 @@
 //! Vision methods of `Human` (a second `#[pymethods]` block): the ball, the eyes, retinas and
-//! optic nerve vectors (API.md "world and eyes"). Eyes are "left" / "right"; bad arguments
+//! optic nerve vectors (docs/api.md). Eyes are "left" / "right"; bad arguments
 //! raise ValueError naming the value and leave the state untouched.
 
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use super::{value_error, Human};
+use super::human::{value_error, Human};
 use crate::retina::RetinaParams;
 
 fn triple(name: &str, v: &[f64]) -> PyResult<[f64; 3]> {

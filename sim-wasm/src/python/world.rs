@@ -6,7 +6,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use super::{value_error, Human};
+use super::human::{value_error, Human};
 
 #[pymethods]
 impl Human {

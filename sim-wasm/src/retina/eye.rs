@@ -88,7 +88,7 @@ impl Eye {
 
     /// The eye angles (θ, φ; rad, in the skull, not clamped) that look along retinal angles
     /// (α, β) of this eye: the inverse of `retinal_angles`, the saccade target of a foveation
-    /// answer (web: `saccadeTarget` in control/gaze.ts).
+    /// answer (web: `saccadeTarget` in web/src/cycle/gaze.ts).
     pub fn target_after(&self, alpha: f64, beta: f64) -> (f64, f64) {
         let (sa, ca, sb, cb) = (libm::sin(alpha), libm::cos(alpha), libm::sin(beta), libm::cos(beta));
         angles_of(&(self.rotation() * Vec3::new(sa * cb, sb, ca * cb)))

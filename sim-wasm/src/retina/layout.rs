@@ -29,6 +29,11 @@
 use crate::error::{SimError, SimResult};
 use crate::spatial::Vec3;
 
+/// Rings of the default retina (rows of the cortical map), thesis 4.2.2.
+pub const RETINA_RINGS: usize = 40;
+/// Angles per ring of the default retina (columns of the cortical map; 4° steps), thesis 4.2.2.
+pub const RETINA_ANGLES: usize = 90;
+
 /// Counts and shape of a retina.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RetinaParams {
@@ -47,9 +52,9 @@ pub struct RetinaParams {
 }
 
 impl Default for RetinaParams {
-    /// 40 rings × 90 angles = 3,600 photoreceptors (thesis 4.2.2).
+    /// `RETINA_RINGS` × `RETINA_ANGLES` = 40 × 90 = 3,600 photoreceptors (thesis 4.2.2).
     fn default() -> Self {
-        Self::with_counts(40, 90)
+        Self::with_counts(RETINA_RINGS, RETINA_ANGLES)
     }
 }
 

@@ -6,10 +6,13 @@ pub mod gpu;
 pub mod layout;
 pub mod onv;
 pub mod raycast;
+pub mod render_path;
 pub mod shading;
+pub mod sight;
 pub mod synth;
 pub mod vision;
 
 pub use eye::Eye;
 pub use layout::{RetinaLayout, RetinaParams};
-pub use vision::{RenderPath, Vision};
+pub use render_path::RenderPath;
+pub use vision::Vision;

@@ -25,14 +25,10 @@
 //! R_skull · label. Both eyes share the label. Beside each sample's ONVs, its **posture**:
 //! what the body knows of its own pose when it looks, [θ_L, φ_L, θ_R, φ_R (the eye angles in
 //! the skull, rad), q (every joint angle, rad, `joint_names` order)] (`Simulation::posture`;
-//! the page reads the same from `eyeAngles` and `q()`). The ONV alone tells where the ball lies on each retina but
-//! hardly how far, nor where the limbs are that it does not see. Measured 2026-12-16 (one
-//! left-eye, left-arm net of the shipped widths, 54,000 scenes, 16 epochs, the extra inputs
-//! joined after the first layer), median error with the hand within 0.3 m / 0.3–0.8 m /
-//! beyond 0.8 m of the ball: 16.4 / 13.4 / 22.9 cm on the ONV alone, 16.1 / 13.3 / 19.6 cm
-//! with the eye angles, 7.2 / 7.8 / 12.2 cm with the eye angles and the arm's and neck's
-//! joint angles, 7.4 / 8.5 / 16.8 cm from those angles alone (the two gaze lines meet at the
-//! ball: vergence is depth; the ONV helps far away, where vergence is weak).
+//! the page reads the same from `eyeAngles` and `q()`). The ONV alone tells where the ball lies
+//! on each retina but hardly how far, nor where the limbs are that it does not see: the two
+//! foveating gaze lines meet at the ball (vergence is depth), and the joint angles place the
+//! limbs; the ONV adds most far away, where vergence is weak.
 //!
 //! In both, the other limbs and the head pose vary, the ball's radius varies over
 //! `BALL_RADIUS`, and a draw whose ball centre is hidden from either pupil (inside or behind
@@ -52,63 +48,51 @@ use crate::sim::Simulation;
 use crate::spatial::{Mat3, Vec3};
 use crate::world::geometry::Ray;
 
-/// Largest angle between the gaze and the ball in foveation data (deg). The closed-loop
-/// target places balls within 60°; beyond about that a 0.08–0.12 m ball metres away lights
-/// its photoreceptors' wide apertures only faintly (measured on 5,000 samples: the strongest
-/// red-opponent response has median 0.07 at 60–75° against 0.78 within 5°), so samples there
-/// teach little and dominate the MSE; 65° keeps a margin past the target.
+/// Largest angle between the gaze and the ball in foveation data (deg): the closed-loop
+/// scenario places balls within 60°, and farther out a ball metres away lights the wide
+/// peripheral apertures so faintly that its samples teach little and dominate the MSE; 65°
+/// keeps a margin past 60°.
 pub const FOVEATION_ECCENTRICITY_DEG: f64 = 65.0;
 /// Share of the foveation balls drawn within `FOVEATION_NEAR_GAZE_DEG` of the gaze instead:
-/// where a second saccade starts. The first lands a median 4° off a ball 45–60° out (p90
-/// 17°), and with balls uniform over 0–65° the nets answered more than 1° off for 16–22 % of
-/// the balls 4–8° out and half of those 8–15° out (data version 6, 4,000 scenes,
-/// 2026-12-16), so such second saccades stopped 1.0–1.6° off.
+/// where a second saccade starts (a first saccade to a far-out ball lands a few degrees off),
+/// which balls uniform over the whole eccentricity range leave too sparse to learn precisely.
 pub const FOVEATION_NEAR_GAZE_SHARE: f64 = 0.3;
 /// Largest angle between the gaze and the ball of that share (deg).
 pub const FOVEATION_NEAR_GAZE_DEG: f64 = 15.0;
 /// Share of foveation samples with no ball in the scene (radius 0), labelled (0, 0): with
-/// nothing to look at, hold the gaze. Without them the nets answered a constant (2–3°) on an
-/// empty view, the eyes drifted by it every tick to their ±90° limits and the head followed
-/// (measured 2026-12-13: both eyes at 90° within 0.6 s of an empty scene).
+/// nothing to look at, hold the gaze, rather than drift by a constant answer every tick to the
+/// eyes' limits.
 pub const FOVEATION_NO_BALL_FRACTION: f64 = 0.1;
 /// Ball distance from the eyes in foveation data (m), but for the near share below.
 pub const BALL_DISTANCE: (f64, f64) = (0.5, 4.0);
-/// Share of foveation scenes whose ball is near, at `NEAR_BALL_DISTANCE` from the eyes. A ball
-/// within reach is that close — the reach scenario's balls lie 0.33–0.55 m from the eyes and a
-/// cannon ball crossing the intercept plane about as near — and nets trained at 0.5–4 m
-/// missed it: gaze 8–20° off a ball 0.33 m away, 3–6° at 0.41 m, ≤ 2° from 0.55 m (the
-/// shipped nets in the closed loop, 2026-12-14), and limb perception needs the ball foveated.
+/// Share of foveation scenes whose ball is near, at `NEAR_BALL_DISTANCE` from the eyes: a ball
+/// within reach (a reach target, a cannon ball at the intercept plane) is that close, and limb
+/// perception needs it foveated.
 pub const NEAR_BALL_SHARE: f64 = 0.15;
 /// Ball distance from the eyes of the near share (m).
 pub const NEAR_BALL_DISTANCE: (f64, f64) = (0.25, 0.5);
 /// Ball radius range (m).
 pub const BALL_RADIUS: (f64, f64) = (0.08, 0.12);
-/// Eye-in-head angles of foveation data: |θ|, |φ| ≤ this (deg). A first saccade to a ball 60°
-/// off leaves the eyes 45–60° in the head when the head does not follow (the closed-loop
-/// foveation scenario); nets trained at ≤ 30° aimed the second saccade from there 1–4° off,
-/// and 19 of the 21 misses of 100 placements were balls 45–60° off (seed 1, 2026-12-16).
+/// Eye-in-head angles of foveation data: |θ|, |φ| ≤ this (deg): a first saccade to a ball 60°
+/// off leaves the eyes up to 45–60° in the head when the head does not follow, and the second
+/// saccade starts from there.
 pub const EYE_RANGE_DEG: f64 = 45.0;
 /// Independent jitter of each eye around the shared angles (deg): vergence.
 pub const VERGENCE_DEG: f64 = 2.0;
 /// Ball positions of limb-perception data (world, m): x, y, z ranges, in front of the human.
 pub const LIMB_BALL_BOX: [(f64, f64); 3] = [(-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)];
 /// Share of the limb-perception balls drawn in `LIMB_FAR_BALL_BOX` instead: a cannon ball
-/// leaves the muzzle 2.9 m away, and nets that never saw a ball beyond 1.2 m answered about
-/// 1 m for it until it was that near (a seed-1 trace of 20 shots: perceived z 0.9–1.2 m
-/// while the ball flew from 2.9 m to 1.2 m), so its flight, and where to meet it, stayed
-/// unseen until too late.
+/// leaves the muzzle 2.9 m away, and its flight must be perceived from there for the intercept
+/// to be fitted in time.
 pub const LIMB_FAR_BALL_SHARE: f64 = 0.25;
 /// Ball positions of that share (world, m): the cannon's corridor from the near box to the
-/// muzzle, across the shots' aim box (eval_shots.ts: x ±0.4 m, y 0.3–1.4 m at z = 0.45 m).
+/// muzzle, across the shots' aim box (web/src/eval/shots.ts: x ±0.4 m, y 0.3–1.4 m at z = 0.45 m).
 pub const LIMB_FAR_BALL_BOX: [(f64, f64); 3] = [(-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)];
 /// Head aim error in limb-perception data: uniform within ± this of looking at the ball (deg).
 pub const HEAD_AIM_NOISE_DEG: f64 = 10.0;
-/// Foveation error in limb-perception data: Gaussian σ per angle (deg). In closed loop the
-/// foveation nets hold each eye 1.1–2.5° off a ball within reach (two seed-1 reaches,
-/// 2026-12-18), and nets that had learnt the posture with σ 0.5° trusted the eye angles as if
-/// foveation were exact: their perceived ball lay 10–22 cm to the side of the true one all
-/// through those reaches. With the error in the data the retina's own offset of the ball
-/// must be read too.
+/// Foveation error in limb-perception data: Gaussian σ per angle (deg), about what the
+/// foveation nets leave in closed loop, so that the nets read the ball's offset on the retina
+/// rather than trust the eye angles as if foveation were exact.
 pub const FOVEATION_NOISE_DEG: f64 = 1.5;
 /// Jitter of each neck joint after the head is turned toward the ball in limb-perception
 /// data: Gaussian σ (deg). The head IK puts the 24 neck joints on one smooth family of poses;
@@ -117,14 +101,9 @@ pub const FOVEATION_NOISE_DEG: f64 = 1.5;
 pub const NECK_JITTER_DEG: f64 = 1.5;
 /// Shares of each limb's posture in perception data (foveation and limb scenes): (at rest
 /// ± `REST_JITTER_DEG`, on the joint-space line from rest to a random pose at a uniform
-/// fraction, at the random pose). With
-/// every limb drawn uniformly inside the comfortable ranges alone, the rest posture (arms
-/// hanging, shoulder angles 0, at the edge of those ranges) was never seen, and the left-arm
-/// nets missed a ball by a median 82 cm with the arm hanging against 10 cm with it raised
-/// forward (measured 2026-12-14 on six balls) — yet three of four limbs rest in the closed loop.
-/// The foveation nets, trained on such scenes too, had never seen the body at rest either,
-/// which is where every foveation placement of the closed-loop eval and every cannon shot
-/// begins; since foveation data version 4 they are posed alike.
+/// fraction, at the random pose). The rest posture (arms hanging, at the edge of the
+/// comfortable ranges) is where three of four limbs are in the closed loop and where every
+/// foveation placement and cannon shot begins, so the data must hold it, and reaches under way.
 pub const LIMB_POSTURE_SHARES: (f64, f64, f64) = (0.3, 0.3, 0.4);
 /// Jitter of each joint around the natural posture in limb-perception data: Gaussian σ (deg).
 pub const REST_JITTER_DEG: f64 = 4.0;

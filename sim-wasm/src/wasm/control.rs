@@ -2,7 +2,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, Simulation};
+use super::simulation::{js_error, Simulation};
 
 #[wasm_bindgen]
 impl Simulation {

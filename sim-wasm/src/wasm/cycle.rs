@@ -1,10 +1,10 @@
-//! JavaScript API of the sensorimotor cycle (web/src/control/sensorimotor_cycle.ts): the
+//! JavaScript API of the sensorimotor cycle (web/src/cycle/sensorimotor_cycle.ts): the
 //! skull's orientation, foveating eye angles, rest end effectors, a group's proprioception
 //! and one group's voluntary activations. Bad arguments throw an `Error` naming the value; the state is kept.
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, Simulation};
+use super::simulation::{js_error, Simulation};
 
 #[wasm_bindgen]
 impl Simulation {

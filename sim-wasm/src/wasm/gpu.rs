@@ -7,7 +7,7 @@ use js_sys::{Float32Array, Promise};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_futures::future_to_promise;
 
-use super::{js_error, Simulation};
+use super::simulation::{js_error, Simulation};
 
 #[wasm_bindgen]
 impl Simulation {

@@ -3,7 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, Simulation};
+use super::simulation::{js_error, Simulation};
 use crate::muscle::GROUPS;
 
 #[wasm_bindgen]

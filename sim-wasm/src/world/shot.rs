@@ -3,7 +3,7 @@
 //! (`world::ball_event`) with their names resolved.
 
 use super::ball::DEFAULT_BALL_RADIUS;
-use super::ball_dynamics::EVENT_CAPACITY;
+use super::ball_data::EVENT_CAPACITY;
 use super::ball_event::{BallEvent, BallEventKind, BallEventRecord, Collider};
 use super::cannon::{check_shot, direction, Cannon};
 use super::geometry::Shape;

@@ -5,7 +5,7 @@
 // Buffers are written by `gpu/upload.rs` (sizes and units there). World coordinates are
 // relative to the pupil (m), which keeps f32 positions small where the rays start.
 //
-// f32 choices (see `gpu/mod.rs` for the error budget): the sphere test uses the stable
+// f32 choices (see `gpu/gpu_retina.rs` for the error budget): the sphere test uses the stable
 // discriminant r² − |oc − (oc·d)d|²; the ball's angle δ is atan2(|d × u|, d·u) in the eye
 // frame, not acos(d·u); the covered fraction uses the segment form r²/2·(θ − sin θ) with a
 // series for small θ, not the f64 lens formula, whose terms cancel when the aperture is far
