@@ -4,11 +4,10 @@ training figures, loss curve, file size and float16 cost; the DNN vs oracle tabl
 scenario's pass or FAIL against its target and the compute per control tick; the commands that
 reproduce the figures; 'not measured yet — run: …' where a record is missing, and 'stale' where
 the DNN's was measured on another manifest. `python -m training card` rewrites it from a
-directory. The card's tables of the Rust data ranges and of the eval targets match the Rust
-and TypeScript constants they mirror (parsed from the source), so they cannot drift silently;
-and where git says a range changed after the export, the card says so."""
+directory. The data ranges are the simulator's constants (shared_constants()) and the targets
+each record's own, so neither can drift from a copy; a record without targets is an error; and
+where git says a range changed after the export, the card says so."""
 
-import ast
 import datetime
 import hashlib
 import json
@@ -19,7 +18,9 @@ from pathlib import Path
 
 import pytest
 
-from training.card import CLOSED_LOOP_FILES, R, RUST_RANGES, TARGETS, range_changes, ranges_note, write_model_card
+from training.card import CLOSED_LOOP_FILES, range_changes, ranges_note, write_model_card
+from training.card_ranges import RANGE_CONSTANTS, data_ranges
+from training.constants import shared_constants
 from training.networks import network_specs
 
 TRAINING = Path(__file__).resolve().parents[1]
@@ -56,7 +57,7 @@ def fake_manifest() -> dict:
 
 
 def fake_record(controller: str, passed: dict, sha=None) -> dict:
-    """A `--scenario all` record with the keys the card reads (scripts/eval.mjs, eval_scenarios.ts)."""
+    """A `--scenario all` record with the keys the card reads (scripts/eval.mjs, web/src/eval/cli.ts)."""
     tick = {"method": "direct", "control_rate_hz": 50, "steps_with_tick": 1234, "steps_without_tick": 23456,
             "cpu_ms_per_tick": 3.21 if controller == "dnn" else 1.23, "wall_ms_per_tick": 3.5, "cpu_ms_per_physics_step": 0.101,
             "wall_ms_per_physics_step": 0.11, "measured_in": "cannon", "realtime_factor_cpu": 4.2}
@@ -127,15 +128,42 @@ def test_a_section_per_network_with_data_training_curve_size_and_float16_cost(mo
             assert "float16 weights (computed in float32): the worst relative change of a validation RMSE is 0.04 %" in body
         else:
             assert "no `weights_dtype`" in body and "no rounding cost" in body
-    # RMSE in the outputs' physical units, and the ranges as the Rust constants give them.
+    # RMSE in the outputs' physical units, and the ranges as the simulator's constants give them.
     assert "Δθ 0.70°, Δφ 0.56°" in bodies[0]  # 0.0123 rad, 0.0098 rad
     assert "Δx 3.1 cm, Δy 2.7 cm, Δz 4.4 cm" in bodies[1]
     assert "Δa 0.0100 mean, 0.0100 worst over the 216 muscles" in bodies[10]
-    assert "0–65° from the shared gaze" in bodies[0] and "0.5–4 m from the eyes" in bodies[0]
-    assert "x ∈ [−0.7, 0.7], y ∈ [0.05, 1.5], z ∈ [0.25, 1.2] m" in bodies[1]
-    assert "yaw within ±45°, pitch within ±35°" in bodies[10]
-    assert "shoulder rotation [−30, 30]°" in bodies[11] and "knee flexion [40, 100]°" in bodies[13]
-    assert "at least 8 cm above the floor" in bodies[13] and "floor" not in bodies[11]
+    c = shared_constants()
+    num = lambda x: f"{x:g}".replace("-", "−")  # noqa: E731
+    assert f"0–{num(c['FOVEATION_ECCENTRICITY_DEG'])}° from the shared gaze" in bodies[0]
+    assert f"{num(c['BALL_DISTANCE'][0])}–{num(c['BALL_DISTANCE'][1])} m from the eyes" in bodies[0]
+    box = c["LIMB_BALL_BOX"]
+    assert f"x ∈ [{num(box[0][0])}, {num(box[0][1])}], y ∈ [{num(box[1][0])}, {num(box[1][1])}], z ∈ [{num(box[2][0])}, {num(box[2][1])}] m" in bodies[1]
+    assert f"yaw within ±{num(c['HEAD_RANGE_DEG'][0])}°, pitch within ±{num(c['HEAD_RANGE_DEG'][1])}°" in bodies[10]
+    rotation, knee = c["ARM_RANGES_DEG"][2], c["LEG_RANGES_DEG"][3]
+    assert f"shoulder rotation [{num(rotation[0])}, {num(rotation[1])}]°" in bodies[11]
+    assert f"knee flexion [{num(knee[0])}, {num(knee[1])}]°" in bodies[13]
+    assert f"at least {num(100 * c['MIN_FOOT_HEIGHT'])} cm above the floor" in bodies[13] and "floor" not in bodies[11]
+
+
+def test_the_range_lines_are_built_from_the_simulators_constants(models):
+    out, manifest, _ = models
+    c = shared_constants()
+    assert set(RANGE_CONSTANTS) <= set(c), set(RANGE_CONSTANTS) - set(c)
+    foveation, arm = manifest["networks"][0], next(e for e in manifest["networks"] if e["name"] == "motor_left_arm")
+    assert data_ranges(foveation) == data_ranges(foveation, c)
+    # A changed value changes the line that names it, and nothing else.
+    far = {**c, "BALL_DISTANCE": [0.5, 9.25]}
+    before, after = data_ranges(foveation, c), data_ranges(foveation, far)
+    assert [k for k, (a, b) in enumerate(zip(before, after)) if a != b] == [2]
+    assert "0.5–9.25 m from the eyes (`BALL_DISTANCE`" in after[2]
+    slow = {**c, "CONTROL_RATE_HZ": 40, "TICKS_PER_TARGET": 10}
+    assert "10 control ticks per target (0.25 s at 40 Hz, `TICKS_PER_TARGET`)" in data_ranges(arm, slow)[1]
+    # The card passes its constants down to every network's lines.
+    card = write_model_card(manifest, out, constants=far).read_text()
+    assert card.count("0.5–9.25 m from the eyes") == sum(e["kind"] == "foveation" for e in manifest["networks"]) == 2
+    missing = {k: v for k, v in c.items() if k != "LIMB_BALL_BOX"}
+    with pytest.raises(KeyError, match="LIMB_BALL_BOX"):
+        data_ranges(manifest["networks"][1], missing)
 
 
 def test_a_warm_started_motor_net_says_which_file_it_started_from(models):
@@ -146,6 +174,29 @@ def test_a_warm_started_motor_net_says_which_file_it_started_from(models):
     body = card.split("### DNN 13: `motor_right_arm`")[1].split("### DNN 14")[0]
     assert "started from the shipped `motor_right_arm.onnx` (sha256 6f181e2ebec71270…; validation loss on this data 1.012 before)" in body
     assert card.count("started from the shipped") == 1
+
+
+def test_the_targets_are_the_records_and_a_record_without_them_is_an_error(models):
+    out, manifest, sha = models
+    everything = {s: True for s in SCENARIOS}
+    dnn = fake_record("dnn", everything, sha)
+    dnn["targets"] = {**dnn["targets"], "cannon": {"rate": 0.7, "shots": 200}}
+    card = write_model_card(manifest, out, closed_loop={"dnn": dnn, "oracle": None}).read_text()
+    assert "≥ 70 % of 200 cannon shots deflected by a limb" in table_row(card, "cannon")
+    assert "85 % (85/100) — only 100 shots, the target counts 200" in table_row(card, "cannon")
+    # No record at all: the targets are not typed by the card.
+    card = write_model_card(manifest, out, closed_loop={"dnn": None, "oracle": None}, seed_records=[]).read_text()
+    assert "| cannon | stated by the eval's record (none yet) |" in card
+    # A record without its targets is an error naming the file, from the directory as given directly.
+    (out / CLOSED_LOOP_FILES["oracle"]).write_text(json.dumps({k: v for k, v in fake_record("oracle", everything).items() if k != "targets"}))
+    with pytest.raises(ValueError, match=re.escape(f"{out / CLOSED_LOOP_FILES['oracle']}: a closed-loop record without its targets")):
+        write_model_card(manifest, out)
+    seed = {**fake_record("dnn", everything, sha), "seed": 2}
+    del seed["targets"]["neck"]
+    with pytest.raises(ValueError, match=r"closed_loop_dnn_seed2\.json: a closed-loop record without its targets for neck"):
+        write_model_card(manifest, out, closed_loop={"dnn": dnn, "oracle": None}, seed_records=[("closed_loop_dnn_seed2.json", seed)])
+    r = subprocess.run([sys.executable, "-m", "training", "card", "--out", str(out)], cwd=TRAINING, capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0 and "a closed-loop record without its targets for foveation, neck, reach, cannon" in r.stderr
 
 
 def test_the_dnn_vs_oracle_table_judges_each_target_and_gives_the_compute_per_tick(models):
@@ -266,35 +317,6 @@ def test_the_card_step_rewrites_the_card_from_a_directory(models, tmp_path_facto
     assert r.returncode != 0 and f"no manifest.json in {empty}" in r.stderr
 
 
-def _rust_constants(path: Path) -> dict:
-    """`pub const NAME: TYPE = VALUE;` (one line each) → {NAME: Python value}, arrays as tuples."""
-    def tuples(v):
-        return tuple(tuples(x) for x in v) if isinstance(v, (list, tuple)) else v
-    return {name: tuples(ast.literal_eval(value))
-            for name, value in re.findall(r"^pub const (\w+): [^=]+= (.+);$", path.read_text(), re.M)}
-
-
-def test_the_ranges_table_matches_the_rust_constants():
-    for file, table in RUST_RANGES.items():
-        constants = _rust_constants(REPO / file)
-        for name, value in table.items():
-            assert name in constants, f"{file} has no `pub const {name}` (the card mirrors it)"
-            assert constants[name] == value, f"{file}: {name} = {constants[name]!r}, the card says {value!r}"
-
-
-def test_the_targets_match_the_eval_constants():
-    scenarios = "".join((REPO / f"web/src/control/eval_{name}.ts").read_text() for name in ("foveation", "neck", "reach"))
-    runner = (REPO / "web/src/control/eval_runner.ts").read_text()
-    const = dict((k, float(v)) for k, v in re.findall(r"^export const (\w+) = ([\d.]+);$", scenarios, re.M))
-    assert TARGETS["foveation"] == {"eccentricity_deg": const["FOVEATION_ECCENTRICITY_DEG"], "within_deg": const["FOVEATION_WITHIN_DEG"],
-                                    "saccades": const["FOVEATION_SACCADES"], "rate": const["FOVEATION_RATE"]}
-    assert TARGETS["neck"] == {"rms_deg": const["NECK_RMS_DEG"]}
-    assert TARGETS["reach"] == {"within_m": const["REACH_WITHIN_M"], "time_s": const["REACH_TIME_S"], "rate": const["REACH_RATE"]}
-    cannon = re.search(r"^export const CANNON_TARGET = \{ rate: ([\d.]+), shots: (\d+) \} as const;$", runner, re.M)
-    assert cannon is not None, "eval_runner.ts has no CANNON_TARGET = { rate, shots }"
-    assert TARGETS["cannon"] == {"rate": float(cannon[1]), "shots": int(cannon[2])}
-
-
 def test_the_card_says_when_the_ranges_changed_after_the_export(models):
     out, manifest, sha = models
     utc = datetime.timezone.utc
@@ -307,4 +329,4 @@ def test_the_card_says_when_the_ranges_changed_after_the_export(models):
     assert "the manifest does not record them" in ranges_note("not a date", changes)
     # From this checkout's history (nothing where git is not there): only the card's constants.
     for commit, when, name in range_changes():
-        assert name in R and when.tzinfo is not None and re.fullmatch(r"[0-9a-f]{7,}", commit)
+        assert name in RANGE_CONSTANTS and when.tzinfo is not None and re.fullmatch(r"[0-9a-f]{7,}", commit)

@@ -12,7 +12,8 @@ import torch
 from training.config import get_config
 from training.dagger import policy_arguments, synthesise_round
 from training.networks import human_specs
-from training.train import build_model, weights_digest
+from training.checkpoint import weights_digest
+from training.model import build_model
 
 CHUNK, EPISODE = 200, 80  # control/synth.rs: samples per chunk; EPISODE_TARGETS × TICKS_PER_TARGET
 

@@ -92,7 +92,7 @@ def test_onnxruntime_matches_torch_checkpoints(tiny):
     from training.config import get_config
     from training.export import round_weights_to_half
     from training.networks import network_specs
-    from training.train import build_model
+    from training.model import build_model
 
     out, manifest, _ = tiny
     rng = np.random.default_rng(0)
@@ -261,7 +261,7 @@ def test_a_checkpoint_depends_only_on_its_own_kind_of_settings():
 
     from training.config import get_config
     from training.networks import network_specs
-    from training.train import training_key
+    from training.checkpoint import training_key
 
     specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}, {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6})}
     base = get_config("tiny")
@@ -305,7 +305,7 @@ def test_the_full_config_fits_the_page_budget_before_training():
     from training.config import get_config
     from training.export import check_page_budget
     from training.networks import network_specs
-    from training.train import build_model
+    from training.model import build_model
 
     config = get_config("full")
     specs = network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}, {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6})
@@ -323,7 +323,7 @@ def test_a_motor_net_predicts_the_desired_activations_and_returns_the_change():
 
     from training.config import get_config
     from training.networks import network_specs
-    from training.train import build_model, current_columns
+    from training.model import build_model, current_columns
 
     config = get_config("tiny")
     specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39},
@@ -349,7 +349,7 @@ def test_the_foveation_loss_weighs_errors_relative_to_the_eccentricity():
 
     from training.config import get_config
     from training.networks import network_specs
-    from training.train import row_weights, weighted_mse
+    from training.fit import row_weights, weighted_mse
 
     config = get_config("full")
     specs = {s.name: s for s in network_specs({"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39},

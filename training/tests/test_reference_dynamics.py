@@ -26,7 +26,7 @@ def human():
 def pin_model(human):
     pin = pytest.importorskip("pinocchio")
     model = pin.buildModelFromXML(human.to_urdf())
-    model.gravity.linear = np.array([0.0, -9.81, 0.0])
+    model.gravity.linear = np.array([0.0, -hs.shared_constants()["GRAVITY"], 0.0])
     # Map: our index i -> Pinocchio q index, by joint name.
     names = human.joint_names()
     index = [model.joints[model.getJointId(n)].idx_q for n in names]

@@ -1,4 +1,4 @@
-"""The retina through the Python binding: shapes and dtypes of the API.md vision calls, a ball
+"""The retina through the Python binding: shapes and dtypes of the vision calls (docs/api.md), a ball
 in front of the eye stimulating the central rings, per-eye seeds, the ONV digest shared with
 the Rust tests, and ValueErrors that name the bad value and keep the state."""
 
@@ -44,7 +44,7 @@ def test_ball_state_and_ballistic_motion(human):
     human.set_ball([0.1, 1.0, 2.0], [0.0, 0.0, -1.0], radius=0.05)
     human.step(100)
     pos, vel = human.ball()
-    t, g = 0.1, 9.81
+    t, g = 0.1, hs.shared_constants()["GRAVITY"]
     np.testing.assert_allclose(pos, [0.1, 1.0 - 0.5 * g * t * t, 1.9], atol=1e-12)
     np.testing.assert_allclose(vel, [0.0, -g * t, -1.0], atol=1e-12)
     assert human.ball_radius == 0.05

@@ -14,9 +14,11 @@ and, for how far seed 1's figures carry, the same DNN run on other seeds of the 
 Export (export.py) writes the card after the report; `python -m training card` rewrites it from
 the files already there, without training. A closed-loop record counts for these networks only
 when its manifest sha256 is this manifest's (a re-export makes the old figures stale); a
-missing or stale one is said so, with the command that measures it. The data ranges are the
-Rust constants as they are now (the manifest does not record them); where `git log` shows one
-changed after the export, the card says so.
+missing or stale one is said so, with the command that measures it. The targets each scenario
+is judged against are the ones the eval wrote into its record; a record without them is an
+error naming its file. The data ranges are the Rust constants as the simulator gives them now
+(`homunculus_sim.shared_constants()`; the manifest does not record them); where `git log`
+shows one changed after the export, the card says so.
 """
 
 import hashlib
@@ -24,7 +26,8 @@ import json
 import re
 from pathlib import Path
 
-from .card_ranges import R, RUST_RANGES, data_ranges, range_changes, ranges_note  # noqa: F401  (RUST_RANGES: the tests read it here)
+from .card_ranges import data_ranges, range_changes, ranges_note
+from .constants import shared_constants
 
 REPO = Path(__file__).resolve().parents[2]
 CARD = "README.md"
@@ -33,18 +36,6 @@ CLOSED_LOOP_FORMAT = "homunculus-closed-loop v1"
 # The DNN's `--scenario all` records on other seeds: closed_loop_dnn_seed{N}.json.
 SEED_RECORD = re.compile(r"closed_loop_dnn_seed(\d+)\.json")
 SCENARIOS = ("foveation", "neck", "reach", "cannon")
-
-# The closed-loop targets (the issues'), as the eval states them when a record is missing.
-# They mirror web/src/control/eval_foveation.ts (FOVEATION_*), eval_neck.ts (NECK_RMS_DEG),
-# eval_reach.ts (REACH_*) and eval_runner.ts (CANNON_TARGET); tests/test_card.py checks them
-# against those files. A record carries its own `targets`, which the card uses when there is one.
-TARGETS = {
-    "foveation": {"eccentricity_deg": 60, "within_deg": 1, "saccades": 2, "rate": 0.95},
-    "neck": {"rms_deg": 3},
-    "reach": {"within_m": 0.03, "time_s": 1.0, "rate": 0.9},
-    "cannon": {"rate": 0.8, "shots": 100},
-}
-
 
 # ---- Formatting ----
 
@@ -76,8 +67,9 @@ def target_text(scenario: str, t: dict) -> str:
     return f"≥ {_pct(t['rate'])} of {t['shots']} cannon shots deflected by a limb"
 
 
-def measured_text(scenario: str, r: dict) -> str:
-    """One scenario's headline figure from its eval JSON (the keys of web/src/control/eval_foveation.ts, eval_neck.ts, eval_reach.ts and eval_runner.ts)."""
+def measured_text(scenario: str, r: dict, target: dict) -> str:
+    """One scenario's headline figure from its eval JSON (the keys of web/src/eval/foveation.ts, neck.ts, reach.ts and
+    cannon.ts), judged against the record's `target`."""
     if scenario == "foveation":
         return (f"{_pct(r['rate'])} ({r['foveated']}/{r['trials']}); median miss after 2 saccades "
                 f"{r['miss_deg_after_saccade_2']['median']:.2f}°")
@@ -88,8 +80,8 @@ def measured_text(scenario: str, r: dict) -> str:
         where = f"{100 * gap:.1f} cm from" if gap >= 0 else f"{-100 * gap:.1f} cm inside"
         return f"{_pct(r['rate'])} ({r['reached']}/{r['trials']}); median closest palm {where} the ball's surface"
     text = f"{_pct(r['rate'])} ({r['deflected']}/{r['shots']})"
-    if r["shots"] < TARGETS["cannon"]["shots"]:
-        text += f" — only {r['shots']} shots, the target counts {TARGETS['cannon']['shots']}"
+    if r["shots"] < target["shots"]:
+        text += f" — only {r['shots']} shots, the target counts {target['shots']}"
     return text
 
 
@@ -241,6 +233,25 @@ def seeds_section(rows: list, notes: list, label: str) -> list:
     return lines
 
 
+def record_targets(path: Path, record: dict) -> dict:
+    """The targets a `--scenario all` record was judged against, as the eval wrote them into it;
+    a ValueError naming the file when they are not all there."""
+    targets = record.get("targets") if isinstance(record.get("targets"), dict) else {}
+    missing = [s for s in SCENARIOS if s not in targets]
+    if missing:
+        raise ValueError(f"{path}: a closed-loop record without its targets for {', '.join(missing)} (the eval writes them "
+                         "into every `--scenario all` record): measure it again with `npm run eval -- --scenario all`")
+    return targets
+
+
+def check_records(out_dir: Path, records: dict, seed_records: list):
+    """record_targets() of every `--scenario all` record the card may read (other files are said unusable, not read)."""
+    named = [(CLOSED_LOOP_FILES[c], r) for c, r in records.items() if c in CLOSED_LOOP_FILES] + list(seed_records)
+    for name, record in named:
+        if record is not None and record.get("format") == CLOSED_LOOP_FORMAT and record.get("scenario") == "all":
+            record_targets(Path(out_dir) / name, record)
+
+
 def closed_loop_status(controller: str, record, sha):
     """Why a record cannot stand for these networks (None: it can)."""
     if record is None:
@@ -264,13 +275,15 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
     sha = manifest_sha256(out_dir)
     status = {c: closed_loop_status(c, records.get(c), sha) for c in CLOSED_LOOP_FILES}
     usable = {c: records[c] for c in CLOSED_LOOP_FILES if status[c] is None}
-    targets = next((r["targets"] for r in usable.values()), TARGETS)
+    # The targets of a record that stands for these networks, else of any record (stale ones still state the eval's).
+    stated = [r for r in (*usable.values(), *records.values()) if r is not None and "targets" in r]
+    targets = stated[0]["targets"] if stated else None
     label = {"dnn": f"DNN (config `{manifest['config']}`)", "oracle": "oracle (IK / ID / QP)"}
     lines = [
         "## Closed loop: DNN vs oracle", "",
-        "Measured headless by `npm run eval` (scripts/eval.mjs → web/src/control/eval_runner.ts (cannon), eval_foveation.ts, "
-        "eval_neck.ts and eval_reach.ts, which say exactly what each scenario measures), in the same sensorimotor cycle the page runs, seeded, a fresh "
-        "simulation per trial. Reproduce from the repository root:", "",
+        "Measured headless by `npm run eval` (scripts/eval.mjs → web/src/eval/cli.ts; the scenarios web/src/eval/cannon.ts, "
+        "foveation.ts, neck.ts and reach.ts say exactly what each measures, and docs/evaluation.md), in the same sensorimotor "
+        "cycle the page runs, seeded, a fresh simulation per trial. Reproduce from the repository root:", "",
         "```sh",
         eval_command("dnn", out_dir),
         eval_command("oracle", out_dir),
@@ -293,10 +306,11 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
         for c in CLOSED_LOOP_FILES:
             if c in usable:
                 r = usable[c]
-                cells.append(f"{measured_text(s, r['scenarios'][s])} — {_verdict(r['pass'][s])}")
+                cells.append(f"{measured_text(s, r['scenarios'][s], r['targets'][s])} — {_verdict(r['pass'][s])}")
             else:
                 cells.append("not measured yet")
-        lines.append(f"| {s} | {target_text(s, targets[s])} | {' | '.join(cells)} |")
+        target = target_text(s, targets[s]) if targets else "stated by the eval's record (none yet)"
+        lines.append(f"| {s} | {target} | {' | '.join(cells)} |")
     compute, step = [], []
     for c in CLOSED_LOOP_FILES:
         t = usable[c]["compute_per_control_tick"] if c in usable else None
@@ -306,14 +320,15 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
             continue
         compute.append(f"{t['cpu_ms_per_tick']:.2f} ms CPU ({t['wall_ms_per_tick']:.2f} ms wall) over {t['steps_with_tick']:,} ticks")
         step.append(f"{t['cpu_ms_per_physics_step']:.3f} ms CPU; the whole loop {t['realtime_factor_cpu']:.2f}× real time on one core")
-    rate = next((t["control_rate_hz"] for t in (u["compute_per_control_tick"] for u in usable.values())), R["CONTROL_RATE_HZ"])
+    rate = next((t["control_rate_hz"] for t in (u["compute_per_control_tick"] for u in usable.values())),
+                shared_constants()["CONTROL_RATE_HZ"])
     lines += [
         f"| compute per control tick ({rate:g} Hz) | — | {' | '.join(compute)} |",
         f"| physics step (for scale) | — | {' | '.join(step)} |",
         "",
         "Compute per control tick is measured directly in the cannon run: after firing the cycle advances one physics step "
         "at a time, and a tick's cost is the mean CPU time of the steps that carry a control tick minus that of the steps "
-        "that do not — so it counts the whole tick (DNN: both retinas' raycast and the 15 networks in onnxruntime-web's "
+        f"that do not — so it counts the whole tick (DNN: both retinas' raycast and the {len(manifest['networks'])} networks in onnxruntime-web's "
         "wasm backend, one thread; oracle: its targets and the Rust IK, inverse dynamics and muscle QP) and none of the "
         "per-step physics (muscles, reflex, dynamics), shown apart. CPU time (process.cpuUsage) is what one dedicated "
         "core would give; the wall-clock figure also carries whatever else the machine was doing.",
@@ -329,10 +344,11 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
     for c, r in usable.items():
         can, fov, neck, reach = (r["scenarios"][s] for s in ("cannon", "foveation", "neck", "reach"))
         by_limb = ", ".join(f"{k} {v}" for k, v in can["by_limb"].items())
-        ttf = "never within 2°" if can["time_to_foveate_s"] is None else f"both eyes within 2° after {can['time_to_foveate_s']:.3f} s on average"
+        ttf = "never foveated" if can["time_to_foveate_s"] is None else f"both eyes foveated after {can['time_to_foveate_s']:.3f} s on average"
         lines += [
             f"- {label[c]}, seed {r['seed']}: cannon {can['deflected']}/{can['shots']} deflected ({by_limb}), gaze error "
-            f"{can['foveation_error_deg']:.1f}° mean 0.3 s after firing, {ttf} ({can['foveated_shots']} shots); foveation "
+            f"{can['foveation_error_deg']:.1f}° mean after firing, {ttf} ({can['foveated_shots']} shots; as web/src/eval/cannon.ts "
+            "measures them); foveation "
             f"{_pct(fov['rate_after_1_saccade'])} after one saccade, miss after two {fov['miss_deg_after_saccade_2']['median']:.2f}° "
             f"median / {fov['miss_deg_after_saccade_2']['p95']:.2f}° p95; neck worst error {neck['max_error_deg']:.1f}°; "
             f"reach {reach['reached']}/{reach['trials']}, by limb chosen {', '.join(f'{k} {v}' for k, v in reach['by_limb'].items() if v)}; "
@@ -401,7 +417,7 @@ def refinement_lines(training: dict) -> list:
     return lines
 
 
-def network_section(entry: dict) -> list:
+def network_section(entry: dict, constants: dict | None = None) -> list:
     t = entry["training"]
     hidden = "×".join(map(str, entry["hidden"]))
     return [
@@ -410,7 +426,7 @@ def network_section(entry: dict) -> list:
         f"- output `{entry['output']['name']}` ({entry['output']['shape'][1]}): {entry['output']['layout']}",
         f"- network: {entry['activation']} MLP, hidden {hidden}, {entry['weights']:,} weights; {entry['normalisation']}",
         f"- dataset: {t['samples']:,} samples ({t['train_samples']:,} training, {t['validation_samples']:,} validation), drawn as follows:",
-        *["  " + line for line in data_ranges(entry)],
+        *["  " + line for line in data_ranges(entry, constants)],
         f"- training: {t['epochs']} epochs, {_stopped(t['stopped'])}, {t['seconds']:g} s",
         *refinement_lines(t),
         f"- validation loss ({t.get('loss', 'MSE of normalised outputs, 1.0 = predicting the mean')}): {t['validation_loss']:.4g}",
@@ -423,12 +439,15 @@ def network_section(entry: dict) -> list:
     ]
 
 
-def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, seed_records=None) -> str:
+def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, seed_records=None, constants=None) -> str:
     """The card's markdown. `closed_loop`: {controller: record or None}; None reads out_dir's files.
     `changes`: range_changes() (None: from git). `seed_records`: [(file name, record)] of the DNN on
-    other seeds; None reads out_dir's closed_loop_dnn_seed{N}.json."""
+    other seeds; None reads out_dir's closed_loop_dnn_seed{N}.json. `constants`: the simulator's
+    (None: shared_constants())."""
     records = load_closed_loop(out_dir) if closed_loop is None else closed_loop
     seed_records = load_seed_records(out_dir) if seed_records is None else seed_records
+    check_records(out_dir, records, seed_records)
+    constants = shared_constants() if constants is None else constants
     nets = manifest["networks"]
     sha = manifest_sha256(out_dir)
     dnn = records.get("dnn") if closed_loop_status("dnn", records.get("dnn"), sha) is None else None
@@ -439,7 +458,7 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, se
         "<!-- Generated by training/training/card.py from manifest.json and closed_loop_*.json: regenerate with "
         f"`{card_command(out_dir)}`; do not edit by hand. -->", "",
         f"# Model card: the {len(nets)} controller networks", "",
-        f"The networks of the sensorimotor cycle (thesis Fig. 4.13; DESIGN.md): exported {manifest['created']} with torch "
+        f"The networks of the sensorimotor cycle (thesis Fig. 4.13; docs/design.md): exported {manifest['created']} with torch "
         f"{manifest['torch']} and onnxruntime {manifest['onnxruntime']}, {len(nets)} ONNX files, {_mb(manifest['total_bytes'])} in all.", "",
         *_status_lines(manifest, dnn, pooled, seeds), "",
         "| # | network | samples | epochs | validation loss | validation RMSE | file | weights |",
@@ -453,19 +472,19 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, se
     lines += [""]
     lines += closed_loop_section(manifest, out_dir, records, (rows, notes))
     lines += ["", "## The networks", "",
-              "Per network: the data it learned from (the sampling ranges are the Rust constants named, in "
-              "sim-wasm/src/retina/synth.rs and sim-wasm/src/control/synth.rs), its training, its validation error in the "
-              "output's units and its loss curve (training and validation loss per epoch).", "",
+              "Per network: the data it learned from (the sampling ranges are the Rust constants named, as "
+              "`homunculus_sim.shared_constants()` gives them; sim-wasm/src/constants.rs says where each is defined), its "
+              "training, its validation error in the output's units and its loss curve (training and validation loss per epoch).", "",
               ranges_note(manifest["created"], range_changes() if changes is None else changes), ""]
     for e in nets:
-        lines += network_section(e)
+        lines += network_section(e, constants)
     return "\n".join(lines).rstrip() + "\n"
 
 
-def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, seed_records=None) -> Path:
+def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, seed_records=None, constants=None) -> Path:
     """Write OUT/README.md from the manifest and the closed-loop records (see model_card)."""
     path = Path(out_dir) / CARD
-    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records))
+    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records, constants))
     return path
 
 

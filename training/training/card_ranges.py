@@ -1,7 +1,7 @@
 """The training data's sampling ranges as the model card (card.py) shows them: the Rust
-constants the synthesis draws from, mirrored here (tests/test_card.py parses the Rust files and
-checks this table), turned into the card's per-network "drawn as follows" lines, and the note
-that says when git shows one changed after the export.
+constants the synthesis draws from, read from the simulator (constants.shared_constants()),
+turned into the card's per-network "drawn as follows" lines, and the note that says when git
+shows one changed after the export.
 """
 
 import datetime
@@ -9,47 +9,22 @@ import re
 import subprocess
 from pathlib import Path
 
+from .constants import shared_constants
+
 REPO = Path(__file__).resolve().parents[2]
-# The training data's sampling ranges. They mirror the Rust constants of the same names in
-# sim-wasm/src/retina/synth.rs (perception) and sim-wasm/src/control/synth.rs and
-# control/mod.rs (motor); tests/test_card.py parses those files and checks this table.
-RUST_RANGES = {
-    "sim-wasm/src/retina/synth.rs": {
-        "FOVEATION_ECCENTRICITY_DEG": 65.0,
-        "FOVEATION_NEAR_GAZE_SHARE": 0.3,
-        "FOVEATION_NEAR_GAZE_DEG": 15.0,
-        "FOVEATION_NO_BALL_FRACTION": 0.1,
-        "BALL_DISTANCE": (0.5, 4.0),
-        "NEAR_BALL_SHARE": 0.15,
-        "NEAR_BALL_DISTANCE": (0.25, 0.5),
-        "BALL_RADIUS": (0.08, 0.12),
-        "EYE_RANGE_DEG": 45.0,
-        "VERGENCE_DEG": 2.0,
-        "LIMB_BALL_BOX": ((-0.7, 0.7), (0.05, 1.5), (0.25, 1.2)),
-        "LIMB_FAR_BALL_SHARE": 0.25,
-        "LIMB_FAR_BALL_BOX": ((-0.5, 0.5), (0.3, 1.5), (1.2, 3.0)),
-        "HEAD_AIM_NOISE_DEG": 10.0,
-        "FOVEATION_NOISE_DEG": 1.5,
-        "NECK_JITTER_DEG": 1.5,
-        "LIMB_POSTURE_SHARES": (0.3, 0.3, 0.4),
-        "REST_JITTER_DEG": 4.0,
-    },
-    "sim-wasm/src/control/synth.rs": {
-        "HEAD_RANGE_DEG": (45.0, 35.0),
-        "ARM_RANGES_DEG": ((0.0, 110.0), (0.0, 60.0), (-30.0, 30.0), (20.0, 110.0), (0.0, 90.0), (-20.0, 20.0), (-10.0, 10.0)),
-        "LEG_RANGES_DEG": ((92.0, 112.0), (-10.0, 15.0), (-15.0, 15.0), (40.0, 100.0), (-20.0, 10.0), (-10.0, 10.0)),
-        "TICKS_PER_TARGET": 20,
-        "EPISODE_TARGETS": 4,
-        "HOLDABLE_RESIDUAL": 0.5,
-        "PATH_CHECKS": 8,
-        "MIN_FOOT_HEIGHT": 0.08,
-    },
-    "sim-wasm/src/control/mod.rs": {
-        "CONTROL_RATE_HZ": 50.0,
-    },
-}
-R = {name: value for table in RUST_RANGES.values() for name, value in table.items()}
-# Joint order of ARM_RANGES_DEG / LEG_RANGES_DEG (their doc comments in control/synth.rs).
+# The constants the card's range lines name (the perception synthesis, sim-wasm/src/retina;
+# the motor synthesis and the control rate, sim-wasm/src/control): their values come from
+# shared_constants(), and range_changes() looks for commits that changed them.
+RANGE_CONSTANTS = (
+    "FOVEATION_ECCENTRICITY_DEG", "FOVEATION_NEAR_GAZE_SHARE", "FOVEATION_NEAR_GAZE_DEG", "FOVEATION_NO_BALL_FRACTION",
+    "BALL_DISTANCE", "NEAR_BALL_SHARE", "NEAR_BALL_DISTANCE", "BALL_RADIUS", "EYE_RANGE_DEG", "VERGENCE_DEG",
+    "LIMB_BALL_BOX", "LIMB_FAR_BALL_SHARE", "LIMB_FAR_BALL_BOX", "HEAD_AIM_NOISE_DEG", "FOVEATION_NOISE_DEG",
+    "NECK_JITTER_DEG", "LIMB_POSTURE_SHARES", "REST_JITTER_DEG",
+    "HEAD_RANGE_DEG", "ARM_RANGES_DEG", "LEG_RANGES_DEG", "TICKS_PER_TARGET", "EPISODE_TARGETS", "HOLDABLE_RESIDUAL",
+    "PATH_CHECKS", "MIN_FOOT_HEIGHT", "CONTROL_RATE_HZ",
+)
+RUST_SOURCE = "sim-wasm/src"
+# Joint order of ARM_RANGES_DEG / LEG_RANGES_DEG (their doc comments in the motor synthesis).
 ARM_JOINTS = ("shoulder flexion", "shoulder abduction", "shoulder rotation", "elbow flexion", "pronation", "wrist flexion", "wrist deviation")
 LEG_JOINTS = ("hip flexion", "hip abduction", "hip rotation", "knee flexion", "ankle dorsiflexion", "ankle inversion")
 
@@ -75,8 +50,10 @@ def _interval(lo_hi, unit: str = "") -> str:
 
 # ---- The data ranges of each kind of network ----
 
-def data_ranges(entry: dict) -> list:
-    """Markdown lines: how the network's training samples were drawn (the Rust constants)."""
+def data_ranges(entry: dict, constants: dict | None = None) -> list:
+    """Markdown lines: how the network's training samples were drawn, from `constants`
+    (shared_constants() when None)."""
+    R = shared_constants() if constants is None else constants
     kind, dataset = entry["kind"], entry["name"].removeprefix("motor_")
     head = R["HEAD_RANGE_DEG"]
     shares = R["LIMB_POSTURE_SHARES"]
@@ -98,7 +75,7 @@ def data_ranges(entry: dict) -> list:
             "redrawn unless its centre is the first thing both pupils see",
             "- label: where the ball's centre lies on this eye's retina, the retinal angles (Δθ, Δφ) (rad) an eye "
             "at (0, 0) would turn by, in the eye's own frame (`Eye::retinal_angles`); the page turns them into a "
-            "saccade target from the eye's angles (web/src/control/gaze.ts)",
+            "saccade target from the eye's angles (web/src/cycle/gaze.ts)",
             f"- {100 * R['FOVEATION_NO_BALL_FRACTION']:g} % of the scenes have no ball, label (0, 0): hold the gaze "
             "(`FOVEATION_NO_BALL_FRACTION`)",
         ]
@@ -137,28 +114,42 @@ def data_ranges(entry: dict) -> list:
     ]
 
 
+DECLARATION = re.compile(r"^([-+])\s*(?:pub(?:\([\w: ]+\))?\s+)?const (\w+)\s*:[^=]*=\s*(.*?)\s*;?\s*$")
+
+
 def range_changes() -> list:
-    """[(commit, date, constant)] of the commits that changed one of RUST_RANGES's constants, newest
-    first, from `git log` of their files; [] where git or the history is not there."""
+    """[(commit, date, constant)] of the commits that changed the value of one of
+    RANGE_CONSTANTS, newest first, from `git log -p` of the Rust source; a commit that moves a
+    declaration without changing its value is no change. [] where git or the history is not there."""
     try:
-        log = subprocess.run(["git", "log", "--format=commit %h %cI", "-p", "-U0", "--", *RUST_RANGES], cwd=REPO,
+        log = subprocess.run(["git", "log", "--format=commit %h %cI", "-p", "-U0", "--", RUST_SOURCE], cwd=REPO,
                              capture_output=True, text=True, timeout=60, check=True).stdout
     except (OSError, subprocess.SubprocessError):
         return []
-    changes, commit = [], None
+    changes, commit, values = [], None, {}
+
+    def close():
+        for name, (removed, added) in values.items():
+            if sorted(removed) != sorted(added) and (*commit, name) not in changes:
+                changes.append((*commit, name))
+
     for line in log.splitlines():
         if line.startswith("commit "):
+            if commit:
+                close()
             _, h, date = line.split()
-            commit = (h, datetime.datetime.fromisoformat(date))
-        elif commit and (m := re.match(r"^[-+]pub const (\w+):", line)) and m[1] in R and (*commit, m[1]) not in changes:
-            changes.append((*commit, m[1]))
+            commit, values = (h, datetime.datetime.fromisoformat(date)), {}
+        elif commit and (m := DECLARATION.match(line)) and m[2] in RANGE_CONSTANTS:
+            values.setdefault(m[2], ([], []))[m[1] == "+"].append(m[3])
+    if commit:
+        close()
     return changes
 
 
 def ranges_note(created: str, changes) -> str:
-    """The caveat on the ranges: read from the Rust source now, not recorded by the export."""
-    note = ("The ranges are read from the Rust source when this card is written; the manifest does not record them, so a set "
-            "exported before they changed was drawn from other ranges.")
+    """The caveat on the ranges: read from the simulator now, not recorded by the export."""
+    note = ("The ranges are read from the simulator (`homunculus_sim.shared_constants()`) when this card is written; the "
+            "manifest does not record them, so a set exported before they changed was drawn from other ranges.")
     try:
         exported = datetime.datetime.fromisoformat(created)
     except ValueError:
@@ -168,5 +159,5 @@ def ranges_note(created: str, changes) -> str:
         names = ", ".join(sorted({c[2] for c in later}))
         commits = ", ".join(sorted({c[0] for c in later}))
         note += (f" **Here they may differ**: {names} changed in commit(s) {commits}, committed after this export ({created}); "
-                 "`git log -p` of those files gives the values before.")
+                 f"`git log -p {RUST_SOURCE}` gives the values before.")
     return note

@@ -72,7 +72,7 @@ def main(argv=None):
         from .card import write_model_card_from_dir
         try:
             print(f"model card: {write_model_card_from_dir(args.out or SHIPPED)}", flush=True)
-        except FileNotFoundError as e:
+        except (FileNotFoundError, ValueError) as e:
             sys.exit(f"error: {e}")
         return 0
 

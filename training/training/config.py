@@ -4,7 +4,7 @@
 from dataclasses import asdict, dataclass, field
 
 
-# What the 15 exported files may weigh together: the page downloads them all (issue: ≤ 20 MB).
+# What the 15 exported files may weigh together: the page downloads them all.
 PAGE_BUDGET_BYTES = 20_000_000
 
 
@@ -15,26 +15,24 @@ class Config:
     # Dataset sizes (samples). Perception sets give one sample per eye (and per limb) each.
     neck_samples: int = 500_000
     limb_samples: int = 300_000  # per limb
-    # Foveation: 500,000. The 200,000-sample nets still missed 21 of 100 peripheral balls in
-    # closed loop, and overfit (training loss 0.017 against 0.0187 for validation); each
-    # photoreceptor needs many samples with the ball on it (training/sweep/conclusions.md).
+    # Each photoreceptor needs many samples with the ball on it; fewer overfit and miss
+    # peripheral balls (training/sweep/conclusions.md).
     foveation_samples: int = 500_000
     limb_perception_samples: int = 200_000
     piece: int = 10_000  # samples written per resumable piece
-    # Networks (DESIGN.md "The 15 networks"): hidden layer widths.
+    # Hidden layer widths of the networks (networks.py; docs/design.md).
     motor_hidden: tuple = (300,) * 6
     perception_hidden: tuple = (64, 48, 32, 24, 16, 8)  # foveation
-    # Limb perception reads ONV + red responses (14,400 inputs): a first layer of 48 keeps the
-    # eight of them at ≈ 11 MB (float16) so the 15 files stay within PAGE_BUDGET_BYTES.
+    # Limb perception reads the ONV and the red responses (4 inputs per photoreceptor): a first
+    # layer of 48 keeps the eight nets at ≈ 11 MB (float16), within PAGE_BUDGET_BYTES.
     limb_perception_hidden: tuple = (48, 32, 24, 16, 12, 8)
     # The perception nets' fixed input stage (model.OpponentFeatures): "rgb" = the raw ONV
     # (the thesis), "red" = one red-opponent response per photoreceptor, "hue" = one that
     # also rejects orange and brown, "rgb+red" / "rgb+hue" = the ONV and them.
-    # Foveation needs only where the red ball is; limb perception also sees the limbs.
-    # Foveation reads "red": "hue" learnt faster (validation loss 0.0235 after 2 epochs against
-    # 0.0294, 200,000 samples) but foveated fewer balls in closed loop (model.OpponentFeatures).
+    # Foveation needs only where the red ball is ("red" foveates the most balls in closed
+    # loop); limb perception also sees the limbs ("rgb+red").
     foveation_features: str = "red"
-    # Foveation loss: each sample weighted by 1 / (|Δ| + c)², c in degrees (train.row_weights),
+    # Foveation loss: each sample weighted by 1 / (|Δ| + c)², c in degrees (fit.row_weights),
     # so the answer is good relative to the eccentricity; 0 = plain MSE (the thesis).
     foveation_relative_loss_deg: float = 1.0
     # … and a scene without a ball (label (0, 0)) as a ball this far off (deg).
@@ -42,9 +40,8 @@ class Config:
     limb_perception_features: str = "rgb+red"
     # What a motor net's layers predict: "absolute" = the desired activations a_d, the model
     # returning Δa = a_d − a_c (model.MLP.current); "delta" = Δa itself (the thesis). Same
-    # input and output either way. On 60,000 right-arm pairs (15 epochs, 300 × 6) "absolute"
-    # reached a validation loss of 0.063 against 0.136, and its closed loop came within
-    # 5.6 cm of the target in 1 s against 20 cm (2026-12-13, training/README.md).
+    # input and output either way; "absolute" learns faster and reaches closer, as the layers
+    # need not learn to cancel a_c.
     motor_output: str = "absolute"
     # DAgger refinement of the motor nets (training/dagger.py): rounds after the base training,
     # each synthesising dagger_fraction × the motor set's size with the net driving (blend
@@ -56,12 +53,8 @@ class Config:
     dagger_learning_rate: float = 3e-4
     dagger_epochs: int = 40
     # DAgger rounds after a warm start (train --warm-from, warm_start.py) instead of
-    # dagger_rounds. The arms fine-tuned from the nets shipped at afa14c8 on limb data version 2
-    # deflected 421 of 500 cannon balls (seeds 1–5, 2026-12-21) with no round; after one round
-    # driven by the fine-tuned net 83 and 79 on seeds 1 and 2 (86, 86 with none), after two 384
-    # of 500: the rounds' states (the fine-tuned net's own reaches) pulled the nets off the
-    # fast reaches of the held-reflex teacher (the rounds' validation losses rose, 0.039 →
-    # 0.049 → 0.052 for the left arm).
+    # dagger_rounds: none, as rounds driven by a fine-tuned net pull it off the teacher's fast
+    # reaches and lower the cannon's deflections.
     warm_dagger_rounds: int = 0
     # Polish of the perception nets (training/polish.py): from the best weights, Adam at
     # polish_learning_rate for up to polish_epochs, early stopping with polish_patience.
@@ -103,7 +96,7 @@ CONFIGS = {
         warm_dagger_rounds=1,  # so the pipeline's test runs a round after a warm start
         polish_epochs=2,
     ),
-    # Two DAgger rounds: after one the neck's closed-loop RMS was 4.5° (target 3°).
+    # Two DAgger rounds: one leaves the neck's closed-loop RMS above its target.
     "full": Config(name="full", dagger_rounds=2),
 }
 

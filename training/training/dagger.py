@@ -1,9 +1,8 @@
 """DAgger refinement of the motor nets (Ross, Gordon & Bagnell 2011).
 
 A motor net trained on the oracle's trajectories drifts in closed loop: its small errors take
-the body to states the oracle never visits, where the net has no data (the neck net of the
-full config, validation loss 0.065, stopped 10° short of a head target with the true error as
-its input; sim-wasm/src/control/synth.rs). A round here:
+the body to states the oracle never visits, where the net has no data, and it stops short of
+its targets. A round here:
 
   1. synthesises `config.dagger_fraction` × the motor set's size pairs with the NET driving
      the group (`homunculus_sim.Human.synth_dagger`: the same episodes as `synth_neck` /
@@ -26,7 +25,10 @@ import numpy as np
 import torch
 
 from .synth import load_set, piece_seed, set_size, write_set
-from .train import Examples, build_model, continued_history, evaluate, fit, physical_rmse, saved_checkpoint, split, weights_digest
+from .checkpoint import continued_history, saved_checkpoint, weights_digest
+from .examples import Examples, split
+from .fit import evaluate, fit, physical_rmse
+from .model import build_model
 
 
 def policy_arguments(model) -> dict:

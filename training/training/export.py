@@ -33,8 +33,9 @@ import torch
 from .card import write_model_card
 from .config import PAGE_BUDGET_BYTES
 from .report import write_loss_curve, write_report
+from .examples import Examples, split
+from .model import build_model, current_columns, features_of
 from .synth import load_set
-from .train import Examples, build_model, current_columns, features_of, split
 
 MANIFEST_FORMAT = "homunculus-models v1"
 PARITY_TOLERANCE = 1e-5
@@ -161,7 +162,7 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             "initialised_from": checkpoint.get("initialised_from"),
         },
         "parity_onnxruntime_vs_torch": parity,
-        "closed_loop": None,  # filled in by `npm run eval` figures (issue: full training)
+        "closed_loop": None,  # the closed-loop figures are the eval's records (closed_loop_*.json, card.py)
     }
     fixture = {"name": spec.name, "input": spec.input_name, "output": spec.output_name, "rows": FIXTURE_ROWS,
                "n_in": spec.n_in, "n_out": spec.n_out, "x": _b64(x.numpy()[:FIXTURE_ROWS]), "y": _b64(got[:FIXTURE_ROWS])}
@@ -169,7 +170,7 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
 
 
 def loss_text(spec, config) -> str:
-    """What the validation loss measures (train.row_weights, MLP.normalised_target)."""
+    """What the validation loss measures (fit.row_weights, MLP.normalised_target)."""
     text = "MSE of normalised outputs, 1.0 = predicting the mean"
     if current_columns(spec, config) is not None:
         text = "MSE of the normalised desired activations a_d = a_c + Δa, 1.0 = predicting their mean"

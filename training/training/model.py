@@ -5,8 +5,8 @@ nets, a fixed colour-opponent stage per photoreceptor (OpponentFeatures, no weig
 
 A limb-perception net's input ends in `joined` posture columns (eye and joint angles): they
 skip the fixed stage and join the network after its first hidden layer, beside that layer's
-units, so the wide image layer stays what it was and a few angles are not lost among 14,400
-image inputs (MLP.joined).
+units, so the wide image layer reads the image alone and a few angles are not lost among
+thousands of image inputs (MLP.joined).
 
 A motor net may predict the desired activations a_d and return Δa = a_d − a_c, a_c read from
 its own input (`current`, the input columns holding a_c): the same interface as the thesis's
@@ -30,45 +30,20 @@ class OpponentFeatures(nn.Module):
       red = ReLU(R − max(G, B)) — red against green and blue;
       hue = ReLU(R − max(G, B) − (max(G, B) − min(G, B))) — red, and not orange or brown:
             it also subtracts how far G and B differ.
-    Modes: "red" / "hue" / "signed-red" (below) → the 3,600 responses alone; parts joined by
+    Modes: "red" / "hue" / "signed-red" (below) → one response per photoreceptor alone; parts joined by
     "+" are concatenated in that order, "rgb" being the ONV itself ("rgb+red": the ONV, then
     the red responses).
     Why: a fully connected first layer of tens of units cannot pick the ball's few
     photoreceptors out of a cluttered scene by itself (it sums every receptor linearly); with
     the red responses the foveation net learns several times faster on the same data
-    (training/sweep/README.md, "opponent features"). Why hue: "red" still answers 0.14 on
-    the stool's wood (0.42, 0.27, 0.16) and over 0.02 on 1,600 photoreceptors when the eye
-    looks down at the body, more than a ball far in the periphery gives (a 0.1 m ball 3 m
-    away, 46° off the gaze, covers a tenth of its photoreceptors' apertures), and the
-    foveation nets took such balls for an empty view. "hue" gives the wood 0.03, skin and
-    grey 0, the ball (0.9, 0.12, 0.08) 0.74 of its shading, and stays linear in how much of
-    an aperture a ball covers against a grey background.
-    Both are zero for a grey (v, v, v) receptor. In closed loop, though, "hue" did worse
-    (2026-12-13, left eye, 100 placements of `npm run eval -- --scenario foveation`, both
-    nets polished): 57 and 54 balls foveated within 1° in two saccades (seeds 1, 2) against
-    70 and 61 for "red", although its validation loss was lower (0.0178 against 0.0185).
+    (training/sweep/README.md, "opponent features"). "hue" also rejects the stool's wood and
+    the body's skin, which "red" answers a little, but the shipped foveation nets read "red":
+    they foveate more balls in closed loop (docs/journal/training-notes.md).
     "signed-red" = R − max(G, B) unrectified, a cell with a resting rate that signals both
-    ways. Why: the scene's former blue-grey background (0.25, 0.28, 0.33) answered −0.08, so a far ball that fills a
-    tenth of a peripheral aperture against it still leaves R − max(G, B) below zero, and
-    "red" answers 0. Of the 38 balls the "red" foveation nets missed in closed loop
-    (2026-12-14, 100 placements, seed 1), 22 moved no red response by 0.01, though 15 of
-    them changed the RGB of 2–11 photoreceptors by more than 0.05. Unrectified, any part of
-    the ball raises the response above the background's, in proportion to how much of the
-    aperture it fills. It finds those balls but aims worse near the fovea, where the scene's
-    own responses (background −0.08, grey 0, wood 0.14) now vary under the ball's edges:
-    trained alike on the same 500,000 samples and polished (validation loss 0.0117 / 0.0123
-    against 0.0160 / 0.0164), the left net's median error is 0.51° at 2–5° off the gaze
-    against 0.39° for "red", 1.20° against 0.94° at 5–15°, but 10° against 13° at 45–60° and
-    18.5° against 40° beyond; in closed loop the first saccade now reaches the far balls above
-    the gaze (to within 5–18°) and the second lands 1–3° off too often: 52 and 47 balls
-    foveated (seeds 1, 2) against 62 and 52. The background is neutral grey now
-    (retina::shading::Lights), where "red" itself sees any cover of the ball.
-    "red+signed-red" = both, 7,200 responses: the rectified ones for the aim, the signed ones
-    for the faint balls. It aimed worse still after 25 epochs (28 and 29 balls of 100, seeds
-    1, 2) and was not trained to the end.
-    The shipped foveation nets read "red". (Divisive gain control after "hue", h' / (Σ h' + ε),
-    sharpened the aim, 4 near misses against 9, but lost more faint balls, 31 unseen against
-    21, and was dropped.)"""
+    ways, so any part of a ball raises the response above a background that answers below
+    zero; it finds faint balls but aims worse near the fovea.
+    "red+signed-red" = both, two responses per photoreceptor: the rectified ones for the aim, the signed ones
+    for the faint balls."""
 
     MODES = ("red", "rgb+red", "hue", "rgb+hue", "signed-red", "red+signed-red")
 
@@ -167,3 +142,28 @@ class MLP(nn.Module):
 
     def weight_count(self) -> int:
         return sum(p.numel() for p in self.parameters())
+
+
+def features_of(spec, config) -> str:
+    """The fixed input stage of a network (model.FEATURES): motor nets take their inputs as they are."""
+    return {"foveation": config.foveation_features, "limb_perception": config.limb_perception_features}.get(spec.kind, "rgb")
+
+
+def hidden_widths(spec, config):
+    return {"motor": config.motor_hidden, "foveation": config.perception_hidden}.get(spec.kind, config.limb_perception_hidden)
+
+
+def current_columns(spec, config):
+    """The input columns a motor net's output is relative to (MLP.current): a_c, after the
+    error (2 for the neck, 3 for a limb) — with config.motor_output "absolute"; else None."""
+    if spec.kind != "motor" or config.motor_output == "delta":
+        return None
+    if config.motor_output != "absolute":
+        raise ValueError(f"motor_output must be 'absolute' or 'delta', got {config.motor_output!r}")
+    start = 2 if spec.dataset == "neck" else 3
+    return (start, start + spec.n_out)
+
+
+def build_model(spec, config, hidden=None, activation="relu", features=None):
+    return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation,
+               features=features or features_of(spec, config), current=current_columns(spec, config), joined=spec.posture)

@@ -1,11 +1,12 @@
-"""The 15 networks of the sensorimotor system (thesis ch. 4; DESIGN.md table): their thesis
+"""The 15 networks of the sensorimotor system (thesis ch. 4; docs/design.md): their thesis
 numbers, datasets, inputs and outputs. One table, read by training, export and the report."""
 
 from dataclasses import asdict, dataclass
 
+from .constants import shared_constants
+
 LIMBS = ("left_arm", "right_arm", "left_leg", "right_leg")
 EYES = ("left", "right")
-ONV_SIZE = 10_800  # 3,600 photoreceptors × RGB
 PROPRIOCEPTION = "q ({j}, rad) then q̇ ({j}, rad/s) of the joints the {group} muscles cross (proprioception('{group}'))"
 
 
@@ -33,16 +34,21 @@ def human_specs(human) -> list:
     """The 15 specs for a `homunculus_sim.Human` (its muscle groups and their joints)."""
     groups = human.muscle_groups()
     return network_specs({g: len(v) for g, v in groups.items()}, {g: len(human.proprioception(g)) // 2 for g in groups},
-                         joints=len(human.q))
+                         joints=len(human.q), receptors=human.retina_layout("left").shape[0])
 
 
-def network_specs(muscle_counts: dict, joint_counts: dict, joints: int | None = None) -> list:
+def network_specs(muscle_counts: dict, joint_counts: dict, joints: int | None = None, receptors: int | None = None) -> list:
     """All 15 specs, in thesis order. `muscle_counts` maps group → muscle count (from
     `homunculus_sim.Human().muscle_groups()`), `joint_counts` group → the joints its muscles
     cross (half the length of `proprioception(group)`), `joints` the length of q (default: the
-    sum of `joint_counts`, as the groups cover the body's joints once each)."""
+    sum of `joint_counts`, as the groups cover the body's joints once each), `receptors` the
+    photoreceptors per retina (default: RETINA_RINGS × RETINA_ANGLES of the simulator)."""
+    if receptors is None:
+        c = shared_constants()
+        receptors = c["RETINA_RINGS"] * c["RETINA_ANGLES"]
+    onv_size = 3 * receptors  # (R, G, B) per photoreceptor
     specs = []
-    onv_layout = "ONV: 3,600 photoreceptors × (R, G, B) in [0, 1], interleaved, ring-major (homunculus_sim onv())"
+    onv_layout = f"ONV: {receptors:,} photoreceptors × (R, G, B) in [0, 1], interleaved, ring-major (homunculus_sim onv())"
     joints = sum(joint_counts.values()) if joints is None else joints
     posture = 4 + joints
     posture_layout = (f"then the posture ({posture}): θ_L, φ_L, θ_R, φ_R (rad, eye_angles of both eyes), "
@@ -51,7 +57,7 @@ def network_specs(muscle_counts: dict, joint_counts: dict, joints: int | None = 
         column = 0 if eye == "left" else 2
         specs.append(NetworkSpec(
             name=f"foveation_{eye}", number=number, kind="foveation", dataset="foveation",
-            n_in=ONV_SIZE, n_out=2, input_name="onv", output_name="delta_angles",
+            n_in=onv_size, n_out=2, input_name="onv", output_name="delta_angles",
             input_layout=f"{eye} eye {onv_layout}",
             output_layout="[Δθ, Δφ] (rad): eye rotation that foveates the ball (θ + toward the left, φ + up)",
             eye=eye, label_columns=(column, column + 1)))
@@ -59,7 +65,7 @@ def network_specs(muscle_counts: dict, joint_counts: dict, joints: int | None = 
         for k, limb in enumerate(LIMBS):
             specs.append(NetworkSpec(
                 name=f"perception_{eye}_eye_{limb}", number=first + k, kind="limb_perception",
-                dataset="limb_perception", n_in=ONV_SIZE + posture, n_out=3, input_name="onv_posture",
+                dataset="limb_perception", n_in=onv_size + posture, n_out=3, input_name="onv_posture",
                 output_name="limb_to_ball",
                 input_layout=f"{eye} eye {onv_layout}, ball foveated; {posture_layout}",
                 output_layout=f"[Δx, Δy, Δz] (m): {limb} end effector → ball, skull frame (+X left, +Y up, +Z forward)",

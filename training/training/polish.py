@@ -1,16 +1,13 @@
 """Polish of the perception nets (foveation, limb perception): after the base training stops
 (early stopping at `config.learning_rate`), a second phase from its best weights at
 `config.polish_learning_rate`, until early stopping again (`polish_patience`) or
-`polish_epochs` — a one-step learning-rate decay. The motor nets get theirs in their DAgger
-rounds (dagger.py, `dagger_learning_rate`).
-
-Measured (2026-12-13, the full config's foveation nets, 200,000 samples): validation loss
-0.0191 → 0.0185 (left) and 0.0187 → 0.0182 (right) in 7 and 5 epochs at 3e-4; in closed loop
-(`npm run eval -- --scenario foveation --shots 100`) 54 → 61 placements of seed 1 foveated
-and 43 → 48 of seed 2, the median miss after two saccades 0.94° → 0.71° and 1.30° → 1.09°.
+`polish_epochs` — a one-step learning-rate decay, which lowers the validation loss and
+places more saccades within 1° in closed loop. The motor nets get theirs in their DAgger
+rounds (dagger.py, `dagger_learning_rate`). A polish that does not lower the validation loss
+keeps the base weights.
 
 Checkpoints <name>.polish.pt after every epoch (resumed); the base <name>.pt stays. Networks
-of one eye polish together as they trained (train.fit_group)."""
+of one eye polish together as they trained (fit.fit_group)."""
 
 import dataclasses
 import time
@@ -18,7 +15,10 @@ from pathlib import Path
 
 import torch
 
-from .train import build_model, continued_history, fit_group, group_examples, physical_rmse, saved_checkpoint, split, weights_digest
+from .checkpoint import continued_history, saved_checkpoint, weights_digest
+from .examples import group_examples, split
+from .fit import fit_group, physical_rmse
+from .model import build_model
 
 
 def polish_key(base: dict, config) -> dict:

@@ -22,9 +22,11 @@ import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
 from .config import get_config  # noqa: E402
+from .examples import Examples, split  # noqa: E402
+from .fit import fit, normalisation, physical_rmse  # noqa: E402
+from .model import build_model  # noqa: E402
 from .networks import human_specs  # noqa: E402
 from .synth import load_set, synthesise_set  # noqa: E402
-from .train import Examples, build_model, fit, normalisation, physical_rmse, split  # noqa: E402
 
 SWEEP_SAMPLES = 40_000  # the architecture experiments
 SIZE_SAMPLES = (10_000, 40_000, 160_000)  # the dataset-size experiment (training rows)

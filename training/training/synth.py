@@ -55,23 +55,9 @@ def _arrays(name: str, n: int, dims: dict) -> dict:
 
 
 # What a set's samples are, beyond its shapes: bumped when the Rust sampler changes what it
-# draws, so `synth` writes the set again instead of keeping data of the old kind.
-# A set written before versions were recorded is version 1. foveation 2: a share of scenes
-# without a ball, label (0, 0) (FOVEATION_NO_BALL_FRACTION). (The motor sets' change to
-# [e, a_c, proprioception] changed their shape, which the dims already tell.) limb_perception 2:
-# each limb at rest, on its way from rest, or at a random pose (LIMB_POSTURE_SHARES), not only
-# at random poses. foveation 3: a share of balls within reach (NEAR_BALL_SHARE, NEAR_BALL_DISTANCE).
-# foveation 4: the limbs posed as in limb-perception scenes (LIMB_POSTURE_SHARES), not at random.
-# foveation 5 and limb_perception 3: the background neutral grey (retina::shading::Lights), not
-# blue-grey; limb_perception 3 also puts a share of balls on the cannon's way beyond reach
-# (LIMB_FAR_BALL_SHARE, LIMB_FAR_BALL_BOX). foveation 6: the label is where the ball lies on
-# each retina (Eye::retinal_angles), not the change of eye angles, and the eyes turn up to
-# EYE_RANGE_DEG = 45° in the head, not 30°. foveation 7: a share of the balls near the
-# gaze (FOVEATION_NEAR_GAZE_SHARE, FOVEATION_NEAR_GAZE_DEG). limb_perception 4: each sample's
-# posture (eye angles and q) beside the ONVs (its new array and dims tell that too), the
-# foveation error σ 1.5° (was 0.5°) and each neck joint jittered (NECK_JITTER_DEG).
-# left_arm … right_leg 2: the oracle's reflex sampled at the tick is in the activations
-# (Simulation::held_reflex_activations, control/synth.rs).
+# draws, so `synth` writes the set again instead of keeping data of the old kind (a set
+# written before versions were recorded is version 1; what each version changed:
+# docs/journal/training-notes.md).
 SAMPLE_VERSIONS = {"foveation": 7, "neck": 1, "left_arm": 2, "right_arm": 2, "left_leg": 2, "right_leg": 2, "limb_perception": 4}
 
 

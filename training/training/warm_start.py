@@ -1,15 +1,13 @@
 """Warm start of a motor net from a shipped ONNX file (`train --warm-from DIR`).
 
-A motor net's base training from He-normal weights runs 111–143 epochs (the arms shipped at
-afa14c8); when its data change but the task does not (the limbs' teacher, the oracle with its
-reflex sampled at the tick, synth.SAMPLE_VERSIONS), the net shipped before already knows most
-of the answer. Here its weights are read back from the ONNX file the
-export wrote (the same initialiser names as `model.MLP`'s state dict; float16 layer weights
+A motor net's base training from He-normal weights runs for over a hundred epochs; when its
+data change but the task does not (a new data version, synth.SAMPLE_VERSIONS), the net
+shipped before already knows most of the answer. Here its weights are read back from the
+ONNX file the export wrote (the same initialiser names as `model.MLP`'s state dict; float16 layer weights
 cast back to float32) and checked against the manifest's sha256, then fine-tuned on the base
 set at `dagger_learning_rate` for up to `dagger_epochs` (early stopping), its normalisation
 kept. The result stands where the base training's would (<name>.pt, keyed by the file's
-sha256 too); `warm_dagger_rounds` DAgger rounds follow (config.py: none in the full config,
-where rounds driven by the fine-tuned arms lowered the cannon). Its checkpoint, the manifest
+sha256 too); `warm_dagger_rounds` DAgger rounds follow (config.py: none in the full config). Its checkpoint, the manifest
 and the model card say which file it started from.
 """
 
@@ -23,8 +21,10 @@ import onnx
 import torch
 from onnx import numpy_helper
 
-from .train import (build_model, evaluate, finished_checkpoint, fit, group_examples, hidden_widths, saved_checkpoint, split,
-                    training_key)
+from .checkpoint import finished_checkpoint, saved_checkpoint, training_key
+from .examples import group_examples, split
+from .fit import evaluate, fit
+from .model import build_model, hidden_widths
 
 
 def shipped_weights(spec, config, models_dir: Path):
