@@ -40,9 +40,9 @@ const WEBGPU_FLAGS = [
 export default defineConfig({
   testDir: 'tests/e2e',
   testMatch: '*.spec.ts',
-  // Generous: SwiftShader renders on the CPU, and hosts of this machine kind differ in speed.
-  // On a slow one (a physics step 0.19 ms against 0.10 ms, 2026-12-20) the WebGL2 specs took
-  // 21–49 s each and three of them ran past the 45 s this was; the specs assert behaviour, not time.
+  // Generous: SwiftShader renders on the CPU, and hosts differ in speed: on a slow one (a
+  // physics step twice as long) the WebGL2 specs take 20–50 s each. The specs assert
+  // behaviour, not time.
   timeout: 120_000,
   expect: { timeout: 30_000 },
   fullyParallel: false,

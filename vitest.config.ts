@@ -11,9 +11,9 @@ export default defineConfig({
     exclude: ['tests/e2e/**', 'node_modules/**', 'dist/**'],
     environment: 'node',
     // Generous per-test limit (vitest's default is 5 s): the wasm physics tests step the body
-    // for seconds of simulated time, and hosts differ in speed (on 2026-12-20's, twice as slow
-    // as the one before, skeleton_contract's 1,000-step test took 5.7 s under the full run's
-    // load). The tests assert behaviour, not time; speed is `npm run bench`'s.
+    // for seconds of simulated time, and hosts differ in speed (twice as slow on some, where a
+    // 1,000-step test runs past 5 s under the full run's load). The tests assert behaviour,
+    // not time; speed is `npm run bench`'s.
     testTimeout: 30_000,
   },
 });

@@ -1,7 +1,6 @@
 // npm run eval (scripts/eval.sh): the closed-loop evaluation headless, in Node: the cannon,
-// foveation, neck and reach scenarios (web/src/control/eval_runner.ts parses the command
-// line and runs the cannon; eval_foveation.ts, eval_neck.ts and eval_reach.ts run the others,
-// eval_scenarios.ts dispatches).
+// foveation, neck and reach scenarios (web/src/eval/: cli.ts parses the command line,
+// cannon.ts, foveation.ts, neck.ts and reach.ts run the scenarios, scenarios.ts dispatches).
 // The TypeScript (those modules and what they import) runs through vite's
 // module runner, the same transform the unit tests get from vitest, so `?url` imports and
 // the wasm package resolve as they do there; no extra dependency. The physics wasm and the
@@ -76,16 +75,16 @@ const server = await createServer({
 const runner = createServerModuleRunner(server.environments.ssr, { hmr: false });
 let code = 0;
 try {
-  const evalRunner = await runner.import('/web/src/control/eval_runner.ts');
+  const cli = await runner.import('/web/src/eval/cli.ts');
   let args;
   try {
-    args = evalRunner.parseEvalArgs(process.argv.slice(2));
+    args = cli.parseEvalArgs(process.argv.slice(2));
   } catch (error) {
     if (!(error instanceof Error && error.name === 'EvalArgumentError')) throw error;
-    process.stderr.write(`eval: ${error.message}\n${evalRunner.EVAL_USAGE}\n`);
+    process.stderr.write(`eval: ${error.message}\n${cli.EVAL_USAGE}\n`);
     code = 2;
   }
-  if (args?.help) process.stdout.write(`${evalRunner.EVAL_USAGE}\n`);
+  if (args?.help) process.stdout.write(`${cli.EVAL_USAGE}\n`);
   else if (args) {
     const { Simulation } = await runner.import('/web/src/sim/simulation.ts');
     const wasm = await readFile(resolve(root, 'sim-wasm/pkg/homunculus_sim_bg.wasm'));
@@ -97,12 +96,12 @@ try {
     const dir = resolve(modelsGiven ? caller : root, args.models);
     if (args.controller === 'dnn') {
       if (!existsSync(resolve(dir, 'manifest.json'))) throw new Error(`--models '${args.models}': no manifest.json in ${dir}`);
-      const { loadModels } = await runner.import('/web/src/control/model_loader.ts');
+      const { loadModels } = await runner.import('/web/src/models/loader.ts');
       log(`loading the networks from ${dir}`);
       networks = await loadModels(pathToFileURL(`${dir}/`).href, { fetch: diskFetch });
       log(`loaded ${networks.manifest.networks.length} networks (config ${networks.manifest.config ?? '?'})`);
     }
-    const { runAllEval, runEvalScenario } = await runner.import('/web/src/control/eval_scenarios.ts');
+    const { runAllEval, runEvalScenario } = await runner.import('/web/src/eval/scenarios.ts');
     // A diagnostic limb perception (--limb-perception) reaches every scenario's cycle.
     if (args.limbPerception !== 'nets') log(`limb perception: ${args.limbPerception} (a diagnostic, not the product)`);
     args.cycle = () => ({ limbPerception: args.limbPerception });

@@ -6,8 +6,8 @@
 //! request goes to the page's own origin. Stepped paused with step(n).
 import type { Page } from '@playwright/test';
 import { expect, openApp, recordBallEvents, state, test, thrownMessages } from './fixtures';
+import type { Vec3 } from '../../web/src/math/vec3';
 
-type Vec3 = [number, number, number];
 
 /** The mean of the two eyes' gaze errors (rad). */
 async function gazeError(page: Page): Promise<number> {

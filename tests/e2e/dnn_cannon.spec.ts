@@ -1,32 +1,29 @@
 //! The DNN controller intercepts cannon balls on the page (issue 9, "done when" 2): the cannon
 //! scene opened as a user would, auto-fire off, and the first shots of `npm run eval --
-//! --scenario cannon --seed 1` (the same seeded aims and speeds, eval_runner.ts drawShot)
+//! --scenario cannon --seed 1` (the same seeded aims and speeds and settling, web/src/eval/shots.ts)
 //! fired through the page API under 'dnn', then the same shots under 'none' (the body holding
 //! its rest pose, nothing steering it), each shot from a reset scene. A shot counts as
 //! deflected when the ball's first contact with the body is an arm or a leg within
 //! `SHOT_S` of firing. The DNN must deflect more of them than the resting body does: a
-//! hanging arm or a leg in the ball's path stops some shots by itself (7 of the eval's first
-//! 20, measured 2026-12-14), so a bare count would not show that the networks steer anything.
+//! hanging arm or a leg in the ball's path stops some shots by itself (about a third of the
+//! eval's shots), so a bare count would not show that the networks steer anything.
 //! And its eyes must be on the ball while it flies (median gaze error `GAZE_S` after firing
 //! under `GAZE_WITHIN_DEG`): the pipeline's tiny nets, which flail, deflect shots too but
 //! look 40° away (model card, config tiny).
 import type { Page } from '@playwright/test';
-import { drawShot, seededRandom } from '../../web/src/control/eval_shots';
+import { SETTLE_S, drawShot, seededRandom } from '../../web/src/eval/shots';
 import { LIMBS } from '../../web/src/sim/body_names';
 import { expect, openApp, recordBallEvents, state, test } from './fixtures';
-
-type Vec3 = [number, number, number];
+import type { Vec3 } from '../../web/src/math/vec3';
 
 const SHOTS = 12;
 /** Simulated seconds a shot is followed after firing (the ball reaches the human in ~0.5 s). */
 const SHOT_S = 1.2;
 /** When the gaze error is read (s after firing; the ball is still in flight) … */
 const GAZE_S = 0.2;
-/** … and the DNN's median over the shots must be under this (deg): its eyes are on the ball.
- * Measured 2026-12-14 with the full nets: 2.5° median in `npm run eval` (0.3 s after firing). */
+/** … and the DNN's median over the shots must be under this (deg): its eyes are on the ball
+ * (the shipped nets' median in `npm run eval` is about half of it). */
 const GAZE_WITHIN_DEG = 5;
-/** Settling before each shot (s), as the eval's SETTLE_S. */
-const SETTLE_S = 0.2;
 /** A shot is stepped in chunks of this (s), its events checked after each. */
 const CHUNK_S = 0.05;
 

@@ -4,7 +4,7 @@
  */
 import { test as base, expect, type Page, type TestInfo } from '@playwright/test';
 import { PNG } from 'pngjs';
-import type { HomunculusState } from '../../web/src/page_api';
+import type { HomunculusState } from '../../web/src/app/page_api';
 import type { BallEvent } from '../../web/src/sim/simulation';
 
 export { expect };

@@ -5,8 +5,8 @@
 //! dt), so the outcome does not depend on the frame rate.
 import type { Page } from '@playwright/test';
 import { expect, openApp, state, test, thrownMessages } from './fixtures';
+import type { Vec3 } from '../../web/src/math/vec3';
 
-type Vec3 = [number, number, number];
 const distance = (a: Vec3, b: Vec3) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 /** |head orientation − head target| (rad) and |right hand − target| (m) now. */

@@ -1,4 +1,4 @@
-//! The sensorimotor cycle (web/src/control/sensorimotor_cycle.ts) under the DNN controller,
+//! The sensorimotor cycle (web/src/cycle/sensorimotor_cycle.ts) under the DNN controller,
 //! with the real wasm module and the shipped networks (public/models, or
 //! HOMUNCULUS_MODELS_DIR): 200 control ticks with a ball in view keep every network output
 //! finite, every activation in [0, 1] and the eyes within their ±90°, at the fixed control
@@ -7,17 +7,18 @@
 //! foveation nets' open-loop skill (figures only: the code must not depend on the set shipped).
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { loadModels } from '../../web/src/control/model_loader';
-import type { NetworkSet } from '../../web/src/control/network_set';
-import { BallTrack } from '../../web/src/control/ball_track';
-import { interceptPoint } from '../../web/src/control/intercept';
-import { saccadeTarget } from '../../web/src/control/gaze';
-import { EARLY_AIM_BEYOND_M, INTERCEPT_FOVEATED_DEG, INTERCEPT_JUMP_M, INTERCEPT_MIN_SPEED, INTERCEPT_MIN_TICKS, INTERCEPT_URGENCY, INTERCEPT_WINDOW, NECK_GAIN, NECK_LEAD_S, REACH_GAIN, NECK_RATE_CAP_DEG_S, NECK_RATE_SMOOTHING, SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
-import { limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/control/limb_perception';
+import { loadModels } from '../../web/src/models/loader';
+import type { NetworkSet } from '../../web/src/models/network_set';
+import { BallTrack } from '../../web/src/cycle/ball_track';
+import { interceptPoint } from '../../web/src/cycle/intercept';
+import { saccadeTarget } from '../../web/src/cycle/gaze';
+import { defaultCycleParams, type CycleParams } from '../../web/src/cycle/params';
+import { SensorimotorCycle } from '../../web/src/cycle/sensorimotor_cycle';
+import { limbConsensus, limbPerceptionInput, posture, vergencePoint } from '../../web/src/cycle/limb_perception';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
-import { EYE_NAMES, LIMBS, Simulation } from '../../web/src/sim/simulation';
+import { EYE_NAMES, LIMBS, Simulation, simConstants } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir, median } from './model_support';
-import { gazeMissDeg } from '../../web/src/control/eval_runner';
+import { gazeMissDeg } from '../../web/src/eval/common';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
 const found = findModelsDir();
@@ -102,9 +103,12 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
   const { dir } = found as { dir: string };
   let networks: NetworkSet;
   let sim: Simulation;
+  /** The cycle's default tunables (read once the physics module is loaded). */
+  let P: Readonly<CycleParams>;
 
   beforeAll(async () => {
     [networks, sim] = await Promise.all([loadModels(directoryUrl(dir), { fetch: diskFetch }), Simulation.load(bytes)]);
+    P = defaultCycleParams();
   }, 120_000);
   afterAll(async () => {
     await networks?.release();
@@ -214,8 +218,8 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     // Where the eyes will look: each eye's answer turned into a saccade target from its angles (gaze.ts).
     const targets = { left: saccadeTarget(...eyes.left, ...report.foveation.left), right: saccadeTarget(...eyes.right, ...report.foveation.right) };
     expect(report.eyeTargets).toEqual(targets);
-    // The first tick has no rate yet: the error is NECK_GAIN × that look.
-    for (const c of [0, 1] as const) expect(neck[c]).toBeCloseTo((NECK_GAIN * (targets.left[c] + targets.right[c])) / 2, 6);
+    // The first tick has no rate yet: the error is neckGain × that look.
+    for (const c of [0, 1] as const) expect(neck[c]).toBeCloseTo((P.neckGain * (targets.left[c] + targets.right[c])) / 2, 6);
     expect(Array.from(neck.subarray(2, 2 + m))).toEqual(Array.from(Float32Array.from(ofGroup('neck'))));
     expect(Array.from(neck.subarray(2 + m))).toEqual(Array.from(Float32Array.from(proprioception.neck)));
     const arm = inputs.get('motor_right_arm')!;
@@ -256,12 +260,12 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     }
   }, 60_000);
 
-  it('leads the neck error by NECK_LEAD_S times the gaze target\'s rate from the last tick, times NECK_GAIN; a bad lead or gain is refused', async () => {
+  it('leads the neck error by neckLeadS times the gaze target\'s rate from the last tick, times neckGain; a bad lead or gain is refused', async () => {
     expect(() => new SensorimotorCycle(sim, networks, { neckLeadS: -0.1 })).toThrow(/neckLeadS .*-0\.1/);
     expect(() => new SensorimotorCycle(sim, networks, { neckLeadS: Number.NaN })).toThrow(/neckLeadS .*NaN/);
     expect(() => new SensorimotorCycle(sim, networks, { neckGain: 0.5 })).toThrow(/neckGain must be a finite gain ≥ 1, got 0.5/);
     expect(() => new SensorimotorCycle(sim, networks, { neckGain: Infinity })).toThrow(/neckGain .*Infinity/);
-    expect(NECK_GAIN).toBeGreaterThan(1);
+    expect(P.neckGain).toBeGreaterThan(1);
     restInHoldingPose(sim);
     sim.setBall([0.3, 1.2, 0.9], [0, 0, 0], 0.1);
     const inputs: Float32Array[] = [];
@@ -285,12 +289,12 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       gaze.push([head[0] + after[0], head[1] + after[1]]);
     }
     for (const c of [0, 1] as const) {
-      expect(inputs[0][c]).toBeCloseTo(NECK_GAIN * look[0][c], 6); // no rate before a second tick
-      const cap = (NECK_RATE_CAP_DEG_S * Math.PI) / 180;
-      const rate = NECK_RATE_SMOOTHING * Math.max(-cap, Math.min(cap, (gaze[1][c] - gaze[0][c]) / period));
-      expect(inputs[1][c]).toBeCloseTo(NECK_GAIN * (look[1][c] + NECK_LEAD_S * rate), 6);
+      expect(inputs[0][c]).toBeCloseTo(P.neckGain * look[0][c], 6); // no rate before a second tick
+      const cap = (P.neckRateCapDegS * Math.PI) / 180;
+      const rate = P.neckRateSmoothing * Math.max(-cap, Math.min(cap, (gaze[1][c] - gaze[0][c]) / period));
+      expect(inputs[1][c]).toBeCloseTo(P.neckGain * (look[1][c] + P.neckLeadS * rate), 6);
     }
-    const lead = [0, 1].map((c) => inputs[1][c] / NECK_GAIN - look[1][c]);
+    const lead = [0, 1].map((c) => inputs[1][c] / P.neckGain - look[1][c]);
     expect(Math.abs(lead[0]) + Math.abs(lead[1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
   }, 60_000);
 
@@ -319,28 +323,28 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     const cycle = new SensorimotorCycle(sim, exact);
     cycle.setMode('dnn');
     // The same fit on the perceived positions the cycle reports (end effector + perceived
-    // vector, mean over the limbs), of the ticks whose foveation answers are within INTERCEPT_FOVEATED_DEG.
-    const track = new BallTrack(INTERCEPT_WINDOW, INTERCEPT_MIN_TICKS, INTERCEPT_JUMP_M);
-    const crossing = interceptPoint(from, velocity, 0.3);
+    // vector, mean over the limbs), of the ticks whose foveation answers are within interceptFoveatedDeg.
+    const track = new BallTrack(simConstants().GRAVITY, P.interceptWindow, P.interceptMinTicks, P.interceptJumpM);
+    const crossing = interceptPoint(from, velocity, P.interceptZ, simConstants().GRAVITY, P.flightMinSpeed);
     let aimed = 0;
     let urged = 0;
     let earlied = 0;
-    for (let k = 0; k < INTERCEPT_WINDOW + 4; k++) {
+    for (let k = 0; k < P.interceptWindow + 4; k++) {
       const effector = Object.fromEntries(LIMBS.map((l) => [l, sim.endEffector(l)]));
       const steps = k * cycle.periodSteps;
       await cycle.advance(cycle.periodSteps);
       const last = cycle.last!;
       const perceived = [0, 1, 2].map((c) => LIMBS.reduce((sum, l) => sum + (effector[l][c] + last.limbToBall[l][c]) / LIMBS.length, 0));
-      const foveated = EYE_NAMES.every((eye) => Math.hypot(...last.foveation[eye]) <= (INTERCEPT_FOVEATED_DEG * Math.PI) / 180);
+      const foveated = EYE_NAMES.every((eye) => Math.hypot(...last.foveation[eye]) <= (P.interceptFoveatedDeg * Math.PI) / 180);
       const fit = track.update(foveated ? perceived : null, steps, cycle.periodSteps, sim.dt);
       const limb = last.reachingLimb;
       if (limb === null) continue;
-      const coming = fit !== null && -fit.velocity[2] > INTERCEPT_MIN_SPEED;
+      const coming = fit !== null && -fit.velocity[2] > P.interceptMinSpeed;
       // Before the fit answers, a far foveated ball is aimed at straight ahead of it: its x, y at the plane.
-      const early = fit === null && foveated && perceived[2] > 0.3 + EARLY_AIM_BEYOND_M;
-      const ahead = coming ? interceptPoint(fit.position, fit.velocity, 0.3).map((v, c) => v - fit.position[c]) : early ? [0, 0, 0.3 - perceived[2]] : [0, 0, 0];
+      const early = fit === null && foveated && perceived[2] > P.interceptZ + P.earlyAimBeyondM;
+      const ahead = coming ? interceptPoint(fit.position, fit.velocity, P.interceptZ, simConstants().GRAVITY, P.flightMinSpeed).map((v, c) => v - fit.position[c]) : early ? [0, 0, P.interceptZ - perceived[2]] : [0, 0, 0];
       // The motor net gets the aimed vector, times the urgency while the ball is coming (or aimed early), else times the reach gain.
-      const gain = coming || early ? INTERCEPT_URGENCY : REACH_GAIN;
+      const gain = coming || early ? P.interceptUrgency : P.reachGain;
       if (coming) urged++;
       if (early) earlied++;
       for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(gain * (last.limbToBall[limb][c] + ahead[c]), 9);
@@ -354,8 +358,8 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(aimed).toBeGreaterThan(0);
     expect(urged).toBeGreaterThan(0);
     expect(earlied).toBeGreaterThan(0);
-    expect(INTERCEPT_URGENCY).toBeGreaterThan(1);
-    expect(REACH_GAIN).toBeGreaterThan(1);
+    expect(P.interceptUrgency).toBeGreaterThan(1);
+    expect(P.reachGain).toBeGreaterThan(1);
     // Off (window 0): never "coming"; the error is the perceived vector times the reach gain (1: the vector itself).
     for (const reachGain of [undefined, 1]) {
       restInHoldingPose(sim);
@@ -363,12 +367,12 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       const plain = new SensorimotorCycle(sim, exact, { interceptWindow: 0, reachGain, earlyAim: false });
       plain.setMode('dnn');
       let sent = 0;
-      for (let k = 0; k < INTERCEPT_WINDOW + 8; k++) {
+      for (let k = 0; k < P.interceptWindow + 8; k++) {
         await plain.advance(plain.periodSteps);
         const limb = plain.last!.reachingLimb;
         if (limb === null) continue;
         sent++;
-        for (let c = 0; c < 3; c++) expect(plain.last!.limbError[limb]![c]).toBeCloseTo((reachGain ?? REACH_GAIN) * plain.last!.limbToBall[limb][c], 9);
+        for (let c = 0; c < 3; c++) expect(plain.last!.limbError[limb]![c]).toBeCloseTo((reachGain ?? P.reachGain) * plain.last!.limbToBall[limb][c], 9);
       }
       expect(sent).toBeGreaterThan(0);
     }

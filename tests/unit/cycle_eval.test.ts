@@ -1,32 +1,20 @@
-//! The closed-loop cannon evaluation (web/src/control/eval_runner.ts, behind `npm run eval`)
+//! The closed-loop cannon evaluation (web/src/eval/cannon.ts and cli.ts, behind `npm run eval`)
 //! with the real wasm module: the command-line parser of every scenario as a pure function
 //! (defaults, both spellings, the scenario names and their trial counts, `--scenario all`
 //! with its counts and `--out`, every bad value rejected naming it); the seeded shot
-//! sequence; under the oracle a handful of seeded shots deflect at no less than the rate
-//! measured when this was written minus a margin, and the compute per control tick is
-//! measured; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop
+//! sequence; under the oracle a handful of seeded shots deflect at no less than their known
+//! rate minus a margin, and the compute per control tick is measured; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop
 //! runs and every figure is finite.
 import { readFileSync } from 'node:fs';
-import { describe, expect, it } from 'vitest';
-import {
-  AIM_BOX,
-  ALL_SHOTS,
-  CANNON_TARGET,
-  DEFAULT_SHOTS,
-  EVAL_DEFAULTS,
-  EVAL_SCENARIOS,
-  EVAL_USAGE,
-  SPEED_RANGE,
-  drawShot,
-  parseEvalArgs,
-  runCannonEval,
-  seededRandom,
-  type EvalResult,
-  type ShotRecord,
-} from '../../web/src/control/eval_runner';
-import { interceptPoint } from '../../web/src/control/intercept';
-import { loadModels } from '../../web/src/control/model_loader';
-import { LIMBS, Simulation } from '../../web/src/sim/simulation';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { CANNON_TARGET, runCannonEval, type EvalResult, type ShotRecord } from '../../web/src/eval/cannon';
+import { ALL_SHOTS, DEFAULT_SHOTS, EVAL_DEFAULTS, EVAL_USAGE, parseEvalArgs } from '../../web/src/eval/cli';
+import { EVAL_SCENARIOS } from '../../web/src/eval/common';
+import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from '../../web/src/eval/shots';
+import { interceptPoint } from '../../web/src/cycle/intercept';
+import { defaultCycleParams } from '../../web/src/cycle/params';
+import { loadModels } from '../../web/src/models/loader';
+import { LIMBS, Simulation, simConstants } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir } from './model_support';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
@@ -35,17 +23,16 @@ const found = findModelsDir();
 if (found.dir === null) console.warn(`cycle_eval (dnn): SKIPPED — ${found.reason}`);
 
 /**
- * The oracle on seed 1, 8 shots: 7 of 8 deflected when measured (2026-12-13, the shot box and
- * speeds of eval_runner.ts, a fresh sim per shot, the oracle aiming at the predicted crossing
- * point; 4 of 8 when it aimed at the ball's current place). The test asserts ≥ 6 of 8: that
- * measurement less one shot, so a small change in the physics does not fail it, a broken
+ * The oracle on seed 1, 8 shots (the shot box and speeds of eval/shots.ts, a fresh sim per
+ * shot, the oracle aiming at the predicted crossing point) deflects 7 of 8. The test asserts
+ * ≥ 6 of 8: that less one shot, so a small change in the physics does not fail it, a broken
  * loop does. (The passive body, controller 'none', deflects about 0.38 of these shots.)
  */
 const ORACLE_SHOTS = 8;
 const ORACLE_MIN_DEFLECTED = 6;
 
 describe('eval command line', () => {
-  it('has the defaults of API.md and takes both --key value and --key=value', () => {
+  it('has the defaults of docs/api.md and takes both --key value and --key=value', () => {
     expect(parseEvalArgs([])).toEqual({ ...EVAL_DEFAULTS, help: false });
     expect(parseEvalArgs(['--scenario', 'cannon', '--shots', '50', '--seed=7', '--controller', 'oracle', '--models=/tmp/m'])).toEqual({
       scenario: 'cannon',
@@ -202,15 +189,20 @@ describe('eval closed loop', () => {
 });
 
 describe('the oracle aims where the ball will cross the body', () => {
+  beforeAll(async () => (await newSim()).free()); // simConstants needs the physics module
+
   it('predicts the ballistic crossing of z = 0.3 m, and keeps a still or receding ball', () => {
     // From 3 m ahead at 1 m height, 6 m/s toward the human, level: 0.45 s to z = 0.3, drop g t²/2.
-    const [x, y, z] = interceptPoint([0.1, 1.0, 3.0], [0, 0, -6], 0.3);
+    const g = simConstants().GRAVITY;
+    const { flightMinSpeed } = defaultCycleParams();
+    const at = (pos: number[], vel: number[]) => interceptPoint(pos, vel, 0.3, g, flightMinSpeed);
+    const [x, y, z] = at([0.1, 1.0, 3.0], [0, 0, -6]);
     const t = 2.7 / 6;
     expect(x).toBeCloseTo(0.1, 12);
-    expect(y).toBeCloseTo(1.0 - 0.5 * 9.81 * t * t, 12);
+    expect(y).toBeCloseTo(1.0 - 0.5 * g * t * t, 12);
     expect(z).toBe(0.3);
-    expect(interceptPoint([0.1, 1.0, 3.0], [0, 0, 0], 0.3)).toEqual([0.1, 1.0, 3.0]);
-    expect(interceptPoint([0.1, 1.0, 3.0], [0, 0, 6], 0.3)).toEqual([0.1, 1.0, 3.0]);
-    expect(interceptPoint([0.1, 1.0, 0.2], [0, 0, -6], 0.3)).toEqual([0.1, 1.0, 0.2]);
+    expect(at([0.1, 1.0, 3.0], [0, 0, 0])).toEqual([0.1, 1.0, 3.0]);
+    expect(at([0.1, 1.0, 3.0], [0, 0, 6])).toEqual([0.1, 1.0, 3.0]);
+    expect(at([0.1, 1.0, 0.2], [0, 0, -6])).toEqual([0.1, 1.0, 0.2]);
   });
 });

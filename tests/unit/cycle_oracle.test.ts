@@ -1,13 +1,13 @@
-//! The sensorimotor cycle's oracle path (web/src/control/sensorimotor_cycle.ts) with the real
+//! The sensorimotor cycle's oracle path (web/src/cycle/sensorimotor_cycle.ts) with the real
 //! wasm module: the eyes foveate a ball held still to within 1°, the head turns toward it, the
 //! limb choice sends an arm to a high ball and a leg to a low one, and 'none' leaves the
 //! activations as set. Seeded: fixed ball positions, deterministic physics.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { SensorimotorCycle } from '../../web/src/cycle/sensorimotor_cycle';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
-import { gazeMissDeg } from '../../web/src/control/eval_runner';
+import { gazeMissDeg } from '../../web/src/eval/common';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
 

@@ -1,10 +1,10 @@
-//! The page's CycleStepper (web/src/control/cycle_stepper.ts) over a fake cycle: synchronous
+//! The page's CycleStepper (web/src/cycle/cycle_stepper.ts) over a fake cycle: synchronous
 //! under 'oracle' (through the cycle) / 'none' (straight to the stepper below), queued in order under 'dnn' (one batch at a time), the frame
 //! loop's backlog clamped while stepExactly drops nothing, a bad n thrown at once by the
 //! stepper below, and a failed tick reported with the queue dropped.
 import { describe, expect, it } from 'vitest';
-import { CycleStepper } from '../../web/src/control/cycle_stepper';
-import type { SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
+import { CycleStepper } from '../../web/src/cycle/cycle_stepper';
+import type { SensorimotorCycle } from '../../web/src/cycle/sensorimotor_cycle';
 
 function fakes(mode: 'dnn' | 'oracle' | 'none') {
   const inner = {

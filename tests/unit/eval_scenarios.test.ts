@@ -1,18 +1,19 @@
-//! The foveation, neck and reach scenarios of `npm run eval` (web/src/control/eval_scenarios.ts)
+//! The foveation, neck and reach scenarios of `npm run eval` (web/src/eval/scenarios.ts)
 //! with the real wasm module: the seeded draws stay in their documented ranges and repeat
 //! from a seed; the geometry they rest on (segment distance, the plain-view rule, the head
 //! direction convention) against known answers; under the oracle each scenario meets its
-//! target by no less than what was measured when this was written, minus a margin; under
+//! target by no less than what it measures, minus a margin; under
 //! 'none' foveation fails (the eyes do not move) and the head does not follow; under the DNN
 //! (the shipped networks, or HOMUNCULUS_MODELS_DIR) every loop runs and its figures are finite;
 //! `all` runs the four under the oracle with one trial each and reports each against its target.
 import { readFileSync } from 'node:fs';
-import { describe, expect, it } from 'vitest';
-import { ALL_SHOTS, EVAL_SCENARIOS, seededRandom } from '../../web/src/control/eval_runner';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { ALL_SHOTS } from '../../web/src/eval/cli';
+import { EVAL_SCENARIOS } from '../../web/src/eval/common';
+import { seededRandom } from '../../web/src/eval/shots';
 import {
-  FOVEATION_DISTANCE_M,
   FOVEATION_ECCENTRICITY_DEG,
-  FOVEATION_RADIUS_M,
+  foveationBallRanges,
   NECK_PATH,
   REACH_BOX,
   allTrials,
@@ -35,9 +36,9 @@ import {
   segmentDistance,
   type CyclopeanEye,
   type FoveationRecord,
-} from '../../web/src/control/eval_scenarios';
-import { SensorimotorCycle } from '../../web/src/control/sensorimotor_cycle';
-import { loadModels } from '../../web/src/control/model_loader';
+} from '../../web/src/eval/scenarios';
+import { SensorimotorCycle } from '../../web/src/cycle/sensorimotor_cycle';
+import { loadModels } from '../../web/src/models/loader';
 import { restInHoldingPose } from '../../web/src/scenes/holding_pose';
 import { POSE_STRIDE, SHAPE_STRIDE, Simulation } from '../../web/src/sim/simulation';
 import { diskFetch, directoryUrl, findModelsDir } from './model_support';
@@ -53,10 +54,9 @@ const angle = (a: readonly number[], b: readonly number[]) =>
 const sub = (a: readonly number[], b: readonly number[]) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 
 /**
- * Measured 2026-12-13 (seed 1, the scenarios as in eval_scenarios.ts, a fresh sim per trial):
- * the oracle foveated 20 of 20 placements after one saccade (miss < 1e-5°: exact angles);
- * reached 4 of 4 reach trials (palm within 3 cm after 0.25–0.38 s); neck RMS 1.35° on the
- * first 10 s trial. The tests assert 19 of 20 (the target's 95 %), 3 of 4, and RMS < 2°: a
+ * On seed 1 (a fresh sim per trial) the oracle foveates 20 of 20 placements after one saccade
+ * (miss < 1e-5°: exact angles), reaches 4 of 4 reach trials (palm within 3 cm after
+ * 0.25–0.38 s) and follows with a neck RMS of 1.35° on the first 10 s trial. The tests assert 19 of 20 (the target's 95 %), 3 of 4, and RMS < 2°: a
  * small change in the physics does not fail them, a broken loop or measure does.
  */
 const ORACLE_FOVEATION = { placements: 20, min: 19 };
@@ -65,6 +65,7 @@ const ORACLE_NECK_MAX_RMS_DEG = 2;
 
 describe('eval scenario draws', () => {
   const eye: CyclopeanEye = { origin: [0.1, 1.2, 0.1], gaze: [0, 0, 1], left: [1, 0, 0], up: [0, 1, 0] };
+  beforeAll(async () => (await newSim()).free()); // the training ranges are the sim's constants
 
   it('foveation: within 60° of the gaze, uniform over the cap, the training distances and radii, seeded', () => {
     const a = seededRandom(1);
@@ -77,10 +78,11 @@ describe('eval scenario draws', () => {
       expect(Math.hypot(d[0], d[1], d[2])).toBeCloseTo(p.distance, 12);
       expect(angle(d, eye.gaze) / DEG).toBeCloseTo(p.eccentricityDeg, 6);
       expect(p.eccentricityDeg).toBeLessThanOrEqual(FOVEATION_ECCENTRICITY_DEG);
-      expect(p.distance).toBeGreaterThanOrEqual(FOVEATION_DISTANCE_M[0]);
-      expect(p.distance).toBeLessThanOrEqual(FOVEATION_DISTANCE_M[1]);
-      expect(p.radius).toBeGreaterThanOrEqual(FOVEATION_RADIUS_M[0]);
-      expect(p.radius).toBeLessThanOrEqual(FOVEATION_RADIUS_M[1]);
+      const { distance_m, radius_m } = foveationBallRanges();
+      expect(p.distance).toBeGreaterThanOrEqual(distance_m[0]);
+      expect(p.distance).toBeLessThanOrEqual(distance_m[1]);
+      expect(p.radius).toBeGreaterThanOrEqual(radius_m[0]);
+      expect(p.radius).toBeLessThanOrEqual(radius_m[1]);
     }
     // Uniform over the cap: cos of the angle uniform on [cos 60°, 1] (mean 0.75, sd 0.144; the
     // mean of 2,000 within 0.01 of it at 3 σ); uniform in the angle instead would give a mean

@@ -1,4 +1,4 @@
-//! The saccade target of a foveation answer (web/src/control/gaze.ts) against the Rust
+//! The saccade target of a foveation answer (web/src/cycle/gaze.ts) against the Rust
 //! definition through the real wasm module: from seeded eye angles up to 80° and points all
 //! around the face, turning an eye by where the point lies on its retina
 //! (sim.retinalAngles, the foveation labels) lands on the angles that foveate it
@@ -6,20 +6,23 @@
 //! angles are the change of eye angles; and away from it they are not (the reason the
 //! composition exists).
 import { readFileSync } from 'node:fs';
-import { describe, expect, it } from 'vitest';
-import { MAX_EYE_ANGLE, saccadeTarget } from '../../web/src/control/gaze';
-import { gazeMissDeg, seededRandom } from '../../web/src/control/eval_runner';
-import { EYE_NAMES, Simulation } from '../../web/src/sim/simulation';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { saccadeTarget } from '../../web/src/cycle/gaze';
+import { gazeMissDeg } from '../../web/src/eval/common';
+import { seededRandom } from '../../web/src/eval/shots';
+import { EYE_NAMES, Simulation, simConstants } from '../../web/src/sim/simulation';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
 
 describe('saccadeTarget', () => {
+  beforeAll(async () => (await Simulation.load(bytes)).free()); // the eye's limit comes from the sim
+
   it('is the identity of angles at rest and clamps to the eye range', () => {
     const [t, p] = saccadeTarget(0, 0, 0.3, -0.2);
     expect(t).toBeCloseTo(0.3, 12);
     expect(p).toBeCloseTo(-0.2, 12);
     const far = saccadeTarget(1.4, 0, 0.5, 0);
-    expect(far[0]).toBe(MAX_EYE_ANGLE);
+    expect(far[0]).toBe(simConstants().MAX_EYE_ANGLE);
   });
 
   it('turns the eye onto the point from any eye angles (parity with the Rust definition)', async () => {
@@ -35,7 +38,7 @@ describe('saccadeTarget', () => {
         sim.setEyeAngles(eye, ...angles);
         const retinal = sim.retinalAngles(eye, point);
         const exact = sim.foveatingAngles(eye, point);
-        if (Math.max(...exact.map(Math.abs)) > MAX_EYE_ANGLE - 1e-9) continue; // clamped: no exact target
+        if (Math.max(...exact.map(Math.abs)) > simConstants().MAX_EYE_ANGLE - 1e-9) continue; // clamped: no exact target
         const target = saccadeTarget(...angles, ...retinal);
         worstRad = Math.max(worstRad, ...target.map((v, c) => Math.abs(v - exact[c])));
         naiveWorstDeg = Math.max(naiveWorstDeg, ...[0, 1].map((c) => (Math.abs(angles[c] + retinal[c] - exact[c]) * 180) / Math.PI));

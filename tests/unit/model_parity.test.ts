@@ -5,10 +5,10 @@
 //! for the bench. Models: HOMUNCULUS_MODELS_DIR, else public/models (skips when neither).
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type LoadProgress, loadModels } from '../../web/src/control/model_loader';
-import { NETWORK_NAMES } from '../../web/src/control/model_manifest';
-import type { NetworkSet } from '../../web/src/control/network_set';
-import { ortThreads } from '../../web/src/control/ort_runtime';
+import { type LoadProgress, loadModels } from '../../web/src/models/loader';
+import { NETWORK_NAMES } from '../../web/src/models/manifest';
+import type { NetworkSet } from '../../web/src/models/network_set';
+import { ortThreads } from '../../web/src/models/ort_runtime';
 import { decodeFloats, diskFetch, directoryUrl, findModelsDir, median } from './model_support';
 
 interface FixtureNetwork {

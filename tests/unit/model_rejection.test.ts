@@ -9,9 +9,9 @@ import { createHash } from 'node:crypto';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { ModelLoadError } from '../../web/src/control/model_load_error';
-import { type LoadOptions, loadModels } from '../../web/src/control/model_loader';
-import { configuredOrt, type OrtRuntime } from '../../web/src/control/ort_runtime';
+import { ModelLoadError } from '../../web/src/models/load_error';
+import { type LoadOptions, loadModels } from '../../web/src/models/loader';
+import { configuredOrt, type OrtRuntime } from '../../web/src/models/ort_runtime';
 import { diskFetch, directoryUrl, findModelsDir } from './model_support';
 
 const found = findModelsDir();

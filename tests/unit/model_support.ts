@@ -1,5 +1,5 @@
 /**
- * Test support for the model loader (web/src/control/model_loader.ts): where the exported
+ * Test support for the model loader (web/src/models/loader.ts): where the exported
  * networks are, and a fetch that serves files from disk the way a static server would.
  *
  * The models directory is HOMUNCULUS_MODELS_DIR (e.g. a freshly exported tiny set), else

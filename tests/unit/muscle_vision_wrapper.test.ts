@@ -3,7 +3,7 @@
 //! with an Error naming the value while the simulation keeps its state.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { EYE_NAMES, RETINA_ANGLES, RETINA_RINGS, Simulation } from '../../web/src/sim/simulation';
+import { EYE_NAMES, Simulation, simConstants } from '../../web/src/sim/simulation';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));
 let sim: Simulation;
@@ -88,10 +88,10 @@ describe('world and eyes through the wrapper', () => {
     sim.reset();
     const onv = sim.onv('left');
     expect(onv).toBeInstanceOf(Float32Array);
-    expect(onv).toHaveLength(3 * RETINA_RINGS * RETINA_ANGLES);
+    expect(onv).toHaveLength(3 * simConstants().RETINA_RINGS * simConstants().RETINA_ANGLES);
     expect(onv.every((v) => v >= 0 && v <= 1)).toBe(true);
     expect(Array.from(sim.corticalMap('left'))).toEqual(Array.from(onv));
-    expect(sim.retinaLayout('right')).toHaveLength(2 * RETINA_RINGS * RETINA_ANGLES);
+    expect(sim.retinaLayout('right')).toHaveLength(2 * simConstants().RETINA_RINGS * simConstants().RETINA_ANGLES);
   });
 
   it('moves the ball, turns the eyes, and gives unit ray directions', () => {

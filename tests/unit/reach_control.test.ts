@@ -1,11 +1,11 @@
-//! The controller choice and the reach target (web/src/control/reach_control.ts) over the
+//! The controller choice and the reach target (web/src/app/reach_control.ts) over the
 //! real wasm: the head looks at the target through the Rust look-at and the chosen hand
 //! reaches it under the oracle; 'dnn' is refused by name and the oracle kept; a reset of
 //! the reach scene restarts it under the oracle; bad targets and limbs change nothing.
 import { readFileSync } from 'node:fs';
 import * as THREE from 'three/webgpu';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { DEFAULT_TARGET, ReachControl, TARGET_BOUNDS, checkTargetLimb, clampTarget } from '../../web/src/control/reach_control';
+import { DEFAULT_TARGET, ReachControl, TARGET_BOUNDS, checkTargetLimb, clampTarget } from '../../web/src/app/reach_control';
 import { SCENES } from '../../web/src/scenes/index';
 import { ScenePlayer } from '../../web/src/scenes/scene_player';
 import { Simulation } from '../../web/src/sim/simulation';

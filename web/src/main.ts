@@ -3,21 +3,21 @@
  * then hands the frame function to `renderer.setAnimationLoop`. No logic lives here.
  */
 import './ui/style.css';
-import { CannonControl } from './control/cannon_control';
-import { CycleStepper } from './control/cycle_stepper';
-import { loadModels } from './control/model_loader';
-import type { NetworkSet } from './control/network_set';
-import { ReachControl } from './control/reach_control';
-import { SensorimotorCycle } from './control/sensorimotor_cycle';
-import { Emitter, forwardBallEvents } from './events';
-import { SimulationLoop } from './loop';
-import { createPageApi } from './page_api';
-import { parseParams } from './params';
+import { CannonControl } from './app/cannon_control';
+import { CycleStepper } from './cycle/cycle_stepper';
+import { loadModels } from './models/loader';
+import type { NetworkSet } from './models/network_set';
+import { ReachControl } from './app/reach_control';
+import { SensorimotorCycle } from './cycle/sensorimotor_cycle';
+import { Emitter, forwardBallEvents } from './app/events';
+import { SimulationLoop } from './app/loop';
+import { createPageApi } from './app/page_api';
+import { parseParams } from './app/params';
 import { createRenderer } from './render/renderer';
 import { SimView } from './render/sim_view';
 import { Stage } from './render/stage';
 import { TargetMarker } from './render/target_marker';
-import { Reporter } from './reporter';
+import { Reporter } from './app/reporter';
 import { SCENES, SCENE_NAMES } from './scenes/index';
 import { ScenePlayer } from './scenes/scene_player';
 import { DivergenceMonitor } from './sim/divergence_monitor';
@@ -31,7 +31,7 @@ import { RetinaPanels } from './ui/retina_panels';
 import { StatusLine } from './ui/status_line';
 import { TargetDrag } from './ui/target_drag';
 import { ThrowDrag } from './ui/throw_drag';
-import { ViewController } from './view_controller';
+import { ViewController } from './app/view_controller';
 
 const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 

@@ -5,8 +5,8 @@
  * canvas pixel into a camera ray.
  */
 import * as THREE from 'three/webgpu';
+import type { Vec3 } from '../math/vec3';
 
-export type Vec3 = [number, number, number];
 
 /** A plane n·x = d (n a unit vector). */
 export interface Plane {

@@ -3,7 +3,7 @@
  * otherwise three's built-in WebGL2 backend. `?renderer=webgl2` forces WebGL2.
  */
 import * as THREE from 'three/webgpu';
-import type { RendererPreference } from '../params';
+import type { RendererPreference } from '../app/params';
 
 /** The backend that actually draws. */
 export type ActiveBackend = 'webgpu' | 'webgl2';

@@ -4,7 +4,7 @@
  * (vision_view.ts). Display toggles only show or hide; hidden parts skip their reads.
  */
 import * as THREE from 'three/webgpu';
-import type { DisplayParams } from '../display';
+import type { DisplayParams } from '../app/display';
 import type { Simulation } from '../sim/simulation';
 import { BodyView } from './body_view';
 import { MuscleView } from './muscle_view';

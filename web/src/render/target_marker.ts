@@ -4,7 +4,7 @@
  * pointer (ui/target_drag.ts). Units: metres.
  */
 import * as THREE from 'three/webgpu';
-import type { ReachControl } from '../control/reach_control';
+import type { ReachControl } from '../app/reach_control';
 
 /** Radius of the drawn sphere, m. */
 export const MARKER_RADIUS = 0.03;

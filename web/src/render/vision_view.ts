@@ -8,6 +8,7 @@ import * as THREE from 'three/webgpu';
 import { EYE_NAMES, type BallState, type Simulation } from '../sim/simulation';
 import { CannonView } from './cannon_view';
 import { angleToPoint } from '../sim/gaze';
+import type { Vec3 } from '../math/vec3';
 
 /** Draw every RAY_STRIDE-th photoreceptor's ray (3,600 / 20 = 180 per eye). */
 export const RAY_STRIDE = 20;
@@ -16,7 +17,6 @@ export const RAY_LENGTH = 0.5;
 /** Length of a gaze line that misses the ball, m. */
 export const GAZE_LENGTH = 3;
 
-type Vec3 = [number, number, number];
 
 /**
  * Where the gaze line from `pupil` along unit `direction` ends: the first hit on the ball's

@@ -5,7 +5,7 @@
  * damped springs of the cervical joints (eq. 3.1). The builder starts from that pose.
  */
 import { createRoom, parseSupports } from '../render/environment';
-import type { SceneContext, SceneInfo } from './index';
+import type { SceneContext, SceneInfo } from './scene';
 
 export const ARM_WITHOUT_MUSCLES_CAPTION =
   'Arm without muscles: arms fall under gravity and come to rest; the head droops against its joint springs.';

@@ -7,7 +7,7 @@
  */
 import { createRoom, parseSupports } from '../render/environment';
 import { EYE_NAMES, type Simulation } from '../sim/simulation';
-import type { SceneContext, SceneInfo } from './index';
+import type { SceneContext, SceneInfo } from './scene';
 import { restInHoldingPose } from './holding_pose';
 
 /** Ball path: centre (m), amplitudes (m) and periods (s) of x(t) and y(t); z fixed. */

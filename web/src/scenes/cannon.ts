@@ -2,14 +2,14 @@
  * "Cannon" (thesis 5.3.2): the cannon 3.5 m in front of the human fires a ball at a random
  * point of its body every 2.5 s of simulated time (auto-fire, Cannon folder), and the oracle
  * follows the BALL — the sensorimotor cycle's oracle path: the eyes foveate it, the head
- * looks at it and the nearest suitable limb reaches for it (control/sensorimotor_cycle.ts).
+ * looks at it and the nearest suitable limb reaches for it (cycle/sensorimotor_cycle.ts).
  * Choose 'dnn' in Control once the networks have loaded to see the trained controllers do
  * the same from what the eyes see. Throw balls yourself with Shift-drag (ui/throw_drag.ts).
  * Starts from the quiet holding pose (holding_pose.ts), the ball resting on the floor.
  */
-import { DEFAULT_INTERVAL } from '../control/cannon_control';
+import { DEFAULT_INTERVAL } from '../app/cannon_control';
 import { createRoom, parseSupports } from '../render/environment';
-import type { SceneContext, SceneInfo } from './index';
+import type { SceneContext, SceneInfo } from './scene';
 import { restInHoldingPose } from './holding_pose';
 
 export const CANNON_CAPTION =

@@ -7,7 +7,7 @@
  */
 import { createRoom, parseSupports } from '../render/environment';
 import type { Simulation } from '../sim/simulation';
-import type { SceneContext, SceneInfo, ScenePhase } from './index';
+import type { SceneContext, SceneInfo, ScenePhase } from './scene';
 import { restInHoldingPose } from './holding_pose';
 
 /** When the neck muscles go off and back on, s of simulated time. */

@@ -5,9 +5,9 @@
  * arm) reaches for it, while dragging and after release. Starts from the quiet holding pose
  * (holding_pose.ts); the oracle takes over from the first step.
  */
-import { DEFAULT_TARGET } from '../control/reach_control';
+import { DEFAULT_TARGET } from '../app/reach_control';
 import { createRoom, parseSupports } from '../render/environment';
-import type { SceneContext, SceneInfo } from './index';
+import type { SceneContext, SceneInfo } from './scene';
 import { restInHoldingPose } from './holding_pose';
 
 export const REACH_CAPTION =

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Simulation } from '../sim/simulation';
-import type { SceneScript } from './index';
+import type { SceneScript } from './scene';
 import { ScenePlayer } from './scene_player';
 
 /** A stand-in for the wasm Simulation: time accumulates dt per step, as the Rust core's does. */

@@ -5,9 +5,9 @@
  * time or in one step(5000). Reset restarts the script. Times are counted in whole steps
  * (round(t / dt)) so float round-off cannot skip or repeat an event.
  */
-import type { Steppable } from '../loop';
+import type { Steppable } from '../app/loop';
 import type { Simulation } from '../sim/simulation';
-import type { ScenePhase, SceneScript } from './index';
+import type { ScenePhase, SceneScript } from './scene';
 
 /** Largest n the simulation accepts in one step(n). */
 const MAX_STEPS = 1_000_000;

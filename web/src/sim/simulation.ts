@@ -7,7 +7,7 @@
  * Units: SI (m, s, rad, J). World frame: right-handed, +Y up, the human faces +Z,
  * origin on the floor below the pelvis (the same frame as three.js).
  */
-import init, { Simulation as WasmSimulation } from '../../../sim-wasm/pkg/homunculus_sim.js';
+import init, { Simulation as WasmSimulation, shared_constants } from '../../../sim-wasm/pkg/homunculus_sim.js';
 // `?url` lets vite emit the .wasm as an asset with a base-relative URL, so the built
 // site also works from a sub-path.
 import defaultWasmUrl from '../../../sim-wasm/pkg/homunculus_sim_bg.wasm?url';
@@ -23,9 +23,6 @@ export const SUPPORT_STRIDE = 4;
 /** Floats per eye in eyes(): centre x, y, z (m, world), radius (m); left eye first. */
 export const EYE_STRIDE = 4;
 export { EYE_NAMES, LIMBS, type EyeName, type Limb };
-/** Photoreceptors per retina: 40 rings × 90 angles (index k = ring·RETINA_ANGLES + angle). */
-export const RETINA_RINGS = 40;
-export const RETINA_ANGLES = 90;
 
 /** The ball: centre (m), velocity (m/s), radius (m; 0 = no ball). */
 export interface BallState {
@@ -67,12 +64,69 @@ export interface CannonPose {
 }
 
 let loading: Promise<void> | null = null;
+/** Whether the wasm module is instantiated (simConstants() needs it). */
+let loaded = false;
+
+/**
+ * The simulator's constants that the page reads, keyed by the Rust constant's own name (the
+ * wasm's `shared_constants()`; the crate's constants.rs lists them all). The ones the app
+ * uses are typed here; a tuple or an array of the Rust side is an array.
+ */
+export interface SimConstants {
+  /** Control ticks per second of the Rust oracle and of the motor training data (Hz). */
+  readonly CONTROL_RATE_HZ: number;
+  /** Reflex gain s the DNN's motor training data were made with. */
+  readonly DNN_REFLEX_GAIN: number;
+  /** Gravity (m/s², −Y) that the body and the ball fall under. */
+  readonly GRAVITY: number;
+  /** Photoreceptor rings and angles per retina (index k = ring·RETINA_ANGLES + angle). */
+  readonly RETINA_RINGS: number;
+  readonly RETINA_ANGLES: number;
+  /** Largest eye angle, |θ| and |φ| (rad). */
+  readonly MAX_EYE_ANGLE: number;
+  /** The ball's radius when none is given (m). */
+  readonly DEFAULT_BALL_RADIUS: number;
+  /** The sim closes a shot this long after firing at the latest (s). */
+  readonly MAX_SHOT_TIME: number;
+  /** The cannon's largest muzzle speed (m/s), yaw (±, rad) and pitch range (rad). */
+  readonly MAX_CANNON_SPEED: number;
+  readonly MAX_YAW: number;
+  readonly PITCH_RANGE: readonly [number, number];
+  /** Ball radii and distances (m) of the perception training data. */
+  readonly BALL_RADIUS: readonly [number, number];
+  readonly BALL_DISTANCE: readonly [number, number];
+  readonly [name: string]: unknown;
+}
+
+let constants: SimConstants | null = null;
+
+/**
+ * The simulator's shared constants, parsed once from the wasm's JSON. Needs the wasm module
+ * loaded (after the first `Simulation.load()` has resolved); throws saying so before.
+ */
+export function simConstants(): SimConstants {
+  if (constants === null) {
+    if (!loaded) throw new Error('simConstants() needs the physics module: await Simulation.load() first');
+    constants = deepFreeze(JSON.parse(guard(() => shared_constants())) as SimConstants);
+  }
+  return constants;
+}
+
+function deepFreeze<T>(value: T): T {
+  if (typeof value === 'object' && value !== null) {
+    for (const v of Object.values(value)) deepFreeze(v);
+    Object.freeze(value);
+  }
+  return value;
+}
 
 /** Instantiate the wasm module once per page; later calls share the same promise. */
 function loadWasm(source: WasmSource): Promise<void> {
   if (loading) return loading;
   const pending = init({ module_or_path: source }).then(
-    () => undefined,
+    () => {
+      loaded = true;
+    },
     (cause: unknown) => {
       loading = null; // allow a retry
       throw new Error(`Could not load the physics module (${describe(source)}): ${messageOf(cause)}`);
@@ -348,7 +402,7 @@ export class Simulation {
     guard(() => this.live().clear_limb_target(checkedString('limb', limb)));
   }
 
-  // ---- The sensorimotor cycle (thesis Fig. 4.13; control/sensorimotor_cycle.ts) ----
+  // ---- The sensorimotor cycle (thesis Fig. 4.13; cycle/sensorimotor_cycle.ts) ----
 
   /**
    * Skull → world rotation now, row-major 3 × 3 (9 numbers): a skull-frame vector v (+X
@@ -369,7 +423,7 @@ export class Simulation {
   /**
    * Where world point p (m) lies on `eye`'s retina: the retinal angles [α, β] (rad) an eye at
    * (0, 0) would turn by, in the eye's own frame — what the foveation labels are defined by
-   * (control/gaze.ts turns them into a saccade target). Throws naming a bad eye or point.
+   * (cycle/gaze.ts turns them into a saccade target). Throws naming a bad eye or point.
    */
   retinalAngles(eye: string, p: readonly number[]): [number, number] {
     const [alpha, beta] = guard(() => this.live().retinal_angles(checkedString('eye', eye), Float64Array.from(p)));

@@ -12,11 +12,11 @@
  * timeline show up here too.
  */
 import GUI from 'lil-gui';
-import { CANNON_LIMITS, type CannonParams } from '../control/cannon_control';
-import { CONTROLLER_CHOICES } from '../control/controller_choice';
-import { ORACLE_FOLLOWS, TARGET_LIMBS, type ControlParams, type OracleFollows, type TargetLimb } from '../control/reach_control';
-import type { DisplayParams } from '../display';
-import { TIME_SCALE_LIMITS } from '../loop';
+import { cannonLimits, type CannonParams } from '../app/cannon_control';
+import { CONTROLLER_CHOICES } from '../app/controller_choice';
+import { ORACLE_FOLLOWS, TARGET_LIMBS, type ControlParams, type OracleFollows, type TargetLimb } from '../app/reach_control';
+import type { DisplayParams } from '../app/display';
+import { TIME_SCALE_LIMITS } from '../app/loop';
 
 export interface GuiBindings {
   /** The scene now and how to open another (the page reloads with ?scene=). */
@@ -127,15 +127,16 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
 function addCannonFolder(gui: GUI, cannon: NonNullable<GuiBindings['cannon']>, guarded: (action: () => void) => void): void {
   const folder = gui.addFolder('Cannon');
   const p = cannon.params;
-  folder.add(p, 'yawDeg', CANNON_LIMITS.yaw[0] * DEG, CANNON_LIMITS.yaw[1] * DEG, 0.5).name('yaw (°)').decimals(1).listen();
-  folder.add(p, 'pitchDeg', CANNON_LIMITS.pitch[0] * DEG, CANNON_LIMITS.pitch[1] * DEG, 0.5).name('pitch (°)').decimals(1).listen();
-  folder.add(p, 'speed', CANNON_LIMITS.speed[0], CANNON_LIMITS.speed[1], 0.5).name('speed (m/s)').decimals(1).listen();
+  const limits = cannonLimits();
+  folder.add(p, 'yawDeg', limits.yaw[0] * DEG, limits.yaw[1] * DEG, 0.5).name('yaw (°)').decimals(1).listen();
+  folder.add(p, 'pitchDeg', limits.pitch[0] * DEG, limits.pitch[1] * DEG, 0.5).name('pitch (°)').decimals(1).listen();
+  folder.add(p, 'speed', limits.speed[0], limits.speed[1], 0.5).name('speed (m/s)').decimals(1).listen();
   const actions = { fire: () => guarded(() => cannon.fire()), aimAtHuman: () => guarded(() => cannon.aimAtHuman()) };
   folder.add(actions, 'fire').name('fire');
   folder.add(actions, 'aimAtHuman').name('aim at the human');
   const autoFire = () => guarded(() => cannon.onAutoFireChange(p.autoFire, p.interval));
   folder.add(p, 'autoFire').name('auto-fire').listen().onChange(autoFire);
-  folder.add(p, 'interval', CANNON_LIMITS.interval[0], 10, 0.1).name('every (s, simulated)').listen().onFinishChange(autoFire);
+  folder.add(p, 'interval', limits.interval[0], 10, 0.1).name('every (s, simulated)').listen().onFinishChange(autoFire);
   folder.add(p, 'autoAim').name('auto-fire aims at human').listen();
   folder.add(p, 'throwMode').name('throw by dragging (or Shift-drag)').listen();
 }

@@ -8,7 +8,7 @@
  * REFRESH_EVERY_FRAMES frames, and only when simulated time moved since the last refresh —
  * or at once when forced (the page API after step() or setBall()).
  */
-import { EYE_NAMES, RETINA_ANGLES, RETINA_RINGS, type EyeName, type Simulation } from '../sim/simulation';
+import { EYE_NAMES, simConstants, type EyeName, type Simulation } from '../sim/simulation';
 import { corticalImage, drawRetina, retinaDots, type RetinaDots } from './retina_drawing';
 
 /** Retina disc diameter, px. */
@@ -16,9 +16,13 @@ export const RETINA_SIZE = 112;
 /** Cortical map magnification: each map cell is MAP_SCALE × MAP_SCALE px. */
 export const MAP_SCALE = 2;
 const GAP = 8;
-/** Panel canvas size, px: the retina, a gap, the map. */
-export const PANEL_WIDTH = RETINA_SIZE + GAP + RETINA_ANGLES * MAP_SCALE;
+/** Panel canvas height, px (the width: the retina, a gap, the map, `panelWidth`). */
 export const PANEL_HEIGHT = RETINA_SIZE;
+
+/** Panel canvas width, px, for a map of `angles` columns: the retina, a gap, the map. */
+export function panelWidth(angles: number): number {
+  return RETINA_SIZE + GAP + angles * MAP_SCALE;
+}
 /** Refresh the panels at most every this many frames. */
 export const REFRESH_EVERY_FRAMES = 4;
 
@@ -34,6 +38,10 @@ export class RetinaPanels {
   private readonly mapCanvas: HTMLCanvasElement;
   private readonly mapContext: CanvasRenderingContext2D;
   private readonly mapImage: ImageData;
+  /** The retina's photoreceptor rings and angles (the sim's RETINA_RINGS, RETINA_ANGLES). */
+  private readonly rings: number;
+  private readonly angles: number;
+  private readonly width: number;
   private frames = 0;
   private drawnAt: number | null = null;
   /** How many times the panels were redrawn (for tests and the page API). */
@@ -43,11 +51,13 @@ export class RetinaPanels {
     private readonly container: HTMLElement,
     sim: Simulation,
   ) {
+    const { RETINA_RINGS: rings, RETINA_ANGLES: angles } = simConstants();
+    [this.rings, this.angles, this.width] = [rings, angles, panelWidth(angles)];
     this.mapCanvas = document.createElement('canvas');
-    this.mapCanvas.width = RETINA_ANGLES;
-    this.mapCanvas.height = RETINA_RINGS;
+    this.mapCanvas.width = angles;
+    this.mapCanvas.height = rings;
     this.mapContext = context2d(this.mapCanvas);
-    this.mapImage = this.mapContext.createImageData(RETINA_ANGLES, RETINA_RINGS);
+    this.mapImage = this.mapContext.createImageData(angles, rings);
     this.panels = EYE_NAMES.map((eye) => {
       const figure = document.createElement('figure');
       figure.className = 'retina-panel';
@@ -55,7 +65,7 @@ export class RetinaPanels {
       caption.textContent = `${eye} eye — retina · retino-cortical map (rings × angles)`;
       const canvas = document.createElement('canvas');
       canvas.id = `retina-${eye}`;
-      canvas.width = PANEL_WIDTH;
+      canvas.width = this.width;
       canvas.height = PANEL_HEIGHT;
       canvas.setAttribute('role', 'img');
       canvas.setAttribute('aria-label', `What the ${eye} eye sees: its retina and its retino-cortical map`);
@@ -86,13 +96,14 @@ export class RetinaPanels {
 
   private draw(panel: Panel, onv: Float32Array): void {
     const { context } = panel;
-    context.clearRect(0, 0, PANEL_WIDTH, PANEL_HEIGHT);
+    const { rings, angles } = this;
+    context.clearRect(0, 0, this.width, PANEL_HEIGHT);
     drawRetina(context, panel.dots, onv, RETINA_SIZE);
-    corticalImage(onv, RETINA_RINGS, RETINA_ANGLES, this.mapImage.data);
+    corticalImage(onv, rings, angles, this.mapImage.data);
     this.mapContext.putImageData(this.mapImage, 0, 0);
     context.imageSmoothingEnabled = false;
-    const top = (PANEL_HEIGHT - RETINA_RINGS * MAP_SCALE) / 2;
-    context.drawImage(this.mapCanvas, RETINA_SIZE + GAP, top, RETINA_ANGLES * MAP_SCALE, RETINA_RINGS * MAP_SCALE);
+    const top = (PANEL_HEIGHT - rings * MAP_SCALE) / 2;
+    context.drawImage(this.mapCanvas, RETINA_SIZE + GAP, top, angles * MAP_SCALE, rings * MAP_SCALE);
   }
 }
 
@@ -101,7 +112,7 @@ function context2d(canvas: HTMLCanvasElement): CanvasRenderingContext2D {
   // dots per eye, and on a GPU-rasterised canvas each forced redraw (the page API draws
   // after every step() and setBall()) queues GPU raster work. On a software GPU
   // (SwiftShader) that queue outran the page — 2 frames/s — and a closed page's backlog
-  // held up the next page in the same browser for 10–25 s (the e2e flake of 2026-12-13).
+  // held up the next page in the same browser for 10–25 s (an e2e flake).
   const context = canvas.getContext('2d', { willReadFrequently: true });
   if (!context) throw new Error('This browser cannot draw 2-D canvases (needed for the retina panels)');
   return context;

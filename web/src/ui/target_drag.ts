@@ -7,7 +7,7 @@
  * the capture phase and stop the event. The cursor shows "grab" over the marker.
  */
 import * as THREE from 'three/webgpu';
-import type { ReachControl } from '../control/reach_control';
+import type { ReachControl } from '../app/reach_control';
 import { PlaneDrag, cameraFacingPlane, grabsSphere, pointerRay } from '../render/drag_plane';
 import { projectToScreen } from '../render/muscle_picking';
 import type { Stage } from '../render/stage';

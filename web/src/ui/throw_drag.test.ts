@@ -1,11 +1,15 @@
-import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { Vec3 } from '../math/vec3';
 import { cameraFacingPlane, intersectPlane } from '../render/drag_plane';
-import { GRAVITY, LAUNCH_DISTANCE, THROW_AIM, THROW_SPEED, aimPoint, launchPoint, throwSpeed, throwVelocity } from './throw_drag';
+import { Simulation, simConstants } from '../sim/simulation';
+import { LAUNCH_DISTANCE, THROW_AIM, THROW_SPEED, aimPoint, launchPoint, throwSpeed, throwVelocity } from './throw_drag';
 
-type Vec3 = [number, number, number];
+// The sim's gravity (simConstants) needs the physics module loaded.
+beforeAll(async () => (await Simulation.load(readFileSync(new URL('../../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url)))).free());
 
 /** Where the free flight from p0 with v0 is at its closest to `target` (sampled finely). */
-function closestApproach(p0: Vec3, v0: Vec3, target: Vec3, g = GRAVITY): number {
+function closestApproach(p0: Vec3, v0: Vec3, target: Vec3, g = simConstants().GRAVITY): number {
   let best = Infinity;
   for (let t = 0; t < 5; t += 1e-4) {
     const p = [p0[0] + v0[0] * t, p0[1] + v0[1] * t - 0.5 * g * t * t, p0[2] + v0[2] * t];
@@ -47,7 +51,7 @@ describe('throwVelocity', () => {
     const from: Vec3 = [0, 1, 4];
     const to: Vec3 = [0, 1.5, 0];
     const v = throwVelocity(from, to, 1);
-    const least = Math.sqrt(GRAVITY * (0.5 + Math.hypot(0.5, 4)));
+    const least = Math.sqrt(simConstants().GRAVITY * (0.5 + Math.hypot(0.5, 4)));
     expect(Math.hypot(...v)).toBeCloseTo(1.02 * least, 9);
     expect(closestApproach(from, v, to)).toBeLessThan(5e-3);
   });

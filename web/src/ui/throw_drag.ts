@@ -19,16 +19,13 @@
 import * as THREE from 'three/webgpu';
 import { cameraFacingPlane, intersectPlane, pointerRay, type Plane, type Ray } from '../render/drag_plane';
 import type { Stage } from '../render/stage';
-import { GRAVITY } from '../control/intercept';
-
-type Vec3 = [number, number, number];
+import type { Vec3 } from '../math/vec3';
+import { simConstants } from '../sim/simulation';
 
 /** The point thrown at: the chest of the seated human (m, world). */
 export const THROW_AIM: Vec3 = [0, 0.95, 0.15];
 /** How far in front of the chest, toward the camera, the ball starts (m). */
 export const LAUNCH_DISTANCE = 1.5;
-/** Gravity's magnitude (m/s², along −Y), as the Rust model's: the intercept's constant. */
-export { GRAVITY };
 /** Speed range of a throw (m/s) and its gain per CSS pixel of drag. */
 export const THROW_SPEED = { min: 3, max: 15, perPixel: 0.04 };
 
@@ -40,11 +37,11 @@ export function throwSpeed(pixels: number): number {
 
 /**
  * The launch velocity (m/s) from `from` whose free flight under gravity g (m/s², −Y) passes
- * through `to`, at speed `speed` (m/s) or, when that cannot reach it, the least speed that
+ * through `to` (g defaults to the sim's GRAVITY), at speed `speed` (m/s) or, when that cannot reach it, the least speed that
  * can (×1.02): the flatter of the two solutions, tan θ = (v² − √(v⁴ − g(gD² + 2Hv²)))/(gD),
  * D the horizontal distance, H the rise. Straight up or down (D ≈ 0): along to − from.
  */
-export function throwVelocity(from: readonly number[], to: readonly number[], speed: number, g = GRAVITY): Vec3 {
+export function throwVelocity(from: readonly number[], to: readonly number[], speed: number, g = simConstants().GRAVITY): Vec3 {
   const d = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
   const horizontal = Math.hypot(d[0], d[2]);
   const length = Math.hypot(d[0], d[1], d[2]);

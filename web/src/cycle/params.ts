@@ -1,0 +1,184 @@
+/**
+ * Every tunable of the sensorimotor cycle in one typed object (after Rapier's
+ * IntegrationParameters): `defaultCycleParams()` gives the defaults, and a SensorimotorCycle
+ * takes any of them as options (`Partial<CycleParams>`). Each field says its unit, its
+ * default and why it has that value; docs/controllers.md tells the stage each one belongs to,
+ * and docs/journal/cycle-tunables.md the measurements behind the values.
+ *
+ * The control rate and the DNN's reflex gain are the simulator's own (`simConstants()`: the
+ * Rust CONTROL_RATE_HZ and DNN_REFLEX_GAIN), so the defaults are read once the physics
+ * module is loaded.
+ *
+ * Units: SI (m, s, m/s) unless a name ends in Deg / DegS (degrees, degrees per second).
+ */
+import { simConstants } from '../sim/simulation';
+
+export interface CycleParams {
+  // ---- Rate and reflex ----
+
+  /**
+   * Control ticks per second (Hz, > 0; default the sim's CONTROL_RATE_HZ, 50): the rate the
+   * Rust oracle and the motor training data run at. The period is round(1 / (rate · dt)) ≥ 1
+   * physics steps.
+   */
+  controlRateHz: number;
+  /**
+   * Reflex gain s under the DNN (≥ 0; default the sim's DNN_REFLEX_GAIN, 0): the motor
+   * training data had no reflex, and a reflex around the pose at the tick brakes every movement.
+   */
+  reflexGain: number;
+
+  // ---- The intercept (DNN: where the reaching limb aims at a ball in flight) ----
+
+  /**
+   * The plane z (m, world; default 0.3) where the limbs meet an incoming ball, under both
+   * controllers: in front of the knees and the chest, within reach of the hands and the feet.
+   */
+  interceptZ: number;
+  /**
+   * Ticks of perceived ball positions fitted to its flight (integer ≥ 3, or 0: aim at the
+   * perceived ball itself; default 4): few enough that the fit forgets the first far ticks,
+   * whose perceived depth lags the ball, enough to average the perception's scatter.
+   */
+  interceptWindow: number;
+  /**
+   * The fit answers from this many ticks on (integer 3…interceptWindow; default 4): two
+   * unknowns per axis and one to spare.
+   */
+  interceptMinTicks: number;
+  /**
+   * A perceived ball farther than this (m, > 0; default 0.5) from where the fit puts it starts a
+   * new fit: a ball that appears or bounces. A cannon ball moves 0.12–0.16 m per tick, the
+   * perception scatters by a few cm near the hands.
+   */
+  interceptJumpM: number;
+  /**
+   * A tick adds its perceived ball to the fit only when both foveation nets put the ball within
+   * this of the gaze (deg, default 2): limb perception learnt foveated balls and misjudges one
+   * the eyes have not reached.
+   */
+  interceptFoveatedDeg: number;
+  /**
+   * The DNN aims at the crossing only when the fit has the ball coming at the human (−v_z)
+   * faster than this (m/s, default 3): cannon balls fly at 6–8 m/s, while the perception's
+   * scatter on a still ball gives fitted speeds of 1–2 m/s.
+   */
+  interceptMinSpeed: number;
+  /**
+   * `interceptPoint` aims at where a ball crosses the plane only when it flies faster than this
+   * (m/s, default 0.5), toward the human and in front of the plane; slower, at the ball itself.
+   * The oracle reads the true state, so any throw counts, and a ball at rest does not.
+   */
+  flightMinSpeed: number;
+  /**
+   * The reaching limb's error is this times the aimed vector while a ball is coming or aimed
+   * early (finite, ≥ 1; default 2.5): the motor nets learnt the oracle's pace toward targets
+   * held for 0.4 s, and a cannon ball crosses the plane 0.33–0.44 s after the muzzle.
+   */
+  interceptUrgency: number;
+  /**
+   * The reaching limb's error is this times the aimed vector while no ball is coming (finite,
+   * ≥ 1; default 1.5): a loop gain. The aim is the same point, so the error still goes to zero
+   * there, but the palm no longer stops 1–6 cm short of a still ball.
+   */
+  reachGain: number;
+  /**
+   * Aim early at a far foveated ball before the fit answers (default true): the limb starts
+   * at the first ticks after the muzzle, as the oracle's does, not 0.10–0.12 s later.
+   */
+  earlyAim: boolean;
+  /**
+   * The early aim takes a foveated ball perceived more than this (m, default 1.0) beyond the
+   * plane z = interceptZ, and aims at its perceived x and y on the plane: a cannon ball is
+   * still far away then, and a still ball within reach never qualifies.
+   */
+  earlyAimBeyondM: number;
+
+  // ---- The limb choice (limb_choice.ts) ----
+
+  /**
+   * Balls estimated at or above this height (m, default 0.6: about the seated knees) go to the
+   * arms, lower ones to the legs.
+   */
+  legHeight: number;
+  /**
+   * No limb reaches for an aimed point farther than this from the candidate's rest end
+   * effector (m, default 1.5): a hanging hand is up to about that far from a ball it can reach.
+   */
+  maxReach: number;
+  /**
+   * Hysteresis (m, default 0.05): the limb reaching keeps reaching while its distance is within
+   * this of the best candidate's, so the choice does not flicker between two near limbs.
+   */
+  switchMargin: number;
+
+  // ---- The neck's pursuit (neck_pursuit.ts) ----
+
+  /**
+   * The neck's pursuit lead (s, ≥ 0; default 0.15): the head error is ahead of where the eyes
+   * will look by this times the gaze target's rate, which takes out most of the head's lag
+   * behind a moving ball (the neck net learnt targets that hold still for 0.4 s).
+   */
+  neckLeadS: number;
+  /**
+   * The neck net's error is this times the led error (finite, ≥ 1; default 1.5): a loop gain,
+   * so the head comes to rest where the error is zero but no longer trails a moving ball.
+   */
+  neckGain: number;
+  /**
+   * Smoothing of the gaze target's rate per tick (exponential, weight of the new difference,
+   * 0…1; default 0.3): the foveation answers scatter from tick to tick.
+   */
+  neckRateSmoothing: number;
+  /**
+   * The gaze target's rate is capped at this (deg/s, default 60): a saccade to a new ball is a
+   * jump, not a pursuit.
+   */
+  neckRateCapDegS: number;
+}
+
+/** The defaults that are the cycle's own (not read from the simulator). */
+const CYCLE_DEFAULTS: Readonly<Omit<CycleParams, 'controlRateHz' | 'reflexGain'>> = Object.freeze({
+  interceptZ: 0.3,
+  interceptWindow: 4,
+  interceptMinTicks: 4,
+  interceptJumpM: 0.5,
+  interceptFoveatedDeg: 2,
+  interceptMinSpeed: 3,
+  flightMinSpeed: 0.5,
+  interceptUrgency: 2.5,
+  reachGain: 1.5,
+  earlyAim: true,
+  earlyAimBeyondM: 1.0,
+  legHeight: 0.6,
+  maxReach: 1.5,
+  switchMargin: 0.05,
+  neckLeadS: 0.15,
+  neckGain: 1.5,
+  neckRateSmoothing: 0.3,
+  neckRateCapDegS: 60,
+});
+
+let defaults: Readonly<CycleParams> | null = null;
+
+/**
+ * The default CycleParams (frozen, the same object every call). Needs the physics module
+ * loaded (`Simulation.load`), for the control rate and the reflex gain.
+ */
+export function defaultCycleParams(): Readonly<CycleParams> {
+  if (defaults === null) {
+    const sim = simConstants();
+    defaults = Object.freeze({ controlRateHz: sim.CONTROL_RATE_HZ, reflexGain: sim.DNN_REFLEX_GAIN, ...CYCLE_DEFAULTS });
+  }
+  return defaults;
+}
+
+/** The defaults with `overrides` over them (undefined or null entries keep the default), frozen. */
+export function cycleParams(overrides: Partial<CycleParams> = {}): Readonly<CycleParams> {
+  const params: CycleParams = { ...defaultCycleParams() };
+  for (const key of Object.keys(params) as (keyof CycleParams)[]) {
+    const value = overrides[key];
+    if (value !== undefined && value !== null) (params as unknown as Record<string, unknown>)[key] = value;
+  }
+  return Object.freeze(params);
+}
