@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # npm test: installs what is missing, then runs every test layer and prints a summary.
-#   cargo test (native) · wasm-pack test (headless Chromium) · vitest · Playwright · pytest
-# Usage: npm test [-- layer ...]   layers: cargo wasm vitest playwright pytest (default: all)
+#   layout (import circles, the eval/ boundary) · cargo test (native) · wasm-pack test (headless
+#   Chromium) · vitest · Playwright · pytest
+# Usage: npm test [-- layer ...]   layers: layout cargo wasm vitest playwright pytest (default: all)
 source "$(dirname "$0")/lib.sh"
 
 layers=("$@")
-[ ${#layers[@]} -eq 0 ] && layers=(cargo wasm vitest playwright pytest)
+[ ${#layers[@]} -eq 0 ] && layers=(layout cargo wasm vitest playwright pytest)
 
 ensure_npm
 ensure_wasm_tools
@@ -21,6 +22,9 @@ run_layer() {
   if "$@"; then result[$name]="ok ($((SECONDS - start)) s)"; else result[$name]="FAILED ($((SECONDS - start)) s)"; failed=1; fi
 }
 
+# No import circle in TypeScript (dependency-cruiser, which also keeps web/src/eval to itself),
+# Rust or Python (scripts/import_cycles.py).
+layer_layout() { npm run --silent check:imports && python3 scripts/import_cycles.py; }
 layer_cargo() {
   cargo test --release -p sim-wasm || return 1
   # The wgpu retina against the CPU one, on Mesa's lavapipe (a CPU Vulkan driver).
@@ -51,8 +55,8 @@ layer_pytest() {
 
 for layer in "${layers[@]}"; do
   case $layer in
-    cargo | wasm | vitest | playwright | pytest) run_layer "$layer" "layer_$layer" ;;
-    *) die "unknown test layer '$layer' (choose from: cargo wasm vitest playwright pytest)" ;;
+    layout | cargo | wasm | vitest | playwright | pytest) run_layer "$layer" "layer_$layer" ;;
+    *) die "unknown test layer '$layer' (choose from: layout cargo wasm vitest playwright pytest)" ;;
   esac
 done
 
