@@ -1,8 +1,10 @@
-//! The web loader against the Python exporter: the 15 networks loaded through the real
-//! loadModels() (manifest checks, sha256, onnxruntime-web wasm sessions, shape checks) and
-//! run on parity_fixture.json's inputs agree with Python onnxruntime's outputs to within
-//! 1e-5 per value. Also prints the load time and per-network latency (one row, one thread)
-//! for the bench. Models: HOMUNCULUS_MODELS_DIR, else public/models (skips when neither).
+//! The web loader against torch: the 15 networks loaded through the real loadModels()
+//! (manifest checks, sha256, onnxruntime-web wasm sessions, shape checks) and run on
+//! parity_fixture.json's inputs agree with torch's outputs on them (the forward pass of the
+//! torch module each file was exported from, or read back from, training/training/export.py)
+//! to within TOLERANCE per value. Also prints the load time and per-network latency (one
+//! row, one thread) for the bench. Models: HOMUNCULUS_MODELS_DIR, else public/models (skips
+//! when neither, outside CI: model_support.ts).
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type LoadProgress, loadModels } from '../../web/src/models/loader';
@@ -20,8 +22,16 @@ interface FixtureNetwork {
   n_out: number;
   x: string;
   y: string;
+  onnxruntime_vs_torch: number;
 }
 
+/**
+ * Largest |onnxruntime-web − torch| per output value, the exporter's bound for Python
+ * onnxruntime against torch too. onnxruntime-web's wasm kernels and torch sum in different
+ * orders: on the shipped set (outputs within ±2) they differ by about 1e-6 at worst, float32
+ * round-off through six or seven layers. A fault in the file, the loader or the runtime
+ * (normalisation, a layer, a weight, the features stage) moves outputs by far more.
+ */
 const TOLERANCE = 1e-5;
 const found = findModelsDir();
 if (found.dir === null) console.warn(`model_parity: SKIPPED — ${found.reason}`);
@@ -51,13 +61,15 @@ describe.skipIf(found.dir === null)('models from the exporter, in onnxruntime-we
     expect(overall.at(-1)).toBeCloseTo(1, 12);
   });
 
-  it(`matches Python onnxruntime on the fixture (max |Δ| ≤ ${TOLERANCE})`, async () => {
+  it(`matches torch's outputs on the fixture (max |Δ| ≤ ${TOLERANCE})`, async () => {
     const fixture = JSON.parse(readFileSync(`${dir}/parity_fixture.json`, 'utf8')) as {
       format: string;
+      expected: string;
       encoding: string;
       networks: FixtureNetwork[];
     };
-    expect([fixture.format, fixture.encoding]).toEqual(['homunculus-parity v1', 'base64 little-endian float32, row-major']);
+    // v2 holds torch's forward pass as y (v1 held Python onnxruntime's, which compared the web with onnxruntime only).
+    expect([fixture.format, fixture.expected, fixture.encoding]).toEqual(['homunculus-parity v2', 'torch', 'base64 little-endian float32, row-major']);
     expect(fixture.networks.map((n) => n.name).sort()).toEqual([...NETWORK_NAMES].sort());
     const worst: { name: string; delta: number }[] = [];
     for (const net of fixture.networks) {
@@ -76,9 +88,11 @@ describe.skipIf(found.dir === null)('models from the exporter, in onnxruntime-we
       let delta = 0;
       for (let i = 0; i < y.length; i++) delta = Math.max(delta, Math.abs(got[i] - y[i]));
       worst.push({ name: net.name, delta });
+      // The exporter's own check, Python onnxruntime against torch on the same rows.
+      expect(net.onnxruntime_vs_torch, net.name).toBeLessThanOrEqual(TOLERANCE);
     }
     worst.sort((a, b) => b.delta - a.delta);
-    console.log(`model_parity: worst |Δ| ${worst[0].delta.toExponential(2)} (${worst[0].name}); per network: ${worst.map((w) => `${w.name} ${w.delta.toExponential(1)}`).join(', ')}`);
+    console.log(`model_parity: onnxruntime-web vs torch, worst |Δ| ${worst[0].delta.toExponential(2)} (${worst[0].name}); per network: ${worst.map((w) => `${w.name} ${w.delta.toExponential(1)}`).join(', ')}`);
     for (const { name, delta } of worst) expect(delta, name).toBeLessThanOrEqual(TOLERANCE);
   });
 

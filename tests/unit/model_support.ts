@@ -5,7 +5,10 @@
  * The models directory is HOMUNCULUS_MODELS_DIR (e.g. a freshly exported tiny set), else
  * the shipped public/models/. Tests that need real networks skip, saying why, when the
  * variable is unset and public/models/ has no manifest.json; a HOMUNCULUS_MODELS_DIR without
- * one is an error, not a skip (the test layer sets it to a set it just exported).
+ * one is an error, not a skip (the test layer sets it to a set it just exported). Under CI
+ * (the environment variable CI set to anything but "", "0" or "false", as .ci/run sets it) a
+ * missing manifest is an error too: the shipped set is committed, so its absence there is a
+ * broken checkout, not a machine without models.
  */
 import { existsSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
@@ -14,7 +17,12 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const SHIPPED = fileURLToPath(new URL('../../public/models/', import.meta.url));
 
-/** The directory to test against and where the choice came from, or null with the reason. */
+/** Whether the tests run under CI (the module header). */
+export function underCi(): boolean {
+  return !['', '0', 'false'].includes((process.env.CI ?? '').trim().toLowerCase());
+}
+
+/** The directory to test against and where the choice came from, or null with the reason (throws under CI instead). */
 export function findModelsDir(): { dir: string; from: string } | { dir: null; reason: string } {
   const fromEnv = process.env.HOMUNCULUS_MODELS_DIR;
   if (fromEnv) {
@@ -23,10 +31,10 @@ export function findModelsDir(): { dir: string; from: string } | { dir: null; re
     throw new Error(`HOMUNCULUS_MODELS_DIR=${fromEnv} has no manifest.json (did the export fail?)`);
   }
   if (existsSync(`${SHIPPED}manifest.json`)) return { dir: SHIPPED, from: 'public/models' };
-  return {
-    dir: null,
-    reason: 'no models to test: HOMUNCULUS_MODELS_DIR is unset and public/models/ has no manifest.json (export a set with `python -m training export`)',
-  };
+  const reason =
+    'no models to test: HOMUNCULUS_MODELS_DIR is unset and public/models/ has no manifest.json (export a set with `python -m training export`)';
+  if (underCi()) throw new Error(`${reason}; CI is set, so this is a failure, not a skip`);
+  return { dir: null, reason };
 }
 
 /** The file:// URL of a directory, with the trailing slash loadModels() expects. */

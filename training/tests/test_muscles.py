@@ -60,15 +60,44 @@ def test_malformed_muscle_file_is_rejected_and_set_kept(human):
     human.load_muscles(text)  # the valid file loads
 
 
+def head_pitch_path_deg(h, steps, every=20):
+    """The head's pitch (°, + up) every `every` steps over `steps` steps, first sample before."""
+    pitch = [math.degrees(h.head_orientation()[1])]
+    for _ in range(steps // every):
+        h.step(every)
+        pitch.append(math.degrees(h.head_orientation()[1]))
+    return np.array(pitch)
+
+
 def test_zero_activation_head_drop_and_active_hold_differ(human):
-    human.step(500)
+    """Thesis §5.1.1's deactivation experiment (sim-wasm/tests/muscles.rs does it in Rust, the
+    muscle-deactivation scene in the app): with every activation zero the passive muscles
+    cannot carry the head and it drops by over 20° within 1 s; with the neck's holding
+    pattern (hold_pose: the least activations balancing gravity at the pose, plus a reflex
+    around it) it stays within 2° for 2 s, carried by the neck muscles' tension."""
+    start = math.degrees(human.head_orientation()[1])
+    limp = head_pitch_path_deg(human, 1000)
     assert np.all(np.isfinite(human.q)) and not human.warnings
-    t = human.muscle_tensions()
+    drop = np.abs(limp - start).max()
+    assert drop > 20.0, f"with zero activation the head moved only {drop:.1f}° in 1 s"
+
+    held = hs.Human(seed=0)
+    residual = held.hold_pose("neck")
+    assert residual < 1e-3, f"the holding pattern leaves {residual} N·m unbalanced"
+    neck = held.muscle_groups()["neck"]
+    assert held.activations[neck].max() > 0.0
+    path = head_pitch_path_deg(held, 2000)
+    assert np.all(np.isfinite(held.q)) and not held.warnings
+    drift = np.abs(path - start).max()
+    assert drift < 2.0, f"with the holding pattern the head moved {drift:.1f}° in 2 s"
+    t = held.muscle_tensions()
     assert t.shape == (352,) and np.all(t >= 0)
+    # What holds the head is the neck's tension, well above the limp body's.
+    assert t[neck].sum() > 2.0 * human.muscle_tensions()[neck].sum(), (t[neck].sum(), human.muscle_tensions()[neck].sum())
 
 
-def test_mjcf_tendons_match_muscle_lengths_and_moment_arms(human):
-    mujoco = pytest.importorskip("mujoco")
+def test_mjcf_tendons_match_muscle_lengths_and_moment_arms(human, require_reference):
+    mujoco = require_reference("mujoco")
     m = mujoco.MjModel.from_xml_string(human.to_mjcf())
     d = mujoco.MjData(m)
     assert m.ntendon == 352 and m.nu == 352

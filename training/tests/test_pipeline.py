@@ -1,7 +1,7 @@
 """The training pipeline end to end on the tiny config (`python -m training all --config
 tiny`): 15 ONNX models that pass onnx.checker, match torch in onnxruntime within 1e-5, a
-manifest whose hashes and shapes describe the files, parity fixtures that onnxruntime
-reproduces, loss curves and a report; a rerun resumes instead of redoing; bad options are
+manifest whose hashes and shapes describe the files, parity fixtures of torch's outputs that
+onnxruntime reproduces, loss curves and a report; a rerun resumes instead of redoing; bad options are
 refused with the value named. HOMUNCULUS_TINY_OUT, when set, keeps the output (the test
 layer then runs the onnxruntime-web parity test on it)."""
 
@@ -126,15 +126,33 @@ def test_onnxruntime_matches_torch_checkpoints(tiny):
     assert worst <= 1e-4
 
 
-def test_parity_fixture_is_reproduced_by_onnxruntime(tiny):
+def test_parity_fixture_holds_torch_outputs_that_onnxruntime_reproduces(tiny):
+    """The fixture's y is the exported torch module's forward pass (the checkpoint with its
+    float16-rounded weights), not onnxruntime's; onnxruntime agrees within the tolerance."""
+    from training.config import get_config
+    from training.export import round_weights_to_half
+    from training.model import build_model
+    from training.networks import NetworkSpec
+
     out, manifest, _ = tiny
     fixture = json.loads((out / "parity_fixture.json").read_text())
+    assert (fixture["format"], fixture["expected"], fixture["tolerance"]) == ("homunculus-parity v2", "torch", 1e-5)
     assert len(fixture["networks"]) == 15
     for f in fixture["networks"]:
         entry = next(n for n in manifest["networks"] if n["name"] == f["name"])
         x, y = decode(f["x"], f["rows"], f["n_in"]), decode(f["y"], f["rows"], f["n_out"])
+        rounds = entry["training"]["dagger"]
+        name = f"{entry['name']}.dagger{len(rounds)}" if rounds else f"{entry['name']}.polish"
+        ckpt = torch.load(out / "work" / "checkpoints" / f"{name}.pt", weights_only=False)
+        spec = NetworkSpec(**{**ckpt["spec"], "label_columns": tuple(ckpt["spec"]["label_columns"])})
+        model = build_model(spec, get_config("tiny"))
+        model.load_state_dict(ckpt["model"])
+        round_weights_to_half(model.eval())
+        with torch.no_grad():
+            np.testing.assert_allclose(model(torch.from_numpy(x.copy())).numpy(), y, rtol=0, atol=1e-6, err_msg=f["name"])
         session = ort.InferenceSession(str(out / entry["file"]), providers=["CPUExecutionProvider"])
-        np.testing.assert_allclose(session.run(None, {f["input"]: x})[0], y, atol=1e-6)
+        got = session.run(None, {f["input"]: x})[0]
+        assert np.abs(got - y).max() <= 1e-5 and f["onnxruntime_vs_torch"] <= 1e-5, f["name"]
 
 
 def test_a_rerun_resumes_from_the_work_directory(tiny):

@@ -23,8 +23,8 @@ def human():
 
 
 @pytest.fixture(scope="module")
-def pin_model(human):
-    pin = pytest.importorskip("pinocchio")
+def pin_model(human, require_reference):
+    pin = require_reference("pinocchio")
     model = pin.buildModelFromXML(human.to_urdf())
     model.gravity.linear = np.array([0.0, -hs.shared_constants()["GRAVITY"], 0.0])
     # Map: our index i -> Pinocchio q index, by joint name.
@@ -63,8 +63,8 @@ def test_urdf_matches_pinocchio_rnea_crba_aba(human, pin_model):
     assert all(e <= REL_TOL for e in worst.values()), worst
 
 
-def test_mjcf_loads_in_mujoco_with_the_same_dynamics(human):
-    mujoco = pytest.importorskip("mujoco")
+def test_mjcf_loads_in_mujoco_with_the_same_dynamics(human, require_reference):
+    mujoco = require_reference("mujoco")
     m = mujoco.MjModel.from_xml_string(human.to_mjcf())
     d = mujoco.MjData(m)
     names = human.joint_names()

@@ -1,9 +1,10 @@
-"""`python -m training {synth,train,export,all,sweep,card} --config {tiny,full}`: the pipeline.
+"""`python -m training {synth,train,export,all,sweep,card,parity} --config {tiny,full}`: the pipeline.
 
     python -m training all --config tiny                 # ≈ minutes; writes to a fresh temp dir
     python -m training all --config full --jobs 2        # the shipped controllers → public/models
     python -m training sweep                             # thesis 5.2 experiments → training/sweep
     python -m training card --out public/models          # rewrite the model card (README.md), no training
+    python -m training parity --out public/models        # rewrite parity_fixture.json from torch, no training
 
 Steps resume: datasets are written in pieces and checkpoints after every epoch under
 --work; a finished dataset or network is kept unless --fresh.
@@ -26,7 +27,7 @@ CACHE = Path(os.environ.get("HOMUNCULUS_CACHE", Path.home() / ".cache" / "homunc
 def parse(argv):
     p = argparse.ArgumentParser(prog="python -m training", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
-    p.add_argument("step", choices=["synth", "train", "export", "all", "sweep", "card"])
+    p.add_argument("step", choices=["synth", "train", "export", "all", "sweep", "card", "parity"])
     p.add_argument("--config", default="tiny", help="tiny or full (default tiny)")
     p.add_argument("--out", type=Path, help="where the models, manifest and report go "
                    "(default: full → public/models; tiny → a new temporary directory)")
@@ -73,6 +74,17 @@ def main(argv=None):
         try:
             print(f"model card: {write_model_card_from_dir(args.out or SHIPPED)}", flush=True)
         except (FileNotFoundError, ValueError) as e:
+            sys.exit(f"error: {e}")
+        return 0
+
+    if args.step == "parity":  # torch's outputs on OUT's fixture rows, from OUT's ONNX files (export.torch_parity_fixture)
+        import homunculus_sim as hs
+        from .export import torch_parity_fixture
+        from .networks import human_specs
+
+        try:
+            print(f"parity fixture: {torch_parity_fixture(human_specs(hs.Human(seed=0)), args.out or SHIPPED)}", flush=True)
+        except (FileNotFoundError, ValueError, RuntimeError) as e:
             sys.exit(f"error: {e}")
         return 0
 

@@ -6,6 +6,15 @@ same rounded weights) → the accuracy cost of the rounding on validation rows �
 (the contract the web loader checks), parity fixtures for the onnxruntime-web test, a
 loss-curve PNG per network and a markdown report.
 
+parity_fixture.json holds, per network, a few validation input rows and torch's outputs on
+them (the forward pass of the module being exported, float16-rounded weights included), with
+onnxruntime's largest difference from torch on those rows; the web test compares
+onnxruntime-web with torch's numbers, not with onnxruntime's. `python -m training parity
+--out DIR` rewrites DIR's fixture the same way without retraining: torch modules with the
+weights and normalisation read back from DIR's ONNX files (checked against the manifest's
+sha256s), run on the fixture's input rows (torch_parity_fixture); the ONNX files and the
+manifest are left as they are.
+
     python -m training export --config tiny --out /tmp/models     # after train
     python -m training export --config full --networks limb_perception   # re-export some, keep the rest
 
@@ -38,6 +47,9 @@ from .model import build_model, current_columns, features_of
 from .synth import load_set
 
 MANIFEST_FORMAT = "homunculus-models v1"
+FIXTURE_FORMAT = "homunculus-parity v2"  # v2: the expected outputs are torch's (v1 held onnxruntime's)
+FIXTURE_ENCODING = "base64 little-endian float32, row-major"
+FIXTURE_EXPECTED = "torch"  # whose forward pass the fixture's y is
 PARITY_TOLERANCE = 1e-5
 PARITY_ROWS = 16
 COST_ROWS = 4096  # validation rows on which the float16 rounding's accuracy cost is measured
@@ -164,9 +176,78 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
         "parity_onnxruntime_vs_torch": parity,
         "closed_loop": None,  # the closed-loop figures are the eval's records (closed_loop_*.json, card.py)
     }
-    fixture = {"name": spec.name, "input": spec.input_name, "output": spec.output_name, "rows": FIXTURE_ROWS,
-               "n_in": spec.n_in, "n_out": spec.n_out, "x": _b64(x.numpy()[:FIXTURE_ROWS]), "y": _b64(got[:FIXTURE_ROWS])}
+    fixture = fixture_entry(spec, model, session, x.numpy()[:FIXTURE_ROWS])
     return entry, fixture
+
+
+def fixture_entry(spec, model: torch.nn.Module, session, x: np.ndarray) -> dict:
+    """A parity_fixture.json network: the input rows `x`, torch's outputs on them (`model`, the
+    torch module as the file computes it) and onnxruntime's largest difference from torch on
+    them, which must be within PARITY_TOLERANCE."""
+    x = np.array(x, dtype=np.float32)  # a writable copy (a decoded fixture is a read-only buffer)
+    with torch.no_grad():
+        y = model(torch.from_numpy(x)).numpy()
+    got = session.run([spec.output_name], {spec.input_name: x})[0]
+    parity = float(np.abs(got - y).max())
+    if not parity <= PARITY_TOLERANCE:
+        raise RuntimeError(f"{spec.name}: onnxruntime differs from torch by {parity:.3g} on the fixture rows (> {PARITY_TOLERANCE})")
+    return {"name": spec.name, "input": spec.input_name, "output": spec.output_name, "rows": len(x),
+            "n_in": spec.n_in, "n_out": spec.n_out, "x": _b64(x), "y": _b64(y), "onnxruntime_vs_torch": parity}
+
+
+def write_fixture(out: Path, fixtures: list) -> Path:
+    path = Path(out) / "parity_fixture.json"
+    path.write_text(json.dumps({"format": FIXTURE_FORMAT, "expected": FIXTURE_EXPECTED, "tolerance": PARITY_TOLERANCE,
+                                "encoding": FIXTURE_ENCODING,
+                                "about": "y is the torch module's forward pass on x (float16-rounded weights, as the ONNX file "
+                                         "stores them); onnxruntime_vs_torch is Python onnxruntime's max |Δ| from it",
+                                "networks": fixtures}) + "\n")
+    return path
+
+
+def decode_floats(text: str, rows: int, cols: int) -> np.ndarray:
+    return np.frombuffer(base64.b64decode(text), dtype="<f4").reshape(rows, cols)
+
+
+def torch_module_from_file(spec, config, entry: dict, models_dir: Path) -> torch.nn.Module:
+    """The torch module a shipped file computes: `spec`'s MLP (the entry's hidden widths and
+    input features) with the weights and normalisation read from the file, which must have
+    the manifest entry's sha256."""
+    from .warm_start import onnx_state_dict
+
+    path = Path(models_dir) / entry["file"]
+    if sha256(path) != entry["sha256"]:
+        raise ValueError(f"{path} differs from its manifest sha256")
+    model = build_model(spec, config, hidden=entry["hidden"], features=entry["input_features"])
+    try:
+        model.load_state_dict(onnx_state_dict(path))
+    except RuntimeError as e:
+        raise ValueError(f"{path.name} does not hold the {spec.name} its manifest entry describes: {e}") from None
+    return model.eval()
+
+
+def torch_parity_fixture(specs, models_dir: Path, log=print) -> Path:
+    """Rewrites models_dir/parity_fixture.json with torch's outputs (module header): per network
+    of the manifest, the fixture's input rows through torch_module_from_file, checked against
+    onnxruntime on the same file (fixture_entry). Reads the input rows from the fixture there."""
+    from .config import get_config
+
+    models_dir = Path(models_dir)
+    manifest = json.loads((models_dir / "manifest.json").read_text())
+    old = {f["name"]: f for f in json.loads((models_dir / "parity_fixture.json").read_text())["networks"]}
+    config = get_config(manifest["config"])
+    by_name = {spec.name: spec for spec in specs}
+    fixtures = []
+    for entry in manifest["networks"]:
+        spec, previous = by_name.get(entry["name"]), old.get(entry["name"])
+        if spec is None or previous is None:
+            raise ValueError(f"{entry['name']}: no network spec or no fixture rows to regenerate it from")
+        model = torch_module_from_file(spec, config, entry, models_dir)
+        session = ort.InferenceSession(str(models_dir / entry["file"]), providers=["CPUExecutionProvider"])
+        fixture = fixture_entry(spec, model, session, decode_floats(previous["x"], previous["rows"], previous["n_in"]))
+        log(f"  {spec.name}: torch outputs on {fixture['rows']} rows, onnxruntime vs torch {fixture['onnxruntime_vs_torch']:.2g}")
+        fixtures.append(fixture)
+    return write_fixture(models_dir, fixtures)
 
 
 def loss_text(spec, config) -> str:
@@ -206,6 +287,9 @@ def kept_networks(specs, config, out: Path) -> tuple:
         fixture_file = json.loads((out / "parity_fixture.json").read_text())
     except FileNotFoundError as e:
         raise FileNotFoundError(f"keeping the networks not re-exported needs {e.filename}: export all 15 instead") from None
+    if fixture_file.get("format") != FIXTURE_FORMAT:
+        raise ValueError(f"{out / 'parity_fixture.json'} is {fixture_file.get('format')!r}, not {FIXTURE_FORMAT!r} (torch's outputs): "
+                         f"run `python -m training parity --out {out}` first, or export all 15")
     if manifest.get("config") != config.name:
         raise ValueError(f"{out / 'manifest.json'} is of config {manifest.get('config')!r}, not {config.name!r}: export all 15 instead")
     shipped = {e["name"]: e for e in manifest["networks"]}
@@ -251,9 +335,7 @@ def export_all(specs, config, checkpoints: dict, data_dir: Path, out: Path, log=
         "networks": entries,
     }
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1, ensure_ascii=False) + "\n")
-    (out / "parity_fixture.json").write_text(json.dumps({"format": "homunculus-parity v1", "tolerance": PARITY_TOLERANCE,
-                                                         "encoding": "base64 little-endian float32, row-major",
-                                                         "networks": fixtures}) + "\n")
+    write_fixture(out, fixtures)
     write_report(manifest, out / "report.md")
     write_model_card(manifest, out)
     log(f"export: manifest.json ({len(entries)} networks, {manifest['total_bytes'] / 1e6:.1f} MB), report.md")

@@ -27,6 +27,17 @@ from .fit import evaluate, fit
 from .model import build_model, hidden_widths
 
 
+def onnx_state_dict(path: Path) -> dict:
+    """The float tensors of an exported ONNX file by `model.MLP` state-dict name: the float16
+    layer weights (initialisers named <name>.f16) cast back to float32, the rest as stored."""
+    tensors = {}
+    for init in onnx.load(path).graph.initializer:
+        value = numpy_helper.to_array(init)
+        if value.dtype.kind == "f":  # the Slice bounds of MLP.current are int64 constants
+            tensors[init.name.removesuffix(".f16")] = torch.from_numpy(value.astype(np.float32))
+    return tensors
+
+
 def shipped_weights(spec, config, models_dir: Path):
     """(the `model.MLP` state dict of `spec` read from models_dir/<name>.onnx, its sha256). Raises
     ValueError naming the file when it is missing, differs from its manifest entry, or holds
@@ -40,11 +51,7 @@ def shipped_weights(spec, config, models_dir: Path):
     if entry is None or entry["sha256"] != digest:
         raise ValueError(f"--warm-from: {path.name} (sha256 {digest[:12]}…) is not the file {manifest} lists"
                          f" ({'no entry' if entry is None else entry['sha256'][:12] + '…'})")
-    tensors = {}
-    for init in onnx.load(path).graph.initializer:
-        value = numpy_helper.to_array(init)
-        if value.dtype.kind == "f":  # the Slice bounds of MLP.current are int64 constants
-            tensors[init.name.removesuffix(".f16")] = torch.from_numpy(value.astype(np.float32))
+    tensors = onnx_state_dict(path)
     expected = build_model(spec, config).state_dict()
     if set(tensors) != set(expected) or any(tensors[k].shape != expected[k].shape for k in expected):
         raise ValueError(f"--warm-from: {path.name} does not hold a {spec.name} of this config "

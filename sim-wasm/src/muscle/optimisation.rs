@@ -14,6 +14,8 @@
 //! Clarabel, the reference, decides what the dual method leaves open: an exact request on
 //! which Newton did not converge is infeasible only if Farkas' lemma certifies it (an unmet
 //! torque direction y with yᵀτ > max over the box of yᵀA a) or Clarabel finds no solution.
+//! `Method` names the two: `solve_by` runs one alone, `optimal_activations_by` says which one
+//! produced its answer (the tests compare them by name).
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT};
@@ -35,25 +37,55 @@ pub struct Activations {
     pub residual: Vec<f64>,
 }
 
+/// The two methods that solve the optimisation, named so that a caller (the tests) can ask
+/// for one alone and see which one produced an answer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// `dual_newton::solve`: Newton on the dual, the exact request first, then the penalised slack.
+    DualNewton,
+    /// Clarabel on the primal QP, the exact request first, then the penalised slack.
+    Clarabel,
+}
+
 /// Solves for activations. `a` is the torque-per-activation matrix, row-major `rows × cols`
 /// (joints × muscles); `tau` the required torques (N·m, len rows); `tone` the co-activation
 /// floor the effort is measured from (0 for the plain minimal activations). The torques are
 /// first requested exactly (A a = τ as a hard equality); only if that is infeasible does the
 /// penalised slack take over, giving the best achievable activations.
 pub fn optimal_activations(a: &[f64], rows: usize, cols: usize, tau: &[f64], tone: f64) -> Result<Activations, SimError> {
+    optimal_activations_by(a, rows, cols, tau, tone).map(|(solution, _)| solution)
+}
+
+/// `optimal_activations` and the method whose solution it returns: the dual Newton path
+/// where it converges and its answer stands, Clarabel where the module header's fallback
+/// decides.
+pub fn optimal_activations_by(a: &[f64], rows: usize, cols: usize, tau: &[f64], tone: f64) -> Result<(Activations, Method), SimError> {
     assert_eq!(a.len(), rows * cols);
     assert_eq!(tau.len(), rows);
     if let Some(exact) = dual_newton::solve(a, rows, cols, tau, tone, EFFORT_WEIGHT, None) {
-        return Ok(with_residual(a, rows, cols, tau, exact.a));
+        return Ok((with_residual(a, rows, cols, tau, exact.a), Method::DualNewton));
     }
     let slack = match dual_newton::solve(a, rows, cols, tau, tone, EFFORT_WEIGHT, Some(TORQUE_WEIGHT)) {
-        Some(s) => with_residual(a, rows, cols, tau, s.a),
-        None => solve(a, rows, cols, tau, tone, true)?,
+        Some(s) => (with_residual(a, rows, cols, tau, s.a), Method::DualNewton),
+        None => (solve(a, rows, cols, tau, tone, true)?, Method::Clarabel),
     };
-    if certified_infeasible(a, rows, cols, tau, &slack.residual) {
+    if certified_infeasible(a, rows, cols, tau, &slack.0.residual) {
         return Ok(slack);
     }
-    Ok(solve(a, rows, cols, tau, tone, false).unwrap_or(slack))
+    Ok(solve(a, rows, cols, tau, tone, false).map(|exact| (exact, Method::Clarabel)).unwrap_or(slack))
+}
+
+/// The optimisation solved by `method` alone, with no fallback to the other: the exact
+/// request, else the penalised slack. Err where that method finds neither (dual Newton not
+/// converging on either form, Clarabel failing on both).
+pub fn solve_by(method: Method, a: &[f64], rows: usize, cols: usize, tau: &[f64], tone: f64) -> Result<Activations, SimError> {
+    match method {
+        Method::DualNewton => dual_newton::solve(a, rows, cols, tau, tone, EFFORT_WEIGHT, None)
+            .or_else(|| dual_newton::solve(a, rows, cols, tau, tone, EFFORT_WEIGHT, Some(TORQUE_WEIGHT)))
+            .map(|s| with_residual(a, rows, cols, tau, s.a))
+            .ok_or_else(|| SimError { message: "muscle optimisation: dual Newton did not converge".into() }),
+        Method::Clarabel => solve(a, rows, cols, tau, tone, false).or_else(|_| solve(a, rows, cols, tau, tone, true)),
+    }
 }
 
 /// The activations `x` with their torque residual A x − τ.
@@ -124,7 +156,8 @@ fn solve(a: &[f64], rows: usize, cols: usize, tau: &[f64], tone: f64, with_slack
 
 #[cfg(test)]
 mod tests {
-    //! The dual Newton path and Clarabel find the same optimum, feasible or not.
+    //! The dual Newton path and Clarabel, each run by name, find the same optimum wherever dual
+    //! Newton converges, feasible or not; where it does not, callers get Clarabel's answer.
     use super::*;
     use crate::retina::layout::SplitMix64;
 
@@ -144,20 +177,45 @@ mod tests {
         (a, tau)
     }
 
+    /// Infeasible (×3) problems of the 20 on which dual Newton converges on the slack form:
+    /// the 7×29 ones mostly; on the 24×216 ones it stops at `MAX_ITERATIONS` and Clarabel answers.
+    const INFEASIBLE_SOLVED_BY_DUAL_NEWTON: usize = 7;
+
     #[test]
     fn dual_newton_matches_clarabel() {
         let mut rng = SplitMix64(11);
+        let (mut compared, mut compared_infeasible, mut fell_back) = (0, 0, 0);
         for k in 0..60 {
             let (rows, cols) = if k % 2 == 0 { (24, 216) } else { (7, 29) };
             let stretch = [0.3, 1.0, 3.0][k % 3];
             let (a, tau) = problem(&mut rng, rows, cols, stretch);
-            let fast = optimal_activations(&a, rows, cols, &tau, 0.01).unwrap();
-            let reference = solve(&a, rows, cols, &tau, 0.01, false).or_else(|_| solve(&a, rows, cols, &tau, 0.01, true)).unwrap();
+            let label = format!("problem {k} ({rows}×{cols}, ×{stretch})");
+            // Each method by name, so that the comparison is never Clarabel against itself.
+            let reference = solve_by(Method::Clarabel, &a, rows, cols, &tau, 0.01).unwrap_or_else(|e| panic!("{label}: {}", e.message));
+            let (used, method) = optimal_activations_by(&a, rows, cols, &tau, 0.01).unwrap();
+            let fast = match solve_by(Method::DualNewton, &a, rows, cols, &tau, 0.01) {
+                Ok(fast) => fast,
+                Err(e) => {
+                    // Only an infeasible request may leave dual Newton without an answer; callers then get Clarabel's.
+                    assert!(stretch > 1.0, "{label}: {} on a feasible request", e.message);
+                    assert_eq!((method, &used), (Method::Clarabel, &reference), "{label}: dual Newton failed, so the answer must be Clarabel's");
+                    fell_back += 1;
+                    continue;
+                }
+            };
+            // Where dual Newton converges, callers get its answer, not a fallback to Clarabel.
+            assert_eq!(method, Method::DualNewton, "{label}: optimal_activations fell back to Clarabel although dual Newton converged");
+            assert_eq!(used, fast, "{label}: optimal_activations returned another answer than the dual Newton path");
             let worst = fast.a.iter().zip(&reference.a).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
             let cost = |x: &Activations| EFFORT_WEIGHT * x.a.iter().map(|v| (v - 0.01).powi(2)).sum::<f64>() + TORQUE_WEIGHT * x.residual.iter().map(|r| r * r).sum::<f64>();
             // Where they differ (Clarabel stops at a relative gap of 1e-9 on objectives of up to
             // 1e7 when the slack is large), the dual Newton solution must be the better one.
-            assert!(worst <= 1e-5 || cost(&fast) <= cost(&reference), "problem {k} ({rows}×{cols}, ×{stretch}): activations differ by {worst}, costs {} vs {}", cost(&fast), cost(&reference));
+            assert!(worst <= 1e-5 || cost(&fast) <= cost(&reference), "{label}: activations differ by {worst}, costs {} vs {}", cost(&fast), cost(&reference));
+            compared += 1;
+            compared_infeasible += usize::from(stretch > 1.0);
         }
+        eprintln!("dual Newton against Clarabel: {compared} of 60 problems compared ({compared_infeasible} infeasible), {fell_back} answered by Clarabel");
+        assert_eq!(compared - compared_infeasible, 40, "every feasible problem is solved by dual Newton");
+        assert!(compared_infeasible >= INFEASIBLE_SOLVED_BY_DUAL_NEWTON, "dual Newton solved only {compared_infeasible} of the 20 infeasible problems");
     }
 }
