@@ -5,9 +5,13 @@
 // module runner, the same transform the unit tests get from vitest, so `?url` imports and
 // the wasm package resolve as they do there; no extra dependency. The physics wasm and the
 // models are read from disk; the models go through the real loader (manifest, sha256, ort).
-// `--scenario all` runs the four and adds where the figures came from (the command line, the
-// date, the git commit, the models' config and manifest sha256): the record the model card
-// reads (training/training/card.py; `--out public/models/closed_loop_dnn.json`).
+// Every output starts with where its figures came from (the command line and its parsed
+// options, the date, the git commit, the models' config and manifest sha256, and the hash of
+// the sources that shape the closed loop: the file set scripts/closed_loop_sources.json
+// names, the one definition training/training/card.py reads too). `--scenario all` runs the
+// four: the record the model card reads (`--out public/models/closed_loop_dnn.json`).
+// The cannon's and the reach's figures carry the passive baseline (web/src/eval/scenarios.ts),
+// and a line on stderr sets each beside it.
 // Progress on stderr; one JSON object last on stdout (and in --out FILE, indented). Exit 2 on
 // a bad argument, 1 on failure.
 import { readFile, writeFile } from 'node:fs/promises';
@@ -17,6 +21,7 @@ import { execFileSync } from 'node:child_process';
 import { dirname, relative, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { createServer, createServerModuleRunner } from 'vite';
+import { sourcesHash } from './closed_loop_sources.mjs';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const log = (message) => process.stderr.write(`[eval] ${message}\n`);
@@ -42,8 +47,12 @@ function gitState() {
   }
 }
 
-/** Where an 'all' run's figures came from: the record's first keys. */
-async function provenance(args, networks, dir) {
+/**
+ * Where a run's figures came from: the output's first keys. `sources` is the sources' hash
+ * taken before the run (what was loaded); it says `changed_during_run` when the tree's hash
+ * differs after it, and the card calls such a record stale.
+ */
+async function provenance(args, networks, dir, sourcesBefore) {
   let models = null;
   if (networks !== null) {
     const bytes = await readFile(resolve(dir, 'manifest.json'));
@@ -54,14 +63,35 @@ async function provenance(args, networks, dir) {
       manifest_sha256: createHash('sha256').update(bytes).digest('hex'),
     };
   }
+  const { scenario, shots, seed, controller, limbPerception } = args;
   return {
-    format: 'homunculus-closed-loop v1',
+    format: 'homunculus-closed-loop v2',
     command: commandLine(process.argv.slice(2)),
+    options: { scenario, shots, seed, controller, limb_perception: limbPerception, models: relative(root, dir) || '.' },
     date: new Date().toISOString(),
     git: gitState(),
     node: process.version,
+    sources: sourcesBefore === null ? null : { ...sourcesBefore, changed_during_run: sourcesHash(root)?.sha256 !== sourcesBefore.sha256 },
     models,
   };
+}
+
+/** A percentage with one decimal; a lift with its sign. */
+const pct = (x) => `${(100 * x).toFixed(1)} %`;
+const points = (x) => `${x >= 0 ? '+' : '−'}${(100 * Math.abs(x)).toFixed(1)} points`;
+
+/** The cannon's or the reach's figures beside the passive body's, as one line (null for the other scenarios or without the baseline). */
+function againstPassive(r) {
+  if (r.passive === undefined || r.passive === null) return null;
+  if (r.scenario === 'cannon') {
+    const p = r.passive;
+    return (
+      `cannon, ${r.controller}: strict ${r.deflected}/${r.shots} (${pct(r.rate)}), passive ${p.deflected}/${p.shots} (${pct(p.rate)}), lift ${points(r.lift)}; ` +
+      `lenient ${r.lenient.deflected}/${r.shots} (${pct(r.lenient.rate)}), passive ${p.lenient.deflected}/${p.shots} (${pct(p.lenient.rate)}), lift ${points(r.lenient.lift)}`
+    );
+  }
+  const p = r.passive;
+  return `reach, ${r.controller}: ${r.reached}/${r.trials} (${pct(r.rate)}), passive ${p.reached}/${p.trials} (${pct(p.rate)}; a hanging hand within reach ${p.within_by_other_hand}), lift ${points(r.lift)}`;
 }
 
 const server = await createServer({
@@ -106,17 +136,25 @@ try {
     if (args.limbPerception !== 'nets') log(`limb perception: ${args.limbPerception} (a diagnostic, not the product)`);
     args.cycle = () => ({ limbPerception: args.limbPerception });
     const newSimulation = () => Simulation.load(wasm);
+    const sourcesBefore = sourcesHash(root);
     let result;
     if (args.scenario === 'all') {
       const figures = await runAllEval(newSimulation, networks, args, log);
-      result = { ...(await provenance(args, networks, dir)), limb_perception: args.limbPerception, ...figures };
+      result = { ...(await provenance(args, networks, dir, sourcesBefore)), limb_perception: args.limbPerception, ...figures };
+      for (const scenario of ['cannon', 'reach']) {
+        const line = againstPassive(figures.scenarios[scenario]);
+        if (line !== null) log(line);
+      }
       const pass = Object.entries(figures.pass).map(([s, p]) => `${s} ${p ? 'pass' : 'FAIL'}`).join(', ');
       const tick = figures.compute_per_control_tick.cpu_ms_per_tick;
       log(`all: ${pass}; ${tick === null ? 'no control ticks' : `${tick.toFixed(2)} CPU ms per control tick`}`);
     } else {
       const unit = { cannon: 'cannon shots', foveation: 'foveation placements', neck: 'neck trials', reach: 'reach trials' }[args.scenario];
       log(`${args.shots} ${unit}, seed ${args.seed}, controller ${args.controller}`);
-      result = { limb_perception: args.limbPerception, ...(await runEvalScenario(args.scenario, newSimulation, networks, args, log)) };
+      const figures = await runEvalScenario(args.scenario, newSimulation, networks, args, log);
+      result = { ...(await provenance(args, networks, dir, sourcesBefore)), limb_perception: args.limbPerception, ...figures };
+      const line = againstPassive(figures);
+      if (line !== null) log(line);
     }
     await networks?.release();
     if (args.out !== undefined) {

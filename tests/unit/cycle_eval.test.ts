@@ -2,12 +2,17 @@
 //! with the real wasm module: the command-line parser of every scenario as a pure function
 //! (defaults, both spellings, the scenario names and their trial counts, `--scenario all`
 //! with its counts and `--out`, every bad value rejected naming it); the seeded shot
-//! sequence; under the oracle a handful of seeded shots deflect at no less than their known
-//! rate minus a margin, and the compute per control tick is measured; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop
-//! runs and every figure is finite.
+//! sequence; the strict and the lenient deflection rule (eval/deflection.ts) on events given by
+//! hand; under the oracle a handful of seeded shots deflect by the lenient rule at no less than
+//! their known rate minus a margin, by the strict rule more than the passive body does on the
+//! same shots, every shot's record agreeing with the rule, and the compute per control tick is
+//! measured; under the DNN (the shipped networks, or HOMUNCULUS_MODELS_DIR) the loop runs and
+//! every figure is finite.
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { CANNON_TARGET, runCannonEval, type EvalResult, type ShotRecord } from '../../web/src/eval/cannon';
+import { DEFLECTION_RULE, DeflectionWatch, SHOT_OUTCOMES, checkDistalSegments, type RuleEvent } from '../../web/src/eval/deflection';
+import { runEvalScenario } from '../../web/src/eval/scenarios';
 import { ALL_SHOTS, DEFAULT_SHOTS, EVAL_DEFAULTS, EVAL_USAGE, parseEvalArgs } from '../../web/src/eval/cli';
 import { EVAL_SCENARIOS } from '../../web/src/eval/common';
 import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from '../../web/src/eval/shots';
@@ -24,9 +29,10 @@ if (found.dir === null) console.warn(`cycle_eval (dnn): SKIPPED — ${found.reas
 
 /**
  * The oracle on seed 1, 8 shots (the shot box and speeds of eval/shots.ts, a fresh sim per
- * shot, the oracle aiming at the predicted crossing point) deflects 7 of 8. The test asserts
- * ≥ 6 of 8: that less one shot, so a small change in the physics does not fail it, a broken
- * loop does. (The passive body, controller 'none', deflects about 0.38 of these shots.)
+ * shot, the oracle aiming at the predicted crossing point) deflects 7 of 8 by the lenient rule
+ * (any arm or leg touch before a miss). The test asserts ≥ 6 of 8: that less one shot, so a
+ * small change in the physics does not fail it, a broken loop does. By the strict rule it must
+ * deflect more of the same shots than the passive body (controller 'none') does.
  */
 const ORACLE_SHOTS = 8;
 const ORACLE_MIN_DEFLECTED = 6;
@@ -137,6 +143,12 @@ function expectFiniteFigures(result: EvalResult, shots: number): void {
   expect(result.shots).toBe(shots);
   expect(result.deflected).toBe(LIMBS.reduce((sum, limb) => sum + result.by_limb[limb], 0));
   expect(result.rate).toBeCloseTo(result.deflected / shots, 12);
+  expect(result.lenient.deflected).toBe(LIMBS.reduce((sum, limb) => sum + result.lenient.by_limb[limb], 0));
+  expect(result.lenient.rate).toBeCloseTo(result.lenient.deflected / shots, 12);
+  expect(result.deflected).toBeLessThanOrEqual(result.lenient.deflected);
+  expect(result.by_outcome.deflected).toBe(result.deflected);
+  expect(Object.values(result.by_outcome).reduce((s, n) => s + n, 0)).toBe(shots);
+  expect(result.shot_records).toHaveLength(shots);
   expect(Object.values(result.by_reason).reduce((s, n) => s + n, 0)).toBe(shots);
   for (const key of ['foveation_error_deg', 'realtime_factor', 'realtime_factor_total', 'simulated_s', 'wall_s'] as const) {
     expect(Number.isFinite(result[key]), key).toBe(true);
@@ -147,13 +159,95 @@ function expectFiniteFigures(result: EvalResult, shots: number): void {
   expect(() => JSON.parse(JSON.stringify(result))).not.toThrow();
 }
 
+/** A contact event of the sim's shape, at time t. */
+const touch = (segment: string, part: string, t = 0.4): RuleEvent => ({ kind: 'contact', time: t, segment, part, reason: '', speed: 5 });
+const watchOf = (...events: RuleEvent[]) => {
+  const w = new DeflectionWatch();
+  for (const e of events) w.take([e]);
+  return w;
+};
+
+describe('the deflection rules', () => {
+  it('strict: a first touch by a hand, forearm, foot or shank with no torso, neck or head after it', () => {
+    expect(DEFLECTION_RULE.distal_segments).toEqual(['left_hand', 'left_forearm', 'right_hand', 'right_forearm', 'left_foot', 'left_shank', 'right_foot', 'right_shank']);
+    for (const [segment, part] of [['right_forearm', 'right_arm'], ['left_hand', 'left_arm'], ['left_shank', 'left_leg'], ['right_foot', 'right_leg']]) {
+      const w = watchOf(touch(segment, part));
+      expect([w.outcome, w.strictLimb, w.lenientLimb, w.decided], segment).toEqual(['deflected', part, part, false]);
+    }
+    // The floor or the stool first does not count as the body; the shank after it does.
+    const floor = watchOf(touch('floor', 'floor', 0.3), touch('stool_seat', 'stool', 0.35), touch('left_shank', 'left_leg'));
+    expect([floor.outcome, floor.firstOther, floor.first?.segment]).toEqual(['deflected', 'floor', 'left_shank']);
+    // Later touches by limbs keep it; the torso, a neck segment or the skull afterwards undo it.
+    expect(watchOf(touch('right_forearm', 'right_arm'), touch('right_thigh', 'right_leg', 0.5)).outcome).toBe('deflected');
+    for (const [segment, part] of [['torso', 'torso'], ['c4', 'head'], ['skull', 'head']]) {
+      const w = watchOf(touch('right_forearm', 'right_arm'), touch('left_hand', 'left_arm', 0.45), touch(segment, part, 0.6));
+      expect([w.outcome, w.strictLimb, w.lenientLimb, w.coreAfter, w.decided], segment).toEqual(['struck_after', null, 'right_arm', segment, true]);
+    }
+  });
+
+  it('an upper arm or a thigh first, or the torso or head first, is not a strict deflection; the lenient rule takes any limb', () => {
+    for (const [segment, part] of [['left_upper_arm', 'left_arm'], ['right_thigh', 'right_leg']]) {
+      const w = watchOf(touch(segment, part), touch(part.startsWith('left') ? 'left_hand' : 'right_foot', part, 0.5));
+      expect([w.outcome, w.strictLimb, w.lenientLimb, w.decided], segment).toEqual(['proximal_first', null, part, true]);
+    }
+    const chest = watchOf(touch('torso', 'torso'));
+    expect([chest.outcome, chest.lenientLimb, chest.decided]).toEqual(['core_first', null, false]); // the lenient rule still open
+    chest.take([touch('left_forearm', 'left_arm', 0.7)]);
+    expect([chest.outcome, chest.lenientLimb, chest.decided, chest.coreAfter]).toEqual(['core_first', 'left_arm', true, null]);
+    // The sim's miss closes both; events after it are not read.
+    const missed = watchOf(touch('skull', 'head'), { kind: 'miss', time: 1, segment: '', part: '', reason: 'rest', speed: 0 }, touch('left_hand', 'left_arm', 1.1));
+    expect([missed.outcome, missed.miss, missed.lenientLimb]).toEqual(['core_first', 'rest', null]);
+    expect(new DeflectionWatch().outcome).toBe('untouched');
+    expect(SHOT_OUTCOMES).toEqual(['deflected', 'struck_after', 'proximal_first', 'core_first', 'untouched']);
+    // Events of one step are read in the sim's order: the torso before the hand is the torso first.
+    const same = new DeflectionWatch();
+    same.take([touch('torso', 'torso'), touch('right_hand', 'right_arm')]);
+    expect([same.outcome, same.lenientLimb]).toEqual(['core_first', 'right_arm']);
+  });
+
+  it("names the distal segments the body lacks; the sim's body has them all", async () => {
+    expect(() => checkDistalSegments(['left_hand', 'right_hand'])).toThrow('the strict deflection rule names segments the body does not have: left_forearm, right_forearm, left_foot');
+    const sim = await newSim();
+    try {
+      expect(() => checkDistalSegments(sim.bodyNames())).not.toThrow();
+    } finally {
+      sim.free();
+    }
+  });
+});
+
 describe('eval closed loop', () => {
-  it(`oracle, seed 1: at least ${ORACLE_MIN_DEFLECTED} of ${ORACLE_SHOTS} shots deflected`, async () => {
+  it(`oracle, seed 1: at least ${ORACLE_MIN_DEFLECTED} of ${ORACLE_SHOTS} shots deflected (lenient), more than the passive body by the strict rule`, async () => {
     const shots: ShotRecord[] = [];
     const result = await runCannonEval(newSim, null, { shots: ORACLE_SHOTS, seed: 1, controller: 'oracle' }, { onShot: (s) => shots.push(s) });
-    console.log(`cycle_eval oracle: ${JSON.stringify(result)}`);
+    console.log(`cycle_eval oracle: ${JSON.stringify({ ...result, shot_records: undefined })}`);
     expectFiniteFigures(result, ORACLE_SHOTS);
-    expect(result.deflected).toBeGreaterThanOrEqual(ORACLE_MIN_DEFLECTED);
+    expect(result.lenient.deflected).toBeGreaterThanOrEqual(ORACLE_MIN_DEFLECTED);
+    expect(result.passive).toBeNull(); // runCannonEval alone: no baseline
+    // Every shot's record agrees with the rule it is counted by.
+    for (const s of shots) {
+      if (s.limb !== null) {
+        expect(DEFLECTION_RULE.distal_segments).toContain(s.firstTouch!.segment);
+        expect([s.coreAfter, s.lenientLimb, s.firstTouch!.part]).toEqual([null, s.limb, s.limb]);
+        expect(['behind', 'timeout']).toContain(s.reason); // watched to the end of the shot
+        expect(s.firstTouch!.time).toBeGreaterThan(0);
+        expect(s.firstTouch!.speedBefore).toBeGreaterThan(0); // the ball was flying
+        expect(Number.isFinite(s.firstTouch!.speedAfter)).toBe(true);
+      }
+      if (s.outcome === 'struck_after') expect(s.coreAfter).not.toBeNull();
+      if (s.lenientLimb === null) expect(['behind', 'out_of_bounds', 'rest', 'timeout', 'cap']).toContain(s.reason);
+    }
+    // The passive body on the same shots (the dispatcher's baseline), and the lift over it.
+    const withBaseline = (await runEvalScenario('cannon', newSim, null, { shots: ORACLE_SHOTS, seed: 1, controller: 'oracle' })) as EvalResult;
+    const passive = withBaseline.passive!;
+    expect(passive.controller).toBe('none');
+    expect(passive.shots).toBe(ORACLE_SHOTS);
+    expect(withBaseline.deflected).toBe(result.deflected);
+    expect(passive.deflected).toBeLessThanOrEqual(passive.lenient.deflected);
+    expect(withBaseline.lift).toBeCloseTo(result.rate - passive.rate, 12);
+    expect(withBaseline.lenient.lift).toBeCloseTo(result.lenient.rate - passive.lenient.rate, 12);
+    console.log(`cycle_eval oracle vs passive: strict ${result.deflected} vs ${passive.deflected}, lenient ${result.lenient.deflected} vs ${passive.lenient.deflected} of ${ORACLE_SHOTS}`);
+    expect(result.deflected).toBeGreaterThan(passive.deflected);
     // The oracle's eyes foveate the ball exactly at each tick: every shot gets within 2°.
     expect(result.foveated_shots).toBe(ORACLE_SHOTS);
     // Compute per control tick, measured directly: every tick after firing is a single step,
@@ -176,7 +270,7 @@ describe('eval closed loop', () => {
     const { dir } = found as { dir: string };
     const networks = await loadModels(directoryUrl(dir), { fetch: diskFetch });
     const result = await runCannonEval(newSim, networks, { shots: 2, seed: 1, controller: 'dnn' });
-    console.log(`cycle_eval dnn (${networks.manifest.config ?? '?'} models): ${JSON.stringify(result)}`);
+    console.log(`cycle_eval dnn (${networks.manifest.config ?? '?'} models): ${JSON.stringify({ ...result, shot_records: undefined })}`);
     expectFiniteFigures(result, 2);
     expect(result.control_tick.steps_with_tick).toBeGreaterThan(0);
     expect(Number.isFinite(result.control_tick.cpu_ms_per_tick)).toBe(true);

@@ -5,7 +5,9 @@
 //! target by no less than what it measures, minus a margin; under
 //! 'none' foveation fails (the eyes do not move) and the head does not follow; under the DNN
 //! (the shipped networks, or HOMUNCULUS_MODELS_DIR) every loop runs and its figures are finite;
-//! `all` runs the four under the oracle with one trial each and reports each against its target.
+//! `all` runs the four under the oracle with one trial each and reports each against its target,
+//! the cannon and the reach beside the passive body on the same trials (none for the others;
+//! `passive: false` leaves it out).
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { ALL_SHOTS } from '../../web/src/eval/cli';
@@ -285,7 +287,7 @@ describe('eval scenarios in closed loop', () => {
       const result = all.scenarios[scenario];
       expect(result.scenario).toBe(scenario);
       expect(result.controller).toBe('oracle');
-      expect(lines.filter((l) => l.startsWith(`${scenario}: `)).length).toBe(2); // its heading and one trial
+      expect(lines.filter((l) => l.startsWith(`${scenario}: `) && !l.startsWith(`${scenario}: passive: `)).length).toBe(2); // its heading and one trial
       expect(typeof all.pass[scenario]).toBe('boolean');
     }
     const { cannon, foveation, neck, reach } = all.scenarios;
@@ -300,7 +302,16 @@ describe('eval scenarios in closed loop', () => {
     expect(tick.steps_with_tick).toBeGreaterThan(0);
     expect(Number.isFinite(tick.cpu_ms_per_tick)).toBe(true);
     expect(tick.realtime_factor_cpu).toBe(cannon.realtime_factor_cpu);
-    expect(all.wall_s).toBeCloseTo(cannon.wall_s + foveation.wall_s + neck.wall_s + reach.wall_s, 9);
+    // The passive baseline: the cannon and the reach only, the same trials under 'none'.
+    expect(cannon.passive).toMatchObject({ controller: 'none', shots: 1 });
+    expect(cannon.lift).toBeCloseTo(cannon.rate - cannon.passive!.rate, 12);
+    expect(reach.passive).toMatchObject({ controller: 'none', trials: 1, reached: 0 }); // no limb is sent under 'none'
+    expect(reach.lift).toBeCloseTo(reach.rate, 12);
+    expect('passive' in foveation || 'passive' in neck).toBe(false);
+    expect(lines.filter((l) => l.startsWith('cannon: passive: ')).length).toBe(2); // its heading and one shot
+    expect(all.wall_s).toBeCloseTo(cannon.wall_s + foveation.wall_s + neck.wall_s + reach.wall_s + cannon.passive!.wall_s + reach.passive!.wall_s, 9);
+    const bare = await runEvalScenario('reach', newSim, null, { shots: 1, seed: 1, controller: 'oracle', passive: false });
+    expect(bare).toMatchObject({ passive: null, lift: null });
     expect(() => JSON.parse(JSON.stringify(all))).not.toThrow();
   }, 60_000);
 

@@ -3,7 +3,9 @@ spec list and fake closed-loop records it has a section per network (15) with it
 training figures, loss curve, file size and float16 cost; the DNN vs oracle table with each
 scenario's pass or FAIL against its target and the compute per control tick; the commands that
 reproduce the figures; 'not measured yet — run: …' where a record is missing, and 'stale' where
-the DNN's was measured on another manifest. `python -m training card` rewrites it from a
+the DNN's was measured on another manifest or any record on other sources than the tree's (or is
+a v1 record); the cannon by the strict and the lenient rule, and the cannon and the reach beside
+the passive body with the lift over it, per record and pooled over seeds. `python -m training card` rewrites it from a
 directory. The data ranges are the simulator's constants (shared_constants()) and the targets
 each record's own, so neither can drift from a copy; a record without targets is an error; and
 where git says a range changed after the export, the card says so."""
@@ -18,7 +20,7 @@ from pathlib import Path
 
 import pytest
 
-from training.card import CLOSED_LOOP_FILES, range_changes, ranges_note, write_model_card
+from training.card import CLOSED_LOOP_FILES, range_changes, ranges_note, sources_sha256, write_model_card
 from training.card_ranges import RANGE_CONSTANTS, data_ranges
 from training.constants import shared_constants
 from training.networks import network_specs
@@ -28,6 +30,7 @@ REPO = TRAINING.parent
 MUSCLES = {"neck": 216, "left_arm": 29, "right_arm": 29, "left_leg": 39, "right_leg": 39}
 JOINTS = {"neck": 24, "left_arm": 7, "right_arm": 7, "left_leg": 6, "right_leg": 6}
 SCENARIOS = ("foveation", "neck", "reach", "cannon")
+TREE_SOURCES = sources_sha256()
 
 
 def fake_manifest() -> dict:
@@ -63,9 +66,10 @@ def fake_record(controller: str, passed: dict, sha=None) -> dict:
             "wall_ms_per_physics_step": 0.11, "measured_in": "cannon", "realtime_factor_cpu": 4.2}
     rate = lambda ok, hi, lo: hi if ok else lo  # noqa: E731
     return {
-        "format": "homunculus-closed-loop v1",
+        "format": "homunculus-closed-loop v2",
         "command": f"npm run eval -- --scenario all --controller {controller} --out x/{CLOSED_LOOP_FILES[controller]}",
         "date": "2026-12-14T01:02:03.000Z", "git": {"commit": "0123456789abcdef", "dirty": False}, "node": "v20",
+        "sources": {"sha256": TREE_SOURCES, "files": 131, "pathspecs_file": "scripts/closed_loop_sources.json"},
         "models": {"dir": "public/models", "config": "full", "created": "x", "manifest_sha256": sha} if controller == "dnn" else None,
         "scenario": "all", "controller": controller, "seed": 1,
         "trials": {"cannon": 100, "foveation": 100, "neck": 5, "reach": 20},
@@ -75,7 +79,12 @@ def fake_record(controller: str, passed: dict, sha=None) -> dict:
         "compute_per_control_tick": tick,
         "scenarios": {
             "cannon": {"shots": 100, "deflected": rate(passed["cannon"], 85, 34), "rate": rate(passed["cannon"], 0.85, 0.34),
-                       "by_limb": {"left_arm": 30, "right_arm": 30, "left_leg": 15, "right_leg": 10}, "foveation_error_deg": 3.9,
+                       "by_limb": {"left_arm": 30, "right_arm": 30, "left_leg": 15, "right_leg": 10},
+                       "lenient": {"deflected": rate(passed["cannon"], 90, 41), "rate": rate(passed["cannon"], 0.9, 0.41), "lift": 0.52},
+                       "passive": {"controller": "none", "shots": 100, "deflected": 21, "rate": 0.21, "lenient": {"deflected": 38, "rate": 0.38}},
+                       "lift": rate(passed["cannon"], 0.64, 0.13),
+                       "by_outcome": {"deflected": 85, "struck_after": 3, "proximal_first": 2, "core_first": 6, "untouched": 4},
+                       "foveation_error_deg": 3.9,
                        "time_to_foveate_s": 0.007, "foveated_shots": 100, "sim_warnings": 0, "control_tick": tick},
             "foveation": {"trials": 100, "foveated": rate(passed["foveation"], 97, 3), "rate": rate(passed["foveation"], 0.97, 0.03),
                           "rate_after_1_saccade": 0.9, "miss_deg_after_saccade_2": {"median": 0.3, "mean": 0.4, "p95": 0.9},
@@ -84,7 +93,8 @@ def fake_record(controller: str, passed: dict, sha=None) -> dict:
                      "path": {"duration_s": 10}, "pass": passed["neck"], "sim_warnings": 0},
             "reach": {"trials": 20, "reached": rate(passed["reach"], 19, 2), "rate": rate(passed["reach"], 0.95, 0.1),
                       "closest_surface_m_median": -0.021, "by_limb": {"left_arm": 9, "right_arm": 11, "left_leg": 0, "right_leg": 0, "none": 0},
-                      "pass": passed["reach"], "sim_warnings": 0},
+                      "passive": {"controller": "none", "trials": 20, "reached": 0, "rate": 0.0, "within_by_other_hand": 1},
+                      "lift": rate(passed["reach"], 0.95, 0.1), "pass": passed["reach"], "sim_warnings": 0},
         },
         "wall_s": 46.3, "cpu_s": 45.0,
     }
@@ -182,8 +192,8 @@ def test_the_targets_are_the_records_and_a_record_without_them_is_an_error(model
     dnn = fake_record("dnn", everything, sha)
     dnn["targets"] = {**dnn["targets"], "cannon": {"rate": 0.7, "shots": 200}}
     card = write_model_card(manifest, out, closed_loop={"dnn": dnn, "oracle": None}).read_text()
-    assert "≥ 70 % of 200 cannon shots deflected by a limb" in table_row(card, "cannon")
-    assert "85 % (85/100) — only 100 shots, the target counts 200" in table_row(card, "cannon")
+    assert "≥ 70 % of 200 cannon shots deflected (strict: first touched by a hand, forearm, foot or shank" in table_row(card, "cannon")
+    assert "85 % (85/100) strict; lenient 90 % (90/100) — only 100 shots, the target counts 200" in table_row(card, "cannon")
     # No record at all: the targets are not typed by the card.
     card = write_model_card(manifest, out, closed_loop={"dnn": None, "oracle": None}, seed_records=[]).read_text()
     assert "| cannon | stated by the eval's record (none yet) |" in card
@@ -209,7 +219,7 @@ def test_the_dnn_vs_oracle_table_judges_each_target_and_gives_the_compute_per_ti
         "foveation": "≥ 95 % of placements within 1° in ≤ 2 saccades (ball within 60° of the gaze)",
         "neck": "head direction RMS error ≤ 3°",
         "reach": "≥ 90 % of trials with the palm within 3 cm of the ball in 1 s",
-        "cannon": "≥ 80 % of 100 cannon shots deflected by a limb",
+        "cannon": "≥ 80 % of 100 cannon shots deflected (strict: first touched by a hand, forearm, foot or shank, and no torso, neck or head after it)",
     }
     for scenario in SCENARIOS:
         cells = [c.strip() for c in table_row(card, scenario).strip("|").split("|")]
@@ -219,7 +229,7 @@ def test_the_dnn_vs_oracle_table_judges_each_target_and_gives_the_compute_per_ti
     assert "97 % (97/100)" in table_row(card, "foveation")
     assert "RMS 12.50° (mean of 5 trials of 10 s" in table_row(card, "neck")
     assert "10 % (2/20); median closest palm 2.1 cm inside the ball's surface" in table_row(card, "reach")
-    assert "85 % (85/100)" in table_row(card, "cannon")
+    assert "85 % (85/100) strict; lenient 90 % (90/100)" in table_row(card, "cannon")
     compute = table_row(card, "compute per control tick (50 Hz)")
     assert "3.21 ms CPU (3.50 ms wall) over 1,234 ticks" in compute and "1.23 ms CPU" in compute
     assert "The DNN passes 2 of 4 targets; it fails neck, reach. The oracle passes 4 of 4." in card
@@ -330,3 +340,76 @@ def test_the_card_says_when_the_ranges_changed_after_the_export(models):
     # From this checkout's history (nothing where git is not there): only the card's constants.
     for commit, when, name in range_changes():
         assert name in RANGE_CONSTANTS and when.tzinfo is not None and re.fullmatch(r"[0-9a-f]{7,}", commit)
+
+
+def test_the_cannon_and_the_reach_stand_beside_the_passive_body_with_the_lift(models):
+    out, manifest, sha = models
+    everything = {s: True for s in SCENARIOS}
+    write_records(out, sha, everything)
+    card = write_model_card(manifest, out).read_text()
+    assert "### Against the passive body" in card
+    dnn = "DNN (config `full`)"
+    assert table_row(card, f"{dnn} | cannon | strict") == f"| {dnn} | cannon | strict | 85 % (85/100) | 21 % (21/100) | +64 points |"
+    assert table_row(card, f"{dnn} | cannon | lenient") == f"| {dnn} | cannon | lenient | 90 % (90/100) | 38 % (38/100) | +52 points |"
+    assert table_row(card, f"{dnn} | reach | —") == f"| {dnn} | reach | — | 95 % (19/20) | 0 % (0/20) | +95 points |"
+    assert table_row(card, "oracle (IK / ID / QP) | cannon | strict").endswith("| 85 % (85/100) | 21 % (21/100) | +64 points |")
+    assert "They deflect 85 % (85/100) of the cannon's shots by the strict rule (90 % (90/100) by the lenient one); " \
+           "the passive body 21 % (21/100) of the same shots (38 % (38/100) lenient)." in card
+    assert "the shots by outcome: deflected 85, struck after 3, proximal first 2, core first 6, untouched 4" in card
+    # A lift below the passive body's is shown with its sign.
+    worse = fake_record("dnn", everything, sha)
+    worse["scenarios"]["cannon"]["passive"] = {"controller": "none", "shots": 100, "deflected": 90, "rate": 0.9,
+                                               "lenient": {"deflected": 95, "rate": 0.95}}
+    card = write_model_card(manifest, out, closed_loop={"dnn": worse, "oracle": None}).read_text()
+    assert table_row(card, f"{dnn} | cannon | strict").endswith("| 85 % (85/100) | 90 % (90/100) | −5 points |")
+    # A result without its passive run says so instead of a lift.
+    del worse["scenarios"]["reach"]["passive"]
+    card = write_model_card(manifest, out, closed_loop={"dnn": worse, "oracle": None}).read_text()
+    assert table_row(card, f"{dnn} | reach | —") == f"| {dnn} | reach | — | — | not measured | — |"
+    # Over seeds: the counts pooled, the passive's too.
+    second = {**fake_record("dnn", {**everything, "reach": False}, sha), "seed": 2}
+    second["scenarios"]["cannon"]["passive"] = {"controller": "none", "shots": 100, "deflected": 19, "rate": 0.19,
+                                                "lenient": {"deflected": 40, "rate": 0.40}}
+    card = write_model_card(manifest, out, seed_records=[("closed_loop_dnn_seed2.json", second)]).read_text()
+    pooled = card.split("Pooled over seeds 1, 2, beside the passive body on the same trials:")[1]
+    assert f"| {dnn} | cannon | strict | 85 % (170/200) | 20 % (40/200) | +65 points |" in pooled
+    assert f"| {dnn} | cannon | lenient | 90 % (180/200) | 39 % (78/200) | +51 points |" in pooled
+    assert f"| {dnn} | reach | — | 52 % (21/40) | 0 % (0/40) | +52 points |" in pooled
+
+
+def test_a_record_on_other_sources_or_of_the_old_format_is_stale(models):
+    out, manifest, sha = models
+    everything = {s: True for s in SCENARIOS}
+    write_records(out, sha, everything)
+    assert "stale" not in write_model_card(manifest, out).read_text()
+    # The tree's sources differ from the records': both are stale, their figures not shown.
+    card = write_model_card(manifest, out, sources="a" * 64).read_text()
+    assert card.count(f"stale: measured on other sources (sources sha256 {TREE_SOURCES[:12]}…, the tree's is aaaaaaaaaaaa…") == 2
+    for scenario in SCENARIOS:
+        assert table_row(card, scenario).endswith("| not measured yet | not measured yet |")
+    assert "**pass**" not in card and "Their closed-loop figures are not measured yet" in card
+    # A record without a sources hash is stale too; a seed record on other sources is left out.
+    bare = fake_record("oracle", everything)
+    del bare["sources"]
+    seed = {**fake_record("dnn", everything, sha), "seed": 2, "sources": {"sha256": "b" * 64, "files": 1}}
+    card = write_model_card(manifest, out, closed_loop={"dnn": fake_record("dnn", everything, sha), "oracle": bare},
+                            seed_records=[("closed_loop_dnn_seed2.json", seed)]).read_text()
+    assert "oracle (IK / ID / QP): stale: measured on other sources (sources sha256 None…" in card
+    assert "`closed_loop_dnn_seed2.json` is left out: stale: measured on other sources (sources sha256 bbbbbbbbbbbb…" in card
+    assert table_row(card, "cannon").endswith("— **pass** | not measured yet |")
+    # A v1 record (the lenient rule alone) is stale whatever its hashes.
+    old = {**fake_record("dnn", everything, sha), "format": "homunculus-closed-loop v1"}
+    card = write_model_card(manifest, out, closed_loop={"dnn": old, "oracle": None}).read_text()
+    assert "stale: a v1 record (the lenient deflection rule alone, no passive baseline, no sources hash)" in card
+    assert "**pass**" not in card
+
+
+def test_a_record_whose_sources_changed_during_its_run_is_stale(models):
+    out, manifest, sha = models
+    everything = {s: True for s in SCENARIOS}
+    moved = fake_record("dnn", everything, sha)
+    moved["sources"] = {**moved["sources"], "changed_during_run": True}
+    card = write_model_card(manifest, out, closed_loop={"dnn": moved, "oracle": None}).read_text()
+    assert "stale: its sources changed while it was measured" in card and "**pass**" not in card
+    moved["sources"]["changed_during_run"] = False
+    assert "**pass**" in write_model_card(manifest, out, closed_loop={"dnn": moved, "oracle": None}).read_text()

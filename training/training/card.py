@@ -12,9 +12,14 @@ and, for how far seed 1's figures carry, the same DNN run on other seeds of the 
     npm run eval -- --scenario all --controller dnn --seed 2 --out public/models/closed_loop_dnn_seed2.json
 
 Export (export.py) writes the card after the report; `python -m training card` rewrites it from
-the files already there, without training. A closed-loop record counts for these networks only
-when its manifest sha256 is this manifest's (a re-export makes the old figures stale); a
-missing or stale one is said so, with the command that measures it. The targets each scenario
+the files already there, without training. A closed-loop record counts only when it was measured
+on this tree: its manifest sha256 is this manifest's (a re-export makes the old figures stale) and
+its sources sha256 is the tree's (`sources_sha256`: the files scripts/closed_loop_sources.json
+names, hashed as it says, the same definition scripts/closed_loop_sources.mjs computes for the
+eval); a missing or stale one is said so in place of its figures, with the command that measures
+it. The cannon's headline is the strict deflection rule (web/src/eval/deflection.ts), the lenient
+rule beside it, and the cannon's and the reach's figures stand beside the passive body's on the
+same trials (controller `none`) with the lift over it. The targets each scenario
 is judged against are the ones the eval wrote into its record; a record without them is an
 error naming its file. The data ranges are the Rust constants as the simulator gives them now
 (`homunculus_sim.shared_constants()`; the manifest does not record them); where `git log`
@@ -24,6 +29,7 @@ shows one changed after the export, the card says so.
 import hashlib
 import json
 import re
+import subprocess
 from pathlib import Path
 
 from .card_ranges import data_ranges, range_changes, ranges_note
@@ -32,7 +38,9 @@ from .constants import shared_constants
 REPO = Path(__file__).resolve().parents[2]
 CARD = "README.md"
 CLOSED_LOOP_FILES = {"dnn": "closed_loop_dnn.json", "oracle": "closed_loop_oracle.json"}
-CLOSED_LOOP_FORMAT = "homunculus-closed-loop v1"
+CLOSED_LOOP_FORMAT = "homunculus-closed-loop v2"
+# The file set whose hash says which sources a record was measured on (scripts/eval.mjs writes it).
+SOURCES_FILE = "scripts/closed_loop_sources.json"
 # The DNN's `--scenario all` records on other seeds: closed_loop_dnn_seed{N}.json.
 SEED_RECORD = re.compile(r"closed_loop_dnn_seed(\d+)\.json")
 SCENARIOS = ("foveation", "neck", "reach", "cannon")
@@ -64,7 +72,8 @@ def target_text(scenario: str, t: dict) -> str:
         return f"head direction RMS error ≤ {t['rms_deg']:g}° following a slowly moving ball"
     if scenario == "reach":
         return f"≥ {_pct(t['rate'])} of trials with the palm within {100 * t['within_m']:g} cm of the ball in {t['time_s']:g} s"
-    return f"≥ {_pct(t['rate'])} of {t['shots']} cannon shots deflected by a limb"
+    return (f"≥ {_pct(t['rate'])} of {t['shots']} cannon shots deflected (strict: first touched by a hand, forearm, foot or "
+            "shank, and no torso, neck or head after it)")
 
 
 def measured_text(scenario: str, r: dict, target: dict) -> str:
@@ -79,7 +88,7 @@ def measured_text(scenario: str, r: dict, target: dict) -> str:
         gap = r["closest_surface_m_median"]  # < 0: the palm inside the held ball
         where = f"{100 * gap:.1f} cm from" if gap >= 0 else f"{-100 * gap:.1f} cm inside"
         return f"{_pct(r['rate'])} ({r['reached']}/{r['trials']}); median closest palm {where} the ball's surface"
-    text = f"{_pct(r['rate'])} ({r['deflected']}/{r['shots']})"
+    text = f"{_pct(r['rate'])} ({r['deflected']}/{r['shots']}) strict; lenient {_pct(r['lenient']['rate'])} ({r['lenient']['deflected']}/{r['shots']})"
     if r["shots"] < target["shots"]:
         text += f" — only {r['shots']} shots, the target counts {target['shots']}"
     return text
@@ -123,6 +132,33 @@ def manifest_sha256(out_dir: Path):
     return hashlib.sha256(path.read_bytes()).hexdigest() if path.exists() else None
 
 
+def sources_sha256(repo: Path = REPO):
+    """The hash of the sources that shape the closed loop in the checkout `repo`, as
+    scripts/closed_loop_sources.json defines it (its `hash`): None where git cannot list the
+    files (not a checkout). A bad definition is a ValueError naming the file."""
+    spec_path = Path(repo) / SOURCES_FILE
+    spec = json.loads(spec_path.read_text())
+    specs = spec.get("pathspecs")
+    if not (isinstance(specs, list) and specs and all(isinstance(p, str) and p for p in specs)):
+        raise ValueError(f"{spec_path}: 'pathspecs' must be a non-empty list of paths, got {specs!r}")
+    try:
+        listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard", "--", *specs],
+                                cwd=repo, capture_output=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    paths = sorted({p for p in listed.decode("utf-8").split("\0") if p and (Path(repo) / p).exists()}, key=lambda p: p.encode("utf-8"))
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(f"{p}\0{hashlib.sha256((Path(repo) / p).read_bytes()).hexdigest()}\n".encode("utf-8"))
+    return h.hexdigest()
+
+
+def tree_state(out_dir: Path, sources=None) -> dict:
+    """What a record must have been measured on to count: {"manifest": out_dir's manifest sha256,
+    "sources": the tree's sources sha256 (`sources`, else sources_sha256())}."""
+    return {"manifest": manifest_sha256(out_dir), "sources": sources_sha256() if sources is None else sources}
+
+
 def eval_command(controller: str, out_dir: Path) -> str:
     d = _repo_path(out_dir)
     models = f" --models {d}" if controller == "dnn" else ""
@@ -148,9 +184,9 @@ def load_seed_records(out_dir: Path) -> list:
     return [(p.name, json.loads(p.read_text())) for _, p in sorted(found)]
 
 
-def seed_record_status(name: str, record: dict, sha, seeds_taken: set):
+def seed_record_status(name: str, record: dict, tree: dict, seeds_taken: set):
     """Why a seed record cannot join the table (None: it can)."""
-    why = closed_loop_status("dnn", record, sha)
+    why = closed_loop_status("dnn", record, tree)
     if why is not None:
         return why.replace(CLOSED_LOOP_FILES["dnn"], name)
     seed = SEED_RECORD.fullmatch(name).group(1)
@@ -161,8 +197,10 @@ def seed_record_status(name: str, record: dict, sha, seeds_taken: set):
     return None
 
 
-# The counted scenarios' (successes, trials) keys in their eval JSON.
+# The counted scenarios' (successes, trials) keys in their eval JSON; the cannon's are the strict rule's.
 COUNTED = {"foveation": ("foveated", "trials"), "reach": ("reached", "trials"), "cannon": ("deflected", "shots")}
+# The scenarios whose figures stand beside the passive body's (controller none, the same trials).
+PASSIVE = ("cannon", "reach")
 
 
 def _pooled(scenario: str, records: list, target: dict):
@@ -183,7 +221,46 @@ def _seed_cell(scenario: str, r: dict) -> str:
     return f"{r[hit]}/{r[of]}"
 
 
-def seed_rows(dnn, seed_records: list, sha) -> tuple:
+def _lift(x: float) -> str:
+    """A lift (a difference of rates) in percentage points, with its sign."""
+    return f"{'+' if x >= 0 else '−'}{100 * abs(x):.0f} points"
+
+
+def _share(n: int, of: int) -> str:
+    return f"{_pct(n / of) if of else '—'} ({n}/{of})"
+
+
+def passive_rows(scenario: str, rs: list) -> list:
+    """[(rule, (hits, of), (passive hits, passive of))] of a PASSIVE scenario over the results `rs`
+    (one seed's, or several pooled: the counts summed); [] where a result has no passive run."""
+    if not rs or any(r.get("passive") is None for r in rs):
+        return []
+    total = lambda f: sum(f(r) for r in rs)  # noqa: E731
+    if scenario == "cannon":
+        shots, passive_shots = total(lambda r: r["shots"]), total(lambda r: r["passive"]["shots"])
+        return [("strict", (total(lambda r: r["deflected"]), shots), (total(lambda r: r["passive"]["deflected"]), passive_shots)),
+                ("lenient", (total(lambda r: r["lenient"]["deflected"]), shots),
+                 (total(lambda r: r["passive"]["lenient"]["deflected"]), passive_shots))]
+    return [("—", (total(lambda r: r["reached"]), total(lambda r: r["trials"])),
+             (total(lambda r: r["passive"]["reached"]), total(lambda r: r["passive"]["trials"])))]
+
+
+def passive_table(columns: list) -> list:
+    """The table of the PASSIVE scenarios beside the passive body: `columns` [(label, [results per seed] per
+    scenario {scenario: [...]})]: a row per label, scenario and rule with the rate, the passive rate and the lift."""
+    lines = ["| controller | scenario | rule | measured | passive (`none`) | lift |", "|---|---|---|---|---|---|"]
+    for label, per_scenario in columns:
+        for sc in PASSIVE:
+            rows = passive_rows(sc, per_scenario[sc])
+            if not rows:
+                lines.append(f"| {label} | {sc} | — | — | not measured | — |")
+            for rule, (n, of), (pn, pof) in rows:
+                lift = _lift(n / of - pn / pof) if of and pof else "—"
+                lines.append(f"| {label} | {sc} | {rule} | {_share(n, of)} | {_share(pn, pof)} | {lift} |")
+    return lines
+
+
+def seed_rows(dnn, seed_records: list, tree: dict) -> tuple:
     """(rows, notes): the main record (`dnn`, usable or None) and each usable seed record, in that order;
     a line per record left out, saying why."""
     rows, notes, taken = [], [], set()
@@ -191,7 +268,7 @@ def seed_rows(dnn, seed_records: list, sha) -> tuple:
         rows.append(dnn)
         taken.add(dnn["seed"])
     for name, record in seed_records:
-        why = seed_record_status(name, record, sha, taken)
+        why = seed_record_status(name, record, tree, taken)
         if why is None:
             rows.append(record)
             taken.add(record["seed"])
@@ -229,7 +306,9 @@ def seeds_section(rows: list, notes: list, label: str) -> list:
                  f"{sum(ok for _, ok in pooled.values())} of {len(SCENARIOS)} |")
     failed = [sc for sc, (_, ok) in pooled.items() if not ok]
     lines += ["", f"Over seeds {seeds} together the {label} passes {len(SCENARIOS) - len(failed)} of {len(SCENARIOS)} targets"
-              + (f"; it fails {', '.join(failed)}." if failed else ".")]
+              + (f"; it fails {', '.join(failed)}." if failed else "."),
+              "", f"Pooled over seeds {seeds}, beside the passive body on the same trials:", ""]
+    lines += passive_table([(label, {sc: [r["scenarios"][sc] for r in rows] for sc in PASSIVE})])
     return lines
 
 
@@ -252,28 +331,40 @@ def check_records(out_dir: Path, records: dict, seed_records: list):
             record_targets(Path(out_dir) / name, record)
 
 
-def closed_loop_status(controller: str, record, sha):
-    """Why a record cannot stand for these networks (None: it can)."""
+def closed_loop_status(controller: str, record, tree: dict):
+    """Why a record cannot stand for these networks and this tree (None: it can); `tree`: tree_state()."""
     if record is None:
         return "not measured yet"
+    if record.get("format") == "homunculus-closed-loop v1":
+        return ("stale: a v1 record (the lenient deflection rule alone, no passive baseline, no sources hash), "
+                "from before the strict rule: measure it again")
     if record.get("format") != CLOSED_LOOP_FORMAT or record.get("scenario") != "all" or record.get("controller") != controller:
         return (f"{CLOSED_LOOP_FILES[controller]} is not a `--scenario all --controller {controller}` record "
                 f"(format {record.get('format')!r}, scenario {record.get('scenario')!r}, controller {record.get('controller')!r})")
     if record.get("limb_perception", "nets") != "nets":
         return (f"measured with a diagnostic limb perception ({record.get('limb_perception')!r}, `--limb-perception`), "
                 "not the networks' own")
+    sha = tree["manifest"]
     if controller == "dnn":
         measured = (record.get("models") or {}).get("manifest_sha256")
         if sha is not None and measured != sha:
             return (f"measured on other networks (manifest sha256 {str(measured)[:12]}…, this one is {sha[:12]}…): "
                     "stale, not measured for these networks yet")
+    sources = tree["sources"]
+    if (record.get("sources") or {}).get("changed_during_run"):
+        return "stale: its sources changed while it was measured: measure it again"
+    measured = (record.get("sources") or {}).get("sha256")
+    if sources is not None and measured != sources:
+        return (f"stale: measured on other sources (sources sha256 {str(measured)[:12]}…, the tree's is {sources[:12]}…; "
+                f"{SOURCES_FILE} names the files): measure it again")
     return None
 
 
-def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((), ())) -> list:
-    """The closed-loop part of the card; `seeds`: seed_rows' (rows, notes) of the DNN on other seeds."""
-    sha = manifest_sha256(out_dir)
-    status = {c: closed_loop_status(c, records.get(c), sha) for c in CLOSED_LOOP_FILES}
+def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((), ()), tree=None) -> list:
+    """The closed-loop part of the card; `seeds`: seed_rows' (rows, notes) of the DNN on other seeds;
+    `tree`: tree_state() (None: computed)."""
+    tree = tree_state(out_dir) if tree is None else tree
+    status = {c: closed_loop_status(c, records.get(c), tree) for c in CLOSED_LOOP_FILES}
     usable = {c: records[c] for c in CLOSED_LOOP_FILES if status[c] is None}
     # The targets of a record that stands for these networks, else of any record (stale ones still state the eval's).
     stated = [r for r in (*usable.values(), *records.values()) if r is not None and "targets" in r]
@@ -299,7 +390,9 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
             commit = f", commit {git['commit'][:10]}{' (uncommitted changes)' if git.get('dirty') else ''}" if git.get("commit") else ""
             models = r.get("models")
             on = f", networks `{models['dir']}` (config `{models['config']}`, manifest sha256 {models['manifest_sha256'][:12]}…)" if models else ""
-            lines.append(f"- {label[c]}: `{r['command']}` on {r['date']}{commit}{on}; {r['wall_s']:.0f} s of wall time")
+            src = r.get("sources") or {}
+            sources = f", sources sha256 {src['sha256'][:12]}… ({src['files']} files)" if src.get("sha256") else ""
+            lines.append(f"- {label[c]}: `{r['command']}` on {r['date']}{commit}{on}{sources}; {r['wall_s']:.0f} s of wall time")
     lines += ["", f"| scenario | target | {label['dnn']} | oracle |", "|---|---|---|---|"]
     for s in SCENARIOS:
         cells = []
@@ -340,13 +433,26 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
         if "oracle" in usable:
             passed = [s for s in SCENARIOS if usable["oracle"]["pass"][s]]
             lines[-1] += f" The oracle passes {len(passed)} of {len(SCENARIOS)}."
+    lines += ["", "### Against the passive body", "",
+              "The cannon and the reach run a second time on the same trials with controller `none`: the body holding its rest "
+              "pose, nothing steering it, so what a hanging arm or a leg in the ball's path does by itself. The cannon counts "
+              "by two rules (web/src/eval/deflection.ts): **strict**, the headline and the target's — the ball's first contact "
+              "with the body is by a hand, forearm, foot or shank, and it touches no torso, neck or head segment afterwards in "
+              "that shot; **lenient** — any arm or leg segment touches it before the simulator's miss event. The lift is the "
+              "rate less the passive rate, in percentage points.", ""]
+    if usable:
+        lines += passive_table([(label[c], {sc: [r["scenarios"][sc]] for sc in PASSIVE}) for c, r in usable.items()])
+    else:
+        lines.append("- none yet")
     lines += ["", "Details per controller (from the same records):", ""]
     for c, r in usable.items():
         can, fov, neck, reach = (r["scenarios"][s] for s in ("cannon", "foveation", "neck", "reach"))
         by_limb = ", ".join(f"{k} {v}" for k, v in can["by_limb"].items())
+        outcomes = ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in can["by_outcome"].items())
         ttf = "never foveated" if can["time_to_foveate_s"] is None else f"both eyes foveated after {can['time_to_foveate_s']:.3f} s on average"
         lines += [
-            f"- {label[c]}, seed {r['seed']}: cannon {can['deflected']}/{can['shots']} deflected ({by_limb}), gaze error "
+            f"- {label[c]}, seed {r['seed']}: cannon {can['deflected']}/{can['shots']} deflected by the strict rule ({by_limb}; "
+            f"the shots by outcome: {outcomes}), gaze error "
             f"{can['foveation_error_deg']:.1f}° mean after firing, {ttf} ({can['foveated_shots']} shots; as web/src/eval/cannon.ts "
             "measures them); foveation "
             f"{_pct(fov['rate_after_1_saccade'])} after one saccade, miss after two {fov['miss_deg_after_saccade_2']['median']:.2f}° "
@@ -380,6 +486,12 @@ def _status_lines(manifest: dict, dnn, pooled=None, seeds="") -> list:
         passed = sum(bool(dnn["pass"][s]) for s in SCENARIOS)
         text += (f" In closed loop they pass **{passed} of {len(SCENARIOS)}** targets on seed {dnn['seed']} "
                  "(below; the oracle's figures beside them).")
+        can = dnn["scenarios"]["cannon"]
+        passive = can.get("passive")
+        text += (f" They deflect {_share(can['deflected'], can['shots'])} of the cannon's shots by the strict rule "
+                 f"({_share(can['lenient']['deflected'], can['shots'])} by the lenient one)"
+                 + (f"; the passive body {_share(passive['deflected'], passive['shots'])} of the same shots "
+                    f"({_share(passive['lenient']['deflected'], passive['shots'])} lenient)." if passive else "."))
         if pooled is not None:
             failed = [s for s in SCENARIOS if not pooled[s]]
             text += (f" Over seeds {seeds} pooled they pass **{len(SCENARIOS) - len(failed)} of {len(SCENARIOS)}**"
@@ -439,19 +551,19 @@ def network_section(entry: dict, constants: dict | None = None) -> list:
     ]
 
 
-def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, seed_records=None, constants=None) -> str:
+def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, seed_records=None, constants=None, sources=None) -> str:
     """The card's markdown. `closed_loop`: {controller: record or None}; None reads out_dir's files.
     `changes`: range_changes() (None: from git). `seed_records`: [(file name, record)] of the DNN on
     other seeds; None reads out_dir's closed_loop_dnn_seed{N}.json. `constants`: the simulator's
-    (None: shared_constants())."""
+    (None: shared_constants()). `sources`: the tree's sources sha256 (None: sources_sha256())."""
     records = load_closed_loop(out_dir) if closed_loop is None else closed_loop
     seed_records = load_seed_records(out_dir) if seed_records is None else seed_records
     check_records(out_dir, records, seed_records)
     constants = shared_constants() if constants is None else constants
     nets = manifest["networks"]
-    sha = manifest_sha256(out_dir)
-    dnn = records.get("dnn") if closed_loop_status("dnn", records.get("dnn"), sha) is None else None
-    rows, notes = seed_rows(dnn, seed_records, sha)
+    tree = tree_state(out_dir, sources)
+    dnn = records.get("dnn") if closed_loop_status("dnn", records.get("dnn"), tree) is None else None
+    rows, notes = seed_rows(dnn, seed_records, tree)
     pooled = pooled_passes(rows) if dnn is not None and len(rows) > 1 else None
     seeds = ", ".join(str(r["seed"]) for r in rows)
     lines = [
@@ -470,7 +582,7 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, se
                      f"{t['samples']:,} | {t['epochs']} ({t['stopped']}) | {t['validation_loss']:.4g} | {rmse_text(e)} | "
                      f"{_mb(e['bytes'])} | {e.get('weights_dtype') or 'float32'} |")
     lines += [""]
-    lines += closed_loop_section(manifest, out_dir, records, (rows, notes))
+    lines += closed_loop_section(manifest, out_dir, records, (rows, notes), tree)
     lines += ["", "## The networks", "",
               "Per network: the data it learned from (the sampling ranges are the Rust constants named, as "
               "`homunculus_sim.shared_constants()` gives them; sim-wasm/src/constants.rs says where each is defined), its "
@@ -481,10 +593,10 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, se
     return "\n".join(lines).rstrip() + "\n"
 
 
-def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, seed_records=None, constants=None) -> Path:
+def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, seed_records=None, constants=None, sources=None) -> Path:
     """Write OUT/README.md from the manifest and the closed-loop records (see model_card)."""
     path = Path(out_dir) / CARD
-    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records, constants))
+    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records, constants, sources))
     return path
 
 

@@ -5,6 +5,7 @@ shows one changed after the export.
 """
 
 import datetime
+import functools
 import re
 import subprocess
 from pathlib import Path
@@ -24,9 +25,18 @@ RANGE_CONSTANTS = (
     "PATH_CHECKS", "MIN_FOOT_HEIGHT", "CONTROL_RATE_HZ",
 )
 RUST_SOURCE = "sim-wasm/src"
-# Joint order of ARM_RANGES_DEG / LEG_RANGES_DEG (their doc comments in the motor synthesis).
-ARM_JOINTS = ("shoulder flexion", "shoulder abduction", "shoulder rotation", "elbow flexion", "pronation", "wrist flexion", "wrist deviation")
-LEG_JOINTS = ("hip flexion", "hip abduction", "hip rotation", "knee flexion", "ankle dorsiflexion", "ankle inversion")
+
+
+@functools.cache
+def joint_labels(limb: str) -> tuple:
+    """The joints of `limb` in the order of its synthesis ranges (the simulator's
+    `group_joints`), named as the simulator names them without the side: "shoulder flexion"."""
+    import homunculus_sim
+
+    human = homunculus_sim.Human(seed=0)
+    names = human.joint_names()
+    side = limb.split("_")[0] + "_"
+    return tuple(names[i].removeprefix(side).replace("_", " ") for i in human.group_joints(limb))
 
 
 # ---- Formatting ----
@@ -102,7 +112,7 @@ def data_ranges(entry: dict, constants: dict | None = None) -> list:
     if dataset == "neck":
         return [f"- head targets: yaw within ±{head[0]:g}°, pitch within ±{head[1]:g}° (`HEAD_RANGE_DEG`); {episode}", pair]
     arm = dataset.endswith("arm")
-    ranges, joints = (R["ARM_RANGES_DEG"], ARM_JOINTS) if arm else (R["LEG_RANGES_DEG"], LEG_JOINTS)
+    ranges, joints = (R["ARM_RANGES_DEG"], joint_labels("right_arm")) if arm else (R["LEG_RANGES_DEG"], joint_labels("right_leg"))
     joint_text = ", ".join(f"{name} {_interval(r, '°')}" for name, r in zip(joints, ranges))
     foot = "" if arm else f"; a foot target at least {100 * R['MIN_FOOT_HEIGHT']:g} cm above the floor (`MIN_FOOT_HEIGHT`)"
     return [

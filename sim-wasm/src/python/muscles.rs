@@ -18,6 +18,12 @@ impl Human {
     fn muscle_groups(&self) -> HashMap<String, Vec<usize>> {
         self.sim.muscle_groups().into_iter().map(|(g, idx)| (g.to_string(), idx)).collect()
     }
+    /// The joints a muscle group moves (indices into `joint_names()`, root first): the order of
+    /// the group's proprioception and of the synthesis ranges (ARM_RANGES_DEG, LEG_RANGES_DEG).
+    /// ValueError for an unknown group.
+    fn group_joints(&self, group: &str) -> PyResult<Vec<usize>> {
+        self.sim.group_joints(group).map_err(value_error)
+    }
     /// Voluntary muscle activations, ndarray (352,), each clipped to [0, 1] when set.
     #[getter]
     fn activations<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {

@@ -52,9 +52,13 @@ export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|n
                 vector, as in the thesis), truth (the simulator's ball: what perfect perception would give) or
                 vergence (where the two gaze lines meet), diagnostics only, with --controller dnn; the
                 JSON says which (limb_perception), and the model card takes only nets
-Prints progress on stderr and one JSON object last on stdout: scenario, controller, seed and the figures
-(foveation, neck and reach add pass and thresholds; all adds the command line, the date, the models'
-config and manifest sha256, each scenario's figures and pass, and compute_per_control_tick).`;
+Prints progress on stderr and one JSON object last on stdout: where it came from (the command line and
+its options, the date, the commit, the sources' sha256, the models' config and manifest sha256), then
+scenario, controller, seed and the figures (foveation, neck and reach add pass and thresholds; all adds
+each scenario's figures and pass, and compute_per_control_tick). The cannon counts deflections by the
+strict rule (first touched by a hand, forearm, foot or shank, and no torso, neck or head after it;
+lenient: any arm or leg touch before a miss), and the cannon and reach under dnn or oracle carry the
+passive body's figures on the same trials (controller none) and the lift over them.`;
 
 /** A bad command line; the message names the bad value. */
 export class EvalArgumentError extends Error {

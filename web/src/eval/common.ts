@@ -32,6 +32,11 @@ export interface ScenarioOptions {
   cycle?: (sim: Simulation) => CycleOptions;
   /** Neck trial length (s, > NECK_SCORED_FROM_S; default NECK_DURATION_S): the command line keeps the default, tests shorten it. */
   neckDurationS?: number;
+  /**
+   * Whether scenarios.ts also runs the cannon's and the reach's trials under 'none', the
+   * passive baseline (default true; never under 'none' itself): the command line keeps it.
+   */
+  passive?: boolean;
 }
 
 export interface ScenarioHooks<R> extends ClockHooks {

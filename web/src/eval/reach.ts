@@ -116,8 +116,37 @@ export interface ReachResult extends RunFigures {
   perceived_error_along_sight_m_median: number | null;
   pass: boolean;
   thresholds: { within_m: number; time_s: number; rate: number };
+  /** The passive body on the same trials, or null (not measured: the controller is 'none', or runReachEval alone). */
+  passive: ReachPassive | null;
+  /** rate − passive.rate, or null without the passive run. */
+  lift: number | null;
   ball_box_m: typeof REACH_BOX;
   ball_radius_m: number;
+}
+
+/**
+ * The passive body's figures on the same trials (controller 'none'; scenarios.ts measures
+ * them). No limb is sent under 'none', so `reached` counts none by the rule; a hanging hand
+ * that happens to be within REACH_WITHIN_M of the ball shows in `within_by_other_hand`.
+ */
+export interface ReachPassive {
+  controller: 'none';
+  trials: number;
+  reached: number;
+  rate: number;
+  within_by_other_hand: number;
+  wall_s: number;
+  cpu_s: number;
+}
+
+/** `result` with the passive run's figures on the same trials and the lift over them. */
+export function withReachPassive(result: ReachResult, passive: ReachResult): ReachResult {
+  if (passive.controller !== 'none') throw new Error(`the passive baseline is controller 'none', got '${passive.controller}'`);
+  if (passive.trials !== result.trials || passive.seed !== result.seed) {
+    throw new Error(`the passive baseline must run the same trials: ${passive.trials} trials on seed ${passive.seed}, the run has ${result.trials} on seed ${result.seed}`);
+  }
+  const { trials, reached, rate, within_by_other_hand, wall_s, cpu_s } = passive;
+  return { ...result, passive: { controller: 'none', trials, reached, rate, within_by_other_hand, wall_s, cpu_s }, lift: result.rate - rate };
 }
 
 /** Run the reach scenario (module header). */
@@ -155,6 +184,8 @@ export async function runReachEval(
     ...perceptionFigures(records),
     pass: rate >= REACH_RATE,
     thresholds: { within_m: REACH_WITHIN_M, time_s: REACH_TIME_S, rate: REACH_RATE },
+    passive: null,
+    lift: null,
     ball_box_m: REACH_BOX,
     ball_radius_m: REACH_RADIUS_M,
     ...clock.figures(),

@@ -5,29 +5,37 @@
  * Every one runs under one controller (dnn | oracle | none), from a seeded stream (mulberry32
  * from `--seed`; the same draws for every controller), each trial on a fresh Simulation from
  * `newSimulation()` (freed after it): sim.reset() keeps what the user set. `--shots N` is the
- * number of trials of every scenario. No DOM, no rendering; Node and the browser alike. This
+ * number of trials of every scenario. The cannon and the reach, under 'dnn' or 'oracle', are
+ * run a second time on the same trials under 'none' (the passive, holding body: what it
+ * deflects or reaches by itself), and their figures carry that run's as `passive` and the
+ * difference as `lift` (rate − passive rate; the cannon's lenient figure its own
+ * `lenient.lift`); `passive: false` in the options leaves it out (tests). The foveation and
+ * the neck have no such baseline: under 'none' the eyes and the head do not move, so they
+ * fail by construction. No DOM, no rendering; Node and the browser alike. This
  * file also re-exports the scenarios' exports, so its importers need not know which file
  * holds what.
  *
  * **all** (`runAllEval`) — the four in turn (cannon, foveation, neck, reach) under one
  * controller and seed, each from its own seeded stream as when run alone, with `ALL_SHOTS`
  * trials (the cannon's 100, its target's count) or one count for all; returns every
- * scenario's figures, its pass against its target (the cannon: rate ≥ `CANNON_TARGET.rate`)
+ * scenario's figures (the cannon's and the reach's with their passive baseline), its pass
+ * against its target (the cannon: the strict rate ≥ `CANNON_TARGET.rate`)
  * and the cannon run's compute per control tick (clock.ts, control_tick).
  *
  * Units: SI (m, s), angles in the JSON in degrees where the key says so.
  */
 import type { NetworkSet } from '../models/network_set';
 import type { Simulation } from '../sim/simulation';
-import { CANNON_TARGET, describeShot, runCannonEval, type EvalResult } from './cannon';
+import { CANNON_TARGET, describeShot, runCannonEval, withCannonPassive, type EvalResult } from './cannon';
 import { ALL_SHOTS } from './cli';
 import type { ControlTickCompute } from './clock';
 import { EVAL_SCENARIOS, type EvalController, type EvalScenario, type ScenarioOptions } from './common';
 import { FOVEATION_ECCENTRICITY_DEG, FOVEATION_RATE, FOVEATION_SACCADES, FOVEATION_WITHIN_DEG, describeFoveationTrial, runFoveationEval, type FoveationResult } from './foveation';
 import { NECK_RMS_DEG, describeNeckTrial, runNeckEval, type NeckResult } from './neck';
-import { REACH_RATE, REACH_TIME_S, REACH_WITHIN_M, describeReachTrial, runReachEval, type ReachResult } from './reach';
+import { REACH_RATE, REACH_TIME_S, REACH_WITHIN_M, describeReachTrial, runReachEval, withReachPassive, type ReachResult } from './reach';
 
 export { ballInPlainView, segmentDistance, type ScenarioHooks, type ScenarioOptions } from './common';
+export * from './deflection';
 export * from './foveation';
 export * from './neck';
 export * from './reach';
@@ -37,13 +45,40 @@ export { quantile, quantiles, type Quantiles } from './stats';
 
 export type ScenarioResult = EvalResult | FoveationResult | NeckResult | ReachResult;
 
-/** Run `scenario` under `options` and return its figures; `onProgress` gets one line per shot or trial. */
+/** The scenarios that get the passive baseline (module header). */
+export const PASSIVE_SCENARIOS = ['cannon', 'reach'] as const satisfies readonly EvalScenario[];
+
+/** Whether `scenario` under `options` gets the passive run (module header). */
+export function wantsPassive(scenario: EvalScenario, options: Pick<ScenarioOptions, 'controller' | 'passive'>): boolean {
+  return (PASSIVE_SCENARIOS as readonly string[]).includes(scenario) && options.controller !== 'none' && options.passive !== false;
+}
+
+/**
+ * Run `scenario` under `options` and return its figures, with the passive baseline where it
+ * applies (module header); `onProgress` gets one line per shot or trial (the passive run's
+ * prefixed 'passive: ').
+ */
 export async function runEvalScenario(
   scenario: EvalScenario,
   newSimulation: () => Promise<Simulation>,
   networks: NetworkSet | null,
   options: ScenarioOptions,
   onProgress: (line: string) => void = () => {},
+): Promise<ScenarioResult> {
+  const result = await runOne(scenario, newSimulation, networks, options, onProgress);
+  if (!wantsPassive(scenario, options)) return result;
+  onProgress(`passive: the same ${options.shots} trials under 'none'`);
+  const passive = await runOne(scenario, newSimulation, null, { ...options, controller: 'none' }, (line) => onProgress(`passive: ${line}`));
+  return scenario === 'cannon' ? withCannonPassive(result as EvalResult, passive as EvalResult) : withReachPassive(result as ReachResult, passive as ReachResult);
+}
+
+/** One run of `scenario` under `options.controller`, no baseline. */
+async function runOne(
+  scenario: EvalScenario,
+  newSimulation: () => Promise<Simulation>,
+  networks: NetworkSet | null,
+  options: ScenarioOptions,
+  onProgress: (line: string) => void,
 ): Promise<ScenarioResult> {
   switch (scenario) {
     case 'cannon':
@@ -55,6 +90,12 @@ export async function runEvalScenario(
     case 'reach':
       return runReachEval(newSimulation, networks, options, { onTrial: (r, done, total) => onProgress(describeReachTrial(r, done, total)) });
   }
+}
+
+/** The time the passive run of a result took (0 without one). */
+function passiveSeconds(result: ScenarioResult): { wall: number; cpu: number } {
+  const passive = 'passive' in result ? result.passive : null;
+  return passive ? { wall: passive.wall_s, cpu: passive.cpu_s } : { wall: 0, cpu: 0 };
 }
 
 // ---- All four (scripts/eval.mjs --scenario all) ----
@@ -70,7 +111,7 @@ export interface AllResult {
   seed: number;
   /** Trials run per scenario. */
   trials: Record<EvalScenario, number>;
-  /** Each scenario against its target. */
+  /** Each scenario against its target (the cannon: its strict rate). */
   pass: Record<EvalScenario, boolean>;
   targets: {
     cannon: typeof CANNON_TARGET;
@@ -81,7 +122,7 @@ export interface AllResult {
   /** The cannon run's control_tick, with its realtime_factor_cpu (null figures under 'none'). */
   compute_per_control_tick: ControlTickCompute & { measured_in: 'cannon'; realtime_factor_cpu: number };
   scenarios: { cannon: EvalResult; foveation: FoveationResult; neck: NeckResult; reach: ReachResult };
-  /** Wall and CPU seconds of the four runs together. */
+  /** Wall and CPU seconds of the four runs together, the passive runs included. */
   wall_s: number;
   cpu_s: number;
 }
@@ -104,8 +145,9 @@ export async function runAllEval(
   for (const scenario of EVAL_SCENARIOS) {
     onProgress(`${scenario}: ${trials[scenario]} trials, seed ${options.seed}, controller ${options.controller}`);
     const result = await runEvalScenario(scenario, newSimulation, networks, { ...options, shots: trials[scenario] }, (line) => onProgress(`${scenario}: ${line}`));
-    wall += result.wall_s;
-    cpu += result.cpu_s;
+    const extra = passiveSeconds(result);
+    wall += result.wall_s + extra.wall;
+    cpu += result.cpu_s + extra.cpu;
     results[scenario] = result;
   }
   const scenarios = results as AllResult['scenarios'];
