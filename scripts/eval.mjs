@@ -10,6 +10,9 @@
 // the sources that shape the closed loop: the file set scripts/closed_loop_sources.json
 // names, the one definition training/training/card.py reads too). `--scenario all` runs the
 // four: the record the model card reads (`--out public/models/closed_loop_dnn.json`).
+// `--seeds LIST` runs the seeds one after another into one record (`per_seed`, the card pools
+// them: the test seeds' records closed_loop_test_*.json); `--ablate` switches off stages of the
+// DNN's cycle (web/src/eval/ablations.ts).
 // The cannon's and the reach's figures carry the passive baseline (web/src/eval/scenarios.ts),
 // and a line on stderr sets each beside it.
 // Progress on stderr; one JSON object last on stdout (and in --out FILE, indented). Exit 2 on
@@ -63,17 +66,39 @@ async function provenance(args, networks, dir, sourcesBefore) {
       manifest_sha256: createHash('sha256').update(bytes).digest('hex'),
     };
   }
-  const { scenario, shots, seed, controller, limbPerception } = args;
+  const { scenario, shots, seed, seeds, ablate, controller, limbPerception } = args;
   return {
     format: 'homunculus-closed-loop v2',
     command: commandLine(process.argv.slice(2)),
-    options: { scenario, shots, seed, controller, limb_perception: limbPerception, models: relative(root, dir) || '.' },
+    options: { scenario, shots, seed, seeds, ablate, controller, limb_perception: limbPerception, models: relative(root, dir) || '.' },
     date: new Date().toISOString(),
     git: gitState(),
     node: process.version,
     sources: sourcesBefore === null ? null : { ...sourcesBefore, changed_during_run: sourcesHash(root)?.sha256 !== sourcesBefore.sha256 },
     models,
   };
+}
+
+/** Successes and trials of a scenario's figures (the neck: null, it is an RMS). */
+function counted(r) {
+  if (r.scenario === 'cannon') return [r.deflected, r.shots];
+  if (r.scenario === 'foveation') return [r.foveated, r.trials];
+  if (r.scenario === 'reach') return [r.reached, r.trials];
+  return null;
+}
+
+/** One line per scenario over a --seeds run's per-seed figures: the counts summed (the neck: the mean of the seeds' RMS). */
+function pooledLines(perSeed) {
+  const byScenario = {};
+  for (const figures of perSeed) {
+    for (const r of figures.scenario === 'all' ? Object.values(figures.scenarios) : [figures]) (byScenario[r.scenario] ??= []).push(r);
+  }
+  return Object.entries(byScenario).map(([scenario, rs]) => {
+    if (scenario === 'neck') return `neck: RMS ${(rs.reduce((a, r) => a + r.rms_deg_mean, 0) / rs.length).toFixed(2)}° (mean of ${rs.length} seeds)`;
+    const [n, of] = rs.map(counted).reduce(([a, b], [c, d]) => [a + c, b + d], [0, 0]);
+    const passive = rs.every((r) => r.passive) ? rs.reduce(([a, b], r) => [a + (counted({ ...r.passive, scenario })?.[0] ?? 0), b + (r.passive.shots ?? r.passive.trials)], [0, 0]) : null;
+    return `${scenario}: ${n}/${of} (${pct(n / of)})${passive ? `, passive ${passive[0]}/${passive[1]} (${pct(passive[0] / passive[1])})` : ''}`;
+  });
 }
 
 /** A percentage with one decimal; a lift with its sign. */
@@ -132,29 +157,60 @@ try {
       log(`loaded ${networks.manifest.networks.length} networks (config ${networks.manifest.config ?? '?'})`);
     }
     const { runAllEval, runEvalScenario } = await runner.import('/web/src/eval/scenarios.ts');
-    // A diagnostic limb perception (--limb-perception) reaches every scenario's cycle.
+    const { ABLATIONS, ablationOptions } = await runner.import('/web/src/eval/ablations.ts');
+    // A diagnostic limb perception (--limb-perception) and the ablations reach every scenario's cycle.
     if (args.limbPerception !== 'nets') log(`limb perception: ${args.limbPerception} (a diagnostic, not the product)`);
-    args.cycle = () => ({ limbPerception: args.limbPerception });
+    for (const name of args.ablate) log(`ablated: ${ABLATIONS[name].stage}; instead ${ABLATIONS[name].instead}`);
+    const cycleOptions = { limbPerception: args.limbPerception, ...ablationOptions(args.ablate) };
+    args.cycle = () => cycleOptions;
+    // The passive body has no cycle to ablate: the run without --ablate on the same seeds has it.
+    if (args.ablate.length > 0) args.passive = false;
     const newSimulation = () => Simulation.load(wasm);
     const sourcesBefore = sourcesHash(root);
-    let result;
-    if (args.scenario === 'all') {
-      const figures = await runAllEval(newSimulation, networks, args, log);
-      result = { ...(await provenance(args, networks, dir, sourcesBefore)), limb_perception: args.limbPerception, ...figures };
-      for (const scenario of ['cannon', 'reach']) {
-        const line = againstPassive(figures.scenarios[scenario]);
-        if (line !== null) log(line);
+    const ablation = args.ablate.length > 0 ? { ablate: args.ablate, ablations: Object.fromEntries(args.ablate.map((n) => [n, ABLATIONS[n]])) } : { ablate: [] };
+    /** One seed's figures, with its progress and summary lines on stderr. */
+    const runSeed = async (seed) => {
+      const options = { ...args, seed };
+      if (args.scenario === 'all') {
+        const figures = await runAllEval(newSimulation, networks, options, log);
+        for (const scenario of ['cannon', 'reach']) {
+          const line = againstPassive(figures.scenarios[scenario]);
+          if (line !== null) log(line);
+        }
+        const pass = Object.entries(figures.pass).map(([s, p]) => `${s} ${p ? 'pass' : 'FAIL'}`).join(', ');
+        const tick = figures.compute_per_control_tick.cpu_ms_per_tick;
+        log(`all, seed ${seed}: ${pass}; ${tick === null ? 'no control ticks' : `${tick.toFixed(2)} CPU ms per control tick`}`);
+        return figures;
       }
-      const pass = Object.entries(figures.pass).map(([s, p]) => `${s} ${p ? 'pass' : 'FAIL'}`).join(', ');
-      const tick = figures.compute_per_control_tick.cpu_ms_per_tick;
-      log(`all: ${pass}; ${tick === null ? 'no control ticks' : `${tick.toFixed(2)} CPU ms per control tick`}`);
-    } else {
       const unit = { cannon: 'cannon shots', foveation: 'foveation placements', neck: 'neck trials', reach: 'reach trials' }[args.scenario];
-      log(`${args.shots} ${unit}, seed ${args.seed}, controller ${args.controller}`);
-      const figures = await runEvalScenario(args.scenario, newSimulation, networks, args, log);
-      result = { ...(await provenance(args, networks, dir, sourcesBefore)), limb_perception: args.limbPerception, ...figures };
+      log(`${args.shots} ${unit}, seed ${seed}, controller ${args.controller}`);
+      const figures = await runEvalScenario(args.scenario, newSimulation, networks, options, log);
       const line = againstPassive(figures);
       if (line !== null) log(line);
+      return figures;
+    };
+    let result;
+    if (args.seeds === null) {
+      const figures = await runSeed(args.seed);
+      result = { ...(await provenance(args, networks, dir, sourcesBefore)), limb_perception: args.limbPerception, ...ablation, ...figures };
+    } else {
+      const perSeed = [];
+      for (const [i, seed] of args.seeds.entries()) {
+        log(`seed ${seed} (${i + 1} of ${args.seeds.length})`);
+        perSeed.push(await runSeed(seed));
+      }
+      for (const line of pooledLines(perSeed)) log(`seeds ${args.seeds.join(', ')} pooled: ${line}`);
+      result = {
+        ...(await provenance(args, networks, dir, sourcesBefore)),
+        limb_perception: args.limbPerception,
+        ...ablation,
+        scenario: args.scenario,
+        controller: args.controller,
+        seeds: args.seeds,
+        per_seed: perSeed,
+        wall_s: perSeed.reduce((a, f) => a + f.wall_s, 0),
+        cpu_s: perSeed.reduce((a, f) => a + f.cpu_s, 0),
+      };
     }
     await networks?.release();
     if (args.out !== undefined) {

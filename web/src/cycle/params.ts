@@ -13,6 +13,10 @@
  */
 import { simConstants } from '../sim/simulation';
 
+/** How the reaching limb is chosen (CycleParams.limbChoice). */
+export const LIMB_CHOICES = ['rule', 'nearest'] as const;
+export type LimbChoice = (typeof LIMB_CHOICES)[number];
+
 export interface CycleParams {
   // ---- Rate and reflex ----
 
@@ -111,6 +115,14 @@ export interface CycleParams {
    * this of the best candidate's, so the choice does not flicker between two near limbs.
    */
   switchMargin: number;
+  /**
+   * How the reaching limb is chosen (default 'rule'): 'rule' is the rule above (limb_choice.ts);
+   * 'nearest' is the simplest choice a loop needs, the limb whose current end effector is
+   * nearest its aimed point, every tick, with no height split, reach limit or hysteresis: the
+   * thesis does not say how its limb is chosen, and the ablation `limb-choice` (eval/ablations.ts)
+   * measures what the rule adds over that.
+   */
+  limbChoice: LimbChoice;
 
   // ---- The neck's pursuit (neck_pursuit.ts) ----
 
@@ -153,6 +165,7 @@ const CYCLE_DEFAULTS: Readonly<Omit<CycleParams, 'controlRateHz' | 'reflexGain'>
   legHeight: 0.6,
   maxReach: 1.5,
   switchMargin: 0.05,
+  limbChoice: 'rule',
   neckLeadS: 0.15,
   neckGain: 1.5,
   neckRateSmoothing: 0.3,

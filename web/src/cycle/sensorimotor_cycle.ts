@@ -36,7 +36,7 @@ import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, v
 import { interceptPoint } from './intercept';
 import { chooseLimb } from './limb_choice';
 import { GazeRate } from './neck_pursuit';
-import { cycleParams, type CycleParams } from './params';
+import { LIMB_CHOICES, cycleParams, type CycleParams } from './params';
 import { add, scale, sub, type Vec3 } from '../math/vec3';
 import type { NetworkSet } from '../models/network_set';
 
@@ -125,6 +125,9 @@ export class SensorimotorCycle {
     }
     if (!(Number.isFinite(neckLeadS) && neckLeadS >= 0)) {
       throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${String(neckLeadS)}`);
+    }
+    if (!(LIMB_CHOICES as readonly unknown[]).includes(this.params.limbChoice)) {
+      throw new RangeError(`limbChoice must be one of ${LIMB_CHOICES.join(', ')}, got ${String(this.params.limbChoice)}`);
     }
     requireGain('neckGain', this.params.neckGain);
     requireGain('interceptUrgency', this.params.interceptUrgency);
@@ -310,7 +313,7 @@ export class SensorimotorCycle {
     const toAim = {} as Record<Limb, Vec3>;
     for (const limb of LIMBS) toAim[limb] = [0, 1, 2].map((c) => limbToBall[limb][c] + ahead[c]) as Vec3;
     const aimed = Object.fromEntries(LIMBS.map((limb) => [limb, add(effector[limb], toAim[limb])])) as Record<Limb, Vec3>;
-    const reaching = chooseLimb(aimed, (limb) => sim.restEndEffector(limb), this.reaching, p);
+    const reaching = chooseLimb(aimed, (limb) => sim.restEndEffector(limb), this.reaching, p, effector);
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
     const reachingGain = coming || early ? p.interceptUrgency : p.reachGain;
@@ -372,7 +375,7 @@ export class SensorimotorCycle {
       } catch {
         // The ball at the eyes: no direction to look in; keep the last head target.
       }
-      reaching = chooseLimb({ left_arm: aim, right_arm: aim, left_leg: aim, right_leg: aim }, (limb) => sim.restEndEffector(limb), this.reaching, this.params);
+      reaching = chooseLimb({ left_arm: aim, right_arm: aim, left_leg: aim, right_leg: aim }, (limb) => sim.restEndEffector(limb), this.reaching, this.params, effector);
     }
     for (const limb of LIMBS) {
       if (limb === reaching) sim.setLimbTarget(limb, aim);

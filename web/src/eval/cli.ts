@@ -4,6 +4,7 @@
  * naming the bad value; scripts/eval.mjs prints it with EVAL_USAGE.
  */
 import { LIMB_PERCEPTION_SOURCES, type LimbPerceptionSource } from '../cycle/limb_perception';
+import { ABLATE_ALL, ABLATION_NAMES, parseAblations, type AblationName } from './ablations';
 import { CANNON_TARGET } from './cannon';
 import { EVAL_CONTROLLERS, EVAL_SCENARIOS, type EvalController, type EvalScenario } from './common';
 
@@ -16,12 +17,30 @@ export const DEFAULT_SHOTS: Record<EvalScenario, number> = { cannon: 20, foveati
 export const ALL_SHOTS: Record<EvalScenario, number> = { ...DEFAULT_SHOTS, cannon: CANNON_TARGET.shots };
 /** Most shots accepted on the command line. */
 export const MAX_SHOTS = 100_000;
+/**
+ * The seed protocol (docs/evaluation.md): the development seeds are for tuning; the test seeds
+ * are reported and never used to choose a constant, a threshold or a training range.
+ * `--seeds dev` and `--seeds test` name them.
+ */
+export const DEV_SEEDS: readonly number[] = [1, 2, 3, 4, 5];
+export const TEST_SEEDS: readonly number[] = [101, 102, 103, 104, 105, 106, 107, 108, 109, 110];
+/** Most seeds one `--seeds` run takes. */
+export const MAX_SEEDS = 1000;
+/** Trials per scenario of a `--scenario all` run: one count for every scenario, or a count per scenario. */
+export type TrialCounts = number | Partial<Record<EvalScenario, number>>;
 
 export interface EvalArgs {
   scenario: EvalScenarioChoice;
-  /** Trials of the scenario (its DEFAULT_SHOTS when not given); under 'all' the one count for every scenario, or null: ALL_SHOTS. */
-  shots: number | null;
+  /**
+   * Trials of the scenario (its DEFAULT_SHOTS when not given); under 'all' one count for every
+   * scenario, a count per scenario (`--shots cannon=30,reach=10`; the others ALL_SHOTS), or null: ALL_SHOTS.
+   */
+  shots: TrialCounts | null;
   seed: number;
+  /** `--seeds`: the seeds run one after another into one record (`seed` is the first), or null: `seed` alone. */
+  seeds: number[] | null;
+  /** `--ablate`: the stages of the DNN's cycle switched off (eval/ablations.ts), [] for none. */
+  ablate: AblationName[];
   controller: EvalController;
   /** Models directory (for 'dnn'). */
   models: string;
@@ -32,17 +51,35 @@ export interface EvalArgs {
   help: boolean;
 }
 
-export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = { scenario: 'cannon', shots: DEFAULT_SHOTS.cannon, seed: 1, controller: 'dnn', models: 'public/models', limbPerception: 'nets' };
+export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = {
+  scenario: 'cannon',
+  shots: DEFAULT_SHOTS.cannon,
+  seed: 1,
+  seeds: null,
+  ablate: [],
+  controller: 'dnn',
+  models: 'public/models',
+  limbPerception: 'nets',
+};
 
-export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE] [--limb-perception nets|nets-per-limb|truth|vergence]
+export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N|SCENARIO=N,…] [--seed S | --seeds LIST]
+                       [--controller dnn|oracle|none] [--ablate NAME[,NAME…]] [--models DIR] [--out FILE]
+                       [--limb-perception nets|nets-per-limb|truth|vergence]
   --scenario    cannon (default): cannon shots to deflect; foveation: a static ball within 60° of the gaze,
                 two saccades; neck: the head follows a slowly moving ball for 10 s; reach: a hand to a
                 static ball in front of the chest within 1 s (web/src/eval/*.ts);
                 all: the four in turn, each against its target, with the compute per control tick
   --shots       number of trials, an integer in 1…${MAX_SHOTS}: cannon shots, foveation placements, neck or
                 reach trials (default ${DEFAULT_SHOTS.cannon} shots, ${DEFAULT_SHOTS.foveation} placements, ${DEFAULT_SHOTS.neck} neck trials, ${DEFAULT_SHOTS.reach} reach trials;
-                under all: every scenario's count, default ${ALL_SHOTS.cannon} shots and the others as above)
+                under all: every scenario's count, default ${ALL_SHOTS.cannon} shots and the others as above; or a count
+                per scenario, e.g. cannon=30,foveation=50,neck=2,reach=10, the others at their default)
   --seed        seed of the trial sequence, an integer in 0…4294967295 (default ${EVAL_DEFAULTS.seed})
+  --seeds       several seeds one after another into one record (per_seed, each as one --seed run gives it):
+                dev (${DEV_SEEDS.join(', ')}: for tuning), test (${TEST_SEEDS[0]}–${TEST_SEEDS[TEST_SEEDS.length - 1]}: reported only, never tuned on), A-B or a
+                comma-separated list; not with --seed
+  --ablate      switch off stages of the DNN's cycle that go beyond the thesis (web/src/eval/ablations.ts):
+                ${ABLATE_ALL} (every one: the thesis's own loop) or a comma-separated list of
+                ${ABLATION_NAMES.join(', ')}; with --controller dnn; leaves out the passive run
   --controller  dnn (the 15 networks, default), oracle (the IK/ID/QP solver), none (passive baseline)
   --models      directory with manifest.json and the 15 .onnx files (default ${EVAL_DEFAULTS.models})
   --out         also write the JSON object to FILE, e.g. public/models/closed_loop_dnn.json for the model
@@ -58,7 +95,9 @@ scenario, controller, seed and the figures (foveation, neck and reach add pass a
 each scenario's figures and pass, and compute_per_control_tick). The cannon counts deflections by the
 strict rule (first touched by a hand, forearm, foot or shank, and no torso, neck or head after it;
 lenient: any arm or leg touch before a miss), and the cannon and reach under dnn or oracle carry the
-passive body's figures on the same trials (controller none) and the lift over them.`;
+passive body's figures on the same trials (controller none) and the lift over them. With --seeds the
+record holds seeds and per_seed (each seed's figures as one --seed run gives them), and stderr ends with the
+seeds pooled; with --ablate it names the stages switched off (ablate, ablations).`;
 
 /** A bad command line; the message names the bad value. */
 export class EvalArgumentError extends Error {
@@ -69,15 +108,18 @@ export class EvalArgumentError extends Error {
 export function parseEvalArgs(argv: readonly string[]): EvalArgs {
   const args: EvalArgs = { ...EVAL_DEFAULTS, help: false };
   let shotsGiven = false;
+  let seedGiven = false;
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
     if (arg === '--help' || arg === '-h') {
       args.help = true;
       continue;
     }
-    const match = /^--(scenario|shots|seed|controller|models|out|limb-perception)(?:=(.*))?$/s.exec(arg);
+    const match = /^--(scenario|shots|seeds|seed|controller|ablate|models|out|limb-perception)(?:=(.*))?$/s.exec(arg);
     if (match === null) {
-      throw new EvalArgumentError(`unknown argument '${arg}' (expected --scenario, --shots, --seed, --controller, --models, --out, --limb-perception or --help)`);
+      throw new EvalArgumentError(
+        `unknown argument '${arg}' (expected --scenario, --shots, --seed, --seeds, --controller, --ablate, --models, --out, --limb-perception or --help)`,
+      );
     }
     const key = match[1];
     let value = match[2];
@@ -93,11 +135,22 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
         args.scenario = value as EvalScenarioChoice;
         break;
       case 'shots':
-        args.shots = integerArg('--shots', value, 1, MAX_SHOTS);
+        args.shots = value.includes('=') ? shotsPerScenario(value) : integerArg('--shots', value, 1, MAX_SHOTS);
         shotsGiven = true;
         break;
       case 'seed':
         args.seed = integerArg('--seed', value, 0, 2 ** 32 - 1);
+        seedGiven = true;
+        break;
+      case 'seeds':
+        args.seeds = seedList(value);
+        break;
+      case 'ablate':
+        try {
+          args.ablate = parseAblations(value);
+        } catch (error) {
+          throw new EvalArgumentError(`--ablate: ${(error as Error).message}`);
+        }
         break;
       case 'controller':
         if (!(EVAL_CONTROLLERS as readonly string[]).includes(value)) {
@@ -124,8 +177,55 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
   if (args.limbPerception !== 'nets' && args.controller !== 'dnn') {
     throw new EvalArgumentError(`--limb-perception ${args.limbPerception} replaces the DNN's limb perception: it needs --controller dnn, got '${args.controller}'`);
   }
+  if (args.seeds !== null) {
+    if (seedGiven) throw new EvalArgumentError('--seed and --seeds both given: use one');
+    args.seed = args.seeds[0];
+  }
+  if (args.ablate.length > 0) {
+    if (args.controller !== 'dnn') throw new EvalArgumentError(`--ablate switches off stages of the DNN's cycle: it needs --controller dnn, got '${args.controller}'`);
+    if (args.ablate.includes('consensus') && args.limbPerception !== 'nets') {
+      throw new EvalArgumentError(`--ablate consensus sets the limb perception itself: not with --limb-perception ${args.limbPerception}`);
+    }
+  }
+  if (typeof args.shots === 'object' && args.shots !== null && args.scenario !== 'all') {
+    throw new EvalArgumentError(`--shots with a count per scenario needs --scenario all, got '${args.scenario}' (give one count: --shots N)`);
+  }
   if (!shotsGiven) args.shots = args.scenario === 'all' ? null : DEFAULT_SHOTS[args.scenario];
   return args;
+}
+
+/** `cannon=30,reach=10`: a count per scenario, each scenario once. */
+function shotsPerScenario(value: string): Partial<Record<EvalScenario, number>> {
+  const counts: Partial<Record<EvalScenario, number>> = {};
+  for (const part of value.split(',')) {
+    const [name, count, ...rest] = part.split('=');
+    if (!(EVAL_SCENARIOS as readonly string[]).includes(name) || count === undefined || rest.length > 0) {
+      throw new EvalArgumentError(`--shots '${value}': '${part}' is not SCENARIO=N with a scenario of ${EVAL_SCENARIOS.join(', ')}`);
+    }
+    if (counts[name as EvalScenario] !== undefined) throw new EvalArgumentError(`--shots '${value}': ${name} is given twice`);
+    counts[name as EvalScenario] = integerArg(`--shots ${name}`, count, 1, MAX_SHOTS);
+  }
+  return counts;
+}
+
+/** `dev`, `test`, `A-B` or `a,b,c`: distinct seeds, in the order given. */
+function seedList(value: string): number[] {
+  if (value === 'dev') return [...DEV_SEEDS];
+  if (value === 'test') return [...TEST_SEEDS];
+  const range = /^\s*(\d+)\s*-\s*(\d+)\s*$/.exec(value);
+  let seeds: number[];
+  if (range !== null) {
+    const [a, b] = [integerArg('--seeds', range[1], 0, 2 ** 32 - 1), integerArg('--seeds', range[2], 0, 2 ** 32 - 1)];
+    if (b < a) throw new EvalArgumentError(`--seeds '${value}': the range ends before it starts`);
+    if (b - a + 1 > MAX_SEEDS) throw new EvalArgumentError(`--seeds '${value}': more than ${MAX_SEEDS} seeds`);
+    seeds = Array.from({ length: b - a + 1 }, (_, i) => a + i);
+  } else {
+    seeds = value.split(',').map((part) => integerArg('--seeds', part, 0, 2 ** 32 - 1));
+    if (seeds.length > MAX_SEEDS) throw new EvalArgumentError(`--seeds '${value}': more than ${MAX_SEEDS} seeds`);
+    const twice = seeds.find((seed, i) => seeds.indexOf(seed) !== i);
+    if (twice !== undefined) throw new EvalArgumentError(`--seeds '${value}': seed ${twice} is given twice`);
+  }
+  return seeds;
 }
 
 function integerArg(flag: string, value: string, min: number, max: number): number {

@@ -17,7 +17,7 @@
  *
  * **all** (`runAllEval`) — the four in turn (cannon, foveation, neck, reach) under one
  * controller and seed, each from its own seeded stream as when run alone, with `ALL_SHOTS`
- * trials (the cannon's 100, its target's count) or one count for all; returns every
+ * trials (the cannon's 100, its target's count), one count for all or a count per scenario; returns every
  * scenario's figures (the cannon's and the reach's with their passive baseline), its pass
  * against its target (the cannon: the strict rate ≥ `CANNON_TARGET.rate`)
  * and the cannon run's compute per control tick (clock.ts, control_tick).
@@ -27,7 +27,7 @@
 import type { NetworkSet } from '../models/network_set';
 import type { Simulation } from '../sim/simulation';
 import { CANNON_TARGET, describeShot, runCannonEval, withCannonPassive, type EvalResult } from './cannon';
-import { ALL_SHOTS } from './cli';
+import { ALL_SHOTS, type TrialCounts } from './cli';
 import type { ControlTickCompute } from './clock';
 import { EVAL_SCENARIOS, type EvalController, type EvalScenario, type ScenarioOptions } from './common';
 import { FOVEATION_ECCENTRICITY_DEG, FOVEATION_RATE, FOVEATION_SACCADES, FOVEATION_WITHIN_DEG, describeFoveationTrial, runFoveationEval, type FoveationResult } from './foveation';
@@ -101,8 +101,8 @@ function passiveSeconds(result: ScenarioResult): { wall: number; cpu: number } {
 // ---- All four (scripts/eval.mjs --scenario all) ----
 
 export interface AllOptions extends Omit<ScenarioOptions, 'shots'> {
-  /** One trial count for every scenario, or null: each scenario's ALL_SHOTS. */
-  shots: number | null;
+  /** One trial count for every scenario, a count per scenario (the others ALL_SHOTS), or null: each scenario's ALL_SHOTS. */
+  shots: TrialCounts | null;
 }
 
 export interface AllResult {
@@ -127,9 +127,10 @@ export interface AllResult {
   cpu_s: number;
 }
 
-/** Trials per scenario under 'all': `shots` for every one, or null: ALL_SHOTS. */
-export function allTrials(shots: number | null): Record<EvalScenario, number> {
-  return Object.fromEntries(EVAL_SCENARIOS.map((s) => [s, shots ?? ALL_SHOTS[s]])) as Record<EvalScenario, number>;
+/** Trials per scenario under 'all': `shots` for every one, its count per scenario, or null: ALL_SHOTS. */
+export function allTrials(shots: TrialCounts | null): Record<EvalScenario, number> {
+  const count = (s: EvalScenario) => (typeof shots === 'number' ? shots : (shots?.[s] ?? ALL_SHOTS[s]));
+  return Object.fromEntries(EVAL_SCENARIOS.map((s) => [s, count(s)])) as Record<EvalScenario, number>;
 }
 
 /** Run the four scenarios in turn (module header, all); `onProgress` gets each scenario's lines, prefixed by its name. */
