@@ -11,7 +11,7 @@
  * Ports: E2E_DEV_PORT (default 4173), E2E_DIST_PORT (default 4174).
  */
 import { defineConfig } from '@playwright/test';
-import { DEV_PORT, DEV_URL, DIST_PORT, DIST_PREFIX } from './tests/e2e/servers';
+import { CSP_PORT, DEV_PORT, DEV_URL, DIST_PORT, DIST_PREFIX, STRICT_CSP } from './tests/e2e/servers';
 
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const BASE_FLAGS = [
@@ -84,6 +84,12 @@ export default defineConfig({
     {
       command: `node tests/e2e/serve_dist.mjs --port ${DIST_PORT} --prefix ${DIST_PREFIX}`,
       url: `http://127.0.0.1:${DIST_PORT}/healthz`,
+      reuseExistingServer: !process.env.CI,
+      timeout: 10_000,
+    },
+    {
+      command: `node tests/e2e/serve_dist.mjs --port ${CSP_PORT} --prefix ${DIST_PREFIX} --csp "${STRICT_CSP}"`,
+      url: `http://127.0.0.1:${CSP_PORT}/healthz`,
       reuseExistingServer: !process.env.CI,
       timeout: 10_000,
     },

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# npm run build: a static site in dist/ that works from any sub-path (relative asset URLs).
+# npm run build: a static site in dist/ that works from any sub-path (relative asset URLs): the
+# app page, the iframe page embed.html, the <homunculus-sim> module and examples/ (vite.config.ts).
 source "$(dirname "$0")/lib.sh"
 ensure_npm
 build_wasm

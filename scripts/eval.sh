@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N] [--seed S] [--controller dnn|oracle|none] [--models DIR] [--out FILE]:
+# npm run eval -- [--scenario …] [--shots …] [--seed S | --seeds LIST] [--controller …] [--ablate …] [--models DIR] [--out FILE]
+# (npm run eval -- --help lists them):
 # the closed loop headless (web/src/eval/ through scripts/eval.mjs); builds
 # what is missing first. Progress on stderr, one JSON object last on stdout (and in FILE).
 # --models and --out are taken relative to the directory npm was called from.

@@ -2,9 +2,12 @@
 //! scene opened as a user would, auto-fire off, and the first shots of `npm run eval --
 //! --scenario cannon --seed 1` (the same seeded aims and speeds and settling, web/src/eval/shots.ts)
 //! fired through the page API under 'dnn', then the same shots under 'none' (the body holding
-//! its rest pose, nothing steering it), each shot from a reset scene. A shot counts as
-//! deflected when the ball's first contact with the body is an arm or a leg within
-//! `SHOT_S` of firing. The DNN must deflect more of them than the resting body does: a
+//! its rest pose, nothing steering it), each shot from a reset scene. A shot counts when the
+//! ball's first contact with the body, within `SHOT_S` of firing, is by a hand, forearm, foot
+//! or shank: the first half of the eval's strict rule (web/src/eval/deflection.ts). The other
+//! half, no torso, neck or head touched afterwards, needs the ball watched after the
+//! simulator's first limb contact, which the page does not report; the eval and the
+//! closed-loop guard in `npm test` judge it. The DNN must count more of them than the resting body does: a
 //! hanging arm or a leg in the ball's path stops some shots by itself (about a third of the
 //! eval's shots), so a bare count would not show that the networks steer anything.
 //! And its eyes must be on the ball while it flies (median gaze error `GAZE_S` after firing
@@ -12,7 +15,7 @@
 //! look 40° away (model card, config tiny).
 import type { Page } from '@playwright/test';
 import { SETTLE_S, drawShot, seededRandom } from '../../web/src/eval/shots';
-import { LIMBS } from '../../web/src/sim/body_names';
+import { DISTAL_SEGMENTS } from '../../web/src/eval/deflection';
 import { expect, openApp, recordBallEvents, state, test } from './fixtures';
 import type { Vec3 } from '../../web/src/math/vec3';
 
@@ -82,18 +85,19 @@ test('the DNN controller intercepts cannon shots on the page: eyes on the ball, 
               gaze = left === null || right === null ? Number.NaN : (left + right) / 2;
             }
             const contact = window.ballEvents.find((e) => e.kind === 'contact');
-            if (contact) return { part: contact.part, gaze };
-            if (window.ballEvents.some((e) => e.kind === 'miss')) return { part: 'miss', gaze };
+            if (contact) return { part: contact.part, segment: contact.segment, gaze };
+            if (window.ballEvents.some((e) => e.kind === 'miss')) return { part: 'miss', segment: '', gaze };
           }
-          return { part: 'flying', gaze };
+          return { part: 'flying', segment: '', gaze };
         },
         { controller, aim, speed, settleS: SETTLE_S, shotS: SHOT_S, gazeS: GAZE_S, chunkS: CHUNK_S },
       );
-      outcome[controller].push(first.part);
+      outcome[controller].push(first.segment || first.part);
       gazeDeg[controller].push((first.gaze * 180) / Math.PI);
     }
   }
-  const deflected = (c: string) => outcome[c].filter((part) => (LIMBS as readonly string[]).includes(part)).length;
+  const distal = Object.values(DISTAL_SEGMENTS).flat() as string[];
+  const deflected = (c: string) => outcome[c].filter((segment) => distal.includes(segment)).length;
   const median = (v: number[]) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
   const figures =
     `dnn ${deflected('dnn')}/${SHOTS} (${outcome.dnn.join(' ')}; gaze error ${median(gazeDeg.dnn).toFixed(1)}° median), ` +

@@ -3,10 +3,12 @@
  * Tiny static server for the BUILT site (dist/), mounted under a sub-path, to prove the
  * build works from anywhere (e.g. a course page at /courses/bio101/homunculus/).
  *
- *   node tests/e2e/serve_dist.mjs [--port 4174] [--prefix /sub/path/homunculus/] [--dir dist]
+ *   node tests/e2e/serve_dist.mjs [--port 4174] [--prefix /sub/path/homunculus/] [--dir dist] [--csp POLICY]
  *
  * Only URLs under the prefix are served, so an absolute /assets/... link in the build
- * fails loudly. GET /healthz answers 200 (readiness probe for Playwright).
+ * fails loudly. GET /healthz answers 200 (readiness probe for Playwright). Every answer
+ * allows any origin to read it (CORS), as a static host serving the element's assets to
+ * other sites' course pages does; `--csp` sends that Content-Security-Policy with every page.
  */
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -18,6 +20,7 @@ const { values } = parseArgs({
     port: { type: 'string', default: process.env.PORT ?? '4174' },
     prefix: { type: 'string', default: '/sub/path/homunculus/' },
     dir: { type: 'string', default: 'dist' },
+    csp: { type: 'string' },
   },
 });
 const port = Number(values.port);
@@ -59,6 +62,8 @@ const server = createServer((request, response) => {
   response.writeHead(200, {
     'content-type': MIME[extname(file)] ?? 'application/octet-stream',
     'cache-control': 'no-store',
+    'access-control-allow-origin': '*',
+    ...(values.csp && extname(file) === '.html' ? { 'content-security-policy': values.csp } : {}),
   });
   if (request.method === 'HEAD') return response.end();
   createReadStream(file).pipe(response);

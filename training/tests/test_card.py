@@ -113,6 +113,11 @@ def write_records(out: Path, sha: str, dnn_pass: dict):
     (out / CLOSED_LOOP_FILES["oracle"]).write_text(json.dumps(fake_record("oracle", everything)))
 
 
+def dev_section(card: str) -> str:
+    """The card's part on the development seeds."""
+    return card.split("## Development seeds: DNN vs oracle")[1].split("## The networks")[0]
+
+
 def table_row(card: str, first_cell: str) -> str:
     rows = [line for line in card.splitlines() if line.startswith(f"| {first_cell} |")]
     assert len(rows) == 1, (first_cell, rows)
@@ -233,13 +238,13 @@ def test_the_dnn_vs_oracle_table_judges_each_target_and_gives_the_compute_per_ti
     compute = table_row(card, "compute per control tick (50 Hz)")
     assert "3.21 ms CPU (3.50 ms wall) over 1,234 ticks" in compute and "1.23 ms CPU" in compute
     assert "The DNN passes 2 of 4 targets; it fails neck, reach. The oracle passes 4 of 4." in card
-    assert "In closed loop they pass **2 of 4** targets" in card
+    assert "On the development seeds, where the cycle was tuned, they pass **2 of 4** targets" in card
     # The exact commands, as recorded and as to rerun (paths as typed from the repository root).
     assert "`npm run eval -- --scenario all --controller dnn --out x/closed_loop_dnn.json` on 2026-12-14T01:02:03.000Z" in card
     assert f"npm run eval -- --scenario all --controller dnn --models {out} --out {out}/closed_loop_dnn.json" in card
     assert f"npm run eval -- --scenario all --controller oracle --out {out}/closed_loop_oracle.json" in card
     assert f"python -m training card --out {out}" in card
-    assert "not measured yet" not in card
+    assert "not measured yet" not in dev_section(card)
 
 
 def test_missing_records_are_said_with_the_command_and_stale_ones_are_not_used(models):
@@ -252,7 +257,7 @@ def test_missing_records_are_said_with_the_command_and_stale_ones_are_not_used(m
     for scenario in SCENARIOS:
         assert table_row(card, scenario).endswith("| not measured yet | not measured yet |")
     assert "**pass**" not in card and "**FAIL**" not in card
-    assert "Their closed-loop figures are not measured yet" in card
+    assert "Their closed-loop figures on the development seeds are not measured yet" in card
     # A DNN record of another manifest is stale: not shown as these networks' figures.
     write_records(out, "f" * 64, {s: True for s in SCENARIOS})
     card = write_model_card(manifest, out).read_text()
@@ -387,7 +392,7 @@ def test_a_record_on_other_sources_or_of_the_old_format_is_stale(models):
     assert card.count(f"stale: measured on other sources (sources sha256 {TREE_SOURCES[:12]}…, the tree's is aaaaaaaaaaaa…") == 2
     for scenario in SCENARIOS:
         assert table_row(card, scenario).endswith("| not measured yet | not measured yet |")
-    assert "**pass**" not in card and "Their closed-loop figures are not measured yet" in card
+    assert "**pass**" not in card and "Their closed-loop figures on the development seeds are not measured yet" in card
     # A record without a sources hash is stale too; a seed record on other sources is left out.
     bare = fake_record("oracle", everything)
     del bare["sources"]

@@ -1,7 +1,8 @@
 """The committed model card and its records (public/models): the card is exactly what
 training/training/card.py writes from the committed manifest and closed-loop records, no record
-is stale (each was measured on this manifest and on these sources, as scripts/closed_loop_sources.json
-defines them), and each record's cannon counts agree with its own shot records. The sources'
+is stale (each, the test seeds' and every ablation's too, was measured on this manifest and on
+these sources, as scripts/closed_loop_sources.json defines them), and each record's cannon
+counts agree with its own shot records, seed by seed. The sources'
 hash is computed the same by the eval's side (scripts/closed_loop_sources.mjs) and the card's
 (card.sources_sha256), and changes when a file of the set changes and only then.
 
@@ -18,6 +19,7 @@ import pytest
 
 from training.card import (CARD, CLOSED_LOOP_FILES, SOURCES_FILE, closed_loop_status, load_closed_loop, load_seed_records,
                            model_card, seed_record_status, sources_sha256, tree_state)
+from training.card_protocol import TEST_FILES, load_test_records, test_record_status
 
 REPO = Path(__file__).resolve().parents[2]
 MODELS = REPO / "public" / "models"
@@ -59,13 +61,39 @@ def test_no_committed_record_is_stale():
         why = seed_record_status(name, record, tree, taken)
         assert why is None, f"{name}: {why}; {REGENERATE}"
         taken.add(record["seed"])
+    dev_seeds = {records["dnn"]["seed"], records["oracle"]["seed"], *(r["seed"] for _, r in seeds)}
+    test = load_test_records(MODELS)
+    reference = test["dnn"]
+    for controller, name in TEST_FILES.items():
+        why = test_record_status(controller, test[controller], tree, name, dev_seeds, reference)
+        assert why is None, f"{name}: {why}; {REGENERATE}"
+    ablations = dict(test["ablations"])
+    assert "all" in ablations, "no closed_loop_test_dnn_ablate_all.json committed"
+    for name in [*ablations["all"]["ablate"], "all"]:
+        file = f"closed_loop_test_dnn_ablate_{name}.json"
+        assert name in ablations, f"{file} is not committed"
+        ablate = ablations["all"]["ablate"] if name == "all" else [name]
+        why = test_record_status("dnn", ablations[name], tree, file, dev_seeds, reference, ablate)
+        assert why is None, f"{file}: {why}; {REGENERATE}"
     card = (MODELS / CARD).read_text()
     assert "stale" not in card and "left out" not in card and "not measured yet" not in card
 
 
+def each_seed_result():
+    """(file name, one seed's `--scenario all` result, whether it has the passive run) of every committed record."""
+    for name, record in [(CLOSED_LOOP_FILES[c], r) for c, r in load_closed_loop(MODELS).items()] + load_seed_records(MODELS):
+        yield name, record, True
+    test = load_test_records(MODELS)
+    for controller, name in TEST_FILES.items():
+        for result in test[controller]["per_seed"]:
+            yield f"{name} seed {result['seed']}", result, True
+    for ablation, record in test["ablations"]:
+        for result in record["per_seed"]:
+            yield f"closed_loop_test_dnn_ablate_{ablation}.json seed {result['seed']}", result, False
+
+
 def test_each_records_cannon_counts_agree_with_its_shot_records():
-    records = [(CLOSED_LOOP_FILES[c], r) for c, r in load_closed_loop(MODELS).items()] + load_seed_records(MODELS)
-    for name, record in records:
+    for name, record, with_passive in each_seed_result():
         cannon = record["scenarios"]["cannon"]
         shots = cannon["shot_records"]
         assert len(shots) == cannon["shots"], name
@@ -75,6 +103,10 @@ def test_each_records_cannon_counts_agree_with_its_shot_records():
         for s in strict:  # the strict rule, from the shot's own fields
             assert s["first_touch"]["segment"] in cannon["rule"]["distal_segments"] and s["core_after"] is None, (name, s)
             assert s["limb"] == s["lenient_limb"] == s["first_touch"]["part"], (name, s)
+        assert record["pass"]["cannon"] == (cannon["rate"] >= record["targets"]["cannon"]["rate"]), name
+        if not with_passive:  # an ablation: the passive body is the shipped cycle's record's
+            assert cannon["passive"] is None and record["scenarios"]["reach"]["passive"] is None, name
+            continue
         passive = cannon["passive"]
         assert passive["controller"] == "none" and passive["shots"] == cannon["shots"], name
         assert cannon["lift"] == pytest.approx(cannon["rate"] - passive["rate"], abs=1e-12), name
@@ -82,7 +114,6 @@ def test_each_records_cannon_counts_agree_with_its_shot_records():
         reach = record["scenarios"]["reach"]
         assert reach["passive"]["trials"] == reach["trials"], name
         assert reach["lift"] == pytest.approx(reach["rate"] - reach["passive"]["rate"], abs=1e-12), name
-        assert record["pass"]["cannon"] == (cannon["rate"] >= record["targets"]["cannon"]["rate"]), name
 
 
 def test_the_sources_hash_is_the_evals_and_follows_the_file_set(tmp_path):

@@ -1,106 +1,50 @@
 """The model card, `public/models/README.md` (or OUT/README.md): generated, never hand-written,
-from the export's manifest.json and the closed-loop records `closed_loop_dnn.json` and
-`closed_loop_oracle.json` that `npm run eval -- --scenario all --out FILE` writes next to it.
+from the export's manifest.json and the closed-loop records `npm run eval -- --scenario all --out
+FILE` writes next to it, all of which `npm run eval:records` (scripts/eval_records.mjs) measures
+again before it rewrites the card:
 
-    npm run eval -- --scenario all --controller dnn --models public/models --out public/models/closed_loop_dnn.json
-    npm run eval -- --scenario all --controller oracle --out public/models/closed_loop_oracle.json
-    PYTHONPATH=training python -m training card --out public/models      # or: npm run train -- card
+- the test seeds' `--seeds` records, the headline and the ablation table (card_protocol.py):
+  closed_loop_test_dnn.json, closed_loop_test_oracle.json, closed_loop_test_dnn_ablate_NAME.json;
+- the development seeds', where the cycle was tuned: closed_loop_dnn.json and
+  closed_loop_oracle.json (seed 1), and closed_loop_dnn_seed{N}.json (the table "The DNN on other
+  seeds").
 
-and, for how far seed 1's figures carry, the same DNN run on other seeds of the trial streams,
-`closed_loop_dnn_seed{N}.json` (any number of them; the card's table "The DNN on other seeds"):
-
-    npm run eval -- --scenario all --controller dnn --seed 2 --out public/models/closed_loop_dnn_seed2.json
+    npm run eval:records                                                  # every record, then the card
+    PYTHONPATH=training python -m training card --out public/models      # the card alone (npm run train -- card)
 
 Export (export.py) writes the card after the report; `python -m training card` rewrites it from
-the files already there, without training. A closed-loop record counts only when it was measured
-on this tree: its manifest sha256 is this manifest's (a re-export makes the old figures stale) and
-its sources sha256 is the tree's (`sources_sha256`: the files scripts/closed_loop_sources.json
-names, hashed as it says, the same definition scripts/closed_loop_sources.mjs computes for the
-eval); a missing or stale one is said so in place of its figures, with the command that measures
-it. The cannon's headline is the strict deflection rule (web/src/eval/deflection.ts), the lenient
-rule beside it, and the cannon's and the reach's figures stand beside the passive body's on the
-same trials (controller `none`) with the lift over it. The targets each scenario
-is judged against are the ones the eval wrote into its record; a record without them is an
-error naming its file. The data ranges are the Rust constants as the simulator gives them now
-(`homunculus_sim.shared_constants()`; the manifest does not record them); where `git log`
-shows one changed after the export, the card says so.
+the files already there, without training. A record counts only when it was measured on this
+tree (card_records.py); a missing or stale one is said so in place of its figures, with the
+command that measures it. The cannon's headline is the strict deflection rule
+(web/src/eval/deflection.ts), the lenient rule beside it, and the cannon's and the reach's figures
+stand beside the passive body's on the same trials (controller `none`) with the lift over it. The
+targets each scenario is judged against are the ones the eval wrote into its record; a record
+without them is an error naming its file. The data ranges are the Rust constants as the simulator
+gives them now (`homunculus_sim.shared_constants()`; the manifest does not record them); where
+`git log` shows one changed after the export, the card says so.
 """
 
-import hashlib
 import json
-import re
-import subprocess
 from pathlib import Path
 
+from .card_format import (PASSIVE, controller_labels, _mb, _pct, _pooled, _repo_path, _seed_cell, _share, _verdict, measured_text,
+                          passive_table, target_text)
+from .card_protocol import headline, load_test_records, protocol_section
 from .card_ranges import data_ranges, range_changes, ranges_note
+# Re-exported: the tests and callers read the records' names and status from here.
+from .card_records import (CLOSED_LOOP_FILES, SCENARIOS, SOURCES_FILE, check_records, closed_loop_status,  # noqa: F401
+                           load_closed_loop, load_seed_records, manifest_sha256, seed_record_status, sources_sha256,
+                           tree_state)
 from .constants import shared_constants
 
-REPO = Path(__file__).resolve().parents[2]
 CARD = "README.md"
-CLOSED_LOOP_FILES = {"dnn": "closed_loop_dnn.json", "oracle": "closed_loop_oracle.json"}
-CLOSED_LOOP_FORMAT = "homunculus-closed-loop v2"
-# The file set whose hash says which sources a record was measured on (scripts/eval.mjs writes it).
-SOURCES_FILE = "scripts/closed_loop_sources.json"
-# The DNN's `--scenario all` records on other seeds: closed_loop_dnn_seed{N}.json.
-SEED_RECORD = re.compile(r"closed_loop_dnn_seed(\d+)\.json")
-SCENARIOS = ("foveation", "neck", "reach", "cannon")
 
 # ---- Formatting ----
-
-def _pct(x: float) -> str:
-    return f"{100 * x:.0f} %"
-
-
-def _mb(n: int) -> str:
-    return f"{n / 1e6:.2f} MB"
-
-
-def _repo_path(path: Path) -> str:
-    """`path` as typed from the repository root (absolute when outside it)."""
-    path = Path(path).resolve()
-    try:
-        return str(path.relative_to(REPO)) or "."
-    except ValueError:
-        return str(path)
-
-
-def target_text(scenario: str, t: dict) -> str:
-    if scenario == "foveation":
-        return (f"≥ {_pct(t['rate'])} of placements within {t['within_deg']:g}° in ≤ {t['saccades']} saccades "
-                f"(ball within {t['eccentricity_deg']:g}° of the gaze)")
-    if scenario == "neck":
-        return f"head direction RMS error ≤ {t['rms_deg']:g}° following a slowly moving ball"
-    if scenario == "reach":
-        return f"≥ {_pct(t['rate'])} of trials with the palm within {100 * t['within_m']:g} cm of the ball in {t['time_s']:g} s"
-    return (f"≥ {_pct(t['rate'])} of {t['shots']} cannon shots deflected (strict: first touched by a hand, forearm, foot or "
-            "shank, and no torso, neck or head after it)")
-
-
-def measured_text(scenario: str, r: dict, target: dict) -> str:
-    """One scenario's headline figure from its eval JSON (the keys of web/src/eval/foveation.ts, neck.ts, reach.ts and
-    cannon.ts), judged against the record's `target`."""
-    if scenario == "foveation":
-        return (f"{_pct(r['rate'])} ({r['foveated']}/{r['trials']}); median miss after 2 saccades "
-                f"{r['miss_deg_after_saccade_2']['median']:.2f}°")
-    if scenario == "neck":
-        return f"RMS {r['rms_deg_mean']:.2f}° (mean of {r['trials']} trials of {r['path']['duration_s']:g} s; worst {r['rms_deg_max']:.2f}°)"
-    if scenario == "reach":
-        gap = r["closest_surface_m_median"]  # < 0: the palm inside the held ball
-        where = f"{100 * gap:.1f} cm from" if gap >= 0 else f"{-100 * gap:.1f} cm inside"
-        return f"{_pct(r['rate'])} ({r['reached']}/{r['trials']}); median closest palm {where} the ball's surface"
-    text = f"{_pct(r['rate'])} ({r['deflected']}/{r['shots']}) strict; lenient {_pct(r['lenient']['rate'])} ({r['lenient']['deflected']}/{r['shots']})"
-    if r["shots"] < target["shots"]:
-        text += f" — only {r['shots']} shots, the target counts {target['shots']}"
-    return text
 
 
 def _stopped(how: str) -> str:
     """How a training ended, as a clause: "stopped by early stopping", or a sentence that says it itself."""
     return how if how.startswith(("stopped", "early stopping after")) else f"stopped by {how}"
-
-
-def _verdict(passed: bool) -> str:
-    return "**pass**" if passed else "**FAIL**"
 
 
 def rmse_text(entry: dict) -> str:
@@ -127,37 +71,6 @@ def rounding_text(entry: dict) -> str:
 
 # ---- Closed-loop records ----
 
-def manifest_sha256(out_dir: Path):
-    path = Path(out_dir) / "manifest.json"
-    return hashlib.sha256(path.read_bytes()).hexdigest() if path.exists() else None
-
-
-def sources_sha256(repo: Path = REPO):
-    """The hash of the sources that shape the closed loop in the checkout `repo`, as
-    scripts/closed_loop_sources.json defines it (its `hash`): None where git cannot list the
-    files (not a checkout). A bad definition is a ValueError naming the file."""
-    spec_path = Path(repo) / SOURCES_FILE
-    spec = json.loads(spec_path.read_text())
-    specs = spec.get("pathspecs")
-    if not (isinstance(specs, list) and specs and all(isinstance(p, str) and p for p in specs)):
-        raise ValueError(f"{spec_path}: 'pathspecs' must be a non-empty list of paths, got {specs!r}")
-    try:
-        listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard", "--", *specs],
-                                cwd=repo, capture_output=True, check=True).stdout
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    paths = sorted({p for p in listed.decode("utf-8").split("\0") if p and (Path(repo) / p).exists()}, key=lambda p: p.encode("utf-8"))
-    h = hashlib.sha256()
-    for p in paths:
-        h.update(f"{p}\0{hashlib.sha256((Path(repo) / p).read_bytes()).hexdigest()}\n".encode("utf-8"))
-    return h.hexdigest()
-
-
-def tree_state(out_dir: Path, sources=None) -> dict:
-    """What a record must have been measured on to count: {"manifest": out_dir's manifest sha256,
-    "sources": the tree's sources sha256 (`sources`, else sources_sha256())}."""
-    return {"manifest": manifest_sha256(out_dir), "sources": sources_sha256() if sources is None else sources}
-
 
 def eval_command(controller: str, out_dir: Path) -> str:
     d = _repo_path(out_dir)
@@ -167,97 +80,6 @@ def eval_command(controller: str, out_dir: Path) -> str:
 
 def card_command(out_dir: Path) -> str:
     return f"PYTHONPATH=training python -m training card --out {_repo_path(out_dir)}"
-
-
-def load_closed_loop(out_dir: Path) -> dict:
-    """{controller: record or None} from the closed_loop_*.json files in out_dir."""
-    records = {}
-    for controller, name in CLOSED_LOOP_FILES.items():
-        path = Path(out_dir) / name
-        records[controller] = json.loads(path.read_text()) if path.exists() else None
-    return records
-
-
-def load_seed_records(out_dir: Path) -> list:
-    """[(file name, record)] of out_dir's closed_loop_dnn_seed{N}.json, by N."""
-    found = [(int(m.group(1)), p) for p in Path(out_dir).glob("closed_loop_dnn_seed*.json") if (m := SEED_RECORD.fullmatch(p.name))]
-    return [(p.name, json.loads(p.read_text())) for _, p in sorted(found)]
-
-
-def seed_record_status(name: str, record: dict, tree: dict, seeds_taken: set):
-    """Why a seed record cannot join the table (None: it can)."""
-    why = closed_loop_status("dnn", record, tree)
-    if why is not None:
-        return why.replace(CLOSED_LOOP_FILES["dnn"], name)
-    seed = SEED_RECORD.fullmatch(name).group(1)
-    if str(record.get("seed")) != seed:
-        return f"its seed is {record.get('seed')!r}, not the {seed} its name says"
-    if record["seed"] in seeds_taken:
-        return f"seed {record['seed']} is already in the table"
-    return None
-
-
-# The counted scenarios' (successes, trials) keys in their eval JSON; the cannon's are the strict rule's.
-COUNTED = {"foveation": ("foveated", "trials"), "reach": ("reached", "trials"), "cannon": ("deflected", "shots")}
-# The scenarios whose figures stand beside the passive body's (controller none, the same trials).
-PASSIVE = ("cannon", "reach")
-
-
-def _pooled(scenario: str, records: list, target: dict):
-    """(text, passed) of a scenario over several seeds' records: the counts summed (the neck: the mean RMS)."""
-    rs = [r["scenarios"][scenario] for r in records]
-    if scenario == "neck":
-        rms = sum(r["rms_deg_mean"] for r in rs) / len(rs)
-        return f"RMS {rms:.2f}° (mean)", rms <= target["rms_deg"]
-    hit, of = COUNTED[scenario]
-    n, total = sum(r[hit] for r in rs), sum(r[of] for r in rs)
-    return f"{_pct(n / total)} ({n}/{total})", n / total >= target["rate"]
-
-
-def _seed_cell(scenario: str, r: dict) -> str:
-    if scenario == "neck":
-        return f"RMS {r['rms_deg_mean']:.2f}°"
-    hit, of = COUNTED[scenario]
-    return f"{r[hit]}/{r[of]}"
-
-
-def _lift(x: float) -> str:
-    """A lift (a difference of rates) in percentage points, with its sign."""
-    return f"{'+' if x >= 0 else '−'}{100 * abs(x):.0f} points"
-
-
-def _share(n: int, of: int) -> str:
-    return f"{_pct(n / of) if of else '—'} ({n}/{of})"
-
-
-def passive_rows(scenario: str, rs: list) -> list:
-    """[(rule, (hits, of), (passive hits, passive of))] of a PASSIVE scenario over the results `rs`
-    (one seed's, or several pooled: the counts summed); [] where a result has no passive run."""
-    if not rs or any(r.get("passive") is None for r in rs):
-        return []
-    total = lambda f: sum(f(r) for r in rs)  # noqa: E731
-    if scenario == "cannon":
-        shots, passive_shots = total(lambda r: r["shots"]), total(lambda r: r["passive"]["shots"])
-        return [("strict", (total(lambda r: r["deflected"]), shots), (total(lambda r: r["passive"]["deflected"]), passive_shots)),
-                ("lenient", (total(lambda r: r["lenient"]["deflected"]), shots),
-                 (total(lambda r: r["passive"]["lenient"]["deflected"]), passive_shots))]
-    return [("—", (total(lambda r: r["reached"]), total(lambda r: r["trials"])),
-             (total(lambda r: r["passive"]["reached"]), total(lambda r: r["passive"]["trials"])))]
-
-
-def passive_table(columns: list) -> list:
-    """The table of the PASSIVE scenarios beside the passive body: `columns` [(label, [results per seed] per
-    scenario {scenario: [...]})]: a row per label, scenario and rule with the rate, the passive rate and the lift."""
-    lines = ["| controller | scenario | rule | measured | passive (`none`) | lift |", "|---|---|---|---|---|---|"]
-    for label, per_scenario in columns:
-        for sc in PASSIVE:
-            rows = passive_rows(sc, per_scenario[sc])
-            if not rows:
-                lines.append(f"| {label} | {sc} | — | — | not measured | — |")
-            for rule, (n, of), (pn, pof) in rows:
-                lift = _lift(n / of - pn / pof) if of and pof else "—"
-                lines.append(f"| {label} | {sc} | {rule} | {_share(n, of)} | {_share(pn, pof)} | {lift} |")
-    return lines
 
 
 def seed_rows(dnn, seed_records: list, tree: dict) -> tuple:
@@ -312,54 +134,6 @@ def seeds_section(rows: list, notes: list, label: str) -> list:
     return lines
 
 
-def record_targets(path: Path, record: dict) -> dict:
-    """The targets a `--scenario all` record was judged against, as the eval wrote them into it;
-    a ValueError naming the file when they are not all there."""
-    targets = record.get("targets") if isinstance(record.get("targets"), dict) else {}
-    missing = [s for s in SCENARIOS if s not in targets]
-    if missing:
-        raise ValueError(f"{path}: a closed-loop record without its targets for {', '.join(missing)} (the eval writes them "
-                         "into every `--scenario all` record): measure it again with `npm run eval -- --scenario all`")
-    return targets
-
-
-def check_records(out_dir: Path, records: dict, seed_records: list):
-    """record_targets() of every `--scenario all` record the card may read (other files are said unusable, not read)."""
-    named = [(CLOSED_LOOP_FILES[c], r) for c, r in records.items() if c in CLOSED_LOOP_FILES] + list(seed_records)
-    for name, record in named:
-        if record is not None and record.get("format") == CLOSED_LOOP_FORMAT and record.get("scenario") == "all":
-            record_targets(Path(out_dir) / name, record)
-
-
-def closed_loop_status(controller: str, record, tree: dict):
-    """Why a record cannot stand for these networks and this tree (None: it can); `tree`: tree_state()."""
-    if record is None:
-        return "not measured yet"
-    if record.get("format") == "homunculus-closed-loop v1":
-        return ("stale: a v1 record (the lenient deflection rule alone, no passive baseline, no sources hash), "
-                "from before the strict rule: measure it again")
-    if record.get("format") != CLOSED_LOOP_FORMAT or record.get("scenario") != "all" or record.get("controller") != controller:
-        return (f"{CLOSED_LOOP_FILES[controller]} is not a `--scenario all --controller {controller}` record "
-                f"(format {record.get('format')!r}, scenario {record.get('scenario')!r}, controller {record.get('controller')!r})")
-    if record.get("limb_perception", "nets") != "nets":
-        return (f"measured with a diagnostic limb perception ({record.get('limb_perception')!r}, `--limb-perception`), "
-                "not the networks' own")
-    sha = tree["manifest"]
-    if controller == "dnn":
-        measured = (record.get("models") or {}).get("manifest_sha256")
-        if sha is not None and measured != sha:
-            return (f"measured on other networks (manifest sha256 {str(measured)[:12]}…, this one is {sha[:12]}…): "
-                    "stale, not measured for these networks yet")
-    sources = tree["sources"]
-    if (record.get("sources") or {}).get("changed_during_run"):
-        return "stale: its sources changed while it was measured: measure it again"
-    measured = (record.get("sources") or {}).get("sha256")
-    if sources is not None and measured != sources:
-        return (f"stale: measured on other sources (sources sha256 {str(measured)[:12]}…, the tree's is {sources[:12]}…; "
-                f"{SOURCES_FILE} names the files): measure it again")
-    return None
-
-
 def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((), ()), tree=None) -> list:
     """The closed-loop part of the card; `seeds`: seed_rows' (rows, notes) of the DNN on other seeds;
     `tree`: tree_state() (None: computed)."""
@@ -369,9 +143,11 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
     # The targets of a record that stands for these networks, else of any record (stale ones still state the eval's).
     stated = [r for r in (*usable.values(), *records.values()) if r is not None and "targets" in r]
     targets = stated[0]["targets"] if stated else None
-    label = {"dnn": f"DNN (config `{manifest['config']}`)", "oracle": "oracle (IK / ID / QP)"}
+    label = controller_labels(manifest)
     lines = [
-        "## Closed loop: DNN vs oracle", "",
+        "## Development seeds: DNN vs oracle", "",
+        "Where the cycle was tuned (the seed protocol above), so these figures are not evidence of how it does on shots "
+        "it was not tuned for; the test seeds' are.", "",
         "Measured headless by `npm run eval` (scripts/eval.mjs → web/src/eval/cli.ts; the scenarios web/src/eval/cannon.ts, "
         "foveation.ts, neck.ts and reach.ts say exactly what each measures, and docs/evaluation.md), in the same sensorimotor "
         "cycle the page runs, seeded, a fresh simulation per trial. Reproduce from the repository root:", "",
@@ -468,9 +244,29 @@ def closed_loop_section(manifest: dict, out_dir: Path, records: dict, seeds=((),
 
 # ---- The card ----
 
-def _status_lines(manifest: dict, dnn, pooled=None, seeds="") -> list:
-    """What these networks are; `dnn`: their closed-loop record when it stands for them, else None;
-    `pooled`: {scenario: passed} over the seeds `seeds` (seeds_section), or None."""
+def _test_status(test) -> str:
+    """The card's first closed-loop sentence: the headline on the test seeds (card_protocol.headline)."""
+    record, passes, seeds = test
+    if record is None:
+        return " Their figures on the test seeds are not measured yet (below)."
+    failed = [s for s in SCENARIOS if not passes[s][1]]
+    per_seed = record["per_seed"]
+    can = [r["scenarios"]["cannon"] for r in per_seed]
+    total = sum(c["shots"] for c in can)
+    text = (f" **On the test seeds {seeds}**, never used for tuning, they pass **{len(SCENARIOS) - len(failed)} of "
+            f"{len(SCENARIOS)}** targets pooled" + (f" (not {', '.join(failed)})" if failed else "")
+            + f" and deflect **{_share(sum(c['deflected'] for c in can), total)}** of the cannon's shots by the strict rule "
+            f"({_share(sum(c['lenient']['deflected'] for c in can), total)} by the lenient one)")
+    if all(c.get("passive") for c in can):
+        text += (f"; the passive body {_share(sum(c['passive']['deflected'] for c in can), total)} of the same shots "
+                 f"({_share(sum(c['passive']['lenient']['deflected'] for c in can), total)} lenient)")
+    return text + "."
+
+
+def _status_lines(manifest: dict, dnn, pooled=None, seeds="", test=(None, None, "")) -> list:
+    """What these networks are; `test`: card_protocol.headline's (record, passes, seeds) on the test seeds;
+    `dnn`: their development seed-1 record when it stands for them, else None; `pooled`: {scenario: passed}
+    over the development seeds `seeds` (seeds_section), or None."""
     nets = manifest["networks"]
     samples = [e["training"]["samples"] for e in nets]
     epochs = [e["training"]["epochs"] for e in nets]
@@ -480,11 +276,12 @@ def _status_lines(manifest: dict, dnn, pooled=None, seeds="") -> list:
         text += (f" These are the `{manifest['config']}` config's networks — placeholders from the pipeline's quick run, not the "
                  "full training (`npm run train -- all --config full`): they load and run in the page, but far too little "
                  "trained to control it.")
+    text += _test_status(test)
     if dnn is None:
-        text += " Their closed-loop figures are not measured yet (below)."
+        text += " Their closed-loop figures on the development seeds are not measured yet (below)."
     else:
         passed = sum(bool(dnn["pass"][s]) for s in SCENARIOS)
-        text += (f" In closed loop they pass **{passed} of {len(SCENARIOS)}** targets on seed {dnn['seed']} "
+        text += (f" On the development seeds, where the cycle was tuned, they pass **{passed} of {len(SCENARIOS)}** targets on seed {dnn['seed']} "
                  "(below; the oracle's figures beside them).")
         can = dnn["scenarios"]["cannon"]
         passive = can.get("passive")
@@ -551,8 +348,10 @@ def network_section(entry: dict, constants: dict | None = None) -> list:
     ]
 
 
-def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, seed_records=None, constants=None, sources=None) -> str:
+def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, seed_records=None, constants=None, sources=None,
+               test_records=None) -> str:
     """The card's markdown. `closed_loop`: {controller: record or None}; None reads out_dir's files.
+    `test_records`: card_protocol.load_test_records' dict; None reads out_dir's closed_loop_test_*.json.
     `changes`: range_changes() (None: from git). `seed_records`: [(file name, record)] of the DNN on
     other seeds; None reads out_dir's closed_loop_dnn_seed{N}.json. `constants`: the simulator's
     (None: shared_constants()). `sources`: the tree's sources sha256 (None: sources_sha256())."""
@@ -566,13 +365,16 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, se
     rows, notes = seed_rows(dnn, seed_records, tree)
     pooled = pooled_passes(rows) if dnn is not None and len(rows) > 1 else None
     seeds = ", ".join(str(r["seed"]) for r in rows)
+    test = load_test_records(out_dir) if test_records is None else test_records
+    dev_seeds = {r.get("seed") for r in [*records.values(), *(r for _, r in seed_records)] if r is not None and isinstance(r.get("seed"), int)}
+    label = controller_labels(manifest)
     lines = [
         "<!-- Generated by training/training/card.py from manifest.json and closed_loop_*.json: regenerate with "
         f"`{card_command(out_dir)}`; do not edit by hand. -->", "",
         f"# Model card: the {len(nets)} controller networks", "",
         f"The networks of the sensorimotor cycle (thesis Fig. 4.13; docs/design.md): exported {manifest['created']} with torch "
         f"{manifest['torch']} and onnxruntime {manifest['onnxruntime']}, {len(nets)} ONNX files, {_mb(manifest['total_bytes'])} in all.", "",
-        *_status_lines(manifest, dnn, pooled, seeds), "",
+        *_status_lines(manifest, dnn, pooled, seeds, headline(test, tree, dev_seeds)), "",
         "| # | network | samples | epochs | validation loss | validation RMSE | file | weights |",
         "|---|---|---|---|---|---|---|---|",
     ]
@@ -581,6 +383,8 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, se
         lines.append(f"| {e['number']} | [{e['name']}](#{_anchor(e)}) | "
                      f"{t['samples']:,} | {t['epochs']} ({t['stopped']}) | {t['validation_loss']:.4g} | {rmse_text(e)} | "
                      f"{_mb(e['bytes'])} | {e.get('weights_dtype') or 'float32'} |")
+    lines += [""]
+    lines += protocol_section(test, tree, dev_seeds, label)
     lines += [""]
     lines += closed_loop_section(manifest, out_dir, records, (rows, notes), tree)
     lines += ["", "## The networks", "",
@@ -593,10 +397,11 @@ def model_card(manifest: dict, out_dir: Path, closed_loop=None, changes=None, se
     return "\n".join(lines).rstrip() + "\n"
 
 
-def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, seed_records=None, constants=None, sources=None) -> Path:
+def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, seed_records=None, constants=None, sources=None,
+                     test_records=None) -> Path:
     """Write OUT/README.md from the manifest and the closed-loop records (see model_card)."""
     path = Path(out_dir) / CARD
-    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records, constants, sources))
+    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records, constants, sources, test_records))
     return path
 
 

@@ -4,6 +4,10 @@
  *   ?renderer=auto|webgpu|webgl2   graphics backend (auto: WebGPU where available, else WebGL2)
  *   ?scene=<name>                  a scene from the registry in scenes/index.ts
  *   ?speed=<number>                time scale in [0.1, 2] (simulated s per wall s; default 1)
+ *   ?controller=dnn|oracle|none    the controller to start with (default the scene's own)
+ *   ?panels=retina,plots|none      the panels shown (default: the retina panels, and the plots
+ *                                  on a wide page); `map` names the retina panel too, which
+ *                                  carries each eye's retino-cortical map beside its retina
  *
  * A bad value never stops the page: it falls back to the default and yields a
  * problem message (naming the bad value) for the status line.
@@ -15,12 +19,26 @@ import { TIME_SCALE_LIMITS } from './loop';
 export const RENDERER_PREFERENCES = ['auto', 'webgpu', 'webgl2'] as const;
 export type RendererPreference = (typeof RENDERER_PREFERENCES)[number];
 
+/** The controllers a page may start with. */
+export const START_CONTROLLERS = ['dnn', 'oracle', 'none'] as const;
+export type StartController = (typeof START_CONTROLLERS)[number];
+/** The panels `panels` may name ('map' is the retina panel: each eye's map stands beside its retina). */
+export const PANEL_NAMES = ['retina', 'map', 'plots'] as const;
+export interface PanelChoice {
+  retina: boolean;
+  plots: boolean;
+}
+
 /** The validated, typed parameters of one page load. */
 export interface AppParams {
   renderer: RendererPreference;
   scene: string;
   /** Time scale: simulated s per wall-clock s. */
   speed: number;
+  /** The controller to start with, or null: the scene's own. */
+  controller: StartController | null;
+  /** The panels to show, or null: the defaults (the retina panels; the plots on a wide page). */
+  panels: PanelChoice | null;
 }
 
 /** Result of parsing: the usable params plus human-readable problems (empty when all good). */
@@ -33,15 +51,33 @@ export interface ParsedParams {
  * Parse a query string (`location.search`, with or without the leading '?').
  * @param sceneNames names in the scene registry; the first is the default scene.
  */
-export function parseParams(search: string, sceneNames: readonly string[]): ParsedParams {
+export function parseParams(search: string | URLSearchParams, sceneNames: readonly string[], source = 'the URL'): ParsedParams {
   if (sceneNames.length === 0) throw new Error('parseParams: the scene registry is empty');
-  const query = new URLSearchParams(search);
+  const query = typeof search === 'string' ? new URLSearchParams(search) : search;
   const problems: string[] = [];
 
-  const renderer = pickOne(query, 'renderer', RENDERER_PREFERENCES, 'auto', problems);
-  const scene = pickOne(query, 'scene', sceneNames, sceneNames[0], problems);
-  const speed = pickNumber(query, 'speed', TIME_SCALE_LIMITS, 1, problems);
-  return { params: { renderer, scene, speed }, problems };
+  const renderer = pickOne(query, 'renderer', RENDERER_PREFERENCES, 'auto', problems, source);
+  const scene = pickOne(query, 'scene', sceneNames, sceneNames[0], problems, source);
+  const speed = pickNumber(query, 'speed', TIME_SCALE_LIMITS, 1, problems, source);
+  const controller = query.get('controller') === null ? null : pickOne(query, 'controller', START_CONTROLLERS, null, problems, source);
+  const panels = pickPanels(query, problems, source);
+  return { params: { renderer, scene, speed, controller, panels }, problems };
+}
+
+/** `panels`: a comma-separated list of PANEL_NAMES, or `none`; null when not given or bad (the defaults). */
+function pickPanels(query: URLSearchParams, problems: string[], source: string): PanelChoice | null {
+  const raw = query.get('panels');
+  if (raw === null) return null;
+  const names = raw.split(',').map((name) => name.trim().toLowerCase()).filter((name) => name !== '');
+  if (names.length === 1 && names[0] === 'none') return { retina: false, plots: false };
+  const bad = names.filter((name) => !(PANEL_NAMES as readonly string[]).includes(name));
+  if (bad.length > 0 || names.length === 0) {
+    problems.push(
+      `Bad panels ${JSON.stringify(raw)} in ${source} (expected none or a comma-separated list of ${PANEL_NAMES.join(', ')}); using the default panels.`,
+    );
+    return null;
+  }
+  return { retina: names.includes('retina') || names.includes('map'), plots: names.includes('plots') };
 }
 
 /** Read `key` as a number and accept it only within [min, max]. */
@@ -51,33 +87,35 @@ function pickNumber(
   [min, max]: readonly [number, number],
   fallback: number,
   problems: string[],
+  source = 'the URL',
 ): number {
   const raw = query.get(key);
   if (raw === null) return fallback;
   const value = raw.trim() === '' ? NaN : Number(raw);
   if (value >= min && value <= max) return value;
   problems.push(
-    `Bad ${key} ${JSON.stringify(raw)} in the URL (expected a number from ${min} to ${max}); using ${fallback}.`,
+    `Bad ${key} ${JSON.stringify(raw)} in ${source} (expected a number from ${min} to ${max}); using ${fallback}.`,
   );
   return fallback;
 }
 
 /** Read `key` and accept it only if it is one of `allowed` (case-insensitive). */
-function pickOne<T extends string>(
+function pickOne<T extends string, F extends T | null>(
   query: URLSearchParams,
   key: string,
   allowed: readonly T[],
-  fallback: T,
+  fallback: F,
   problems: string[],
-): T {
+  source = 'the URL',
+): T | F {
   const raw = query.get(key);
   if (raw === null) return fallback;
   const wanted = raw.trim().toLowerCase();
   const match = allowed.find((name) => name.toLowerCase() === wanted);
   if (match !== undefined) return match;
   problems.push(
-    `Unknown ${key} ${JSON.stringify(raw)} in the URL (expected one of: ${allowed.join(', ')}); ` +
-      `using ${JSON.stringify(fallback)}.`,
+    `Unknown ${key} ${JSON.stringify(raw)} in ${source} (expected one of: ${allowed.join(', ')}); ` +
+      (fallback === null ? 'using the default.' : `using ${JSON.stringify(fallback)}.`),
   );
   return fallback;
 }
