@@ -6,7 +6,7 @@ const scenes = ['default', 'cannon'];
 describe('parseParams', () => {
   it('gives the defaults for an empty query', () => {
     expect(parseParams('', scenes)).toEqual({
-      params: { renderer: 'auto', scene: 'default', speed: 1 },
+      params: { renderer: 'auto', scene: 'default', speed: 1, controller: null, panels: null },
       problems: [],
     });
   });
@@ -32,7 +32,7 @@ describe('parseParams', () => {
 
   it('falls back and names the bad scene value, keeping other params', () => {
     const { params, problems } = parseParams('?scene=moon&renderer=webgl2', scenes);
-    expect(params).toEqual({ renderer: 'webgl2', scene: 'default', speed: 1 });
+    expect(params).toEqual({ renderer: 'webgl2', scene: 'default', speed: 1, controller: null, panels: null });
     expect(problems[0]).toContain('"moon"');
   });
 
@@ -57,6 +57,31 @@ describe('parseParams', () => {
     expect(problems).toHaveLength(1);
     expect(problems[0]).toContain(JSON.stringify(raw));
     expect(problems[0]).toContain('0.1');
+  });
+
+  it('takes the controller to start with, or names a bad one and keeps the scene\'s own', () => {
+    expect(parseParams('?controller=oracle', scenes).params.controller).toBe('oracle');
+    expect(parseParams('?controller=DNN', scenes).params.controller).toBe('dnn');
+    const { params, problems } = parseParams('?controller=brain', scenes);
+    expect(params.controller).toBeNull();
+    expect(problems).toEqual(['Unknown controller "brain" in the URL (expected one of: dnn, oracle, none); using the default.']);
+  });
+
+  it('takes the panels as a list or none, and names a bad list', () => {
+    expect(parseParams('?panels=retina,plots', scenes).params.panels).toEqual({ retina: true, plots: true });
+    expect(parseParams('?panels=map', scenes).params.panels).toEqual({ retina: true, plots: false });
+    expect(parseParams('?panels=plots', scenes).params.panels).toEqual({ retina: false, plots: true });
+    expect(parseParams('?panels=none', scenes).params.panels).toEqual({ retina: false, plots: false });
+    for (const raw of ['retina,cortex', '', 'none,plots']) {
+      const { params, problems } = parseParams(`?panels=${raw}`, scenes);
+      expect(params.panels, raw).toBeNull();
+      expect(problems[0]).toContain(`Bad panels ${JSON.stringify(raw)} in the URL`);
+    }
+  });
+
+  it('names where the values came from', () => {
+    const { problems } = parseParams(new URLSearchParams({ scene: 'moon' }), scenes, 'the <homunculus-sim> attributes');
+    expect(problems[0]).toBe('Unknown scene "moon" in the <homunculus-sim> attributes (expected one of: default, cannon); using "default".');
   });
 
   it('ignores unrelated parameters of an embedding page', () => {
