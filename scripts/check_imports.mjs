@@ -25,7 +25,8 @@ for (const [file, imports] of Object.entries(graph.obj())) {
   if (!file.startsWith('web/src/') || file.startsWith(EVAL)) continue;
   for (const target of imports) if (target.startsWith(EVAL)) problems.push(`${file} imports ${target}: only web/src/eval, the tests and scripts/eval.mjs may`);
 }
-const skipped = graph.warnings().skipped.filter((path) => !/sim-wasm\/pkg\/|\?url$|^node:|^[a-z@]/.test(path));
+// vite asset queries (?url, ?inline, ?raw) name files, not modules.
+const skipped = graph.warnings().skipped.filter((path) => !/sim-wasm\/pkg\/|\?(url|inline|raw)$|^node:|^[a-z@]/.test(path));
 for (const path of skipped) problems.push(`unresolved import: ${path}`);
 
 const files = Object.keys(graph.obj()).length;
