@@ -24,4 +24,7 @@ if build_python && "$VENV/bin/python" -c 'import mujoco' 2>/dev/null; then
   log "MuJoCo on the same model (to_mjcf)"
   mujoco=$("$VENV/bin/python" scripts/bench_mujoco.py)
 fi
-node scripts/bench_report.mjs "$json" "$native" "$wasm" "$mujoco" "$gpu" "$nets"
+log "the built site in headless Chromium, cold and warm (node scripts/bench_page.mjs)"
+[ -f dist/homunculus-sim.js ] || npx vite build --logLevel warn
+page=$(node scripts/bench_page.mjs || echo '{}')
+node scripts/bench_report.mjs "$json" "$native" "$wasm" "$mujoco" "$gpu" "$nets" "$page"

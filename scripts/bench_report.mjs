@@ -20,5 +20,8 @@ if (all.synth_neck_samples_per_s) console.log(`${'neck synthesis'.padEnd(34)}${f
 if (all.gpu_rays_per_s) console.log(`${'GPU retina rays/s'.padEnd(34)}${(all.gpu_rays_per_s / 1e6).toFixed(2).padStart(10)}${''.padStart(10)}  M rays/s (${all.gpu_adapter}, 2 × 102,400 rays)`);
 if (all.nets_ms_wasm !== undefined) console.log(`${'15 networks, one control tick'.padEnd(34)}${''.padStart(10)}${fmt(all.nets_ms_wasm)}  ms  (${all.nets_config} set, ${all.nets_total_mb.toFixed(1)} MB, onnxruntime-web 1 thread)`);
 if (all.ball_contact_step_us_native) console.log(`${'full step, ball on the body'.padEnd(34)}${fmt(all.ball_contact_step_us_native)}${''.padStart(10)}  µs`);
+for (const [how, p] of Object.entries(all.page_load ?? {}).filter(([k]) => k !== 'page')) {
+  console.log(`${`course page, ${how} cache`.padEnd(34)}${(p.first_step_ms / 1000).toFixed(2).padStart(10)}${''.padStart(10)}  s to the first step; networks ready at ${(p.networks_ready_ms / 1000).toFixed(2)} s, ${p.transferred_mb} MB transferred`);
+}
 console.log('');
 if (json === '1') console.log(JSON.stringify(all));

@@ -3,12 +3,14 @@
  * Tiny static server for the BUILT site (dist/), mounted under a sub-path, to prove the
  * build works from anywhere (e.g. a course page at /courses/bio101/homunculus/).
  *
- *   node tests/e2e/serve_dist.mjs [--port 4174] [--prefix /sub/path/homunculus/] [--dir dist] [--csp POLICY]
+ *   node tests/e2e/serve_dist.mjs [--port 4174] [--prefix /sub/path/homunculus/] [--dir dist] [--csp POLICY] [--cache]
  *
  * Only URLs under the prefix are served, so an absolute /assets/... link in the build
  * fails loudly. GET /healthz answers 200 (readiness probe for Playwright). Every answer
  * allows any origin to read it (CORS), as a static host serving the element's assets to
- * other sites' course pages does; `--csp` sends that Content-Security-Policy with every page.
+ * other sites' course pages does; `--csp` sends that Content-Security-Policy with every page;
+ * `--cache` lets the browser keep what it fetched for an hour, with an ETag it answers 304 to
+ * (else nothing is cached).
  */
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -21,6 +23,7 @@ const { values } = parseArgs({
     prefix: { type: 'string', default: '/sub/path/homunculus/' },
     dir: { type: 'string', default: 'dist' },
     csp: { type: 'string' },
+    cache: { type: 'boolean', default: false },
   },
 });
 const port = Number(values.port);
@@ -59,12 +62,21 @@ const server = createServer((request, response) => {
   if (file !== root && !file.startsWith(root + sep)) return send(response, 403, 'outside the site');
   if (!existsSync(file) || !statSync(file).isFile()) return send(response, 404, `no such file: ${relative}`);
 
-  response.writeHead(200, {
+  const stat = statSync(file);
+  const etag = `"${stat.size.toString(16)}-${Math.round(stat.mtimeMs).toString(16)}"`;
+  const headers = {
     'content-type': MIME[extname(file)] ?? 'application/octet-stream',
-    'cache-control': 'no-store',
+    'cache-control': values.cache ? 'public, max-age=3600' : 'no-store',
     'access-control-allow-origin': '*',
+    ...(values.cache ? { etag } : {}),
     ...(values.csp && extname(file) === '.html' ? { 'content-security-policy': values.csp } : {}),
-  });
+  };
+  // A cached copy still current (with --cache): 304 and no body, as a static host answers.
+  if (values.cache && request.headers['if-none-match'] === etag) {
+    response.writeHead(304, headers);
+    return response.end();
+  }
+  response.writeHead(200, headers);
   if (request.method === 'HEAD') return response.end();
   createReadStream(file).pipe(response);
 });
