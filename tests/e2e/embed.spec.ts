@@ -3,7 +3,8 @@
 //! <homunculus-sim> elements, each its own simulation: both step and render, one element's
 //! methods and events leave the other untouched, and a bad attribute is named. The element
 //! also runs from a page on another origin than its assets, and the iframe page answers
-//! postMessage calls from its parent's origin when `origins` lists it, and only then. Any
+//! postMessage calls and forwards events to its parent's origin when `origins` lists it, and
+//! only then; a shortcut acts on the focused element only, and an element out of view stops. Any
 //! console error (a CSP violation is one) fails the spec (fixtures.ts).
 import { createServer, type Server } from 'node:http';
 import type { Page } from '@playwright/test';
@@ -68,6 +69,28 @@ test('the course page runs two independent elements under a strict CSP', async (
   // The retina panel is shown where `panels="retina"` asks for it, not where `panels="none"` does.
   await expect(page.locator('#cannon #retina-panels')).toBeVisible();
   await expect(page.locator('#neck #retina-panels')).toBeHidden();
+  // A shortcut acts on the focused element only: Space resumes the neck's, not the cannon's.
+  await page.locator('#neck #view').focus();
+  await page.keyboard.press('Space');
+  const paused = await page.evaluate(() => ['neck', 'cannon'].map((id) => (document.getElementById(id) as unknown as Sim).state().paused));
+  expect(paused).toEqual([false, true]);
+});
+
+test('an element scrolled out of view stops stepping and goes on when back', async ({ page }) => {
+  await page.setViewportSize({ width: 1000, height: 700 });
+  await page.goto(`${CSP_URL}examples/course-page.html`);
+  await elementReady(page, 'neck');
+  const clock = () => page.evaluate(() => (document.getElementById('neck') as unknown as Sim).state().time);
+  await page.locator('#neck').scrollIntoViewIfNeeded();
+  const t0 = await clock();
+  await expect.poll(clock, { timeout: 20_000 }).toBeGreaterThan(t0);
+  await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+  await page.waitForTimeout(500); // the observer's callback and the last frame in flight
+  const away = await clock();
+  await page.waitForTimeout(1_500);
+  expect(await clock()).toBe(away);
+  await page.locator('#neck').scrollIntoViewIfNeeded();
+  await expect.poll(clock, { timeout: 20_000 }).toBeGreaterThan(away);
 });
 
 test('a bad attribute is named and the default used; reduced motion means no autoplay', async ({ page }) => {
@@ -137,18 +160,24 @@ test('the iframe page answers postMessage from a listed origin, names bad parame
           }),
         { frame, message, timeoutMs },
       );
+    // The frames' module scripts run before their load events, so a message after them is heard.
     await page.evaluate(
-      ({ listed, unlisted }) => {
-        for (const [id, src] of [['listed', listed], ['unlisted', unlisted]]) {
-          const frame = document.createElement('iframe');
-          frame.id = id;
-          frame.src = src;
-          frame.style.cssText = 'width:640px;height:360px';
-          document.body.append(frame);
-        }
-      },
+      ({ listed, unlisted }) =>
+        Promise.all(
+          [['listed', listed], ['unlisted', unlisted]].map(
+            ([id, src]) =>
+              new Promise((loaded) => {
+                const frame = document.createElement('iframe');
+                frame.id = id;
+                frame.src = src;
+                frame.style.cssText = 'width:640px;height:360px';
+                frame.addEventListener('load', loaded, { once: true });
+                document.body.append(frame);
+              }),
+          ),
+        ),
       {
-        listed: `${DIST_URL}embed.html?scene=cannon&controller=oracle&panels=nonsense&origins=${encodeURIComponent(parent)}`,
+        listed: `${CSP_URL}embed.html?scene=cannon&controller=oracle&panels=nonsense&origins=${encodeURIComponent(parent)}`,
         unlisted: `${DIST_URL}embed.html?scene=reach`,
       },
     );
@@ -160,6 +189,19 @@ test('the iframe page answers postMessage from a listed origin, names bad parame
     expect(await call('listed', { method: 'setController', args: ['bogus'] })).toMatchObject({ error: expect.stringContaining("'bogus'") });
     expect(await call('listed', { method: 'teleport' })).toMatchObject({ error: "unknown method 'teleport' (the page API's methods, docs/api.md, and ready, subscribe)" });
     expect(await call('unlisted', { method: 'state' }, 3_000)).toBe('no answer');
+    // Events: subscribed to, they come as messages.
+    expect(await call('listed', { method: 'subscribe', args: ['miss'] })).toMatchObject({ result: true });
+    expect(await call('listed', { method: 'subscribe', args: ['hit'] })).toMatchObject({ error: expect.stringContaining('unknown event "hit"') });
+    const event = await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          const target = (document.getElementById('listed') as HTMLIFrameElement).contentWindow!;
+          window.addEventListener('message', (e) => e.data?.event !== undefined && resolve(e.data));
+          target.postMessage({ homunculus: 1, id: 'fire', method: 'throwBall', args: [{ from: [0, 1.2, 3], velocity: [0, 0, 20], radius: 0.1 }] }, '*');
+          target.postMessage({ homunculus: 1, id: 'run', method: 'step', args: [3500] }, '*'); // past MAX_SHOT_TIME (3 s): a miss by then at the latest
+        }),
+    );
+    expect(event).toMatchObject({ homunculus: 1, event: 'miss', detail: { reason: expect.any(String) } });
   } finally {
     server.close();
   }
