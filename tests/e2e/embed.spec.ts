@@ -121,6 +121,8 @@ test('the element runs from a page on another origin than its assets', async ({ 
   const { url, server } = await pageServer(
     `<script type="module" src="${DIST_URL}homunculus-sim.js"></script><homunculus-sim id="far" scene="reach" controller="oracle" style="height:300px"></homunculus-sim>`,
   );
+  const origins = new Set<string>();
+  page.on('request', (request) => origins.add(new URL(request.url()).origin));
   try {
     await page.goto(url);
     await elementReady(page, 'far');
@@ -133,6 +135,8 @@ test('the element runs from a page on another origin than its assets', async ({ 
     });
     expect(moved.dt).toBeGreaterThan(0);
     expect(moved.models).toBe('ready'); // the networks came from the module's origin
+    // Every request went to the page's origin or the element's asset origin.
+    expect([...origins].sort()).toEqual([new URL(url).origin, new URL(DIST_URL).origin].sort());
   } finally {
     server.close();
   }
