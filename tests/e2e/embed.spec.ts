@@ -115,6 +115,15 @@ test('a bad attribute is named and the default used; reduced motion means no aut
   expect(state.paused).toBe(true); // autoplay asked for, but the reader prefers reduced motion
   const neck = await page.evaluate(() => (document.getElementById('neck') as unknown as Sim).state().paused);
   expect(neck).toBe(true);
+  // A changed attribute restarts the element with it.
+  const restarted = await page.evaluate(async () => {
+    const sim = document.getElementById('bad') as unknown as Omit<Sim, 'state'> & { state(): { scene: string; warnings: string[] } };
+    sim.setAttribute('scene', 'reach');
+    sim.removeAttribute('speed');
+    await sim.ready;
+    return { scene: sim.state().scene, warnings: sim.state().warnings };
+  });
+  expect(restarted).toEqual({ scene: 'reach', warnings: [] });
 });
 
 test('the element runs from a page on another origin than its assets', async ({ page }) => {

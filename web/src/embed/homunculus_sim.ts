@@ -51,6 +51,8 @@ export class HomunculusSimElement extends HTMLElement {
   private app: MountedApp | null = null;
   private lifetime: Promise<AppLifetime | null> = Promise.resolve(null);
   private inView = true;
+  /** The restart after an attribute change, while it runs. */
+  private remounting: Promise<void> | null = null;
   private readonly observer: IntersectionObserver | null;
   private readonly onVisibility = () => void this.applyRunning();
 
@@ -74,8 +76,12 @@ export class HomunculusSimElement extends HTMLElement {
     return this.app?.pageApi.api ?? null;
   }
 
-  /** Resolves once the element's app is ready (`homunculus.ready`); rejects when it cannot start. */
+  /**
+   * Resolves once the element's app is ready (`homunculus.ready`; after an attribute change,
+   * the restarted one's); rejects when it cannot start.
+   */
   get ready(): Promise<void> {
+    if (this.remounting !== null) return this.remounting.then(() => this.ready);
     return this.api?.ready ?? Promise.reject(new Error('<homunculus-sim> is not connected to a document'));
   }
 
@@ -92,9 +98,14 @@ export class HomunculusSimElement extends HTMLElement {
   }
 
   attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
-    if (old !== value && this.app !== null) {
-      void this.unmount().then(() => this.isConnected && this.mount());
-    }
+    if (old === value || (this.app === null && this.remounting === null)) return;
+    // One restart for any number of changes in a row: the last values win.
+    this.remounting ??= Promise.resolve()
+      .then(() => this.unmount())
+      .then(() => {
+        this.remounting = null;
+        if (this.isConnected) this.mount();
+      });
   }
 
   private mount(): void {
