@@ -115,3 +115,19 @@ def test_a_test_record_on_development_seeds_or_other_counts_is_refused(models):
     write(out, TEST_FILES["dnn"], stale)
     card = write_model_card(manifest, out).read_text()
     assert "- DNN (config `full`): stale: measured on other sources" in card
+
+
+def test_the_paired_standard_error_of_an_ablations_difference():
+    from training.card_protocol import paired_se
+
+    def seeds(outcomes):
+        return [{"seed": s, "scenarios": {"cannon": {"shot_records": [{"outcome": o} for o in os]}}} for s, os in outcomes.items()]
+    shipped = seeds({101: ["deflected", "deflected", "untouched", "core_first"], 102: ["deflected", "untouched", "untouched", "deflected"]})
+    ablated = seeds({101: ["deflected", "untouched", "untouched", "deflected"], 102: ["untouched", "untouched", "untouched", "deflected"]})
+    # Differences per shot: 0, −1, 0, +1, −1, 0, 0, 0 → mean −1/8, sample variance (3 − 8/64)/7.
+    d = [0, -1, 0, 1, -1, 0, 0, 0]
+    mean = sum(d) / 8
+    expected = (sum((x - mean) ** 2 for x in d) / 7 / 8) ** 0.5
+    assert paired_se(ablated, shipped) == pytest.approx(expected)
+    assert paired_se(ablated, shipped[::-1]) is None  # seeds not matched
+    assert paired_se(seeds({101: []}), seeds({101: []})) is None

@@ -189,6 +189,22 @@ def _ablation_cell(scenario: str, per_seed: list, base) -> str:
     return text
 
 
+def paired_se(per_seed: list, base: list):
+    """The standard error (a rate) of the difference of two strict cannon rates measured on the same shots,
+    from their shot records matched by seed and index (the paired difference's own spread; None without them)."""
+    pairs = []
+    for a, b in zip(per_seed, base):
+        ra, rb = a["scenarios"]["cannon"].get("shot_records"), b["scenarios"]["cannon"].get("shot_records")
+        if a["seed"] != b["seed"] or not ra or not rb or len(ra) != len(rb):
+            return None
+        pairs += [(x["outcome"] == "deflected") - (y["outcome"] == "deflected") for x, y in zip(ra, rb)]
+    n = len(pairs)
+    if n < 2:
+        return None
+    mean = sum(pairs) / n
+    return math.sqrt(sum((d - mean) ** 2 for d in pairs) / (n - 1) / n)
+
+
 def _lenient_cell(per_seed: list, base) -> str:
     rs = [r["scenarios"]["cannon"] for r in per_seed]
     n, total = sum(r["lenient"]["deflected"] for r in rs), sum(r["shots"] for r in rs)
@@ -207,14 +223,19 @@ def ablation_section(test: dict, tree: dict, dev_seeds: set, reference) -> list:
              "alone, and all of them together (`all`: the thesis's own loop, the networks between the retinas and the muscles "
              "with nothing added but the choice of the reaching limb, which the thesis does not describe and the table's "
              "`limb-choice` row replaces by the nearest limb). Same seeds and trials as the shipped cycle's row; in brackets "
-             "the difference from it (percentage points; the neck in degrees, lower is better). Measured by `npm run eval -- "
+             "the difference from it (percentage points; the neck in degrees, lower is better), and for the strict cannon "
+             "figure the standard error of that difference over the same shots, paired shot by shot. Measured by `npm run eval -- "
              "--scenario all --seeds test … --ablate NAME` (each record's command is in the record).", "",
              "| cycle | switched off → instead | cannon strict | cannon lenient | reach | neck RMS | foveation |",
              "|---|---|---|---|---|---|---|"]
     base = reference["per_seed"] if reference is not None else None
 
     def row(name: str, what: str, per_seed, against) -> str:
-        cells = [_ablation_cell("cannon", per_seed, against), _lenient_cell(per_seed, against),
+        strict = _ablation_cell("cannon", per_seed, against)
+        se = paired_se(per_seed, against) if against is not None else None
+        if se is not None:
+            strict = strict[:-1] + f", ± {100 * se:.1f})"
+        cells = [strict, _lenient_cell(per_seed, against),
                  _ablation_cell("reach", per_seed, against), _ablation_cell("neck", per_seed, against),
                  _ablation_cell("foveation", per_seed, against)]
         return f"| {name} | {what} | {' | '.join(cells)} |"
