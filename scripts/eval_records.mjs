@@ -58,6 +58,13 @@ if (options.list) {
   for (const r of records) process.stdout.write(`npm run eval -- ${r.args.join(' ')}\n`);
   process.exit(0);
 }
+// Build what the evals need once (npm, the wasm package), before any of them runs.
+const setup = spawn('bash', ['-c', 'source scripts/lib.sh && ensure_npm && build_wasm'], { cwd: root, stdio: 'inherit' });
+const built = await new Promise((done) => setup.on('close', done));
+if (built !== 0) {
+  process.stderr.write('eval:records: building the wasm package failed\n');
+  process.exit(1);
+}
 const logs = resolve(root, 'target/eval-records');
 mkdirSync(logs, { recursive: true });
 const started = Date.now();
@@ -69,7 +76,9 @@ function run(record) {
   return new Promise((done) => {
     const log = createWriteStream(resolve(logs, `${record.name}.log`));
     process.stderr.write(`[records] ${stamp()}: ${record.name} started (npm run eval -- ${record.args.join(' ')})\n`);
-    const child = spawn('bash', ['scripts/eval.sh', ...record.args], { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
+    // node scripts/eval.mjs itself, not scripts/eval.sh: that rebuilds the wasm package on every call,
+    // and a rebuild while another eval loads the package breaks it. The package is built once, above.
+    const child = spawn('node', ['scripts/eval.mjs', ...record.args], { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });
     child.stderr.pipe(log);
     child.on('close', (code) => {
       process.stderr.write(`[records] ${stamp()}: ${record.name} ${code === 0 ? 'done' : `FAILED (exit ${code}; target/eval-records/${record.name}.log)`}\n`);

@@ -19,7 +19,7 @@ import pytest
 
 from training.card import (CARD, CLOSED_LOOP_FILES, SOURCES_FILE, closed_loop_status, load_closed_loop, load_seed_records,
                            model_card, seed_record_status, sources_sha256, tree_state)
-from training.card_protocol import TEST_FILES, load_test_records, test_record_status
+from training.card_protocol import TEST_FILES, load_test_records, seeds_record_status
 
 REPO = Path(__file__).resolve().parents[2]
 MODELS = REPO / "public" / "models"
@@ -65,7 +65,7 @@ def test_no_committed_record_is_stale():
     test = load_test_records(MODELS)
     reference = test["dnn"]
     for controller, name in TEST_FILES.items():
-        why = test_record_status(controller, test[controller], tree, name, dev_seeds, reference)
+        why = seeds_record_status(controller, test[controller], tree, name, dev_seeds, reference)
         assert why is None, f"{name}: {why}; {REGENERATE}"
     ablations = dict(test["ablations"])
     assert "all" in ablations, "no closed_loop_test_dnn_ablate_all.json committed"
@@ -73,7 +73,7 @@ def test_no_committed_record_is_stale():
         file = f"closed_loop_test_dnn_ablate_{name}.json"
         assert name in ablations, f"{file} is not committed"
         ablate = ablations["all"]["ablate"] if name == "all" else [name]
-        why = test_record_status("dnn", ablations[name], tree, file, dev_seeds, reference, ablate)
+        why = seeds_record_status("dnn", ablations[name], tree, file, dev_seeds, reference, ablate)
         assert why is None, f"{file}: {why}; {REGENERATE}"
     card = (MODELS / CARD).read_text()
     assert "stale" not in card and "left out" not in card and "not measured yet" not in card

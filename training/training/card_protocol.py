@@ -47,7 +47,7 @@ def _ablate_of(name: str, reference_all) -> list:
     return list((reference_all or {}).get("ablate") or [])
 
 
-def test_record_status(controller: str, record, tree: dict, name: str, dev_seeds: set, reference=None, ablate=()):
+def seeds_record_status(controller: str, record, tree: dict, name: str, dev_seeds: set, reference=None, ablate=()):
     """Why a test-seed record cannot be used (None: it can): closed_loop_status, then a `--seeds` record
     whose seeds are not development seeds and, beside `reference` (the DNN's test record), its seeds and
     counts."""
@@ -112,7 +112,7 @@ def pooled_passes(per_seed: list) -> dict:
 def headline(test: dict, tree: dict, dev_seeds: set):
     """(usable DNN test record or None, its pooled passes or None, the seeds' text) for the card's first lines."""
     dnn = test.get("dnn")
-    if test_record_status("dnn", dnn, tree, TEST_FILES["dnn"], dev_seeds) is not None:
+    if seeds_record_status("dnn", dnn, tree, TEST_FILES["dnn"], dev_seeds) is not None:
         return None, None, ""
     return dnn, pooled_passes(dnn["per_seed"]), _seeds_text(dnn["seeds"])
 
@@ -128,9 +128,9 @@ def _record_line(label: str, name: str, record, why) -> str:
 def protocol_section(test: dict, tree: dict, dev_seeds: set, label: dict) -> list:
     """The seed protocol, the headline on the test seeds and the ablation table."""
     dnn = test.get("dnn")
-    status = {"dnn": test_record_status("dnn", dnn, tree, TEST_FILES["dnn"], dev_seeds)}
+    status = {"dnn": seeds_record_status("dnn", dnn, tree, TEST_FILES["dnn"], dev_seeds)}
     reference = dnn if status["dnn"] is None else None
-    status["oracle"] = test_record_status("oracle", test.get("oracle"), tree, TEST_FILES["oracle"], dev_seeds, reference)
+    status["oracle"] = seeds_record_status("oracle", test.get("oracle"), tree, TEST_FILES["oracle"], dev_seeds, reference)
     usable = {c: test[c] for c in TEST_FILES if status[c] is None}
     dev = ", ".join(map(str, sorted(dev_seeds))) or "none recorded"
     seeds = _seeds_text(reference["seeds"]) if reference else "as their records say"
@@ -251,7 +251,7 @@ def ablation_section(test: dict, tree: dict, dev_seeds: set, reference) -> list:
     for name in [*names, *([ABLATE_ALL] if ABLATE_ALL in records or not records else [])]:
         record = records.get(name)
         file = f"closed_loop_test_dnn_ablate_{name}.json"
-        why = test_record_status("dnn", record, tree, file, dev_seeds, reference, _ablate_of(name, every))
+        why = seeds_record_status("dnn", record, tree, file, dev_seeds, reference, _ablate_of(name, every))
         if why is not None:
             lines.append(f"| `{name}` | {why} — run: `{RECORDS_COMMAND} -- --only test_dnn_ablate_{name}` | | | | | |")
             continue
