@@ -171,21 +171,27 @@ def protocol_section(test: dict, tree: dict, dev_seeds: set, label: dict) -> lis
     return lines
 
 
-def _ablation_cell(scenario: str, per_seed: list, base) -> str:
-    """An ablation's pooled figure and its difference from the shipped cycle's (`base`: its per_seed, or None)."""
+def _counts(scenario: str, per_seed: list, lenient=False) -> tuple:
+    """(successes, trials) of a counted scenario over a `--seeds` record's per_seed (the cannon's by the lenient rule if asked)."""
     rs = [r["scenarios"][scenario] for r in per_seed]
+    hit, of = COUNTED[scenario]
+    return sum(r["lenient"]["deflected"] if lenient else r[hit] for r in rs), sum(r[of] for r in rs)
+
+
+def _ablation_cell(scenario: str, per_seed: list, base, lenient=False) -> str:
+    """An ablation's pooled figure and its difference from the shipped cycle's (`base`: its per_seed, or None);
+    `lenient`: the cannon by the lenient rule."""
     if scenario == "neck":
-        rms = sum(r["rms_deg_mean"] for r in rs) / len(rs)
+        rms = sum(r["scenarios"]["neck"]["rms_deg_mean"] for r in per_seed) / len(per_seed)
         if base is None:
             return f"{rms:.2f}°"
         b = sum(r["scenarios"]["neck"]["rms_deg_mean"] for r in base) / len(base)
         return f"{rms:.2f}° ({'+' if rms >= b else '−'}{abs(rms - b):.2f}°)"
-    hit, of = COUNTED[scenario]
-    n, total = sum(r[hit] for r in rs), sum(r[of] for r in rs)
+    n, total = _counts(scenario, per_seed, lenient)
     text = _share(n, total)
     if base is not None:
-        bs = [r["scenarios"][scenario] for r in base]
-        text += f" ({_lift(n / total - sum(r[hit] for r in bs) / sum(r[of] for r in bs))})"
+        bn, btotal = _counts(scenario, base, lenient)
+        text += f" ({_lift(n / total - bn / btotal)})"
     return text
 
 
@@ -203,16 +209,6 @@ def paired_se(per_seed: list, base: list):
         return None
     mean = sum(pairs) / n
     return math.sqrt(sum((d - mean) ** 2 for d in pairs) / (n - 1) / n)
-
-
-def _lenient_cell(per_seed: list, base) -> str:
-    rs = [r["scenarios"]["cannon"] for r in per_seed]
-    n, total = sum(r["lenient"]["deflected"] for r in rs), sum(r["shots"] for r in rs)
-    text = _share(n, total)
-    if base is not None:
-        bs = [r["scenarios"]["cannon"] for r in base]
-        text += f" ({_lift(n / total - sum(r['lenient']['deflected'] for r in bs) / sum(r['shots'] for r in bs))})"
-    return text
 
 
 def ablation_section(test: dict, tree: dict, dev_seeds: set, reference) -> list:
@@ -235,7 +231,7 @@ def ablation_section(test: dict, tree: dict, dev_seeds: set, reference) -> list:
         se = paired_se(per_seed, against) if against is not None else None
         if se is not None:
             strict = strict[:-1] + f", ± {100 * se:.1f})"
-        cells = [strict, _lenient_cell(per_seed, against),
+        cells = [strict, _ablation_cell("cannon", per_seed, against, lenient=True),
                  _ablation_cell("reach", per_seed, against), _ablation_cell("neck", per_seed, against),
                  _ablation_cell("foveation", per_seed, against)]
         return f"| {name} | {what} | {' | '.join(cells)} |"

@@ -19,10 +19,7 @@
  */
 import '../ui/style.css';
 import { EVENT_NAMES, type EventName } from '../app/events';
-import { APP_MARKUP } from '../app/markup';
-import { mountApp } from '../app/mount';
-import { parseParams } from '../app/params';
-import { SCENE_NAMES } from '../scenes/index';
+import { mountPage, prefersReducedMotion } from '../app/page';
 
 /** What the postMessage protocol carries to tell its messages from others on the same window. */
 export const MESSAGE_TAG = 'homunculus';
@@ -30,26 +27,7 @@ export const MESSAGE_TAG = 'homunculus';
 const query = new URLSearchParams(location.search);
 const origins = (query.get('origins') ?? '').split(',').map((o) => o.trim()).filter((o) => o !== '');
 query.delete('origins');
-const host = document.getElementById('app') ?? document.body;
-host.innerHTML = APP_MARKUP;
-const { params, problems } = parseParams(query, SCENE_NAMES);
-const app = mountApp(
-  { root: document, host },
-  {
-    params,
-    problems,
-    modelsUrl: 'models/',
-    openScene: (name) => {
-      const url = new URL(location.href);
-      url.searchParams.set('scene', name);
-      location.assign(url);
-    },
-    autoplay: globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches !== true,
-  },
-);
-window.homunculus = app.pageApi.api;
-window.addEventListener('error', (event) => app.reporter.error(event.error ?? event.message));
-window.addEventListener('unhandledrejection', (event) => app.reporter.error(event.reason));
+const app = mountPage(query, !prefersReducedMotion());
 
 /** Whether a message from `origin` may be answered (module header). */
 export function originAllowed(origin: string, own: string, listed: readonly string[]): boolean {

@@ -26,6 +26,7 @@ import guiCss from '../../../node_modules/lil-gui/dist/lil-gui.css?inline';
 import { EVENT_NAMES } from '../app/events';
 import { APP_MARKUP } from '../app/markup';
 import { mountApp, type AppLifetime, type MountedApp } from '../app/mount';
+import { prefersReducedMotion } from '../app/page';
 import type { HomunculusApi } from '../app/page_api';
 import { parseParams } from '../app/params';
 import { SCENE_NAMES } from '../scenes/index';
@@ -121,7 +122,6 @@ export class HomunculusSimElement extends HTMLElement {
       if (value !== null) query.set(name, value);
     }
     const { params, problems } = parseParams(query, SCENE_NAMES, 'the <homunculus-sim> attributes');
-    const reducedMotion = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches === true;
     const app = mountApp(
       { root, host },
       {
@@ -129,7 +129,7 @@ export class HomunculusSimElement extends HTMLElement {
         problems,
         modelsUrl: this.getAttribute('models') ?? defaultModelsUrl(),
         openScene: (name) => this.setAttribute('scene', name),
-        autoplay: this.hasAttribute('autoplay') && !reducedMotion,
+        autoplay: this.hasAttribute('autoplay') && !prefersReducedMotion(),
       },
     );
     this.app = app;
