@@ -1,7 +1,7 @@
 //! Scene "cannon" (thesis 5.3.2): auto-fire shoots on simulated time, three shots fired
 //! through the page API draw the eyes to the ball (the oracle follows the BALL: the gaze
 //! error shrinks after each shot), the ball's flights end in 'contact' / 'miss' events
-//! delivered through on(), a Shift-drag on the canvas throws the ball toward the human, bad
+//! delivered through on(), a slow Shift-drag on the canvas throws the ball softly toward the human, bad
 //! fireCannon / throwBall arguments are refused by name with the state kept, and every
 //! request goes to the page's own origin. Stepped paused with step(n).
 import type { Page } from '@playwright/test';
@@ -115,16 +115,21 @@ test('throwBall and a Shift-drag throw the ball; bad arguments are named and cha
   const box = (await page.locator('#view').boundingBox())!;
   const chest = (await page.evaluate(() => window.homunculus.projectToCanvas([0, 0.95, 0.15])))!;
   const cameraBefore = await page.evaluate(() => window.homunculus.projectToCanvas([0, 0.62, 0.15]));
+  // A slow drag: 8 moves of 9 px, 30 ms apart (at most about 300 px/s at release: about 5 m/s).
   await page.keyboard.down('Shift');
   await page.mouse.move(box.x + chest[0] + 60, box.y + chest[1] - 40);
   await page.mouse.down();
-  await page.mouse.move(box.x + chest[0], box.y + chest[1], { steps: 4 });
+  for (let k = 1; k <= 8; k++) {
+    await page.waitForTimeout(30);
+    await page.mouse.move(box.x + chest[0] + 60 - 7.5 * k, box.y + chest[1] - 40 + 5 * k);
+  }
   await page.mouse.up();
   await page.keyboard.up('Shift');
   s = await state(page);
   const speed = Math.hypot(...s.ball.vel);
-  expect(speed, 'a drag of ~72 px throws at about 6 m/s').toBeGreaterThan(4);
-  expect(speed).toBeLessThan(9);
+  // At least the slowest throw (3 m/s), well under a flick's 15 m/s however slow the machine makes the moves.
+  expect(speed, 'a slow drag throws softly').toBeGreaterThanOrEqual(3);
+  expect(speed).toBeLessThan(8);
   expect(s.ball.vel[2], 'toward the human (−Z)').toBeLessThan(0);
   expect(s.ball.pos[2], 'from in front of the human').toBeGreaterThan(0.8);
   expect(await page.evaluate(() => window.homunculus.projectToCanvas([0, 0.62, 0.15])), 'the camera did not orbit').toEqual(cameraBefore);

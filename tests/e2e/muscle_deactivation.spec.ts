@@ -90,13 +90,13 @@ test('m toggles the muscles; a click picks one; bad muscle input is named', asyn
     () => window.homunculus.selectMuscle('tail_wagger'),
     () => window.homunculus.setMuscleGroupActive('tail', false),
     () => window.homunculus.setMuscleGroupActive('neck', 'off' as unknown as boolean),
-    () => window.homunculus.setDisplay({ skin: true } as never),
+    () => window.homunculus.setDisplay({ fur: true } as never),
   ]);
   expect(messages[0]).toContain("'tail_wagger'");
   expect(messages[1]).toContain("'tail_wagger'");
   expect(messages[2]).toContain("'tail'");
   expect(messages[3]).toContain('off');
-  expect(messages[4]).toContain('"skin"');
+  expect(messages[4]).toContain('"fur"');
   const after = await state(page);
   expect(after.selectedMuscle).toBe(picked);
   expect(after.warnings).toEqual([]);

@@ -31,6 +31,8 @@ test('dragging the target turns the head to it and brings the right hand to it',
   await page.evaluate(() => {
     window.homunculus.pause();
     window.homunculus.reset();
+    // The drag below is in pixels: a fixed camera (in front, a little to the left), not the framed one.
+    window.homunculus.setView([0.9, 1.35, 1.9], [-0.05, 0.95, 0.25]);
   });
   const start = await state(page);
   expect(start.controller).toBe('oracle');

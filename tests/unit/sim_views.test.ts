@@ -75,10 +75,40 @@ describe('MuscleView', () => {
   });
 });
 
+describe('SkinView', () => {
+  it('wraps every collision capsule, each moving one placed at its body pose, only while shown', () => {
+    sim.reset();
+    const positive = (shapes: Float64Array) => Array.from({ length: shapes.length / 7 }, (_, i) => shapes[7 * i + 6]).filter((r) => r > 0).length;
+    expect(view.skin.capsuleCount).toBe(positive(sim.bodyShapes()) + positive(sim.fixedShapes()));
+    view.apply({ muscles: true, skin: true, photoreceptorRays: false, gazeLines: true, retinaPanels: false });
+    sim.step(200);
+    view.sync(sim);
+    view.skin.root.updateMatrixWorld(true);
+    const poses = sim.bodyPoses();
+    const shapes = sim.bodyShapes();
+    const i = sim.bodyNames().indexOf('right_forearm');
+    const body = view.skin.root.getObjectByName('skin_right_forearm')!;
+    const capsule = body.children[0];
+    const local = new THREE.Vector3(
+      0.5 * (shapes[7 * i] + shapes[7 * i + 3]),
+      0.5 * (shapes[7 * i + 1] + shapes[7 * i + 4]),
+      0.5 * (shapes[7 * i + 2] + shapes[7 * i + 5]),
+    );
+    const pose = new THREE.Matrix4().compose(
+      new THREE.Vector3(poses[7 * i], poses[7 * i + 1], poses[7 * i + 2]),
+      new THREE.Quaternion(poses[7 * i + 3], poses[7 * i + 4], poses[7 * i + 5], poses[7 * i + 6]),
+      new THREE.Vector3(1, 1, 1),
+    );
+    expect(new THREE.Vector3().setFromMatrixPosition(capsule.matrixWorld).distanceTo(local.applyMatrix4(pose))).toBeLessThan(1e-6);
+    view.apply({ muscles: true, skin: false, photoreceptorRays: false, gazeLines: true, retinaPanels: false });
+    expect(view.skin.root.visible).toBe(false);
+  });
+});
+
 describe('VisionView', () => {
   it('draws every 20th photoreceptor ray from each pupil, 0.5 m long', () => {
     sim.reset();
-    view.apply({ muscles: true, photoreceptorRays: true, gazeLines: true, retinaPanels: false });
+    view.apply({ muscles: true, skin: false, photoreceptorRays: true, gazeLines: true, retinaPanels: false });
     view.sync(sim);
     const rays = positionsOf(view.vision.rays);
     const perEye = 3600 / RAY_STRIDE;

@@ -135,6 +135,19 @@ describe('CannonControl', () => {
     expect(() => control.setAutoFire(true, 0)).toThrow(/auto-fire interval.*got 0/);
   });
 
+  it('tells onFire of every shot that leaves (the button, auto-fire), not of a refused one or a throw', () => {
+    const { control } = makeControl();
+    const told: number[] = [];
+    control.onFire = (shot) => told.push(shot.speed);
+    control.fire({ speed: 9 });
+    expect(() => control.fire({ speed: 0 })).toThrow(/cannon speed/);
+    control.throwBall({ from: [0, 1, 1.5], velocity: [0, 1, -6] });
+    control.params.autoAim = false;
+    control.setAutoFire(true, 0.5);
+    control.step(1100);
+    expect(told).toEqual([9, 9, 9]);
+  });
+
   it('throws the ball by setting it with a velocity', () => {
     const { sim, control } = makeControl();
     control.throwBall({ from: [0, 1, 1.5], velocity: [0, 1, -6] });

@@ -190,6 +190,8 @@ export class CannonControl implements Steppable {
     autoAim: true,
     throwMode: false,
   };
+  /** Told of every shot that leaves (the Fire button, auto-fire, the page API), after it left: the view's flash and recoil. */
+  onFire: ((shot: Required<FireOptions>) => void) | null = null;
   /** Step index (round(time / dt)) of the next auto-fired shot, or null when off. */
   private nextShotStep: number | null = null;
   private random: () => number;
@@ -232,6 +234,7 @@ export class CannonControl implements Steppable {
     this.sim.fireCannon(shot.speed, shot.yaw, shot.pitch);
     this.params.speed = shot.speed;
     this.syncAim();
+    this.onFire?.(shot);
     return shot;
   }
 

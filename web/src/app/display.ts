@@ -6,6 +6,8 @@
 export interface DisplayParams {
   /** Muscle lines, coloured by group and activation (key m). */
   muscles: boolean;
+  /** A translucent skin over the skeleton: the body's collision capsules. */
+  skin: boolean;
   /** Thin blue rays of every 20th photoreceptor (key y). */
   photoreceptorRays: boolean;
   /** Red gaze lines from the pupils. */
@@ -14,10 +16,11 @@ export interface DisplayParams {
   retinaPanels: boolean;
 }
 
-export const DISPLAY_KEYS = ['muscles', 'photoreceptorRays', 'gazeLines', 'retinaPanels'] as const;
+export const DISPLAY_KEYS = ['muscles', 'skin', 'photoreceptorRays', 'gazeLines', 'retinaPanels'] as const;
 
 export const DEFAULT_DISPLAY: Readonly<DisplayParams> = {
   muscles: true,
+  skin: false,
   photoreceptorRays: false,
   gazeLines: true,
   retinaPanels: true,

@@ -13,7 +13,9 @@ import { SensorimotorCycle } from '../cycle/sensorimotor_cycle';
 import { Emitter, forwardBallEvents } from './events';
 import { SimulationLoop } from './loop';
 import { createPageApi, type PageApiHandle } from './page_api';
+import { CameraFramer } from '../render/camera_framer';
 import { createRenderer } from '../render/renderer';
+import { RendererRecovery } from './renderer_recovery';
 import { SimView } from '../render/sim_view';
 import { Stage } from '../render/stage';
 import { TargetMarker } from '../render/target_marker';
@@ -25,12 +27,17 @@ import { Simulation } from '../sim/simulation';
 import { bindControls } from '../ui/controls';
 import { createGui } from '../ui/gui';
 import { Hud } from '../ui/hud';
+import { HelpOverlay } from '../ui/help_overlay';
+import { Layout, memoryStorage, NARROW_HOST_PX, pageStorage } from '../ui/layout';
 import { MuscleInfoPanel } from '../ui/muscle_info_panel';
+import { MuscleLegend } from '../ui/muscle_legend';
 import { PlotPanel } from '../ui/plots';
 import { RetinaPanels } from '../ui/retina_panels';
 import { StatusLine } from '../ui/status_line';
 import { TargetDrag } from '../ui/target_drag';
 import { ThrowDrag } from '../ui/throw_drag';
+import { ThrowHint, throwHintText } from '../ui/throw_hint';
+import { ViewDescription, viewFacts } from '../ui/view_description';
 import { ViewController } from './view_controller';
 import type { AppParams } from './params';
 
@@ -56,6 +63,8 @@ export interface MountOptions {
   openScene(name: string): void;
   /** Start paused (default false: running). */
   autoplay?: boolean;
+  /** Keep the panels' layout across reloads in localStorage (the app page; default false). */
+  persistLayout?: boolean;
 }
 
 /** A mounted app: its page API, the status it reports to, and its lifetime. */
@@ -116,16 +125,18 @@ async function start(
   networks.catch(() => {}); // handled below, once the page is wired
 
   const canvas = byId<HTMLCanvasElement>('view');
-  const [{ renderer, backend, notice }, sim] = await Promise.all([
+  const layout = new Layout((options.persistLayout ? pageStorage() : null) ?? memoryStorage(), dom.host.clientWidth < NARROW_HOST_PX);
+  layout.bindPanels(dom.root, () => {});
+  const created = await Promise.all([
     createRenderer(canvas, params.renderer),
     Simulation.load(),
   ]);
+  const [{ renderer, backend, notice }, sim] = created;
   if (notice) reporter.warn(notice);
 
   const stage = new Stage(renderer, canvas);
   const sceneInfo = SCENES[params.scene]({ scene: stage.scene, sim });
   reporter.caption(sceneInfo.caption ?? null);
-  if (sceneInfo.view) stage.setView(sceneInfo.view.position, sceneInfo.view.target);
   // The cycle steps through the scene player, so the scene's timeline keeps its times.
   // The cannon's auto-fire sits in front of the player, so shots fall on exact simulated times.
   const cycle = new SensorimotorCycle(sim, null, { stepper: { step: (n) => cannon.step(n) } });
@@ -136,35 +147,61 @@ async function start(
   const cannon = new CannonControl(sim, player, (message) => reporter.warn(message));
   if (sceneInfo.cannon?.speed !== undefined) cannon.params.speed = sceneInfo.cannon.speed;
   if (sceneInfo.cannon?.autoFire) cannon.setAutoFire(true, sceneInfo.cannon.interval);
+  cannon.params.throwMode = sceneInfo.throwByDrag ?? false;
   const drainEvents = () => void forwardBallEvents(sim, emitter);
   const stepper = new CycleStepper(cannon, cycle, (error) => {
     reporter.error(error);
     reach.setDnnAvailability(`a control tick failed (${error instanceof Error ? error.message : String(error)})`);
   });
   const simView = new SimView(sim);
-  stage.scene.add(simView.root, new TargetMarker(reach).root);
+  cannon.onFire = () => simView.vision.cannon.fired();
+  const targetMarker = new TargetMarker(reach);
+  stage.scene.add(simView.root, targetMarker.root);
   const targetDrag = new TargetDrag(canvas, stage, reach);
   const onError = (error: unknown) => reporter.error(error);
-  const throwDrag = new ThrowDrag(canvas, stage, () => cannon.params.throwMode, (thrown) => cannon.throwBall(thrown), onError);
+  // Framed with the human: the reach target, and in a scene that fires the cannon its barrel
+  // (the carriage may leave the view, so the human stays large).
+  const barrel = simView.vision.cannon.root.getObjectByName('cannon-barrel');
+  const framedExtras = sceneInfo.cannon && barrel ? [barrel, targetMarker.root] : [targetMarker.root];
+  const framer = new CameraFramer({ stage, canvas, area: byId('stage-area'), human: simView.body.root, extras: () => framedExtras });
+  framer.setSceneView(sceneInfo.view ?? { position: stage.camera.position.toArray(), target: stage.controls.target.toArray() }, sceneInfo.view?.portrait);
+  const touch = globalThis.matchMedia?.('(pointer: coarse)').matches === true;
+  const hint = new ThrowHint(byId('hint'), layout, throwHintText(cannon.params.throwMode, touch), () => {});
+  const throwDrag = new ThrowDrag(
+    canvas,
+    stage,
+    () => cannon.params.throwMode,
+    (thrown) => {
+      cannon.throwBall(thrown);
+      hint.dismiss();
+    },
+    onError,
+  );
   stage.scene.add(throwDrag.preview);
+  const help = new HelpOverlay(byId('help'), byId('help-close'), byId('help-button'), canvas);
+  const description = new ViewDescription(byId('view-description'));
 
   const loop = new SimulationLoop(stepper);
   loop.timeScale = params.speed;
   const plots = new PlotPanel(byId('plots'), sim);
   plots.shown = params.panels?.plots ?? dom.host.clientWidth >= PLOTS_MIN_WIDTH_PX;
   const divergence = new DivergenceMonitor(sim, (message) => reporter.warn(message));
+  const muscleLegend = new MuscleLegend(sim.muscleGroupNames());
+  byId('legend-slot').append(muscleLegend.element);
   const view = new ViewController({
     sim,
     stage,
     simView,
     panels: new RetinaPanels(byId('retina-panels'), sim),
     muscleCard: new MuscleInfoPanel(byId('muscle-info'), () => view.select(null)),
+    muscleLegend,
     phase: () => player.phase(),
     caption: (text) => reporter.caption(text),
     beforeSync: () => divergence.check(),
   });
   if (sceneInfo.display) view.setDisplay(sceneInfo.display);
   if (params.panels !== null) view.setDisplay({ retinaPanels: params.panels.retina });
+  if (params.skin) view.setDisplay({ skin: true });
 
   const pauseButton = byId<HTMLButtonElement>('pause');
   const hud = new Hud({ time: byId('sim-time'), fps: byId('fps'), renderer: byId('renderer-label'), pauseButton });
@@ -176,7 +213,9 @@ async function start(
       loop.step(1);
     },
     reset: () => loop.reset(),
+    frameHuman: () => framer.frameNow(),
   };
+  byId('frame').addEventListener('click', () => commands.frameHuman());
   bindControls(
     { canvas, pauseButton, stepButton: byId('step'), resetButton: byId('reset') },
     {
@@ -184,11 +223,12 @@ async function start(
       toggleMuscles: () => view.toggle('muscles'),
       toggleRays: () => view.toggle('photoreceptorRays'),
       togglePlots: () => (plots.shown = !plots.shown),
+      toggleHelp: () => help.toggle(),
       pick: (x, y) => view.pickAt(x, y),
       onError,
     },
   );
-  createGui(byId('gui'), {
+  const gui = createGui(byId('gui'), {
     scene: {
       name: params.scene,
       names: SCENE_NAMES,
@@ -214,6 +254,10 @@ async function start(
     plots,
     onError,
   });
+  if (!layout.guiOpen) gui.close();
+  gui.onOpenClose((changed) => {
+    if (changed === gui) layout.setGuiOpen(!(gui as unknown as { _closed: boolean })._closed);
+  });
 
   let disposed = false;
   const frame = (nowMs: number): void => {
@@ -221,11 +265,13 @@ async function start(
       loop.tick(nowMs);
       drainEvents();
       view.redraw();
+      framer.update(); // after the body's sync: the next frame draws the new view
       plots.sample();
       hud.update(nowMs, sim.time, loop.isPaused);
+      description.update(nowMs, () => viewFacts(sim, { scene: params.scene, controller: reach.controller, paused: loop.isPaused, phase: player.phase()?.caption ?? null }));
     } catch (error) {
       // A bug, not bad input: stop rather than repeat the error every frame.
-      renderer.setAnimationLoop(null);
+      view3d.stop();
       loop.pause();
       reporter.error(error);
     }
@@ -256,6 +302,22 @@ async function start(
     else choose();
   }
 
+  // A lost device (a GPU reset): a new renderer on the same canvas; the simulation goes on.
+  const view3d = new RendererRecovery(renderer, {
+    canvas,
+    backend,
+    frame,
+    stepOnly: (nowMs) => {
+      loop.tick(nowMs);
+      drainEvents();
+      view.sync();
+      hud.update(nowMs, sim.time, loop.isPaused);
+    },
+    adopt: (next) => stage.setRenderer(next),
+    warn: (message) => reporter.warn(message),
+    error: (error) => reporter.error(error),
+  });
+
   reporter.progress(null);
   pageApi.attach({
     sim,
@@ -270,19 +332,23 @@ async function start(
     stepExactly: (n) => stepper.stepExactly(n),
     targetOnCanvas: () => targetDrag.markerOnCanvas(),
     redraw: () => view.sync(true), // the next animation frame draws it
-    setView: (position, target) => stage.setView(position, target),
+    setView: (position, target) => {
+      framer.release();
+      stage.setView(position, target);
+    },
+    humanOnCanvas: () => framer.humanOnCanvas(),
+    frameHuman: () => {
+      framer.frameNow();
+      framer.update();
+    },
+    simulateDeviceLoss: () => view3d.loseDevice(),
     cannon,
     drainEvents,
   }, modelsSettled);
-  let running = false;
   const resume = () => {
-    if (!running && !disposed) renderer.setAnimationLoop(frame);
-    running = !disposed;
+    if (!disposed) view3d.start();
   };
-  const suspend = () => {
-    renderer.setAnimationLoop(null);
-    running = false;
-  };
+  const suspend = () => view3d.stop();
   if (options.autoplay === false) loop.pause();
   resume();
   return {
@@ -291,10 +357,10 @@ async function start(
     dispose: async () => {
       if (disposed) return;
       disposed = true;
-      suspend();
       loop.pause();
+      framer.dispose();
       stage.dispose();
-      renderer.dispose();
+      view3d.dispose();
       await networks.then((set) => set.release(), () => {});
       sim.free();
     },

@@ -34,6 +34,7 @@ export function mountPage(query: URLSearchParams = new URLSearchParams(location.
         location.assign(url);
       },
       autoplay,
+      persistLayout: true,
     },
   );
   window.homunculus = app.pageApi.api;

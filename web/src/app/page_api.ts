@@ -203,10 +203,20 @@ export interface HomunculusApi {
   targetOnCanvas(): [number, number] | null;
 
   // Display
-  /** Change display toggles ({muscles, photoreceptorRays, gazeLines, retinaPanels}: booleans); returns them all. */
+  /** Change display toggles ({muscles, skin, photoreceptorRays, gazeLines, retinaPanels}: booleans); returns them all. */
   setDisplay(changes: Partial<DisplayParams>): DisplayParams;
   /** Canvas pixel (CSS px, top-left origin) where world point p (m) is drawn, or null behind the camera. */
   projectToCanvas(p: Vec3): [number, number] | null;
+  /** The human's bounding box as drawn: the canvas rectangle (CSS px, top-left origin) its 3-D box's corners project into, or null when part of it is behind the camera. */
+  humanOnCanvas(): { left: number; top: number; right: number; bottom: number } | null;
+  /** Frame the human in the part of the view no panel covers, and keep it framed as the layout changes (key F). */
+  frameHuman(): void;
+  /**
+   * For tests of recovery: lose the 3-D view's graphics device as a GPU reset would (WebGPU:
+   * the device is destroyed; WebGL2: the context is lost and restored). The page draws again
+   * with a new renderer and the simulation goes on; the status line says so once.
+   */
+  simulateDeviceLoss(): void;
 }
 
 /** What the API drives once the app has started. */
@@ -231,6 +241,12 @@ export interface AttachedApp {
   redraw(): void;
   /** Move the camera (validated points, m). */
   setView(position: Vec3, target: Vec3): void;
+  /** The human's projected box (HomunculusApi.humanOnCanvas). */
+  humanOnCanvas?(): { left: number; top: number; right: number; bottom: number } | null;
+  /** Frame the human now (HomunculusApi.frameHuman). */
+  frameHuman?(): void;
+  /** Lose the renderer's device on purpose (HomunculusApi.simulateDeviceLoss). */
+  simulateDeviceLoss?(): void;
   /** The cannon and its auto-fire (none: fireCannon and throwBall throw). */
   cannon?: CannonControl;
   /** Deliver the queued ball events to on('contact' | 'miss') subscribers (after steps). */
@@ -411,6 +427,17 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       return display;
     },
     projectToCanvas: (p) => attached().view.project(vec3('point', p)),
+    humanOnCanvas: () => attached().humanOnCanvas?.() ?? null,
+    frameHuman() {
+      const current = attached();
+      current.frameHuman?.();
+      current.redraw();
+    },
+    simulateDeviceLoss() {
+      const current = attached();
+      if (current.simulateDeviceLoss === undefined) throw new Error('simulateDeviceLoss: this app has no 3-D view to lose');
+      current.simulateDeviceLoss();
+    },
   };
 
   return {

@@ -4,9 +4,17 @@ import { parseParams } from './params';
 const scenes = ['default', 'cannon'];
 
 describe('parseParams', () => {
+  it('reads skin as a switch: 1 / true / on shows it, 0 / false / off or nothing hides it, anything else is named', () => {
+    for (const raw of ['1', 'true', 'ON']) expect(parseParams(`?skin=${raw}`, scenes).params.skin).toBe(true);
+    for (const raw of ['0', 'false', 'off']) expect(parseParams(`?skin=${raw}`, scenes)).toMatchObject({ params: { skin: false }, problems: [] });
+    const { params, problems } = parseParams('?skin=yes', scenes);
+    expect(params.skin).toBe(false);
+    expect(problems[0]).toContain('skin "yes"');
+  });
+
   it('gives the defaults for an empty query', () => {
     expect(parseParams('', scenes)).toEqual({
-      params: { renderer: 'auto', scene: 'default', speed: 1, controller: null, panels: null },
+      params: { renderer: 'auto', scene: 'default', speed: 1, controller: null, panels: null, skin: false },
       problems: [],
     });
   });
@@ -32,7 +40,7 @@ describe('parseParams', () => {
 
   it('falls back and names the bad scene value, keeping other params', () => {
     const { params, problems } = parseParams('?scene=moon&renderer=webgl2', scenes);
-    expect(params).toEqual({ renderer: 'webgl2', scene: 'default', speed: 1, controller: null, panels: null });
+    expect(params).toEqual({ renderer: 'webgl2', scene: 'default', speed: 1, controller: null, panels: null, skin: false });
     expect(problems[0]).toContain('"moon"');
   });
 

@@ -8,6 +8,8 @@
  *   ?panels=retina,plots|none      the panels shown (default: the retina panels, and the plots
  *                                  on a wide page); `map` names the retina panel too, which
  *                                  carries each eye's retino-cortical map beside its retina
+ *   ?skin=1|0                      start with the translucent skin over the skeleton shown
+ *                                  (the display toggle `skin`; also true|false, on|off)
  *
  * A bad value never stops the page: it falls back to the default and yields a
  * problem message (naming the bad value) for the status line.
@@ -22,6 +24,9 @@ export type RendererPreference = (typeof RENDERER_PREFERENCES)[number];
 /** The controllers a page may start with. */
 export const START_CONTROLLERS = ['dnn', 'oracle', 'none'] as const;
 export type StartController = (typeof START_CONTROLLERS)[number];
+/** The values `skin` accepts, on and off. */
+export const SWITCH_ON = ['1', 'true', 'on'] as const;
+export const SWITCH_OFF = ['0', 'false', 'off'] as const;
 /** The panels `panels` may name ('map' is the retina panel: each eye's map stands beside its retina). */
 export const PANEL_NAMES = ['retina', 'map', 'plots'] as const;
 export interface PanelChoice {
@@ -39,6 +44,8 @@ export interface AppParams {
   controller: StartController | null;
   /** The panels to show, or null: the defaults (the retina panels; the plots on a wide page). */
   panels: PanelChoice | null;
+  /** Show the translucent skin from the start (the display toggle `skin`). */
+  skin: boolean;
 }
 
 /** Result of parsing: the usable params plus human-readable problems (empty when all good). */
@@ -61,7 +68,8 @@ export function parseParams(search: string | URLSearchParams, sceneNames: readon
   const speed = pickNumber(query, 'speed', TIME_SCALE_LIMITS, 1, problems, source);
   const controller = query.get('controller') === null ? null : pickOne(query, 'controller', START_CONTROLLERS, null, problems, source);
   const panels = pickPanels(query, problems, source);
-  return { params: { renderer, scene, speed, controller, panels }, problems };
+  const skin = (SWITCH_ON as readonly string[]).includes(pickOne(query, 'skin', [...SWITCH_ON, ...SWITCH_OFF], '0', problems, source));
+  return { params: { renderer, scene, speed, controller, panels, skin }, problems };
 }
 
 /** `panels`: a comma-separated list of PANEL_NAMES, or `none`; null when not given or bad (the defaults). */

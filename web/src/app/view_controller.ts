@@ -1,8 +1,8 @@
 /**
  * What the user sees and picks, apart from the 3-D stage itself: the display toggles (one
  * params object, bound by the GUI, the keys and the page API), the muscle pick and its
- * card, the retina panels and the scene's phase caption. `redraw()` is the frame's one
- * sync-and-draw call.
+ * card, the retina panels, the muscle colour legend (shown with the muscles) and the
+ * scene's phase caption. `redraw()` is the frame's one sync-and-draw call.
  */
 import { DEFAULT_DISPLAY, checkDisplay, type DisplayParams } from './display';
 import { nearestPolyline, projectToScreen } from '../render/muscle_picking';
@@ -20,6 +20,8 @@ export interface ViewParts {
   simView: SimView;
   panels: RetinaPanels;
   muscleCard: MuscleInfoPanel;
+  /** The key to the muscles' colours (ui/muscle_legend.ts); it shows while the muscles do. */
+  muscleLegend?: { shown: boolean };
   /** The running scene's phase now (null without a timeline). */
   phase: () => ScenePhase | null;
   /** Show a new caption in the status line. */
@@ -63,6 +65,7 @@ export class ViewController {
   applyDisplay(): void {
     this.parts.simView.apply(this.display);
     this.parts.panels.visible = this.display.retinaPanels;
+    if (this.parts.muscleLegend) this.parts.muscleLegend.shown = this.display.muscles;
     if (!this.display.muscles) this.select(null);
   }
 

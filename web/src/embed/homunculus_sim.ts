@@ -8,10 +8,10 @@
  *
  * Attributes (validated as the app page's URL parameters are, app/params.ts: a bad value is
  * named in the element's status line and the default used; a change remounts the element):
- * scene, controller (dnn | oracle | none), panels (retina, map, plots, or none), speed
- * (0.1–2), renderer (auto | webgpu | webgl2), autoplay (present: run at once, unless the
- * reader asks for reduced motion), models (the models directory; default `models/` beside
- * this module).
+ * scene, controller (dnn | oracle | none), panels (retina, map, plots, or none), skin (1 | 0:
+ * the translucent skin), speed (0.1–2), renderer (auto | webgpu | webgl2), autoplay (present:
+ * run at once, unless the reader asks for reduced motion), models (the models directory;
+ * default `models/` beside this module).
  *
  * The page API (docs/api.md) is the element's: `element.ready`, and every method of
  * `window.homunculus` on the app page, on the element itself once it is connected
@@ -32,7 +32,7 @@ import { parseParams } from '../app/params';
 import { SCENE_NAMES } from '../scenes/index';
 
 /** The attributes the element reads (module header). */
-export const ELEMENT_ATTRIBUTES = ['scene', 'controller', 'panels', 'speed', 'renderer', 'autoplay', 'models'] as const;
+export const ELEMENT_ATTRIBUTES = ['scene', 'controller', 'panels', 'skin', 'speed', 'renderer', 'autoplay', 'models'] as const;
 
 /** The element's own layout: it is a box of the page's flow, and the app fills it. */
 const HOST_CSS = `
@@ -117,7 +117,7 @@ export class HomunculusSimElement extends HTMLElement {
     host.innerHTML = APP_MARKUP;
     root.append(host);
     const query = new URLSearchParams();
-    for (const name of ['scene', 'controller', 'panels', 'speed', 'renderer'] as const) {
+    for (const name of ['scene', 'controller', 'panels', 'skin', 'speed', 'renderer'] as const) {
       const value = this.getAttribute(name);
       if (value !== null) query.set(name, value);
     }

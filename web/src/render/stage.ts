@@ -16,7 +16,7 @@ export class Stage {
   private readonly resizeObserver: ResizeObserver;
 
   constructor(
-    private readonly renderer: THREE.WebGPURenderer,
+    private renderer: THREE.WebGPURenderer,
     private readonly canvas: HTMLCanvasElement,
   ) {
     this.scene.background = new THREE.Color(0xdfe6ee);
@@ -41,6 +41,12 @@ export class Stage {
   render(): void {
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
+  }
+
+  /** Draw with `renderer` from now on (a new one after a lost device), sized to the canvas. */
+  setRenderer(renderer: THREE.WebGPURenderer): void {
+    this.renderer = renderer;
+    this.resize();
   }
 
   /** Put the camera at `position` looking at `target` (world, m). */

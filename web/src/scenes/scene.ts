@@ -20,6 +20,7 @@ export interface SceneDisplay {
   muscles?: boolean;
   photoreceptorRays?: boolean;
   gazeLines?: boolean;
+  skin?: boolean;
   retinaPanels?: boolean;
 }
 
@@ -56,12 +57,27 @@ export interface SceneScript {
   phaseAt?(time: number): ScenePhase;
 }
 
+/** A camera direction (position → target, m) and the points to frame with the human (m). */
+export interface SceneView {
+  position: [number, number, number];
+  target: [number, number, number];
+  include?: readonly (readonly [number, number, number])[];
+}
+
 /** What a scene tells the page once built. */
 export interface SceneInfo {
   /** One line shown in the status line while the scene runs (what to watch for). */
   caption?: string;
-  /** Camera: position and target (world, m). */
-  view?: { position: [number, number, number]; target: [number, number, number] };
+  /**
+   * Camera: the direction it looks from (position → target, world, m). The page moves the
+   * camera along that direction until the human, the cannon in a scene that fires it and `include` (what
+   * the human acts on, world points, m) fill the part of the view no panel covers
+   * (render/camera_framer.ts); `position` is kept as it is where nothing is framed.
+   * `portrait`: the view for a canvas taller than wide (a phone held upright).
+   */
+  view?: SceneView & { portrait?: SceneView };
+  /** Plain drags throw the ball (orbiting moves to right-drag / two fingers); default false: Shift-drag throws. */
+  throwByDrag?: boolean;
   display?: SceneDisplay;
   script?: SceneScript;
   /** Controller and reach target to start with (re-applied after every reset). */

@@ -7,8 +7,27 @@
  *   m              muscles shown / hidden
  *   y              photoreceptor rays shown / hidden
  *   p              live plots shown / hidden
+ *   f              frame the human (the camera fits it, and the scene's subject, in view)
+ *   ?              the keyboard and mouse shortcuts
  * A click (press and release without dragging the orbit camera) picks the muscle under it.
  */
+
+/** The shortcuts as the help overlay lists them: keys, what they do. */
+export const SHORTCUTS: ReadonlyArray<readonly [string, string]> = [
+  ['Space', 'pause or resume'],
+  ['. or →', 'one physics step'],
+  ['R', 'reset to the initial pose'],
+  ['F', 'frame the human'],
+  ['M', 'show or hide the muscles'],
+  ['Y', 'show or hide the photoreceptor rays'],
+  ['P', 'show or hide the live plots'],
+  ['?', 'this list'],
+  ['Drag', 'throw a ball where throwing is on (Cannon scene); else turn the view'],
+  ['Shift-drag', 'throw a ball in any scene'],
+  ['Right-drag, two fingers', 'turn the view while throwing is on'],
+  ['Wheel, pinch', 'zoom'],
+  ['Click', 'pick a muscle: its length, force and activation'],
+];
 
 /** What the controls can ask of the app. Each may throw; errors go to `onError`. */
 export interface Commands {
@@ -18,6 +37,8 @@ export interface Commands {
   toggleMuscles(): void;
   toggleRays(): void;
   togglePlots(): void;
+  frameHuman(): void;
+  toggleHelp(): void;
   /** Pick at canvas point (x, y), CSS px from its top-left corner. */
   pick(x: number, y: number): void;
   onError(error: unknown): void;
@@ -67,7 +88,7 @@ export function bindControls(elements: ControlElements, commands: Commands): voi
   });
 }
 
-type KeyCommand = 'togglePause' | 'stepOnce' | 'reset' | 'toggleMuscles' | 'toggleRays' | 'togglePlots';
+type KeyCommand = 'togglePause' | 'stepOnce' | 'reset' | 'toggleMuscles' | 'toggleRays' | 'togglePlots' | 'frameHuman' | 'toggleHelp';
 
 /** Which command a key triggers, or null. Exported for tests. */
 export function keyAction(key: string): KeyCommand | null {
@@ -89,6 +110,11 @@ export function keyAction(key: string): KeyCommand | null {
     case 'p':
     case 'P':
       return 'togglePlots';
+    case 'f':
+    case 'F':
+      return 'frameHuman';
+    case '?':
+      return 'toggleHelp';
     default:
       return null;
   }

@@ -4,7 +4,7 @@
  * (as the toolbar), the controller (dnn / oracle / none; dnn is refused, with the reason in the
  * status line, until the networks have loaded or when they failed to), what the oracle
  * follows (the target or the ball), the limb
- * that reaches for the target and a "show target" toggle; display toggles (muscles,
+ * that reaches for the target and a "show target" toggle; display toggles (muscles, skin,
  * photoreceptor rays, gaze lines, retina panels) and a checkbox per muscle group (on /
  * deactivated); a Cannon folder (thesis 5.3.2: yaw and pitch in degrees, speed, fire, auto-fire
  * every so many SIMULATED seconds, "aim at the human", "throw by dragging"); the time scale
@@ -58,6 +58,7 @@ const CONTROLLER_LABELS: Record<(typeof CONTROLLER_CHOICES)[number], string> = {
 
 const DISPLAY_LABELS: Record<keyof DisplayParams, string> = {
   muscles: 'muscles (m)',
+  skin: 'skin',
   photoreceptorRays: 'photoreceptor rays (y)',
   gazeLines: 'gaze lines',
   retinaPanels: 'retina panels',
@@ -121,7 +122,23 @@ export function createGui(container: HTMLElement, bindings: GuiBindings): GUI {
       .onChange((active: boolean) => guarded(() => bindings.onGroupChange(group, active)));
   }
   groups.close();
+  labelControls(gui);
   return gui;
+}
+
+/**
+ * lil-gui shows each controller's name beside its input but does not tie them together, so
+ * a screen reader announces a bare checkbox: give each unnamed input, select and button the
+ * name of its controller.
+ */
+function labelControls(gui: GUI): void {
+  for (const controller of gui.controllersRecursive()) {
+    const name = controller.$name.textContent?.trim() ?? '';
+    for (const element of controller.domElement.querySelectorAll<HTMLElement>('input, select, button')) {
+      const named = element.hasAttribute('aria-label') || (element.tagName === 'BUTTON' && element.textContent?.trim()); // a select's options do not name it
+      if (!named) element.setAttribute('aria-label', name);
+    }
+  }
 }
 
 function addCannonFolder(gui: GUI, cannon: NonNullable<GuiBindings['cannon']>, guarded: (action: () => void) => void): void {

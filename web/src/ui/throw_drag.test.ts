@@ -3,7 +3,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { Vec3 } from '../math/vec3';
 import { cameraFacingPlane, intersectPlane } from '../render/drag_plane';
 import { Simulation, simConstants } from '../sim/simulation';
-import { LAUNCH_DISTANCE, THROW_AIM, THROW_SPEED, aimPoint, launchPoint, throwSpeed, throwVelocity } from './throw_drag';
+import { LAUNCH_DISTANCE, RELEASE_WINDOW_MS, THROW_AIM, THROW_SPEED, aimPoint, flightPath, launchPoint, releaseSpeed, throwSpeed, throwVelocity, type PointerSample } from './throw_drag';
 
 // The sim's gravity (simConstants) needs the physics module loaded.
 beforeAll(async () => (await Simulation.load(readFileSync(new URL('../../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url)))).free());
@@ -19,12 +19,40 @@ function closestApproach(p0: Vec3, v0: Vec3, target: Vec3, g = simConstants().GR
 }
 
 describe('throwSpeed', () => {
-  it('grows with the drag from 3 m/s by 0.04 m/s per pixel and is clamped to 15 m/s', () => {
+  it('grows with the release speed from 3 m/s by 0.006 m/s per px/s and is clamped to 15 m/s', () => {
     expect(throwSpeed(0)).toBe(THROW_SPEED.min);
-    expect(throwSpeed(100)).toBeCloseTo(7, 12);
+    expect(throwSpeed(1000)).toBeCloseTo(9, 12);
     expect(throwSpeed(1e6)).toBe(THROW_SPEED.max);
     expect(throwSpeed(-5)).toBe(THROW_SPEED.min);
     expect(throwSpeed(NaN)).toBe(THROW_SPEED.min);
+  });
+});
+
+describe('releaseSpeed', () => {
+  it('is the speed over the last window, not over the whole drag', () => {
+    // 200 px slowly over a second, then 100 px in the last 50 ms: 2000 px/s at release.
+    const samples: PointerSample[] = [];
+    for (let k = 0; k <= 20; k++) samples.push([50 * k, 10 * k, 0]);
+    for (let k = 1; k <= 5; k++) samples.push([1000 + 10 * k, 200 + 20 * k, 0]);
+    expect(RELEASE_WINDOW_MS).toBeLessThan(100);
+    expect(releaseSpeed(samples)).toBeCloseTo(2000, 6);
+  });
+
+  it('is 0 for a pointer that stopped before release, and a flick for moves faster than the clock', () => {
+    expect(releaseSpeed([[0, 0, 0], [100, 50, 0], [400, 50, 0]])).toBe(0);
+    expect(releaseSpeed([[0, 0, 0]])).toBe(0);
+    expect(releaseSpeed([[0, 0, 0], [0, 60, 80]])).toBe((1000 * 100) / 4);
+  });
+});
+
+describe('flightPath', () => {
+  it('follows the throw through the aim point and ends at the aim plane', () => {
+    const from: Vec3 = [0.4, 1.2, 1.6];
+    const v = throwVelocity(from, THROW_AIM, 8);
+    const path = flightPath(from, v, THROW_AIM, [0, 0, -1], 40);
+    expect(path[0]).toEqual(from);
+    const end = path[path.length - 1];
+    expect(Math.hypot(end[0] - THROW_AIM[0], end[1] - THROW_AIM[1], end[2] - THROW_AIM[2])).toBeLessThan(0.05);
   });
 });
 

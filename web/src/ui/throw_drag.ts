@@ -1,20 +1,23 @@
 /**
- * Throwing the ball by dragging on the canvas: Shift + left-drag, or any left-drag while the
- * Cannon folder's "throw by dragging" is on. The mapping (all in the world frame, m):
+ * Throwing the ball by dragging on the canvas: Shift + left-drag in any scene, and any
+ * left-drag or one-finger drag while throwing is on (the Cannon scene; the Cannon folder's
+ * "throw by dragging"), when the view turns with the right button or two fingers. The
+ * mapping (all in the world frame, m):
  *
  *   press    the ball will start where the pointer ray meets the LAUNCH plane: the plane
  *            facing the camera through the point LAUNCH_DISTANCE m from the chest toward
  *            the camera (nearer the camera than the human, so the ball flies into the scene);
  *   release  the ball will pass through where the pointer ray meets the AIM plane: the plane
  *            facing the camera through the chest (THROW_AIM) — release over what to hit;
- *   speed    from the drag's length on screen: throwSpeed(px) = 3 m/s + 0.04 m/s per px,
- *            up to 15 m/s (a longer drag throws harder and flatter), raised to the least
- *            speed that reaches the aim point at all;
+ *   speed    from the pointer's speed at release (over its last RELEASE_WINDOW_MS):
+ *            throwSpeed(px/s) = 3 m/s + 0.006 m/s per px/s, up to 15 m/s (a flick throws
+ *            hard and flat, a slow drag lobs), raised to the least speed that reaches the aim;
  *   velocity the flatter ballistic solution through the aim point under gravity (throwVelocity).
  *
- * While dragging, a line shows launch → aim. A press on the reach target's marker still
- * drags the marker (its listener runs first); the orbit camera and the muscle pick never
- * see a throw's events (capture phase, stopped). Plain drags orbit as before.
+ * While dragging, an arrow shows the ball's path at the speed of the moment. A press on the
+ * reach target's marker still drags the marker (its listener runs first); the orbit camera and
+ * the muscle pick never see a throw's events (capture phase, stopped). A second finger during
+ * a throw cancels it and hands both fingers to the orbit camera (pinch, two-finger turn).
  */
 import * as THREE from 'three/webgpu';
 import { cameraFacingPlane, intersectPlane, pointerRay, type Plane, type Ray } from '../render/drag_plane';
@@ -26,13 +29,37 @@ import { simConstants } from '../sim/simulation';
 export const THROW_AIM: Vec3 = [0, 0.95, 0.15];
 /** How far in front of the chest, toward the camera, the ball starts (m). */
 export const LAUNCH_DISTANCE = 1.5;
-/** Speed range of a throw (m/s) and its gain per CSS pixel of drag. */
-export const THROW_SPEED = { min: 3, max: 15, perPixel: 0.04 };
+/** Speed range of a throw (m/s) and its gain per CSS px/s of pointer speed at release. */
+export const THROW_SPEED = { min: 3, max: 15, perPixelPerSecond: 0.006 };
+/** The pointer's release speed is measured over its last this many ms (a flick's length). */
+export const RELEASE_WINDOW_MS = 80;
+/** Shortest span (ms) a speed is measured over: events closer than this give no speed of their own. */
+const MIN_SPAN_MS = 4;
 
-/** The throw speed (m/s) for a drag of `pixels` CSS px on screen (see the header). */
-export function throwSpeed(pixels: number): number {
-  const px = Number.isFinite(pixels) ? Math.max(0, pixels) : 0;
-  return Math.min(THROW_SPEED.max, THROW_SPEED.min + THROW_SPEED.perPixel * px);
+/** The throw speed (m/s) for a pointer speed of `pixelsPerSecond` CSS px/s at release (see the header). */
+export function throwSpeed(pixelsPerSecond: number): number {
+  const v = Number.isFinite(pixelsPerSecond) ? Math.max(0, pixelsPerSecond) : 0;
+  return Math.min(THROW_SPEED.max, THROW_SPEED.min + THROW_SPEED.perPixelPerSecond * v);
+}
+
+/** One pointer position during a drag: time (ms, event clock), x, y (CSS px). */
+export type PointerSample = readonly [number, number, number];
+
+/**
+ * The pointer's speed (CSS px/s) at the last of `samples` (oldest first): the distance over
+ * the last RELEASE_WINDOW_MS, reaching further back while that spans under MIN_SPAN_MS.
+ * 0 for a pointer that never moved; a move faster than any clock tick counts as a flick
+ * (distance over MIN_SPAN_MS).
+ */
+export function releaseSpeed(samples: readonly PointerSample[]): number {
+  if (samples.length < 2) return 0;
+  const [tEnd, xEnd, yEnd] = samples[samples.length - 1];
+  let i = samples.length - 2;
+  while (i > 0 && tEnd - samples[i - 1][0] <= RELEASE_WINDOW_MS) i--;
+  while (i > 0 && tEnd - samples[i][0] < MIN_SPAN_MS) i--;
+  const [t0, x0, y0] = samples[i];
+  const distance = Math.hypot(xEnd - x0, yEnd - y0);
+  return (1000 * distance) / Math.max(MIN_SPAN_MS, tEnd - t0);
 }
 
 /**
@@ -83,14 +110,45 @@ export interface Throw {
   velocity: Vec3;
 }
 
+/** Points of the arrow's path; the flight is drawn until it passes the aim plane or lands. */
+const PATH_POINTS = 40;
+/** Longest flight the arrow draws (s). */
+const PATH_SECONDS = 1.5;
+/** The arrowhead's length and radius (m). */
+const HEAD = { length: 0.12, radius: 0.045 };
+
+/**
+ * The ball's free flight from `from` with `velocity` (m, m/s, gravity g along −Y) sampled at
+ * `count` points, ending where it passes the camera-facing plane through `aim` (normal
+ * `forward`) or reaches the floor, whichever comes first.
+ */
+export function flightPath(from: readonly number[], velocity: readonly number[], aim: readonly number[], forward: readonly number[], count = PATH_POINTS, g = simConstants().GRAVITY): Vec3[] {
+  const along = (p: readonly number[]) => (p[0] - aim[0]) * forward[0] + (p[1] - aim[1]) * forward[1] + (p[2] - aim[2]) * forward[2];
+  const at = (t: number): Vec3 => [from[0] + velocity[0] * t, from[1] + velocity[1] * t - 0.5 * g * t * t, from[2] + velocity[2] * t];
+  // The end: the first crossing of the aim plane or the floor, found on a fine grid.
+  let end = PATH_SECONDS;
+  const start = along(from);
+  for (let k = 1; k <= 300; k++) {
+    const t = (PATH_SECONDS * k) / 300;
+    const p = at(t);
+    if (Math.sign(along(p)) !== Math.sign(start) || p[1] < 0) {
+      end = t;
+      break;
+    }
+  }
+  return Array.from({ length: count }, (_, k) => at((end * k) / (count - 1)));
+}
+
 export class ThrowDrag {
-  private start: { x: number; y: number; launch: Vec3; pointerId: number } | null = null;
-  /** The launch → aim preview line (add to the scene once). */
-  readonly preview: THREE.Line;
+  private start: { launch: Vec3; pointerId: number; samples: PointerSample[]; client: [number, number] } | null = null;
+  /** The throw's path and arrowhead while dragging (add to the scene once). */
+  readonly preview = new THREE.Group();
+  private readonly path: THREE.Line;
+  private readonly head: THREE.Mesh;
 
   /**
-   * `enabled()` says whether plain left-drags throw (the GUI's "throw by dragging");
-   * `onThrow` receives each finished throw (it sets the ball; errors go to `onError`).
+   * `enabled()` says whether plain left-drags throw (the scene, or the GUI's "throw by
+   * dragging"); `onThrow` receives each finished throw (it sets the ball; errors go to `onError`).
    */
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -100,10 +158,13 @@ export class ThrowDrag {
     private readonly onError: (error: unknown) => void,
   ) {
     const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(6), 3).setUsage(THREE.DynamicDrawUsage));
-    this.preview = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: 0x1a9e3f }));
+    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * PATH_POINTS), 3).setUsage(THREE.DynamicDrawUsage));
+    this.path = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: 0x1a9e3f }));
+    this.path.frustumCulled = false;
+    const cone = new THREE.ConeGeometry(HEAD.radius, HEAD.length, 16).translate(0, -HEAD.length / 2, 0); // tip at the origin
+    this.head = new THREE.Mesh(cone, new THREE.MeshBasicMaterial({ color: 0x1a9e3f }));
+    this.preview.add(this.path, this.head);
     this.preview.name = 'throw-preview';
-    this.preview.frustumCulled = false;
     this.preview.visible = false;
     canvas.addEventListener('pointerdown', (event) => this.press(event), { capture: true });
     canvas.addEventListener('pointermove', (event) => this.move(event), { capture: true });
@@ -111,6 +172,7 @@ export class ThrowDrag {
     canvas.addEventListener('pointercancel', () => this.cancel(), { capture: true });
     canvas.addEventListener('keydown', (event) => this.showMode(event.shiftKey));
     canvas.addEventListener('keyup', (event) => this.showMode(event.shiftKey));
+    this.applyOrbitButtons();
   }
 
   /** Whether a throw is being dragged. */
@@ -118,57 +180,102 @@ export class ThrowDrag {
     return this.start !== null;
   }
 
-  /** The throw a drag from canvas pixel (x0, y0) to (x1, y1) (CSS px) makes with the camera as it is, or null when a ray misses. */
-  throwFor(x0: number, y0: number, x1: number, y1: number): Throw | null {
-    const launch = launchPoint(this.ray(x0, y0), this.cameraPosition(), this.forward());
-    return launch === null ? null : this.throwFrom(launch, x0, y0, x1, y1);
+  /**
+   * The orbit camera's buttons for the mode: while plain drags throw, the right button turns
+   * the view (Shift + right pans); otherwise three's defaults (left turns, right pans).
+   */
+  applyOrbitButtons(): void {
+    const controls = this.stage.controls;
+    controls.mouseButtons.LEFT = THREE.MOUSE.ROTATE;
+    controls.mouseButtons.RIGHT = this.enabled() ? THREE.MOUSE.ROTATE : THREE.MOUSE.PAN;
   }
 
-  private throwFrom(launch: Vec3, x0: number, y0: number, x1: number, y1: number): Throw | null {
+  /**
+   * The throw a drag from canvas pixel (x0, y0) to (x1, y1) (CSS px) released at a pointer
+   * speed of `pixelsPerSecond` makes with the camera as it is, or null when a ray misses.
+   */
+  throwFor(x0: number, y0: number, x1: number, y1: number, pixelsPerSecond: number): Throw | null {
+    const launch = launchPoint(this.ray(x0, y0), this.cameraPosition(), this.forward());
+    return launch === null ? null : this.throwFrom(launch, x1, y1, pixelsPerSecond);
+  }
+
+  private throwFrom(launch: Vec3, x1: number, y1: number, pixelsPerSecond: number): (Throw & { aim: Vec3 }) | null {
     const aim = aimPoint(this.ray(x1, y1), this.forward());
     if (aim === null) return null;
-    const speed = throwSpeed(Math.hypot(x1 - x0, y1 - y0));
     try {
-      return { from: launch, velocity: throwVelocity(launch, aim, speed) };
+      return { from: launch, velocity: throwVelocity(launch, aim, throwSpeed(pixelsPerSecond)), aim };
     } catch {
       return null; // the aim point on the launch point: no direction
     }
   }
 
   private press(event: PointerEvent): void {
-    if (event.button !== 0 || this.start !== null || !(event.shiftKey || this.enabled())) return;
+    if (this.handingOver) return; // the synthetic press given to the orbit camera
+    if (this.start !== null) {
+      if (event.pointerType === 'touch' && event.pointerId !== this.start.pointerId) this.handOver();
+      return;
+    }
+    this.applyOrbitButtons(); // the GUI's "throw by dragging" may have changed
+    if (event.button !== 0 || !(event.shiftKey || this.enabled())) return;
     const launch = launchPoint(this.ray(event.offsetX, event.offsetY), this.cameraPosition(), this.forward());
     if (launch === null) return;
     event.stopImmediatePropagation(); // neither the orbit camera nor the muscle pick sees it
     event.preventDefault();
     this.canvas.focus({ preventScroll: true });
     this.canvas.setPointerCapture(event.pointerId);
-    this.start = { x: event.offsetX, y: event.offsetY, launch, pointerId: event.pointerId };
+    this.start = { launch, pointerId: event.pointerId, samples: [[event.timeStamp, event.offsetX, event.offsetY]], client: [event.clientX, event.clientY] };
     this.stage.controls.enabled = false;
     this.canvas.style.cursor = 'crosshair';
-    this.drawPreview(event.offsetX, event.offsetY);
+    this.drawPreview();
+  }
+
+  private handingOver = false;
+
+  /**
+   * A second finger during a throw: cancel it and give the orbit camera the first finger (a
+   * synthetic press where it is now) before the second's own press, which goes on, reaches it.
+   */
+  private handOver(): void {
+    const first = this.start;
+    if (first === null) return;
+    this.cancel();
+    if (this.canvas.hasPointerCapture(first.pointerId)) this.canvas.releasePointerCapture(first.pointerId);
+    this.handingOver = true;
+    try {
+      this.canvas.dispatchEvent(
+        new PointerEvent('pointerdown', { pointerId: first.pointerId, pointerType: 'touch', isPrimary: true, clientX: first.client[0], clientY: first.client[1], button: 0, buttons: 1, bubbles: true }),
+      );
+    } finally {
+      this.handingOver = false;
+    }
   }
 
   private move(event: PointerEvent): void {
-    if (this.start === null) {
+    const start = this.start;
+    if (start === null) {
       if (event.buttons === 0) this.showMode(event.shiftKey);
       return;
     }
-    if (event.pointerId !== this.start.pointerId) return;
+    if (event.pointerId !== start.pointerId) return;
     event.stopImmediatePropagation();
-    this.drawPreview(event.offsetX, event.offsetY);
+    start.samples.push([event.timeStamp, event.offsetX, event.offsetY]);
+    start.client = [event.clientX, event.clientY];
+    // Keep the window and one sample before it: the speed needs nothing older.
+    while (start.samples.length > 2 && event.timeStamp - start.samples[1][0] > RELEASE_WINDOW_MS) start.samples.shift();
+    this.drawPreview();
   }
 
   private release(event: PointerEvent): void {
     const start = this.start;
     if (start === null || event.pointerId !== start.pointerId) return;
     event.stopImmediatePropagation(); // not a muscle click
-    const thrown = this.throwFrom(start.launch, start.x, start.y, event.offsetX, event.offsetY);
+    start.samples.push([event.timeStamp, event.offsetX, event.offsetY]);
+    const thrown = this.throwFrom(start.launch, event.offsetX, event.offsetY, releaseSpeed(start.samples));
     this.cancel();
     if (this.canvas.hasPointerCapture(event.pointerId)) this.canvas.releasePointerCapture(event.pointerId);
     if (thrown === null) return;
     try {
-      this.onThrow(thrown);
+      this.onThrow({ from: thrown.from, velocity: thrown.velocity });
     } catch (error) {
       this.onError(error);
     }
@@ -186,13 +293,23 @@ export class ThrowDrag {
     if (this.start === null) this.canvas.style.cursor = shift || this.enabled() ? 'crosshair' : '';
   }
 
-  private drawPreview(x: number, y: number): void {
+  /** The arrow: the flight the throw would make if released now, with a head at its end. */
+  private drawPreview(): void {
     const start = this.start;
-    const aim = aimPoint(this.ray(x, y), this.forward());
-    if (start === null || aim === null) return;
-    const position = this.preview.geometry.getAttribute('position') as THREE.BufferAttribute;
-    (position.array as Float32Array).set([...start.launch, ...aim]);
+    if (start === null) return;
+    const [, x, y] = start.samples[start.samples.length - 1];
+    const thrown = this.throwFrom(start.launch, x, y, releaseSpeed(start.samples));
+    if (thrown === null) return;
+    const points = flightPath(thrown.from, thrown.velocity, thrown.aim, this.forward());
+    const position = this.path.geometry.getAttribute('position') as THREE.BufferAttribute;
+    const array = position.array as Float32Array;
+    points.forEach((p, k) => array.set(p, 3 * k));
     position.needsUpdate = true;
+    const tip = points[points.length - 1];
+    const before = points[points.length - 2];
+    this.head.position.set(tip[0], tip[1], tip[2]);
+    const direction = new THREE.Vector3(tip[0] - before[0], tip[1] - before[1], tip[2] - before[2]);
+    if (direction.lengthSq() > 0) this.head.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), direction.normalize());
     this.preview.visible = true;
   }
 
