@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # npm test: installs what is missing, then runs every test layer and prints a summary.
 #   layout (import circles, the eval/ boundary) · cargo test (native) · wasm-pack test (headless
-#   Chromium) · vitest · Playwright · pytest
-# Usage: npm test [-- layer ...]   layers: layout cargo wasm vitest playwright pytest (default: all)
+#   Chromium) · vitest · Playwright · pytest · soak (2 simulated minutes of random events)
+# Usage: npm test [-- layer ...]   layers: layout cargo wasm vitest playwright pytest soak (default: all)
 source "$(dirname "$0")/lib.sh"
 
 layers=("$@")
-[ ${#layers[@]} -eq 0 ] && layers=(layout cargo wasm vitest playwright pytest)
+[ ${#layers[@]} -eq 0 ] && layers=(layout cargo wasm vitest playwright pytest soak)
 
 ensure_npm
 ensure_wasm_tools
@@ -53,10 +53,14 @@ layer_pytest() {
   return $rc
 }
 
+# Two simulated minutes of the soak (scripts/soak.mjs) with the shipped networks: no NaN, no
+# error, a flat heap; the hour-long record is in docs/records/.
+layer_soak() { build_wasm && node --expose-gc scripts/soak.mjs --minutes 2 --seed 2 --controllers dnn > /dev/null; }
+
 for layer in "${layers[@]}"; do
   case $layer in
-    layout | cargo | wasm | vitest | playwright | pytest) run_layer "$layer" "layer_$layer" ;;
-    *) die "unknown test layer '$layer' (choose from: layout cargo wasm vitest playwright pytest)" ;;
+    layout | cargo | wasm | vitest | playwright | pytest | soak) run_layer "$layer" "layer_$layer" ;;
+    *) die "unknown test layer '$layer' (choose from: layout cargo wasm vitest playwright pytest soak)" ;;
   esac
 done
 

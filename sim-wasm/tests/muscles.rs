@@ -1,6 +1,6 @@
 //! The muscle system: the default set's counts and symmetry, moment arms against central
 //! finite differences of muscle length, the Hill curves against their equations, the
-//! validation of malformed muscle files, the anatomical actions of key muscles, and the
+//! validation of malformed muscle files (each check names the muscle and the field), the anatomical actions of key muscles, and the
 //! passive head drop with all activations at zero.
 
 mod common;
@@ -145,6 +145,41 @@ fn malformed_muscle_files_name_the_muscle_and_field() {
         assert_eq!(sim.muscle_names(), before, "a rejected file keeps the current set");
     }
     assert!(sim.load_muscles("{not json").unwrap_err().message.contains("JSON"));
+}
+
+/// The default set with `edit` applied to its parsed JSON.
+fn edited_muscles(edit: impl FnOnce(&mut serde_json::Value)) -> String {
+    let mut doc: serde_json::Value = serde_json::from_str(DEFAULT_MUSCLES_JSON).unwrap();
+    edit(&mut doc);
+    doc.to_string()
+}
+
+#[test]
+fn muscle_files_with_a_repeated_name_a_short_path_a_wrong_format_or_a_bad_rest_length_are_refused() {
+    let mut sim = Simulation::new();
+    let before = sim.muscle_names();
+    let first = before[0].clone();
+    let cases: Vec<(String, Vec<String>)> = vec![
+        (edited_muscles(|d| d["muscles"][1]["name"] = d["muscles"][0]["name"].clone()), vec![first.clone(), "earlier muscle".into()]),
+        (
+            edited_muscles(|d| {
+                let path = d["muscles"][0]["path"].as_array_mut().unwrap();
+                path.truncate(1);
+            }),
+            vec![first.clone(), "at least 2 points".into(), "got 1".into()],
+        ),
+        (edited_muscles(|d| d["format"] = "homunculus-muscles-v0".into()), vec!["format".into(), "homunculus-muscles-v0".into()]),
+        (edited_muscles(|d| d["muscles"][0]["rest_length"] = 0.0.into()), vec![first.clone(), "rest_length".into(), "positive".into()]),
+        (edited_muscles(|d| d["muscles"][0]["rest_length"] = (-0.1).into()), vec![first.clone(), "rest_length".into(), "-0.1".into()]),
+        (edited_muscles(|d| d["muscles"] = serde_json::Value::Null), vec!["'muscles' must be a list".into()]),
+    ];
+    for (text, needles) in cases {
+        let err = sim.load_muscles(&text).unwrap_err();
+        for needle in &needles {
+            assert!(err.message.contains(needle.as_str()), "{:?} should name {needle}", err.message);
+        }
+        assert_eq!(sim.muscle_names(), before, "a rejected file keeps the current set");
+    }
 }
 
 #[test]

@@ -84,6 +84,23 @@ def test_algorithms_agree_and_leave_state_untouched(human):
     assert human.state_digest() == digest
 
 
+@pytest.mark.parametrize("algorithm", ["rnea", "crba", "aba"])
+def test_dynamics_with_a_bad_argument_raise_naming_it(human, algorithm):
+    names = {"rnea": ["q", "qd", "qdd"], "crba": ["q"], "aba": ["q", "qd", "tau"]}[algorithm]
+    call = getattr(human, algorithm)
+    good = [np.zeros(human.nv) for _ in names]
+    before = human.state_digest()
+    for k, name in enumerate(names):
+        short = [np.zeros(human.nv - 1) if j == k else v for j, v in enumerate(good)]
+        with pytest.raises(ValueError, match=rf"^{name}\b.*length"):
+            call(*short)
+        nan = [v.copy() for v in good]
+        nan[k][3] = math.nan
+        with pytest.raises(ValueError, match=rf"{name}\[3\].*NaN"):
+            call(*nan)
+    assert human.state_digest() == before
+
+
 def test_negative_seed_raises():
     with pytest.raises(ValueError, match="-1"):
         hs.Human(seed=-1)
