@@ -85,7 +85,14 @@ test('an element scrolled out of view stops stepping and goes on when back', asy
   const t0 = await clock();
   await expect.poll(clock, { timeout: 20_000 }).toBeGreaterThan(t0);
   await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
-  await page.waitForTimeout(500); // the observer's callback and the last frame in flight
+  // The observer's callback comes after a frame, and a frame of the other element (software
+  // WebGPU, under load) can take long: wait until the clock holds still, then that it stays.
+  const still = async () => {
+    const before = await clock();
+    await page.waitForTimeout(400);
+    return (await clock()) - before;
+  };
+  await expect.poll(still, { timeout: 15_000, intervals: [0] }).toBe(0);
   const away = await clock();
   await page.waitForTimeout(1_500);
   expect(await clock()).toBe(away);

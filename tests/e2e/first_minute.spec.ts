@@ -1,12 +1,15 @@
-//! The first minute in the page: at 1280×720, 1400×900, 1920×1080 and a 390×844 phone the
+//! The first minute in the page: at 1280×720, 1400×900, 1920×1080 (and, for each kind of view, a 390×844 phone) the
 //! human is framed inside the canvas and no panel covers it (the panels' rectangles against
-//! its projected box; screenshots go to the test's output folder); a mouse drag and a touch
+//! its projected box; a failure leaves a screenshot in the test's output folder); a mouse drag and a touch
 //! drag each throw a ball toward the human (a flick harder than a slow drag) and the throwing
 //! hint goes for good; the ? overlay lists the keys and Escape closes it; every control has
 //! a name and text passes WCAG AA contrast; a lost graphics device leaves a canvas that draws
 //! again while the simulation goes on.
 import type { Page, TestInfo } from '@playwright/test';
 import { canvasImage, changedFraction, expect, expectedRenderer, luminanceSpread, MIN_LUMINANCE_SPREAD, openApp, state, test } from './fixtures';
+
+// The tests are independent (each its own page and storage): let both workers share them.
+test.describe.configure({ mode: 'parallel' });
 
 const DESKTOP_SIZES = [
   [1280, 720],
@@ -16,6 +19,12 @@ const DESKTOP_SIZES = [
 const PHONE = [390, 844] as const;
 /** The scenes each backend checks: all of them on WebGL2, two on WebGPU (the layout does not depend on the backend). */
 const SCENES = { webgl2: ['default', 'arm-without-muscles', 'muscle-deactivation', 'ball-tracking', 'reach', 'cannon'], webgpu: ['cannon', 'reach'] };
+/**
+ * The scenes also loaded on a phone: one of each kind of view (the plain one, the reach with
+ * its target, the cannon's over-the-shoulder one for an upright canvas); a page load on a
+ * software rasteriser costs about ten seconds.
+ */
+const PHONE_SCENES = ['default', 'reach', 'cannon'];
 /** The human's drawn box must fill at least this share of the canvas height: framed as the subject, not a speck. */
 const MIN_HEIGHT_SHARE = 0.2;
 const CHEST = [0, 0.95, 0.15] as const;
@@ -60,15 +69,20 @@ async function layoutProblems(page: Page): Promise<string> {
   return problems.join('; ');
 }
 
+/** Polls until the layout is right; on a failure the page's screenshot goes to the test's output folder. */
 async function expectFramed(page: Page, testInfo: TestInfo, label: string): Promise<void> {
-  await expect.poll(() => layoutProblems(page), { message: label, timeout: 20_000 }).toBe('');
-  await page.screenshot({ path: testInfo.outputPath(`${label}.png`) });
+  try {
+    await expect.poll(() => layoutProblems(page), { message: label, timeout: 20_000 }).toBe('');
+  } catch (error) {
+    await page.screenshot({ path: testInfo.outputPath(`${label}.png`) });
+    throw error;
+  }
 }
 
 for (const project of ['webgl2', 'webgpu'] as const) {
-  test(`every scene frames the human, uncovered, at four sizes (${project})`, async ({ page }, testInfo) => {
+  test(`every scene frames the human, uncovered, at three desktop sizes, and on a phone (${project})`, async ({ page }, testInfo) => {
     test.skip(expectedRenderer(testInfo) !== project, `the ${project} project checks its own list`);
-    test.setTimeout(SCENES[project].length * 90_000); // two page loads and four screenshots a scene, on a software rasteriser
+    test.setTimeout(SCENES[project].length * 90_000); // up to two page loads and four layouts a scene, on a software rasteriser
     for (const scene of SCENES[project]) {
       await page.setViewportSize({ width: DESKTOP_SIZES[0][0], height: DESKTOP_SIZES[0][1] });
       await openApp(page, `./?scene=${scene}`);
@@ -77,6 +91,7 @@ for (const project of ['webgl2', 'webgpu'] as const) {
         await expectFramed(page, testInfo, `${scene}-${width}x${height}`);
       }
       // A phone loads narrow: the panels start collapsed and the docks stack above the view.
+      if (!PHONE_SCENES.includes(scene)) continue;
       await page.setViewportSize({ width: PHONE[0], height: PHONE[1] });
       await openApp(page, `./?scene=${scene}`);
       await expectFramed(page, testInfo, `${scene}-${PHONE[0]}x${PHONE[1]}`);
