@@ -25,6 +25,7 @@ export const APP_MARKUP = `
       <button id="help-button" type="button" aria-haspopup="dialog" aria-controls="help" title="Keyboard shortcuts (?)">?</button>
       <span id="sim-time" class="readout">t = 0.000 s</span>
       <span id="fps" class="readout">– fps</span>
+      <span id="resets" class="readout badge resets" title="Divergence resets: the simulation blew up and went back to its last good pose (the status line says when)" hidden></span>
       <span id="renderer-label" class="readout badge" title="Active graphics backend">…</span>
     </div>
     <section id="muscle-info" class="card" aria-label="Picked muscle" hidden></section>

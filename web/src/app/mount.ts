@@ -149,9 +149,17 @@ async function start(
   if (sceneInfo.cannon?.autoFire) cannon.setAutoFire(true, sceneInfo.cannon.interval);
   cannon.params.throwMode = sceneInfo.throwByDrag ?? false;
   const drainEvents = () => void forwardBallEvents(sim, emitter);
+  // A failed DNN tick (a session that throws, a network's non-finite output): the page names
+  // it and the oracle takes over; 'dnn' stays refused until a reload, with the reason.
   const stepper = new CycleStepper(cannon, cycle, (error) => {
-    reporter.error(error);
-    reach.setDnnAvailability(`a control tick failed (${error instanceof Error ? error.message : String(error)})`);
+    const message = error instanceof Error ? error.message : String(error);
+    if (reach.controller !== 'dnn') {
+      reporter.error(error);
+      return;
+    }
+    console.warn(error); // the stack, for developers
+    reporter.warn(`The DNN controller stopped: ${message}. The oracle runs instead.`);
+    reach.setDnnAvailability(`a control tick failed (${message}); reload the page to try the networks again`);
   });
   const simView = new SimView(sim);
   cannon.onFire = () => simView.vision.cannon.fired();
@@ -204,7 +212,7 @@ async function start(
   if (params.skin) view.setDisplay({ skin: true });
 
   const pauseButton = byId<HTMLButtonElement>('pause');
-  const hud = new Hud({ time: byId('sim-time'), fps: byId('fps'), renderer: byId('renderer-label'), pauseButton });
+  const hud = new Hud({ time: byId('sim-time'), fps: byId('fps'), renderer: byId('renderer-label'), resets: byId('resets'), pauseButton });
   hud.setRenderer(backend);
   const commands = {
     togglePause: () => loop.togglePause(),
@@ -267,7 +275,7 @@ async function start(
       view.redraw();
       framer.update(); // after the body's sync: the next frame draws the new view
       plots.sample();
-      hud.update(nowMs, sim.time, loop.isPaused);
+      hud.update(nowMs, sim.time, loop.isPaused, sim.warnings);
       description.update(nowMs, () => viewFacts(sim, { scene: params.scene, controller: reach.controller, paused: loop.isPaused, phase: player.phase()?.caption ?? null }));
     } catch (error) {
       // A bug, not bad input: stop rather than repeat the error every frame.
@@ -311,7 +319,7 @@ async function start(
       loop.tick(nowMs);
       drainEvents();
       view.sync();
-      hud.update(nowMs, sim.time, loop.isPaused);
+      hud.update(nowMs, sim.time, loop.isPaused, sim.warnings);
     },
     adopt: (next) => stage.setRenderer(next),
     warn: (message) => reporter.warn(message),

@@ -36,6 +36,8 @@ export interface HomunculusState {
   contacts: number;
   /** Largest joint speed |q̇|, rad/s (an extension: tells whether the body has come to rest). */
   jointSpeed: number;
+  /** (An extension) How often the simulation diverged and went back to its last good pose at rest; each is also a warning. */
+  divergenceResets: number;
   warnings: string[];
   /** The running scene (?scene=). */
   scene: string;
@@ -297,6 +299,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         renderer: backend,
         contacts: sim.contacts,
         jointSpeed: sim.maxJointSpeed(),
+        divergenceResets: sim.warnings,
         warnings: [...warnings],
         scene,
         scenePhase: attached().phase()?.id ?? null,

@@ -103,14 +103,15 @@ export class ReachControl {
 
   /**
    * Say whether 'dnn' can be chosen: null once the networks are loaded, else the reason
-   * (shown when someone chooses it). Taking it away while 'dnn' runs falls back to 'none'.
+   * (shown when someone chooses it). Taking it away while 'dnn' runs (a failed control
+   * tick) hands the body to the oracle, which does the same job from the true state: the
+   * page goes on.
    */
   setDnnAvailability(reason: string | null): void {
     this.dnnReason = reason;
-    if (reason !== null && this.active === 'dnn') {
-      this.active = 'none';
-      this.apply();
-    }
+    if (reason === null || this.active !== 'dnn') return;
+    this.active = 'oracle';
+    this.apply();
   }
 
   /** The target (world, m; a copy). */

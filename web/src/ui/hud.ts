@@ -1,6 +1,7 @@
 /**
  * Heads-up display: simulated time (s), frames per second, the active renderer
- * ('webgpu' or 'webgl2') and the pause button's label. Updated once per frame from
+ * ('webgpu' or 'webgl2'), the count of divergence resets (shown once there is one) and the
+ * pause button's label. Updated once per frame from
  * the current state, so pausing from the page API or the keyboard shows up the same.
  */
 
@@ -11,6 +12,8 @@ export interface HudElements {
   time: HTMLElement;
   fps: HTMLElement;
   renderer: HTMLElement;
+  /** The divergence-reset counter (hidden while 0). */
+  resets: HTMLElement;
   pauseButton: HTMLButtonElement;
 }
 
@@ -18,6 +21,7 @@ export class Hud {
   private windowStartMs: number | null = null;
   private framesInWindow = 0;
   private shownPaused: boolean | null = null;
+  private shownResets = 0;
 
   constructor(private readonly elements: HudElements) {}
 
@@ -27,10 +31,15 @@ export class Hud {
     this.elements.renderer.dataset.renderer = backend;
   }
 
-  /** Per-frame update. `nowMs`: frame timestamp; `simTime`: simulated s. */
-  update(nowMs: number, simTime: number, paused: boolean): void {
+  /** Per-frame update. `nowMs`: frame timestamp; `simTime`: simulated s; `resets`: divergence resets so far. */
+  update(nowMs: number, simTime: number, paused: boolean, resets: number): void {
     this.elements.time.textContent = `t = ${simTime.toFixed(3)} s`;
     this.countFrame(nowMs);
+    if (resets !== this.shownResets) {
+      this.shownResets = resets;
+      this.elements.resets.textContent = `${resets} reset${resets === 1 ? '' : 's'}`;
+      this.elements.resets.hidden = resets === 0;
+    }
     if (paused !== this.shownPaused) {
       this.shownPaused = paused;
       this.elements.pauseButton.textContent = paused ? 'Resume' : 'Pause';
