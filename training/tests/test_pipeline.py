@@ -9,9 +9,6 @@ import dataclasses
 import base64
 import hashlib
 import json
-import os
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -20,25 +17,10 @@ import onnx
 import onnxruntime as ort
 import pytest
 import torch
+from conftest import run_training  # the `tiny` fixture is conftest's too
 
 TRAINING = Path(__file__).resolve().parents[1]
 REPO = TRAINING.parent
-
-
-def run_training(*args, timeout=900):
-    return subprocess.run([sys.executable, "-m", "training", *args], cwd=TRAINING, capture_output=True, text=True, timeout=timeout)
-
-
-@pytest.fixture(scope="module")
-def tiny(tmp_path_factory):
-    out = Path(os.environ.get("HOMUNCULUS_TINY_OUT") or tmp_path_factory.mktemp("tiny"))
-    started = time.time()
-    r = run_training("all", "--config", "tiny", "--out", str(out), "--fresh")
-    seconds = time.time() - started
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    # A figure, not a test: the suite's time is watched in CI, not asserted (run_training's timeout stops a hang).
-    print(f"\ntiny pipeline: {seconds:.0f} s")
-    return out, json.loads((out / "manifest.json").read_text()), r
 
 
 def decode(s, rows, cols):

@@ -36,6 +36,7 @@ from .card_records import (CLOSED_LOOP_FILES, SCENARIOS, SOURCES_FILE, check_rec
                            load_closed_loop, load_seed_records, manifest_sha256, seed_record_status, sources_sha256,
                            tree_state)
 from .constants import shared_constants
+from .files import write_file
 
 CARD = "README.md"
 
@@ -401,7 +402,7 @@ def write_model_card(manifest: dict, out_dir, closed_loop=None, changes=None, se
                      test_records=None) -> Path:
     """Write OUT/README.md from the manifest and the closed-loop records (see model_card)."""
     path = Path(out_dir) / CARD
-    path.write_text(model_card(manifest, Path(out_dir), closed_loop, changes, seed_records, constants, sources, test_records))
+    write_file(path, model_card(manifest, Path(out_dir), closed_loop, changes, seed_records, constants, sources, test_records))
     return path
 
 

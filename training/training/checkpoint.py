@@ -3,6 +3,7 @@ finished checkpoint of a base training (what the export and the model card read)
 weights digest that ties a refinement (dagger.py, polish.py) to the weights it started from."""
 
 import hashlib
+import pickle
 from pathlib import Path
 
 import torch
@@ -55,9 +56,16 @@ def continued_history(before: dict, after: dict) -> dict:
 
 def saved_checkpoint(path: Path, key: dict, label: str, log=print):
     """The checkpoint at `path` if it was made under `key` (finished or not), else None —
-    saying so when one from other settings is set aside."""
-    saved = torch.load(path, weights_only=False) if Path(path).exists() else None
-    if saved is not None and saved.get("training_key") != key:
+    saying so when one from other settings, or one that cannot be read (cut short: files.py
+    writes none such, but a disk may), is set aside."""
+    if not Path(path).exists():
+        return None
+    try:
+        saved = torch.load(path, weights_only=False)
+    except (EOFError, OSError, RuntimeError, pickle.UnpicklingError) as e:
+        log(f"  {label}: checkpoint {Path(path).name} is unreadable ({str(e).splitlines()[0][:120]}), training again")
+        return None
+    if saved.get("training_key") != key:
         log(f"  {label}: checkpoint from other settings or weights, training again")
         return None
     return saved

@@ -7,7 +7,8 @@
     python -m training parity --out public/models        # rewrite parity_fixture.json from torch, no training
 
 Steps resume: datasets are written in pieces and checkpoints after every epoch under
---work; a finished dataset or network is kept unless --fresh.
+--work; a finished dataset or network is kept unless --fresh. A step killed at any point
+(kill -9 included) and run again ends as if it had not been (docs/training.md).
 """
 
 import argparse
@@ -101,7 +102,6 @@ def main(argv=None):
 
     import torch
     import homunculus_sim as hs
-    from .export import export_all
     from .networks import human_specs
     from .synth import synthesise
     from .train import select_networks, train_all
@@ -124,6 +124,8 @@ def main(argv=None):
         except (FileNotFoundError, ValueError) as e:
             sys.exit(f"error: {e}")
     if args.step in ("export", "all"):
+        from .export import export_all  # onnx, onnxruntime and matplotlib: for this step alone
+
         try:
             export_all(specs, config, checkpoints, data_dir, out, only=None if args.networks is None else {s.name for s in chosen})
         except (FileNotFoundError, ValueError) as e:

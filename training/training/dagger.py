@@ -27,6 +27,7 @@ import torch
 from .synth import load_set, piece_seed, set_size, write_set
 from .checkpoint import continued_history, saved_checkpoint, weights_digest
 from .examples import Examples, split
+from .files import save_checkpoint
 from .fit import evaluate, fit, physical_rmse
 from .model import build_model
 
@@ -130,7 +131,7 @@ def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path
             "initialised_from": base.get("initialised_from"),  # warm_start.py; None for random weights
             "dagger": rounds,
         }
-        torch.save(state, path)
+        save_checkpoint(state, path)
         log(f"  {spec.name} DAgger round {k}: validation loss {before:.4g} → {state['validation_loss']:.4g} on the union "
             f"({examples.n} samples), {rounds[-1]['epochs']} epochs, {seconds:.0f} s")
     return state

@@ -22,6 +22,11 @@ Re-exporting some networks (`--networks`) writes their files anew and keeps the 
 OUT's manifest lists them, checked first (same config, each file there with its sha256 and
 its input and output sizes): a retrained net can ship without the checkpoints of the rest.
 Each manifest entry says when its file was exported.
+
+Every file is replaced whole (files.replacing), the manifest after the files it lists and
+the card (which records the manifest's sha256) after it: an export killed part way leaves
+the previous manifest, against whose sha256s the loader refuses a file it does not list,
+until the export runs again.
 """
 
 import base64
@@ -41,6 +46,7 @@ import torch
 
 from .card import write_model_card
 from .config import PAGE_BUDGET_BYTES
+from .files import replacing, write_file
 from .report import write_loss_curve, write_report
 from .examples import Examples, split
 from .model import build_model, current_columns, features_of
@@ -114,17 +120,18 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
     example = torch.zeros(2, spec.n_in)
     logging.getLogger("torch.onnx").setLevel(logging.ERROR)  # torchvision-missing notices
     chatter = io.StringIO()
-    with contextlib.redirect_stdout(chatter):  # the exporter's step-by-step progress lines
-        torch.onnx.export(
-            model, (example,), path, input_names=[spec.input_name], output_names=[spec.output_name],
-            dynamic_shapes=({0: torch.export.Dim("batch", min=1, max=4096)},), dynamo=True, external_data=False,
-        )
-    if config.weights_dtype == "float16":
-        proto = onnx.load(path)
-        gemm_weights_to_half(proto)
-        onnx.save(proto, path)
-        round_weights_to_half(model)
-    onnx.checker.check_model(onnx.load(path), full_check=True)
+    with replacing(path) as partial:
+        with contextlib.redirect_stdout(chatter):  # the exporter's step-by-step progress lines
+            torch.onnx.export(
+                model, (example,), partial, input_names=[spec.input_name], output_names=[spec.output_name],
+                dynamic_shapes=({0: torch.export.Dim("batch", min=1, max=4096)},), dynamo=True, external_data=False,
+            )
+        if config.weights_dtype == "float16":
+            proto = onnx.load(partial)
+            gemm_weights_to_half(proto)
+            onnx.save(proto, partial)
+            round_weights_to_half(model)
+        onnx.checker.check_model(onnx.load(partial), full_check=True)
     # Parity on real validation rows.
     examples = Examples(spec, load_set(data_dir, spec.dataset), in_memory=False)  # a few thousand rows
     x, _ = examples.batch(np.asarray(checkpoint["validation_rows"][:PARITY_ROWS]))
@@ -197,11 +204,11 @@ def fixture_entry(spec, model: torch.nn.Module, session, x: np.ndarray) -> dict:
 
 def write_fixture(out: Path, fixtures: list) -> Path:
     path = Path(out) / "parity_fixture.json"
-    path.write_text(json.dumps({"format": FIXTURE_FORMAT, "expected": FIXTURE_EXPECTED, "tolerance": PARITY_TOLERANCE,
-                                "encoding": FIXTURE_ENCODING,
-                                "about": "y is the torch module's forward pass on x (float16-rounded weights, as the ONNX file "
-                                         "stores them); onnxruntime_vs_torch is Python onnxruntime's max |Δ| from it",
-                                "networks": fixtures}) + "\n")
+    write_file(path, json.dumps({"format": FIXTURE_FORMAT, "expected": FIXTURE_EXPECTED, "tolerance": PARITY_TOLERANCE,
+                                 "encoding": FIXTURE_ENCODING,
+                                 "about": "y is the torch module's forward pass on x (float16-rounded weights, as the ONNX file "
+                                          "stores them); onnxruntime_vs_torch is Python onnxruntime's max |Δ| from it",
+                                 "networks": fixtures}) + "\n")
     return path
 
 
@@ -334,9 +341,9 @@ def export_all(specs, config, checkpoints: dict, data_dir: Path, out: Path, log=
         "torch": torch.__version__, "onnxruntime": ort.__version__, "total_bytes": sum(e["bytes"] for e in entries),
         "networks": entries,
     }
-    (out / "manifest.json").write_text(json.dumps(manifest, indent=1, ensure_ascii=False) + "\n")
     write_fixture(out, fixtures)
     write_report(manifest, out / "report.md")
+    write_file(out / "manifest.json", json.dumps(manifest, indent=1, ensure_ascii=False) + "\n")
     write_model_card(manifest, out)
     log(f"export: manifest.json ({len(entries)} networks, {manifest['total_bytes'] / 1e6:.1f} MB), report.md")
     return out / "manifest.json"

@@ -8,6 +8,8 @@ import time
 import numpy as np
 import torch
 
+from .files import save_checkpoint
+
 
 def normalisation(examples, rows, config, model):
     """Per-input and per-output mean and std of the training rows (inputs after the model's
@@ -84,9 +86,10 @@ def evaluate(model, examples, rows, batch_size, config=None):
 
 class _Run:
     """One network's training state under fit_group: optimiser, history, early stopping, and
-    its checkpoint after every epoch."""
+    its checkpoint after every epoch, from which it resumes exactly (weights, Adam's moments,
+    the best weights so far and the epoch; the epoch's shuffled order follows from it)."""
 
-    def __init__(self, model, examples, config, lr, state, checkpoint, key, label):
+    def __init__(self, model, examples, config, lr, state, checkpoint, key, label, log):
         self.model, self.examples, self.config = model, examples, config
         self.checkpoint, self.key, self.label = checkpoint, key, label
         self.optimiser = torch.optim.Adam(model.parameters(), lr=lr)
@@ -97,6 +100,7 @@ class _Run:
             self.optimiser.load_state_dict(state["optimiser"])
             self.history, self.best, self.since_best, self.epoch = state["history"], state["best"], state["since_best"], state["epoch"]
             self.best_state = state["best_model"]
+            log(f"  {label}: resuming after epoch {self.epoch}")
 
     def active(self, epochs: int) -> bool:
         return self.epoch < epochs and self.since_best < self.config.patience
@@ -124,9 +128,9 @@ class _Run:
             self.since_best += 1
         log(f"  {self.label} epoch {self.epoch:3d}: train {self.total / self.count:.4g}  validation {val:.4g}  ({seconds:.1f} s)")
         if self.checkpoint is not None:
-            torch.save({"model": self.model.state_dict(), "optimiser": self.optimiser.state_dict(), "history": self.history,
-                        "best": self.best, "since_best": self.since_best, "epoch": self.epoch, "best_model": self.best_state,
-                        "done": False, "config": self.config.as_dict(), "training_key": self.key}, self.checkpoint)
+            save_checkpoint({"model": self.model.state_dict(), "optimiser": self.optimiser.state_dict(), "history": self.history,
+                             "best": self.best, "since_best": self.since_best, "epoch": self.epoch, "best_model": self.best_state,
+                             "done": False, "config": self.config.as_dict(), "training_key": self.key}, self.checkpoint)
 
     def finish(self):
         self.model.load_state_dict(self.best_state)
@@ -146,7 +150,8 @@ def same_input(models, examples_list) -> bool:
 def fit_group(models, examples_list, train_rows, val_rows, config, *, learning_rate=None, max_epochs=None, checkpoints=None, states=None,
               log=print, labels=None, keys=None):
     """Trains several networks on the same rows together (each with its own early stopping),
-    one shuffled order for all; returns their histories. Networks that read the same input
+    one shuffled order for all, epoch e's drawn from (seed, e) so that a resumed run shuffles
+    as an uninterrupted one; returns their histories. Networks that read the same input
     (the four limb-perception nets of one eye) share each batch's gathering, fixed stage and
     normalisation, which cost more than a limb-perception net's layers. With `checkpoints`, each saves its progress after every epoch (and
     resumes from its `states` entry). A group of one is `fit`."""
@@ -154,16 +159,18 @@ def fit_group(models, examples_list, train_rows, val_rows, config, *, learning_r
     checkpoints, states, labels, keys = checkpoints or [None] * k, states or [None] * k, labels or [""] * k, keys or [None] * k
     lr = learning_rate or config.learning_rate
     epochs = max_epochs or config.max_epochs
-    runs = [_Run(m, ex, config, lr, st, ck, key, label) for m, ex, st, ck, key, label in zip(models, examples_list, states, checkpoints, keys, labels)]
+    runs = [_Run(m, ex, config, lr, st, ck, key, label, log) for m, ex, st, ck, key, label in zip(models, examples_list, states, checkpoints, keys, labels)]
     shared = same_input(models, examples_list)
-    rng = np.random.default_rng(config.seed + min(r.epoch for r in runs))
     while any(r.active(epochs) for r in runs):
         started = time.time()
-        active = [r for r in runs if r.active(epochs)]
+        # The runs furthest behind: all of them, but where a kill fell between their
+        # checkpoints, when the one behind first catches up alone on its own epoch's order.
+        epoch = min(r.epoch for r in runs if r.active(epochs))
+        active = [r for r in runs if r.active(epochs) and r.epoch == epoch]
         for r in active:
             r.model.train()
             r.total, r.count = 0.0, 0
-        order = rng.permutation(train_rows)
+        order = np.random.default_rng((config.seed, epoch)).permutation(train_rows)
         for b in range(0, len(order), config.batch_size):
             index = order[b:b + config.batch_size]
             x = active[0].examples.inputs(index)

@@ -75,7 +75,7 @@ class OpponentFeatures(nn.Module):
 
 class MLP(nn.Module):
     def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu", features: str = "rgb", current=None,
-                 joined: int = 0):
+                 joined: int = 0, seed=None):
         super().__init__()
         # (start, stop) of the input columns that the output is taken relative to, or None.
         self.current = None if current is None else (int(current[0]), int(current[1]))
@@ -99,9 +99,10 @@ class MLP(nn.Module):
         # joined: the first layer on its own (`first`), the rest (`net`) on [its units, posture].
         self.first = nn.Sequential(*layers[:2]) if self.joined else None
         self.net = nn.Sequential(*(layers[2:] if self.joined else layers))
+        generator = None if seed is None else torch.Generator().manual_seed(seed)  # None: torch's global one
         for layer in self.modules():
             if isinstance(layer, nn.Linear):
-                nn.init.kaiming_normal_(layer.weight, nonlinearity="relu")  # He normal
+                nn.init.kaiming_normal_(layer.weight, nonlinearity="relu", generator=generator)  # He normal
                 nn.init.zeros_(layer.bias)
         width = self.feature_width + self.joined
         self.register_buffer("in_mean", torch.zeros(width))
@@ -164,6 +165,7 @@ def current_columns(spec, config):
     return (start, start + spec.n_out)
 
 
-def build_model(spec, config, hidden=None, activation="relu", features=None):
+def build_model(spec, config, hidden=None, activation="relu", features=None, seed=None):
+    """`spec`'s MLP under `config`; `seed` draws its initial weights (None: from torch's global generator)."""
     return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation,
-               features=features or features_of(spec, config), current=current_columns(spec, config), joined=spec.posture)
+               features=features or features_of(spec, config), current=current_columns(spec, config), joined=spec.posture, seed=seed)

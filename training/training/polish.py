@@ -13,10 +13,9 @@ import dataclasses
 import time
 from pathlib import Path
 
-import torch
-
 from .checkpoint import continued_history, saved_checkpoint, weights_digest
 from .examples import group_examples, split
+from .files import save_checkpoint
 from .fit import fit_group, physical_rmse
 from .model import build_model
 
@@ -71,7 +70,7 @@ def polish_group(specs, config, bases: dict, data_dir: Path, checkpoint_dir: Pat
                        "stopped": history["stopped"], "validation_loss_before": base["validation_loss"],
                        "validation_loss": min(history["validation_loss"]), "kept": "polished" if improved else "base"},
         }
-        torch.save(result, path)
+        save_checkpoint(result, path)
         log(f"  {spec.name} polish: validation loss {base['validation_loss']:.4g} → {min(history['validation_loss']):.4g}, "
             f"{result['polish']['epochs']} epochs ({history['stopped']}){'' if improved else ': no better, the base weights kept'}")
         results[spec.name] = result

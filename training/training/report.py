@@ -8,6 +8,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .files import replacing, write_file  # noqa: E402
+
 
 def write_loss_curve(spec, checkpoint: dict, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -22,7 +24,8 @@ def write_loss_curve(spec, checkpoint: dict, path: Path) -> Path:
     ax.set_title(f"DNN {spec.number}: {spec.name}")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path)
+    with replacing(path) as partial:
+        fig.savefig(partial)
     plt.close(fig)
     return path
 
@@ -55,4 +58,4 @@ def write_report(manifest: dict, path: Path):
               "relative change of a validation RMSE (any output) when the weights are stored as float16, "
               "measured on up to 4,096 validation rows. Loss curves:", ""]
     lines += [f"![{e['name']}]({e['training']['loss_curve']})" for e in manifest["networks"]]
-    Path(path).write_text("\n".join(lines) + "\n")
+    write_file(path, "\n".join(lines) + "\n")

@@ -23,6 +23,7 @@ import torch  # noqa: E402
 
 from .config import get_config  # noqa: E402
 from .examples import Examples, split  # noqa: E402
+from .files import replacing, write_file  # noqa: E402
 from .fit import fit, normalisation, physical_rmse  # noqa: E402
 from .model import build_model  # noqa: E402
 from .networks import human_specs  # noqa: E402
@@ -100,7 +101,8 @@ def plot(name, runs, path):
     ax.set_title(f"Foveation DNN (left eye): {name.replace('_', ' ')}")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path)
+    with replacing(path) as partial:
+        fig.savefig(partial)
     plt.close(fig)
 
 
@@ -121,7 +123,7 @@ def write_readme(results, out: Path, config):
                          f"{r['seconds_per_epoch']:.1f} | {r['best_validation_loss']:.4f} | "
                          f"{r['validation_rmse_deg'][0]:.2f}, {r['validation_rmse_deg'][1]:.2f} |")
     lines += ["", *[f"![{name}]({name}.png)" for name in results], ""]
-    (out / "README.md").write_text("\n".join(lines) + "\n" + (out / "conclusions.md").read_text() if (out / "conclusions.md").exists() else "\n".join(lines) + "\n")
+    write_file(out / "README.md", "\n".join(lines) + "\n" + (out / "conclusions.md").read_text() if (out / "conclusions.md").exists() else "\n".join(lines) + "\n")
 
 
 def run_sweep(jobs: int, work: Path, out: Path, log=print):
@@ -153,9 +155,9 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print):
                 log(f"sweep {name}: {label}", flush=True)
                 rows = more_rows if "train_samples" in settings else train_rows
                 cache[key] = run_one(examples, rows, val_rows, config, settings, log=log)
-                cache_file.write_text(json.dumps(cache))
+                write_file(cache_file, json.dumps(cache))
             results[name][label] = cache[key]
         plot(name, results[name], out / f"{name}.png")
-    (out / "results.json").write_text(json.dumps(results, indent=1) + "\n")
+    write_file(out / "results.json", json.dumps(results, indent=1) + "\n")
     write_readme(results, out, config)
     log(f"sweep: {sum(len(v) for v in results.values())} runs → {out}")

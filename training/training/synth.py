@@ -8,11 +8,15 @@ Perception sets (thesis 4.3): `synth_foveation` / `synth_limb_perception` → ON
 label frames.
 
 Each set is a directory of memory-mapped .npy files written in pieces of `config.piece`
-samples; `progress.json` records the pieces done, so an interrupted run resumes where it
-stopped. Piece p of a motor set uses seed (seed, set, p); perception samples are addressed
-by index, so a set is the same however it was cut into pieces.
+samples; `progress.json` records the pieces done, each with the sha256 of its rows, so an
+interrupted run resumes where it stopped, and a piece whose rows no longer match its digest
+is written again. A piece is recorded only after its rows are flushed, and progress.json is
+replaced whole (files.replacing), so a kill never leaves a piece counted that is not on
+disk. Piece p of a motor set uses seed (seed, set, p); perception samples are addressed by
+index, so a set is the same however it was cut into pieces, or interrupted.
 """
 
+import hashlib
 import json
 import time
 from pathlib import Path
@@ -20,6 +24,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from .files import replacing, write_file
 from .networks import LIMBS
 
 MOTOR_SETS = ("neck",) + LIMBS
@@ -92,26 +97,34 @@ def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=prin
 def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
     """Writes (or completes) a set of `meta["samples"]` rows into out/<key>.npy (`shapes`:
     key → (shape, dtype)) in pieces of `meta["piece"]` rows, `generate(start, count, piece)`
-    returning one part per key; progress.json records `meta` and the pieces done, and data
-    under other `meta` are written again — but for a larger sample count alone, which keeps
-    the whole pieces already written (piece p is the same in a set of any size: motor pieces
-    are seeded by their index, perception samples addressed by theirs) and adds the rest."""
+    returning one part per key; progress.json records `meta`, the pieces done and their
+    digests (module header), and data under other `meta` are written again — but for a
+    larger sample count alone, which keeps the whole pieces already written (piece p is the
+    same in a set of any size: motor pieces are seeded by their index, perception samples
+    addressed by theirs) and adds the rest. A complete set records its digest ("sha256")."""
     n, size, name = meta["samples"], meta["piece"], meta["set"]
     out.mkdir(parents=True, exist_ok=True)
     progress_file = out / "progress.json"
-    progress = json.loads(progress_file.read_text()) if progress_file.exists() else None
+    progress = _read_progress(progress_file, name, log)
     if progress is not None and _grown(progress, meta):
         progress = _extend(out, progress, meta, shapes, log)
     if progress is not None and any(_recorded(progress, k) != v for k, v in meta.items()):
         log(f"  {name}: existing data has other settings ({progress_file}); starting it again")
         progress = None
+    if progress is not None:
+        progress = _verified(out, progress, meta, shapes, log)
     if progress is not None and progress["complete"]:
         log(f"  {name}: complete ({n} samples), kept")
         return out
+    if progress is None:  # the old record must not outlive the files about to be made anew
+        progress_file.unlink(missing_ok=True)
     mode = "r+" if progress is not None else "w+"
     arrays = {k: np.lib.format.open_memmap(out / f"{k}.npy", mode=mode, dtype=dt, shape=shape) for k, (shape, dt) in shapes.items()}
     done = set(progress["pieces_done"]) if progress else set()
+    digests = dict(progress.get("piece_sha256", {})) if progress else {}
     pieces = range((n + size - 1) // size)
+    if done:
+        log(f"  {name}: resuming, {len(done)} of {len(pieces)} pieces done")
     started = time.time()
     with tqdm(total=n, desc=f"synth {name}", unit="sample", initial=min(n, len(done) * size), leave=True) as bar:
         for p in pieces:
@@ -124,10 +137,68 @@ def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
             for a in arrays.values():
                 a.flush()
             done.add(p)
-            progress_file.write_text(json.dumps({**meta, "pieces_done": sorted(done), "complete": len(done) == len(pieces)}))
+            digests[str(p)] = _piece_digest(arrays, start, count)
+            write_file(progress_file, json.dumps(_progress(meta, done, digests, len(pieces))))
             bar.update(count)
     log(f"  {name}: {n} samples in {time.time() - started:.1f} s")
     return out
+
+
+def _progress(meta: dict, done, digests: dict, pieces: int) -> dict:
+    """A set's progress.json: its settings, the pieces done with their digests, and once all
+    are done the set's own digest (of its pieces' digests in order)."""
+    progress = {**meta, "pieces_done": sorted(done), "piece_sha256": {str(p): digests[str(p)] for p in sorted(done)},
+                "complete": len(done) == pieces}
+    if progress["complete"]:
+        progress["sha256"] = hashlib.sha256("".join(digests[str(p)] for p in range(pieces)).encode()).hexdigest()
+    return progress
+
+
+def _piece_digest(arrays: dict, start: int, count: int) -> str:
+    """sha256 of a piece's rows, file by file in the order of `arrays`."""
+    h = hashlib.sha256()
+    for a in arrays.values():
+        h.update(np.ascontiguousarray(a[start:start + count]))
+    return h.hexdigest()
+
+
+def _read_progress(progress_file: Path, name: str, log):
+    """A set's progress.json, or None when there is none or it cannot be read (then the set
+    starts again: its pieces cannot be told apart)."""
+    if not progress_file.exists():
+        return None
+    try:
+        return json.loads(progress_file.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        log(f"  {name}: {progress_file} is unreadable ({e}); starting the set again")
+        return None
+
+
+def _verified(out: Path, progress: dict, meta: dict, shapes: dict, log):
+    """`progress` (recorded under `meta`) with only the pieces the files hold as recorded,
+    saying which are written again: None (start again) when a file is missing or not of the
+    set's shape and dtype; else each recorded piece whose rows differ from its digest is
+    dropped. A set from before digests gets them for the rows it has."""
+    name, n, size = meta["set"], meta["samples"], meta["piece"]
+    try:
+        arrays = {k: np.load(out / f"{k}.npy", mmap_mode="r") for k in shapes}
+    except (OSError, ValueError) as e:
+        log(f"  {name}: its files are unreadable ({e}); starting it again")
+        return None
+    wrong = [k for k, (shape, dtype) in shapes.items() if arrays[k].shape != tuple(shape) or arrays[k].dtype != dtype]
+    if wrong:
+        log(f"  {name}: {', '.join(f'{k}.npy' for k in wrong)} not of the recorded shape; starting it again")
+        return None
+    recorded = progress.get("piece_sha256", {})
+    digests = {str(p): _piece_digest(arrays, p * size, min(size, n - p * size)) for p in progress["pieces_done"]}
+    damaged = sorted(int(p) for p, d in digests.items() if recorded.get(p, d) != d)
+    if damaged:
+        log(f"  {name}: pieces {damaged} differ from their recorded sha256; writing them again")
+    if not damaged and recorded == digests:
+        return progress
+    progress = _progress(meta, {int(p) for p in digests} - set(damaged), digests, (n + size - 1) // size)
+    write_file(out / "progress.json", json.dumps(progress))
+    return progress
 
 
 def _recorded(progress: dict, key: str):
@@ -148,25 +219,32 @@ def _extend(out: Path, progress: dict, meta: dict, shapes: dict, log) -> dict:
     log(f"  {meta['set']}: growing from {old_n} to {meta['samples']} samples, keeping {len(kept)} pieces")
     for key, (shape, dtype) in shapes.items():
         path = out / f"{key}.npy"
-        old = np.load(path, mmap_mode="r")
-        grown = np.lib.format.open_memmap(out / f"{key}.npy.growing", mode="w+", dtype=dtype, shape=shape)
-        for p in kept:
-            grown[p * size:(p + 1) * size] = old[p * size:(p + 1) * size]
-        grown.flush()
-        del old, grown
-        (out / f"{key}.npy.growing").replace(path)
-    progress = {**meta, "pieces_done": kept, "complete": False}
-    (out / "progress.json").write_text(json.dumps(progress))
+        with replacing(path) as partial:
+            old = np.load(path, mmap_mode="r")
+            grown = np.lib.format.open_memmap(partial, mode="w+", dtype=dtype, shape=shape)
+            for p in kept:
+                grown[p * size:(p + 1) * size] = old[p * size:(p + 1) * size]
+            grown.flush()
+            del old, grown
+    recorded = progress.get("piece_sha256", {})
+    progress = {**meta, "pieces_done": kept, "piece_sha256": {str(p): recorded[str(p)] for p in kept if str(p) in recorded},
+                "complete": False}
+    write_file(out / "progress.json", json.dumps(progress))
     return progress
 
 
 def load_set(data_dir: Path, name: str) -> dict:
-    """The arrays of a complete set, memory-mapped read-only."""
+    """The arrays of a complete set, memory-mapped read-only; each must hold the set's rows."""
     d = Path(data_dir) / name
-    progress = d / "progress.json"
-    if not progress.exists() or not json.loads(progress.read_text())["complete"]:
+    progress = _read_progress(d / "progress.json", name, log=lambda message: None)
+    if progress is None or not progress["complete"]:
         raise FileNotFoundError(f"dataset '{name}' under {d} is missing or incomplete: run the synth step first")
-    return {f.stem: np.load(f, mmap_mode="r") for f in sorted(d.glob("*.npy"))}
+    arrays = {f.stem: np.load(f, mmap_mode="r") for f in sorted(d.glob("*.npy")) if not f.name.startswith(".")}  # not a kill's .partial
+    short = [k for k, a in arrays.items() if a.shape[0] != progress["samples"]]
+    if short:
+        raise ValueError(f"dataset '{name}' under {d}: {', '.join(short)} do not hold its {progress['samples']} rows: "
+                         f"run the synth step again")
+    return arrays
 
 
 def synthesise(human, config, data_dir: Path, jobs: int, log=print, names=None):

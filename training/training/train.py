@@ -11,11 +11,10 @@ import dataclasses
 import time
 from pathlib import Path
 
-import torch
-
 from .checkpoint import finished_checkpoint, saved_checkpoint, training_key
 from .dagger import refine
 from .examples import group_examples, split
+from .files import save_checkpoint
 from .fit import fit_group, normalisation, same_input
 from .model import build_model
 from .polish import polish_group
@@ -47,7 +46,9 @@ def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) 
     train_rows, val_rows = split(n, config.validation_fraction, config.seed)
     models = []
     for (spec, *_), ex in zip(pending, examples_list):
-        model = build_model(spec, config)
+        # Each net's initial weights its own (seed, thesis number), whatever was built before it:
+        # a run that resumes after a kill, or trains some networks, starts each as a whole run does.
+        model = build_model(spec, config, seed=config.seed * 100 + spec.number)
         model.set_normalisation(*normalisation(ex, train_rows, config, model))
         models.append(model)
     if len(pending) > 1:
@@ -59,8 +60,8 @@ def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) 
                           labels=[spec.name for spec, *_ in pending], keys=[key for *_, key in pending])
     seconds = time.time() - started
     for (spec, checkpoint, _, key), model, ex, history in zip(pending, models, examples_list, histories):
-        result = finished_checkpoint(spec, config, model, ex, (train_rows, val_rows), history, key, seconds, [s.name for s, *_ in pending])
-        torch.save(result, checkpoint)
+        result = finished_checkpoint(spec, config, model, ex, (train_rows, val_rows), history, key, seconds, [s.name for s in specs])
+        save_checkpoint(result, checkpoint)
         log(f"  {spec.name}: validation loss {result['validation_loss']:.4g}, RMSE {['%.3g' % v for v in result['validation_rmse']]}, "
             f"{len(history['validation_loss'])} epochs ({history['stopped']}), {seconds:.0f} s"
             + (f" (with {len(pending) - 1} others)" if len(pending) > 1 else ""))

@@ -23,6 +23,7 @@ from onnx import numpy_helper
 
 from .checkpoint import finished_checkpoint, saved_checkpoint, training_key
 from .examples import group_examples, split
+from .files import save_checkpoint
 from .fit import evaluate, fit
 from .model import build_model, hidden_widths
 
@@ -84,7 +85,7 @@ def warm_start(spec, config, models_dir: Path, data_dir: Path, checkpoint_dir: P
         **finished_checkpoint(spec, config, model, examples, (train_rows, val_rows), history, key, seconds, [spec.name]),
         "initialised_from": {"file": f"{spec.name}.onnx", "sha256": digest, "validation_loss_before": before},
     }
-    torch.save(result, path)
+    save_checkpoint(result, path)
     log(f"  {spec.name}: fine-tuned from the shipped file, validation loss {before:.4g} → {result['validation_loss']:.4g}, "
         f"{len(history['validation_loss'])} epochs ({history['stopped']}), {seconds:.0f} s")
     return result
