@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # npm test: installs what is missing, then runs every test layer and prints a summary.
-#   layout (import circles, the eval/ boundary) · cargo test (native) · wasm-pack test (headless
-#   Chromium) · vitest · Playwright · pytest · soak (2 simulated minutes of random events)
+#   layout (import circles, the eval/ boundary) · cargo test (native, and the property tests of
+#   sim-wasm/fuzz) · wasm-pack test (headless Chromium) · vitest · Playwright · pytest · soak (2
+#   simulated minutes of random events)
 # Usage: npm test [-- layer ...]   layers: layout cargo wasm vitest playwright pytest soak (default: all)
 source "$(dirname "$0")/lib.sh"
 
@@ -27,6 +28,10 @@ run_layer() {
 layer_layout() { npm run --silent check:imports && python3 scripts/import_cycles.py; }
 layer_cargo() {
   cargo test --release -p sim-wasm || return 1
+  # The property tests of the muscle-file loader and the API arguments, a short run (a long
+  # one: npm run fuzz). Their own crate and lock file, sharing this target directory: the
+  # dependencies' and sim-wasm's builds above are reused.
+  cargo test --release --manifest-path sim-wasm/fuzz/Cargo.toml || return 1
   # The wgpu retina against the CPU one, on Mesa's lavapipe (a CPU Vulkan driver).
   # Its own build directory: switching one directory between feature sets rebuilds the crate each run.
   CARGO_TARGET_DIR="$CARGO_TARGET_DIR/gpu" HOMUNCULUS_REQUIRE_GPU=1 cargo test --release -p sim-wasm --features gpu --test retina_gpu

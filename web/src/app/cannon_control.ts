@@ -16,6 +16,7 @@ import type { Steppable } from './loop';
 import { seededRandom } from '../math/random';
 import type { Vec3 } from '../math/vec3';
 import { simConstants, type CannonPose, type Simulation } from '../sim/simulation';
+import { safeString } from './show_value';
 
 
 /** What the cannon control needs of the simulation (the Simulation; a fake in tests). */
@@ -82,7 +83,7 @@ export interface ThrowOptions {
 function shown(value: unknown): string {
   if (typeof value === 'string') return JSON.stringify(value);
   if (Array.isArray(value)) return `[${value.map(shown).join(', ')}]`;
-  return String(value);
+  return safeString(value);
 }
 
 function checkObject(what: string, options: unknown, keys: readonly string[]): Record<string, unknown> {

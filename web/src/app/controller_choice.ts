@@ -5,6 +5,7 @@
  * 'dnn' runs only once the networks have loaded. One check for every caller, with messages
  * that name the bad value.
  */
+import { safeString } from './show_value';
 
 /** Every controller name of the page API, in the GUI's order. */
 export const CONTROLLER_CHOICES = ['dnn', 'oracle', 'none'] as const;
@@ -23,6 +24,6 @@ export function checkControllerChoice(value: unknown, current: ControllerChoice,
     throw new Error(`Controller 'dnn' is not available: ${dnnUnavailable}; keeping '${current}'.`);
   }
   if ((CONTROLLER_CHOICES as readonly unknown[]).includes(value)) return value as ControllerChoice;
-  const shown = typeof value === 'string' ? `'${value}'` : `${String(value)} (${typeof value})`;
+  const shown = typeof value === 'string' ? `'${value}'` : `${safeString(value)} (${typeof value})`;
   throw new Error(`Unknown controller ${shown}: expected one of ${CONTROLLER_CHOICES.map((c) => `'${c}'`).join(', ')}; keeping '${current}'.`);
 }

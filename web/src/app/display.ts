@@ -2,6 +2,7 @@
  * The display toggles: one typed params object, shared by the GUI (lil-gui binds to it),
  * the keyboard shortcuts and the page API's setDisplay(), validated in one place.
  */
+import { jsonOrString } from './show_value';
 
 export interface DisplayParams {
   /** Muscle lines, coloured by group and activation (key m). */
@@ -29,7 +30,7 @@ export const DEFAULT_DISPLAY: Readonly<DisplayParams> = {
 /** Check a partial DisplayParams from outside: known keys, boolean values; throws naming the bad one. */
 export function checkDisplay(value: unknown): Partial<DisplayParams> {
   if (typeof value !== 'object' || value === null || Array.isArray(value)) {
-    throw new TypeError(`display settings must be an object like {muscles: false}, got ${JSON.stringify(value) ?? String(value)}`);
+    throw new TypeError(`display settings must be an object like {muscles: false}, got ${jsonOrString(value)}`);
   }
   const checked: Partial<DisplayParams> = {};
   for (const [key, setting] of Object.entries(value)) {
@@ -37,7 +38,7 @@ export function checkDisplay(value: unknown): Partial<DisplayParams> {
       throw new Error(`Unknown display setting ${JSON.stringify(key)} (expected one of: ${DISPLAY_KEYS.join(', ')})`);
     }
     if (typeof setting !== 'boolean') {
-      throw new TypeError(`display setting ${key} must be true or false, got ${JSON.stringify(setting) ?? String(setting)}`);
+      throw new TypeError(`display setting ${key} must be true or false, got ${jsonOrString(setting)}`);
     }
     checked[key as keyof DisplayParams] = setting;
   }

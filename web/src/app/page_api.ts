@@ -13,6 +13,7 @@ import { gazeError } from '../render/vision_view';
 import type { ScenePhase } from '../scenes/scene';
 import type { MuscleInfo } from '../sim/muscle_info';
 import { describeMuscle } from '../sim/muscle_info';
+import { jsonOrString, safeString } from './show_value';
 import { EYE_NAMES, type BallState, type Simulation } from '../sim/simulation';
 import type { ViewController } from './view_controller';
 import type { Vec3 } from '../math/vec3';
@@ -360,7 +361,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
     },
     selectMuscle(name) {
       if (name !== null && typeof name !== 'string') {
-        throw new TypeError(`selectMuscle: name must be a muscle name or null, got ${String(name)} (${typeof name})`);
+        throw new TypeError(`selectMuscle: name must be a muscle name or null, got ${safeString(name)} (${typeof name})`);
       }
       return attached().view.select(name);
     },
@@ -375,13 +376,17 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       const position = vec3('ball position', pos);
       const velocity = vec3('ball velocity', vel);
       if (radius !== undefined && !(typeof radius === 'number' && Number.isFinite(radius) && radius >= 0)) {
-        throw new TypeError(`ball radius must be a finite number of metres ≥ 0, got ${String(radius)}`);
+        throw new TypeError(`ball radius must be a finite number of metres ≥ 0, got ${safeString(radius)}`);
       }
       current.sim.setBall(position, velocity, radius);
       current.redraw();
     },
     setEyeAngles(eye, theta, phi) {
       const current = attached();
+      // The wasm binding would turn '0.1', null or true into a number: only numbers pass.
+      for (const [name, angle] of [['eye theta', theta], ['eye phi', phi]] as const) {
+        if (typeof angle !== 'number') throw new TypeError(`${name} must be a finite angle in [−π/2, π/2] rad, got ${safeString(angle)} (${typeof angle})`);
+      }
       current.sim.setEyeAngles(eye, theta, phi);
       current.redraw();
     },
@@ -413,7 +418,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
     setTarget(position, options = {}) {
       const current = attached();
       if (typeof options !== 'object' || options === null) {
-        throw new TypeError(`setTarget: options must be an object like {limb: 'right_arm'}, got ${String(options)}`);
+        throw new TypeError(`setTarget: options must be an object like {limb: 'right_arm'}, got ${safeString(options)}`);
       }
       current.reach.setTarget(vec3('target', position), options.limb);
       current.redraw();
@@ -497,7 +502,7 @@ export function vec3(name: string, value: unknown): Vec3 {
   const finite = (v: unknown): boolean => typeof v === 'number' && Number.isFinite(v);
   if (!Array.isArray(value) || value.length !== 3 || !value.every(finite)) {
     // Show NaN and Infinity as such (JSON would print them as null).
-    const shown = Array.isArray(value) ? `[${value.map((v) => (typeof v === 'string' ? JSON.stringify(v) : String(v))).join(', ')}]` : (JSON.stringify(value) ?? String(value));
+    const shown = Array.isArray(value) ? `[${value.map((v) => (typeof v === 'string' ? JSON.stringify(v) : safeString(v))).join(', ')}]` : jsonOrString(value);
     throw new TypeError(`${name} must be a finite [x, y, z] in metres, got ${shown}`);
   }
   return [value[0], value[1], value[2]];

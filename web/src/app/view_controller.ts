@@ -10,6 +10,7 @@ import type { SimView } from '../render/sim_view';
 import type { Stage } from '../render/stage';
 import type { ScenePhase } from '../scenes/scene';
 import { describeMuscle, type MuscleInfo } from '../sim/muscle_info';
+import { safeString } from './show_value';
 import type { Simulation } from '../sim/simulation';
 import type { MuscleInfoPanel } from '../ui/muscle_info_panel';
 import type { RetinaPanels } from '../ui/retina_panels';
@@ -90,7 +91,7 @@ export class ViewController {
    */
   pickAt(x: number, y: number): string | null {
     if (!Number.isFinite(x) || !Number.isFinite(y)) {
-      throw new TypeError(`pickAt: x and y must be finite canvas pixels, got ${String(x)}, ${String(y)}`);
+      throw new TypeError(`pickAt: x and y must be finite canvas pixels, got ${safeString(x)}, ${safeString(y)}`);
     }
     if (!this.display.muscles) return null;
     const { stage, simView, sim } = this.parts;
