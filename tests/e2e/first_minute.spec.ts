@@ -8,9 +8,6 @@
 import type { Page, TestInfo } from '@playwright/test';
 import { canvasImage, changedFraction, expect, expectedRenderer, luminanceSpread, MIN_LUMINANCE_SPREAD, openApp, state, test } from './fixtures';
 
-// The tests are independent (each its own page and storage): let both workers share them.
-test.describe.configure({ mode: 'parallel' });
-
 const DESKTOP_SIZES = [
   [1280, 720],
   [1400, 900],
@@ -213,6 +210,7 @@ test('a one-finger touch drag throws the ball toward the human', async ({ browse
 });
 
 test('the ? overlay lists the keys; every control is named and reachable; text passes AA contrast', async ({ page }) => {
+  test.setTimeout(240_000); // forty Tab presses, each read back, on a software rasteriser under load
   await page.setViewportSize({ width: 1400, height: 900 });
   await openApp(page, './?scene=cannon');
   await page.locator('#view').focus();
