@@ -87,7 +87,7 @@ describe('the postMessage protocol under fuzzed messages', () => {
               const method = call.method;
               if (typeof method !== 'string') {
                 if (!error.includes('method name')) throw new Error(`${JSON.stringify(error)} for the method ${describeValue(method)}`);
-              } else if (!Array.isArray(call.args ?? [])) {
+              } else if (!Array.isArray(call.args === undefined ? [] : call.args)) {
                 if (!error.includes('args of')) throw new Error(`${JSON.stringify(error)} for args ${describeValue(call.args)}`);
               } else if (NOT_METHODS.includes(method) || !(method in ARGUMENT_NAMES || ['ready', 'subscribe', 'state'].includes(method))) {
                 if (!error.includes('unknown method')) throw new Error(`${JSON.stringify(error)} for the method ${JSON.stringify(method)}`);

@@ -53,17 +53,18 @@ fn check_accepted(sim: &mut Simulation, text: &str, plausible: bool) -> Result<(
     // Known bug, reported with the fuzz record (docs/evaluation.md, "The fuzz"): the loader
     // accepts any positive rest length, and one under ~1 % of the muscle's path length at the
     // natural pose puts the passive element's exp(kc·strain) (thesis eq. 3.6) past f64: the
-    // tension is ∞ or NaN and every step diverges. A path of length 0 at the natural pose (both
-    // ends at a joint centre) derives a rest length of 0, the same failure. The check belongs
-    // in the loader (`Muscles::from_json`), outside this crate; until it is there such files
-    // are skipped.
+    // tension is ∞ or NaN and every step diverges. It derives a rest length of 0 from a path
+    // of length 0 at the natural pose (both ends at a joint centre), and an infinite one from
+    // a point coordinate as large as 4e243 m (any finite number passes), with the same end.
+    // The checks belong in the loader (`muscle::set::parse`, `Muscles::from_json`), outside
+    // this crate; until they are there such files are skipped.
     let natural_lengths = {
         let mut natural = sim.clone();
         let q = natural.natural_q().to_vec();
         natural.set_q(&q).map_err(|e| TestCaseError::fail(e.message))?;
         natural.muscle_lengths()
     };
-    if sim.muscles().params.iter().zip(&natural_lengths).any(|(p, &l)| !(p.rest_length >= KNOWN_BAD_REST_LENGTH && l <= KNOWN_BAD_LENGTH_RATIO * p.rest_length)) {
+    if sim.muscles().params.iter().zip(&natural_lengths).any(|(p, &l)| !(p.rest_length >= KNOWN_BAD_REST_LENGTH && p.rest_length.is_finite() && l <= KNOWN_BAD_LENGTH_RATIO * p.rest_length)) {
         return Ok(());
     }
     for (d, p) in sim.muscles().defs.iter().zip(&sim.muscles().params) {

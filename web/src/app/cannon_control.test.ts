@@ -89,6 +89,7 @@ describe('checkThrowOptions', () => {
     expect(() => checkThrowOptions(undefined, 0.1)).toThrow(/required/);
     expect(() => checkThrowOptions({ from: [0, 1], velocity: [0, 0, 1] }, 0.1)).toThrow(/throwBall from.*got \[0, 1\]/);
     expect(() => checkThrowOptions({ from: [0, 1, 2], velocity: [0, Infinity, 1] }, 0.1)).toThrow(/throwBall velocity.*Infinity/);
+    expect(() => checkThrowOptions({ from: [0, 1, 2], velocity: new Array(3) }, 0.1)).toThrow(/throwBall velocity/);
     expect(() => checkThrowOptions({ from: [0, 1, 2], velocity: [0, 0, 1], radius: 0 }, 0.1)).toThrow(/radius.*got 0/);
     expect(() => checkThrowOptions({ from: [0, 1, 2], velocity: [0, 0, 1], radius: 'big' }, 0.1)).toThrow(/got "big"/);
   });
@@ -117,6 +118,14 @@ describe('CannonControl', () => {
     expect(run([1600])).toEqual([500, 1000, 1500]);
     expect(run(Array.from({ length: 100 }, () => 16))).toEqual([500, 1000, 1500]);
     expect(run([499, 1, 1, 1099])).toEqual([500, 1000, 1500]);
+  });
+
+  it('passes a count beyond 2^53 to the sim whole, to refuse: split into chunks it would never be used up', () => {
+    const { sim, control } = makeControl();
+    control.setAutoFire(true, 1);
+    control.step(Number.MAX_VALUE); // the fake takes any whole count; the real sim names it
+    expect(sim.steps).toBe(Number.MAX_VALUE);
+    expect(sim.shots).toHaveLength(0);
   });
 
   it('stops when switched off, restarts the schedule and the aims on reset', () => {

@@ -106,7 +106,8 @@ function checkNumber(name: string, value: unknown, [min, max]: readonly [number,
 
 /** A finite [x, y, z] or a TypeError naming the bad value. */
 export function checkVec3(name: string, value: unknown, unit = 'metres'): Vec3 {
-  if (!Array.isArray(value) || value.length !== 3 || !value.every((v) => typeof v === 'number' && Number.isFinite(v))) {
+  // Each index is read: every() would skip the holes of a sparse array ([, , ,]).
+  if (!Array.isArray(value) || value.length !== 3 || ![0, 1, 2].every((i) => typeof value[i] === 'number' && Number.isFinite(value[i]))) {
     throw new TypeError(`${name} must be a finite [x, y, z] in ${unit}, got ${shown(value)}`);
   }
   return [value[0], value[1], value[2]];
@@ -281,7 +282,9 @@ export class CannonControl implements Steppable {
 
   /** Advance exactly n steps, firing every shot that falls due on the way (see the header). */
   step(n: number): void {
-    if (this.nextShotStep === null || !Number.isInteger(n) || n < 1) {
+    // Only a safe integer is split: beyond 2^53, `left -= chunk` leaves `left` as it was and
+    // the loop below would never end. The sim refuses such an n by name.
+    if (this.nextShotStep === null || !Number.isSafeInteger(n) || n < 1) {
       this.inner.step(n); // names a bad n
       return;
     }

@@ -6,7 +6,7 @@ describe('vec3', () => {
     expect(vec3('position', [1, 2.5, -3])).toEqual([1, 2.5, -3]);
   });
 
-  it.each([[[1, 2]], [[1, Number.NaN, 3]], ['1,2,3'], [null], [[1, '2', 3]]])('rejects %j, naming it', (bad) => {
+  it.each([[[1, 2]], [[1, Number.NaN, 3]], ['1,2,3'], [null], [[1, '2', 3]], [new Array(3)]])('rejects %j, naming it', (bad) => {
     expect(() => vec3('target', bad)).toThrow('target must be a finite [x, y, z]');
   });
 

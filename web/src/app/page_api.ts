@@ -500,7 +500,8 @@ function targetOf(reach: ReachControl): TargetState {
 /** Accept a finite [x, y, z] (m) or throw naming the bad value. */
 export function vec3(name: string, value: unknown): Vec3 {
   const finite = (v: unknown): boolean => typeof v === 'number' && Number.isFinite(v);
-  if (!Array.isArray(value) || value.length !== 3 || !value.every(finite)) {
+  // Each index is read: every() would skip the holes of a sparse array ([, , ,]).
+  if (!Array.isArray(value) || value.length !== 3 || ![0, 1, 2].every((i) => finite(value[i]))) {
     // Show NaN and Infinity as such (JSON would print them as null).
     const shown = Array.isArray(value) ? `[${value.map((v) => (typeof v === 'string' ? JSON.stringify(v) : safeString(v))).join(', ')}]` : jsonOrString(value);
     throw new TypeError(`${name} must be a finite [x, y, z] in metres, got ${shown}`);
