@@ -16,7 +16,7 @@ import type { Steppable } from './loop';
 import { seededRandom } from '../math/random';
 import type { Vec3 } from '../math/vec3';
 import { simConstants, type CannonPose, type Simulation } from '../sim/simulation';
-import { safeString } from './show_value';
+import { jsonOrString, safeString } from './show_value';
 
 
 /** What the cannon control needs of the simulation (the Simulation; a fake in tests). */
@@ -80,9 +80,11 @@ export interface ThrowOptions {
   radius?: number;
 }
 
+/** A value in a message: strings quoted, arrays item by item (NaN stays NaN), objects as JSON. */
 function shown(value: unknown): string {
   if (typeof value === 'string') return JSON.stringify(value);
   if (Array.isArray(value)) return `[${value.map(shown).join(', ')}]`;
+  if (typeof value === 'object' && value !== null) return jsonOrString(value);
   return safeString(value);
 }
 

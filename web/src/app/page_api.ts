@@ -2,7 +2,7 @@
  * `window.homunculus`: the scripting surface of the app page (docs/api.md).
  * Installed at once with a pending `ready`; its methods work once the app is attached.
  */
-import type { CannonControl, FireOptions, ThrowOptions } from './cannon_control';
+import { checkVec3, type CannonControl, type FireOptions, type ThrowOptions } from './cannon_control';
 import type { AvailableController } from './controller_choice';
 import type { OracleFollows, ReachControl, TargetLimb } from './reach_control';
 import type { DisplayParams } from './display';
@@ -13,7 +13,7 @@ import { gazeError } from '../render/vision_view';
 import type { ScenePhase } from '../scenes/scene';
 import type { MuscleInfo } from '../sim/muscle_info';
 import { describeMuscle } from '../sim/muscle_info';
-import { jsonOrString, safeString } from './show_value';
+import { safeString } from './show_value';
 import { EYE_NAMES, type BallState, type Simulation } from '../sim/simulation';
 import type { ViewController } from './view_controller';
 import type { Vec3 } from '../math/vec3';
@@ -497,16 +497,9 @@ function targetOf(reach: ReachControl): TargetState {
   };
 }
 
-/** Accept a finite [x, y, z] (m) or throw naming the bad value. */
+/** Accept a finite [x, y, z] (m) or throw naming the bad value: the one check of the page's points. */
 export function vec3(name: string, value: unknown): Vec3 {
-  const finite = (v: unknown): boolean => typeof v === 'number' && Number.isFinite(v);
-  // Each index is read: every() would skip the holes of a sparse array ([, , ,]).
-  if (!Array.isArray(value) || value.length !== 3 || ![0, 1, 2].every((i) => finite(value[i]))) {
-    // Show NaN and Infinity as such (JSON would print them as null).
-    const shown = Array.isArray(value) ? `[${value.map((v) => (typeof v === 'string' ? JSON.stringify(v) : safeString(v))).join(', ')}]` : jsonOrString(value);
-    throw new TypeError(`${name} must be a finite [x, y, z] in metres, got ${shown}`);
-  }
-  return [value[0], value[1], value[2]];
+  return checkVec3(name, value);
 }
 
 declare global {
