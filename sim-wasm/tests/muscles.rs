@@ -155,7 +155,7 @@ fn edited_muscles(edit: impl FnOnce(&mut serde_json::Value)) -> String {
 }
 
 #[test]
-fn muscle_files_with_a_repeated_name_a_short_path_a_wrong_format_or_a_bad_rest_length_are_refused() {
+fn muscle_files_with_a_repeated_name_a_short_path_a_wrong_format_a_bad_rest_length_no_muscles_or_coincident_points_are_refused() {
     let mut sim = Simulation::new();
     let before = sim.muscle_names();
     let first = before[0].clone();
@@ -172,6 +172,15 @@ fn muscle_files_with_a_repeated_name_a_short_path_a_wrong_format_or_a_bad_rest_l
         (edited_muscles(|d| d["muscles"][0]["rest_length"] = 0.0.into()), vec![first.clone(), "rest_length".into(), "positive".into()]),
         (edited_muscles(|d| d["muscles"][0]["rest_length"] = (-0.1).into()), vec![first.clone(), "rest_length".into(), "-0.1".into()]),
         (edited_muscles(|d| d["muscles"] = serde_json::Value::Null), vec!["'muscles' must be a list".into()]),
+        (edited_muscles(|d| d["muscles"] = serde_json::json!([])), vec!["'muscles' is empty".into()]),
+        (
+            edited_muscles(|d| {
+                let path = d["muscles"][0]["path"].as_array_mut().unwrap();
+                let origin = path[0].clone();
+                path.insert(1, origin);
+            }),
+            vec![first.clone(), "points 0 and 1 coincide".into()],
+        ),
     ];
     for (text, needles) in cases {
         let err = sim.load_muscles(&text).unwrap_err();

@@ -84,7 +84,7 @@ for (const fault of ['fails', 'is truncated'] as const) {
 }
 
 const TICK_FAULTS = [
-  { name: 'an onnxruntime session that throws during a tick', model: 'throws', says: /Gather|indices/ },
+  { name: 'an onnxruntime session that throws during a tick', model: 'throws', says: /motor_neck: onnxruntime failed on this input \(.*Gather/ },
   { name: 'a network that returns NaN', model: 'nan', says: /motor_neck: output\[\d+\] is NaN/ },
 ] as const;
 

@@ -120,6 +120,11 @@ fn top_level_defect() -> impl Strategy<Value = EditedFile> {
                 expect: Expect::Refused(words(&[if k == "muscles" { "'muscles' must be a list" } else { k }])),
             })
         }),
+        Just(()).prop_map(|_| EditedFile {
+            edit: "'muscles' = []".into(),
+            text: edited(|d| d["muscles"] = json!([])),
+            expect: Expect::Refused(words(&["'muscles' is empty"])),
+        }),
         any_json().prop_filter("an object", |v| !v.is_object()).prop_map(|v| EditedFile {
             edit: format!("document = {v}"),
             text: v.to_string(),
@@ -188,7 +193,7 @@ fn body_names() -> &'static [String] {
 }
 
 /// One edit of muscle `i`'s path: not a list, too short, a point's body or coordinates wrong,
-/// two limbs spanned, or every point on one bone.
+/// a point repeated, two limbs spanned, or every point on one bone.
 fn path_defect() -> impl Strategy<Value = EditedFile> {
     let n = muscles().len();
     let i = 0..n;
@@ -243,10 +248,22 @@ fn path_defect() -> impl Strategy<Value = EditedFile> {
             text: edited(|d| d["muscles"][i]["path"] = json!([{"body": "left_hand", "point": [0.0, 0.0, 0.0]}, {"body": "right_hand", "point": [0.0, 0.0, 0.0]}])),
             expect: refused(i, vec!["two chains".into()]),
         }),
-        // Every point on one bone (here coincident): the muscle crosses no joint.
+        // A point repeated: two consecutive points on one body coincide, a segment with no direction.
+        (i.clone(), k.clone()).prop_map(move |(i, k)| {
+            let k = k.index(path_len(i));
+            EditedFile {
+                edit: format!("muscles[{i}].path[{k}] repeated"),
+                text: edited(|d| {
+                    let path = d["muscles"][i]["path"].as_array_mut().unwrap();
+                    path.insert(k, path[k].clone());
+                }),
+                expect: refused(i, vec![format!("points {k} and {} coincide", k + 1)]),
+            }
+        }),
+        // Every point on one bone (distinct points): the muscle crosses no joint.
         (i, prop::sample::select(body_names().to_vec()), 2..5usize).prop_map(move |(i, body, points)| EditedFile {
-            edit: format!("muscles[{i}].path = {points} coincident points on {body}"),
-            text: edited(|d| d["muscles"][i]["path"] = Value::Array(vec![json!({"body": body, "point": [0.01, 0.02, 0.03]}); points])),
+            edit: format!("muscles[{i}].path = {points} points on {body}"),
+            text: edited(|d| d["muscles"][i]["path"] = Value::Array((0..points).map(|j| json!({"body": body, "point": [0.01 * (j + 1) as f64, 0.02, 0.03]})).collect())),
             expect: refused(i, vec!["crosses no joint".into()]),
         }),
     ]
@@ -302,8 +319,8 @@ fn accepted(edit: String, text: String) -> EditedFile {
 
 /// A file the loader must accept (or, for `Expect::Either`, may refuse with a named error):
 /// extra fields, optional fields removed or set, strengths and rest lengths in range, points
-/// moved a little or repeated, muscles removed or reordered, and a muscle whose two ends
-/// coincide across a joint (length 0 at every pose).
+/// moved a little, muscles removed (one at least kept) or reordered, and a muscle whose two
+/// ends coincide across a joint (length 0 at every pose).
 pub fn accepted_variant() -> impl Strategy<Value = EditedFile> {
     let n = muscles().len();
     let i = 0..n;
@@ -364,17 +381,7 @@ pub fn accepted_variant() -> impl Strategy<Value = EditedFile> {
                 }),
             )
         }),
-        (i.clone(), k).prop_map(move |(i, k)| {
-            let k = k.index(path_len(i));
-            accepted(
-                format!("muscles[{i}].path[{k}] repeated"),
-                edited(|d| {
-                    let path = d["muscles"][i]["path"].as_array_mut().unwrap();
-                    path.insert(k, path[k].clone());
-                }),
-            )
-        }),
-        prop::collection::vec(any::<bool>(), n).prop_map(|keep| {
+        prop::collection::vec(any::<bool>(), n).prop_filter("at least one muscle kept", |keep| keep.contains(&true)).prop_map(|keep| {
             let kept = keep.iter().filter(|k| **k).count();
             accepted(
                 format!("{kept} of the muscles kept"),
@@ -385,7 +392,7 @@ pub fn accepted_variant() -> impl Strategy<Value = EditedFile> {
                 }),
             )
         }),
-        prop_oneof![Just(0usize), Just(1), 0..n].prop_map(|kept| accepted(format!("the first {kept} muscles kept"), edited(|d| d["muscles"].as_array_mut().unwrap().truncate(kept)))),
+        prop_oneof![Just(1usize), 1..n].prop_map(|kept| accepted(format!("the first {kept} muscles kept"), edited(|d| d["muscles"].as_array_mut().unwrap().truncate(kept)))),
         Just(()).prop_map(|_| accepted("muscles reversed".into(), edited(|d| d["muscles"].as_array_mut().unwrap().reverse()))),
         (i, 0..default_simulation().nv()).prop_map(|(i, b)| {
             let model = default_simulation().model();

@@ -14,6 +14,9 @@ pub const DEFAULT_MUSCLES_JSON: &str = include_str!("../../data/muscles.json");
 pub const FORMAT: &str = "homunculus-muscles";
 /// The newest format version this crate reads.
 pub const VERSION: u64 = 1;
+/// Consecutive path points on one body closer than this (m) coincide: the segment between them
+/// has no direction, so its moment arms are undefined.
+const COINCIDENT_M: f64 = 1e-6;
 /// The muscle groups, in the order of `muscle_groups()` (docs/api.md).
 pub const GROUPS: [&str; 5] = ["neck", "left_arm", "right_arm", "left_leg", "right_leg"];
 
@@ -67,6 +70,10 @@ pub fn parse(text: &str, model: &Model) -> Result<Vec<MuscleDef>, SimError> {
         _ => return Err(SimError { message: format!("muscle file: version must be 1..={VERSION}, got {}", doc.get("version").unwrap_or(&Value::Null)) }),
     }
     let list = doc.get("muscles").and_then(Value::as_array).ok_or_else(|| SimError { message: "muscle file: 'muscles' must be a list".into() })?;
+    if list.is_empty() {
+        // The groups and the controllers need muscles; switching a group off is set_group_active's job.
+        return Err(SimError { message: "muscle file: 'muscles' is empty; it needs at least one muscle (to switch muscles off, use set_group_active)".into() });
+    }
     let mut defs: Vec<MuscleDef> = Vec::with_capacity(list.len());
     for (index, m) in list.iter().enumerate() {
         let name = m.get("name").and_then(Value::as_str).unwrap_or("").to_string();
@@ -101,7 +108,11 @@ pub fn parse(text: &str, model: &Model) -> Result<Vec<MuscleDef>, SimError> {
             for (i, v) in xyz.iter().enumerate() {
                 c[i] = number(v, index, &name, &format!("{field}.point[{i}]"))?;
             }
-            path.push(PathPoint { body, point: Vec3::from(c) });
+            let point = PathPoint { body, point: Vec3::from(c) };
+            if let Some(prev) = path.last().filter(|q: &&PathPoint| q.body == point.body && (q.point - point.point).norm() < COINCIDENT_M) {
+                return Err(bad(index, &name, "path", format!("points {} and {k} coincide ({body_name} at {:?}); a segment needs two distinct points", k - 1, prev.point.as_slice())));
+            }
+            path.push(point);
         }
         let rest_length = match m.get("rest_length") {
             None | Some(Value::Null) => None,

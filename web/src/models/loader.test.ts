@@ -235,9 +235,17 @@ describe('loadModels (stand-in runtime and server)', () => {
 describe('NetworkSet.run', () => {
   it('checks the input and the output, naming the network', async () => {
     let calls = 0;
+    let armCalls = 0;
     const set = fakeSet((name, model) => {
       // Finite for the load's trial run, then NaN.
       if (name === 'motor_right_leg') model.output = (rows) => new Float32Array(rows * 29).fill(calls++ === 0 ? 0 : Number.NaN);
+      // Runs for the trial run, then the session throws.
+      if (name === 'motor_left_arm') {
+        model.output = (rows) => {
+          if (armCalls++ > 0) throw new Error('Non-zero status code returned while running Gather node');
+          return new Float32Array(rows * 29);
+        };
+      }
     });
     const networks = await loadModels(BASE, { fetch: set.fetch, ort: set.ort });
     expect(networks.inputWidth('motor_neck')).toBe(32);
@@ -254,6 +262,9 @@ describe('NetworkSet.run', () => {
     );
     await expect(networks.run('motor_right_leg', new Float32Array(32))).rejects.toThrow(
       'motor_right_leg: output[0] is NaN; the model produced a non-finite value',
+    );
+    await expect(networks.run('motor_left_arm', new Float32Array(32))).rejects.toThrow(
+      'motor_left_arm: onnxruntime failed on this input (Non-zero status code returned while running Gather node)',
     );
     await expect(networks.run('neck', new Float32Array(32))).rejects.toThrow("Unknown network 'neck': expected one of foveation_left,");
     await networks.release();

@@ -64,7 +64,13 @@ export class NetworkSet {
       throw new Error(`${name}: input[${bad}] is ${input[bad]} (row ${Math.floor(bad / width)}, column ${bad % width}); inputs must be finite`);
     }
     const feeds = { [entry.input.name]: new this.ort.Tensor('float32', input, [rows, width]) };
-    const results = await session.run(feeds);
+    let results: Awaited<ReturnType<OrtSession['run']>>;
+    try {
+      results = await session.run(feeds);
+    } catch (cause) {
+      // onnxruntime's message names the failing node, not the network: say which one.
+      throw new Error(`${name}: onnxruntime failed on this input (${cause instanceof Error ? cause.message : String(cause)})`, { cause });
+    }
     const output = results[entry.output.name];
     if (!output || !(output.data instanceof Float32Array)) {
       throw new Error(`${name}: the model returned no float32 '${entry.output.name}'`);
