@@ -59,6 +59,8 @@ pub fn shared_constants() -> Value {
         controller::CONTROL_RATE_HZ,
         sensorimotor::DNN_REFLEX_GAIN,
         oracle::ORACLE_REFLEX_GAIN,
+        oracle::ORACLE_STEP_LIMIT,
+        oracle::MAX_ORACLE_STEP_LIMIT,
         sim::HOLD_REFLEX_GAIN,
         // Physics.
         model::GRAVITY,
@@ -137,6 +139,8 @@ mod tests {
             ("CONTROL_RATE_HZ", controller::CONTROL_RATE_HZ),
             ("DNN_REFLEX_GAIN", sensorimotor::DNN_REFLEX_GAIN),
             ("ORACLE_REFLEX_GAIN", oracle::ORACLE_REFLEX_GAIN),
+            ("ORACLE_STEP_LIMIT", oracle::ORACLE_STEP_LIMIT),
+            ("MAX_ORACLE_STEP_LIMIT", oracle::MAX_ORACLE_STEP_LIMIT),
             ("HOLD_REFLEX_GAIN", sim::HOLD_REFLEX_GAIN),
             ("GRAVITY", model::GRAVITY),
             ("DEFAULT_DT", sim::DEFAULT_DT),

@@ -141,3 +141,53 @@ fn synthesis_survives_an_oracle_failure() {
     assert_eq!(data.outputs.len(), 1000 * data.output_dim);
     assert!(data.inputs.iter().chain(&data.outputs).all(|v| v.is_finite()));
 }
+
+/// Steps until `limb`'s end effector is within `within` (m) of `target`, at most `max` steps;
+/// returns the steps taken (max when it never gets there).
+fn steps_to_reach(sim: &mut Simulation, limb: &str, target: [f64; 3], within: f64, max: u64) -> u64 {
+    for k in 0..max {
+        let p = sim.end_effector(limb).unwrap();
+        if ((p[0] - target[0]).powi(2) + (p[1] - target[1]).powi(2) + (p[2] - target[2]).powi(2)).sqrt() <= within {
+            return k;
+        }
+        sim.step(1).unwrap();
+    }
+    max
+}
+
+#[test]
+fn a_raised_step_limit_makes_the_hand_faster_and_still_holds() {
+    use homunculus_sim::control::oracle::ORACLE_STEP_LIMIT;
+    let base = template();
+    assert_eq!(base.oracle_step_limit("right_arm").unwrap(), ORACLE_STEP_LIMIT);
+    // A punch-like target in front of the chest, far from the hanging hand.
+    let target = [-0.1, 1.1, 0.45];
+    let mut slow = base.clone();
+    slow.set_oracle_groups(&["right_arm"]).unwrap();
+    slow.set_limb_target("right_arm", Some(target)).unwrap();
+    let mut fast = slow.clone();
+    fast.set_oracle_step_limit("right_arm", 1.0).unwrap();
+    let slow_steps = steps_to_reach(&mut slow, "right_arm", target, 0.05, 1500);
+    let fast_steps = steps_to_reach(&mut fast, "right_arm", target, 0.05, 1500);
+    println!("within 5 cm after {slow_steps} steps at {ORACLE_STEP_LIMIT} rad, {fast_steps} at 1.0 rad");
+    assert!(fast_steps < 1500 && (fast_steps as f64) < 0.75 * slow_steps as f64, "slow {slow_steps}, fast {fast_steps}");
+    fast.step(1000).unwrap();
+    let p = fast.end_effector("right_arm").unwrap();
+    let miss = ((p[0] - target[0]).powi(2) + (p[1] - target[1]).powi(2) + (p[2] - target[2]).powi(2)).sqrt();
+    assert!(miss <= 0.01, "held {miss} m from the target");
+    // reset keeps the pace, as it keeps the targets.
+    fast.reset();
+    assert_eq!(fast.oracle_step_limit("right_arm").unwrap(), 1.0);
+}
+
+#[test]
+fn a_bad_step_limit_is_refused_naming_it() {
+    let mut sim = Simulation::new();
+    for bad in [0.0, -0.1, f64::NAN, f64::INFINITY, 4.0] {
+        let message = sim.set_oracle_step_limit("left_arm", bad).unwrap_err().to_string();
+        assert!(message.contains("left_arm step limit"), "{message}");
+    }
+    let message = sim.set_oracle_step_limit("tail", 0.5).unwrap_err().to_string();
+    assert!(message.contains("'tail'"), "{message}");
+    assert_eq!(sim.oracle_step_limit("left_arm").unwrap(), homunculus_sim::control::oracle::ORACLE_STEP_LIMIT);
+}

@@ -16,7 +16,7 @@ import { runEvalScenario } from '../../web/src/eval/scenarios';
 import { ALL_SHOTS, DEFAULT_SHOTS, EVAL_DEFAULTS, EVAL_USAGE, parseEvalArgs } from '../../web/src/eval/cli';
 import { EVAL_SCENARIOS } from '../../web/src/eval/common';
 import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from '../../web/src/eval/shots';
-import { interceptPoint } from '../../web/src/cycle/intercept';
+import { interceptPlaneZ, interceptPoint } from '../../web/src/cycle/intercept';
 import { defaultCycleParams } from '../../web/src/cycle/params';
 import { loadModels } from '../../web/src/models/loader';
 import { LIMBS, Simulation, simConstants } from '../../web/src/sim/simulation';
@@ -28,14 +28,15 @@ const found = findModelsDir();
 if (found.dir === null) console.warn(`cycle_eval (dnn): SKIPPED — ${found.reason}`);
 
 /**
- * The oracle on seed 1, 8 shots (the shot box and speeds of eval/shots.ts, a fresh sim per
- * shot, the oracle aiming at the predicted crossing point) deflects 7 of 8 by the lenient rule
- * (any arm or leg touch before a miss). The test asserts ≥ 6 of 8: that less one shot, so a
- * small change in the physics does not fail it, a broken loop does. By the strict rule it must
- * deflect more of the same shots than the passive body (controller 'none') does.
+ * The oracle on seed 1, 16 shots (the shot box and speeds of eval/shots.ts, a fresh sim per
+ * shot, the oracle meeting the ball on each limb's plane at its fast pace) deflects 15 of 16
+ * by the strict rule (a hand, forearm, foot or shank first, no trunk or head after). The test
+ * asserts ≥ 13 of 16: two shots less, so a small change in the physics does not fail it,
+ * while a broken loop does, and so does the oracle at the sim's default pace on the fixed
+ * plane interceptZ (11 of these 16).
  */
-const ORACLE_SHOTS = 8;
-const ORACLE_MIN_DEFLECTED = 6;
+const ORACLE_SHOTS = 16;
+const ORACLE_MIN_DEFLECTED = 13;
 
 describe('eval command line', () => {
   it('has the defaults of docs/api.md and takes both --key value and --key=value', () => {
@@ -219,12 +220,13 @@ describe('the deflection rules', () => {
 });
 
 describe('eval closed loop', () => {
-  it(`oracle, seed 1: at least ${ORACLE_MIN_DEFLECTED} of ${ORACLE_SHOTS} shots deflected (lenient), more than the passive body by the strict rule`, async () => {
+  it(`oracle, seed 1: at least ${ORACLE_MIN_DEFLECTED} of ${ORACLE_SHOTS} shots deflected by the strict rule, more than the passive body`, async () => {
     const shots: ShotRecord[] = [];
     const result = await runCannonEval(newSim, null, { shots: ORACLE_SHOTS, seed: 1, controller: 'oracle' }, { onShot: (s) => shots.push(s) });
     console.log(`cycle_eval oracle: ${JSON.stringify({ ...result, shot_records: undefined })}`);
     expectFiniteFigures(result, ORACLE_SHOTS);
-    expect(result.lenient.deflected).toBeGreaterThanOrEqual(ORACLE_MIN_DEFLECTED);
+    expect(result.deflected).toBeGreaterThanOrEqual(ORACLE_MIN_DEFLECTED);
+    expect(result.lenient.deflected).toBeGreaterThanOrEqual(result.deflected);
     expect(result.passive).toBeNull(); // runCannonEval alone: no baseline
     // Every shot's record agrees with the rule it is counted by.
     for (const s of shots) {
@@ -300,5 +302,20 @@ describe('the oracle aims where the ball will cross the body', () => {
     expect(at([0.1, 1.0, 3.0], [0, 0, 0])).toEqual([0.1, 1.0, 3.0]);
     expect(at([0.1, 1.0, 3.0], [0, 0, 6])).toEqual([0.1, 1.0, 3.0]);
     expect(at([0.1, 1.0, 0.2], [0, 0, -6])).toEqual([0.1, 1.0, 0.2]);
+  });
+
+  it("meets the ball on the farthest plane the limb reaches in time, else on the nearest", () => {
+    const g = simConstants().GRAVITY;
+    // Lobbed from 3 m at 6 m/s: the ball crosses z ∈ [0.3, 0.6] at about shoulder height 0.40–0.45 s
+    // later, so a crossing's distance from the shoulder is about its z (0.504 m at z = 0.5).
+    const shoulder = [0.18, 1.0, 0];
+    const hand = [0.18, 0.5, 0.3];
+    const plane = (reach: number, handSpeed: number) => interceptPlaneZ([0.18, 1.0, 3.0], [0, 2.2, -6], shoulder, reach, hand, handSpeed, 0.3, 0.6, g);
+    expect(plane(0.5, 3)).toBeCloseTo(0.48, 9); // 0.50 and beyond lie farther than 0.5 m
+    expect(plane(2, 3)).toBeCloseTo(0.6, 9); // all in reach and in time: the farthest
+    expect(plane(0.1, 3)).toBe(0.3); // none in reach: the nearest
+    // At 1.3 m/s the hand gets to z = 0.42 in 0.425 s, before the ball (0.430 s), not to 0.44.
+    expect(plane(2, 1.3)).toBeCloseTo(0.42, 9);
+    expect(interceptPlaneZ([0, 1, 3], [0, 0, 6], shoulder, 2, [0, 1, 0.5], 3, 0.3, 0.6, g)).toBe(0.3);
   });
 });

@@ -60,6 +60,10 @@ pub struct Controller {
     /// Which muscle groups (in `muscle::GROUPS` order) the oracle drives; the others keep
     /// their activations (e.g. a holding pattern) — synthesis drives one group at a time.
     pub groups: [bool; 5],
+    /// Per group (in `muscle::GROUPS` order): the largest joint-space error (rad) the oracle's
+    /// PD law acts on per tick, which sets how fast the group moves (`oracle::ORACLE_STEP_LIMIT` by
+    /// default; `Simulation::set_oracle_step_limit`).
+    pub step_limit: [f64; 5],
 }
 
 /// Control ticks per second of the oracle (physics steps per tick = 1 / (rate·dt)).
@@ -78,6 +82,7 @@ impl Controller {
             q_target_set: [false; 5],
             last_error: None,
             groups: [true; 5],
+            step_limit: [super::oracle::ORACLE_STEP_LIMIT; 5],
         }
     }
 }

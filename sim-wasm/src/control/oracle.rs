@@ -30,8 +30,12 @@ pub const HORIZON: f64 = 0.1;
 pub const KP: f64 = 2.0 * (1.0 - GAMMA) / (HORIZON * HORIZON);
 /// Derivative gain kd = 2/h (1/s).
 pub const KD: f64 = 2.0 / HORIZON;
-/// Largest joint-space error the PD law acts on per tick (rad).
-pub const MAX_STEP: f64 = 0.3;
+/// Largest joint-space error the PD law acts on per tick (rad), by default: with kp and kd
+/// it caps a joint's speed near kp·ORACLE_STEP_LIMIT/kd = 2.7 rad/s, the unhurried pace of the motor
+/// training data. A group's limit can be raised (`set_oracle_step_limit`) for fast movements.
+pub const ORACLE_STEP_LIMIT: f64 = 0.3;
+/// Largest step limit `set_oracle_step_limit` accepts (rad).
+pub const MAX_ORACLE_STEP_LIMIT: f64 = std::f64::consts::PI;
 /// Co-activation floor of every controlled muscle (antagonists included), for stiffness.
 pub const TONE: f64 = 0.01;
 /// Reflex gain s while the oracle controls a group.
@@ -94,6 +98,24 @@ impl Simulation {
         }
         self.controller.groups = mask;
         Ok(())
+    }
+
+    /// Sets the largest joint-space error (rad, in (0, π]) the oracle's PD law acts on per
+    /// tick for one muscle group (a limb or "neck"): the group's pace (ORACLE_STEP_LIMIT by default).
+    /// `reset` keeps it, as it keeps the targets.
+    pub fn set_oracle_step_limit(&mut self, group: &str, rad: f64) -> SimResult<()> {
+        let k = group_index(group)?;
+        if !(rad.is_finite() && rad > 0.0 && rad <= MAX_ORACLE_STEP_LIMIT) {
+            return Err(SimError::invalid(&format!("{group} step limit"), rad, &format!("a finite angle in (0, {MAX_ORACLE_STEP_LIMIT:.4}] rad")));
+        }
+        self.controller.step_limit[k] = rad;
+        Ok(())
+    }
+
+    /// A muscle group's oracle step limit (rad).
+    pub fn oracle_step_limit(&self, group: &str) -> SimResult<f64> {
+        let k = group_index(group)?;
+        Ok(self.controller.step_limit[k])
     }
 
     /// The head's current egocentric orientation (θ yaw, φ pitch), rad.
@@ -205,10 +227,12 @@ impl Simulation {
         let joints = self.group_joints(group)?;
         let n = self.nv();
         let mut qdd = vec![0.0; n];
+        let g = crate::muscle::GROUPS.iter().position(|x| *x == group).expect("a muscle group");
+        let limit = self.controller.step_limit[g];
         for &j in &joints {
-            // The target is approached at most MAX_STEP rad ahead (a moving setpoint), so far
-            // targets do not demand accelerations the muscles cannot give.
-            let error = (q_target[j] - self.q[j]).clamp(-MAX_STEP, MAX_STEP);
+            // The target is approached at most the group's step limit ahead (a moving
+            // setpoint), so far targets do not demand accelerations the muscles cannot give.
+            let error = (q_target[j] - self.q[j]).clamp(-limit, limit);
             qdd[j] = KP * error - KD * self.qd[j];
         }
         let tau = rnea(&self.model, &mut self.data, &self.q, &self.qd, &qdd).to_vec();
@@ -338,4 +362,10 @@ impl Simulation {
             }
         }
     }
+}
+
+/// The index of a muscle group in `muscle::GROUPS`, or an error naming it.
+fn group_index(group: &str) -> SimResult<usize> {
+    let groups = crate::muscle::GROUPS;
+    groups.iter().position(|x| *x == group).ok_or_else(|| SimError::invalid("muscle group", format!("'{group}'"), &format!("one of {}", groups.join(", "))))
 }

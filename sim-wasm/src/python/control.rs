@@ -51,6 +51,15 @@ impl Human {
         };
         self.sim.set_limb_target(limb, target).map_err(value_error)
     }
+    /// set_oracle_step_limit(group, rad): the largest joint-space error (rad, in (0, π]) the
+    /// oracle's PD law acts on per tick for a muscle group, its pace (0.3 by default).
+    fn set_oracle_step_limit(&mut self, group: &str, rad: f64) -> PyResult<()> {
+        self.sim.set_oracle_step_limit(group, rad).map_err(value_error)
+    }
+    /// oracle_step_limit(group) -> float: a muscle group's oracle step limit (rad).
+    fn oracle_step_limit(&self, group: &str) -> PyResult<f64> {
+        self.sim.oracle_step_limit(group).map_err(value_error)
+    }
     /// head_orientation() -> (theta, phi): the head's egocentric orientation (rad).
     fn head_orientation(&mut self) -> (f64, f64) {
         self.sim.head_orientation()

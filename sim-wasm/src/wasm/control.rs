@@ -45,6 +45,15 @@ impl Simulation {
         let (t, p) = self.core.controller.head_target;
         vec![t, p]
     }
+    /// The largest joint-space error (rad, in (0, π]) the oracle's PD law acts on per tick for
+    /// a muscle group: its pace (0.3 by default). Throws naming a bad group or angle.
+    pub fn set_oracle_step_limit(&mut self, group: &str, rad: f64) -> Result<(), JsError> {
+        self.core.set_oracle_step_limit(group, rad).map_err(js_error)
+    }
+    /// A muscle group's oracle step limit (rad).
+    pub fn oracle_step_limit(&self, group: &str) -> Result<f64, JsError> {
+        self.core.oracle_step_limit(group).map_err(js_error)
+    }
     /// Clears a limb's target: it returns to its natural posture under the oracle.
     pub fn clear_limb_target(&mut self, limb: &str) -> Result<(), JsError> {
         self.core.set_limb_target(limb, None).map_err(js_error)

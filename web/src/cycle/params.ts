@@ -35,8 +35,9 @@ export interface CycleParams {
   // ---- The intercept (DNN: where the reaching limb aims at a ball in flight) ----
 
   /**
-   * The plane z (m, world; default 0.3) where the limbs meet an incoming ball, under both
-   * controllers: in front of the knees and the chest, within reach of the hands and the feet.
+   * The plane z (m, world; default 0.3) where the limbs meet an incoming ball under the DNN,
+   * and the oracle's nearest plane (oracleFarZ): in front of the knees and the chest, within
+   * reach of the hands and the feet.
    */
   interceptZ: number;
   /**
@@ -97,6 +98,33 @@ export interface CycleParams {
    * still far away then, and a still ball within reach never qualifies.
    */
   earlyAimBeyondM: number;
+
+  // ---- The oracle's interception (the teacher; DNN cycles do not read these) ----
+
+  /**
+   * The oracle meets a flying ball on the farthest plane z ∈ [interceptZ, oracleFarZ] (m;
+   * default 0.6) that its limb reaches in time (intercept.ts interceptPlaneZ): a ball slowed by
+   * a hand farther out has farther to go before the trunk, so fewer strike it afterwards.
+   */
+  oracleFarZ: number;
+  /**
+   * A plane's crossing counts as in reach within this share (0…1; default 0.9) of the limb's
+   * length from its shoulder or hip: at full stretch the inverse kinematics barely gets there.
+   */
+  oracleReachShare: number;
+  /**
+   * A plane counts as in time when the end effector, moving straight at this mean speed (m/s;
+   * default 3), gets to the crossing before the ball: about the speed the oracle's limbs reach
+   * at oracleStepLimit from rest.
+   */
+  oracleHandSpeed: number;
+  /**
+   * The oracle's pace for the limbs (rad; default 1.0, the sim's ORACLE_STEP_LIMIT is 0.3):
+   * the largest joint-space error its PD law acts on per tick, which caps a joint's speed near
+   * 9 rad/s (0.3: 2.7 rad/s, too slow for a ball that crosses the plane 0.3–0.45 s after
+   * the muzzle). Set on the sim whenever the cycle chooses 'oracle'.
+   */
+  oracleStepLimit: number;
 
   // ---- The limb choice (limb_choice.ts) ----
 
@@ -162,6 +190,10 @@ const CYCLE_DEFAULTS: Readonly<Omit<CycleParams, 'controlRateHz' | 'reflexGain'>
   reachGain: 1.5,
   earlyAim: true,
   earlyAimBeyondM: 1.0,
+  oracleFarZ: 0.6,
+  oracleReachShare: 0.9,
+  oracleHandSpeed: 3,
+  oracleStepLimit: 1.0,
   legHeight: 0.6,
   maxReach: 1.5,
   switchMargin: 0.05,

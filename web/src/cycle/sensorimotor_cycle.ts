@@ -30,10 +30,10 @@
  * Units: SI (m, rad, s); world frame +Y up, the human faces +Z.
  */
 import { saccadeTarget } from './gaze';
-import { EYE_NAMES, LIMBS, simConstants, type EyeName, type Limb, type Simulation } from '../sim/simulation';
+import { EYE_NAMES, LIMBS, POSE_STRIDE, simConstants, type EyeName, type Limb, type Simulation } from '../sim/simulation';
 import { BallTrack } from './ball_track';
 import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, vergencePoint, type LimbPerceptionSource } from './limb_perception';
-import { interceptPoint } from './intercept';
+import { interceptPlaneZ, interceptPoint } from './intercept';
 import { chooseLimb } from './limb_choice';
 import { GazeRate } from './neck_pursuit';
 import { LIMB_CHOICES, cycleParams, type CycleParams } from './params';
@@ -47,6 +47,8 @@ export type CycleMode = (typeof CYCLE_MODES)[number];
 const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 'foveation_right' };
 const perceptionNet = (eye: EyeName, limb: Limb): string => `perception_${eye}_eye_${limb}`;
 const motorNet = (group: 'neck' | Limb): string => `motor_${group}`;
+/** The segment whose origin is each limb's root joint (the shoulder, the hip). */
+const LIMB_ROOT_BODY: Record<Limb, string> = { left_arm: 'left_upper_arm', right_arm: 'right_upper_arm', left_leg: 'left_thigh', right_leg: 'right_thigh' };
 
 /**
  * A cycle's options: any CycleParams field (params.ts; the rest keep their defaults), and
@@ -101,6 +103,10 @@ export class SensorimotorCycle {
   /** The sim's gravity (m/s², −Y): the ball's flight for the intercept. */
   private readonly gravity: number;
   private readonly stepper: { step(n: number): void };
+  /** Each limb's root and length (limbReach), read once: the trunk is fixed. */
+  private readonly reachCache: Partial<Record<Limb, { root: Vec3; length: number }>> = {};
+  /** The oracle's plane per limb for the ball in flight (interceptPlaneZ), undefined when none flies. */
+  private readonly oraclePlane: Partial<Record<Limb, number>> = {};
   /** The last tick's report, or null before the first. */
   last: TickReport | null = null;
 
@@ -189,6 +195,10 @@ export class SensorimotorCycle {
     }
     const simName = mode === 'dnn' ? 'external' : mode;
     if (mode === 'oracle' || this.sim.controller !== simName) this.sim.setController(simName);
+    // The oracle's limbs move at the cycle's pace; under the other modes the sim's default
+    // stays for anyone driving the Rust oracle directly (a scene's holding pattern).
+    const limit = mode === 'oracle' ? this.params.oracleStepLimit : simConstants().ORACLE_STEP_LIMIT;
+    for (const limb of LIMBS) this.sim.setOracleStepLimit(limb, limit);
     this.current = mode;
     this.reaching = null;
     this.restartTicks();
@@ -197,6 +207,7 @@ export class SensorimotorCycle {
   /** Restart the tick count (after a sim reset: ticks fall on the same steps as at the start). */
   restartTicks(): void {
     this.steps = 0;
+    for (const limb of LIMBS) this.oraclePlane[limb] = undefined;
     this.epoch++;
     this.gazeRate.reset();
     this.ballTrack?.reset();
@@ -357,10 +368,20 @@ export class SensorimotorCycle {
     const eyeTargets = {} as Record<EyeName, [number, number]>;
     const limbToBall = {} as Record<Limb, Vec3>;
     const effector = {} as Record<Limb, Vec3>;
-    const aim = interceptPoint(ball.pos, ball.vel, this.params.interceptZ, this.gravity, this.params.flightMinSpeed);
+    const p = this.params;
+    // Each limb's aim: where the ball crosses the limb's plane, chosen once per throw
+    // (interceptPlaneZ), or the ball itself when it is not flying at the human.
+    const flying = interceptPoint(ball.pos, ball.vel, p.interceptZ, this.gravity, p.flightMinSpeed)[2] === p.interceptZ;
+    const aims = {} as Record<Limb, Vec3>;
     for (const limb of LIMBS) {
       effector[limb] = sim.endEffector(limb);
-      limbToBall[limb] = sub(aim, effector[limb]);
+      if (!flying) this.oraclePlane[limb] = undefined;
+      else if (this.oraclePlane[limb] === undefined) {
+        const { root, length } = this.limbReach(limb);
+        this.oraclePlane[limb] = interceptPlaneZ(ball.pos, ball.vel, root, p.oracleReachShare * length, effector[limb], p.oracleHandSpeed, p.interceptZ, p.oracleFarZ, this.gravity);
+      }
+      aims[limb] = interceptPoint(ball.pos, ball.vel, this.oraclePlane[limb] ?? p.interceptZ, this.gravity, p.flightMinSpeed);
+      limbToBall[limb] = sub(aims[limb], effector[limb]);
     }
     let reaching: Limb | null = null;
     if (ball.radius > 0) {
@@ -375,14 +396,28 @@ export class SensorimotorCycle {
       } catch {
         // The ball at the eyes: no direction to look in; keep the last head target.
       }
-      reaching = chooseLimb({ left_arm: aim, right_arm: aim, left_leg: aim, right_leg: aim }, (limb) => sim.restEndEffector(limb), this.reaching, this.params, effector);
+      reaching = chooseLimb(aims, (limb) => sim.restEndEffector(limb), this.reaching, p, effector);
     }
     for (const limb of LIMBS) {
-      if (limb === reaching) sim.setLimbTarget(limb, aim);
+      if (limb === reaching) sim.setLimbTarget(limb, aims[limb]);
       else sim.clearLimbTarget(limb);
     }
     this.reaching = reaching;
     return this.report('oracle', sim.time, foveation, eyeTargets, limbToBall, effector, reaching, {}, {});
+  }
+
+  /** A limb's root (the shoulder or hip joint, world, m) and its length from there to the end effector at the natural posture (m). */
+  private limbReach(limb: Limb): { root: Vec3; length: number } {
+    const cached = this.reachCache[limb];
+    if (cached !== undefined) return cached;
+    const body = LIMB_ROOT_BODY[limb];
+    const index = this.sim.bodyNames().indexOf(body);
+    if (index < 0) throw new Error(`The body has no segment '${body}' (the root of ${limb})`);
+    const poses = this.sim.bodyPoses();
+    const root: Vec3 = [poses[POSE_STRIDE * index], poses[POSE_STRIDE * index + 1], poses[POSE_STRIDE * index + 2]];
+    const reach = { root, length: Math.hypot(...sub(this.sim.restEndEffector(limb), root)) };
+    this.reachCache[limb] = reach;
+    return reach;
   }
 
   private report(

@@ -77,6 +77,9 @@ export interface SimConstants {
   readonly CONTROL_RATE_HZ: number;
   /** Reflex gain s the DNN's motor training data were made with. */
   readonly DNN_REFLEX_GAIN: number;
+  /** The Rust oracle's default pace: the largest joint-space error its PD law acts on per tick (rad), and the most setOracleStepLimit takes. */
+  readonly ORACLE_STEP_LIMIT: number;
+  readonly MAX_ORACLE_STEP_LIMIT: number;
   /** Gravity (m/s², −Y) that the body and the ball fall under. */
   readonly GRAVITY: number;
   /** Photoreceptor rings and angles per retina (index k = ring·RETINA_ANGLES + angle). */
@@ -396,6 +399,14 @@ export class Simulation {
   /** Target of a limb's end effector (world point, m); throws naming a bad limb or point. */
   setLimbTarget(limb: string, p: readonly number[]): void {
     guard(() => this.live().set_limb_target(checkedString('limb', limb), Float64Array.from(p)));
+  }
+  /** The oracle's pace for a muscle group: the largest joint-space error (rad, in (0, π]) its PD law acts on per tick (0.3 by default); throws naming a bad group or angle. */
+  setOracleStepLimit(group: string, rad: number): void {
+    guard(() => this.live().set_oracle_step_limit(checkedString('group', group), rad));
+  }
+  /** A muscle group's oracle step limit (rad). */
+  oracleStepLimit(group: string): number {
+    return guard(() => this.live().oracle_step_limit(checkedString('group', group)));
   }
   /** Clear a limb's target: under the oracle it returns to its natural posture. */
   clearLimbTarget(limb: string): void {
