@@ -59,7 +59,7 @@ pub fn shared_constants() -> Value {
         controller::CONTROL_RATE_HZ,
         sensorimotor::DNN_REFLEX_GAIN,
         oracle::ORACLE_REFLEX_GAIN,
-        oracle::ORACLE_STEP_LIMIT,
+        controller::ORACLE_STEP_LIMIT,
         oracle::MAX_ORACLE_STEP_LIMIT,
         sim::HOLD_REFLEX_GAIN,
         // Physics.
@@ -139,7 +139,7 @@ mod tests {
             ("CONTROL_RATE_HZ", controller::CONTROL_RATE_HZ),
             ("DNN_REFLEX_GAIN", sensorimotor::DNN_REFLEX_GAIN),
             ("ORACLE_REFLEX_GAIN", oracle::ORACLE_REFLEX_GAIN),
-            ("ORACLE_STEP_LIMIT", oracle::ORACLE_STEP_LIMIT),
+            ("ORACLE_STEP_LIMIT", controller::ORACLE_STEP_LIMIT),
             ("MAX_ORACLE_STEP_LIMIT", oracle::MAX_ORACLE_STEP_LIMIT),
             ("HOLD_REFLEX_GAIN", sim::HOLD_REFLEX_GAIN),
             ("GRAVITY", model::GRAVITY),

@@ -61,10 +61,15 @@ pub struct Controller {
     /// their activations (e.g. a holding pattern) — synthesis drives one group at a time.
     pub groups: [bool; 5],
     /// Per group (in `muscle::GROUPS` order): the largest joint-space error (rad) the oracle's
-    /// PD law acts on per tick, which sets how fast the group moves (`oracle::ORACLE_STEP_LIMIT` by
+    /// PD law acts on per tick, which sets how fast the group moves (`ORACLE_STEP_LIMIT` by
     /// default; `Simulation::set_oracle_step_limit`).
     pub step_limit: [f64; 5],
 }
+
+/// Largest joint-space error the PD law acts on per tick (rad), by default: with kp and kd
+/// it caps a joint's speed near kp·ORACLE_STEP_LIMIT/kd = 2.7 rad/s, the unhurried pace of the motor
+/// training data. A group's limit can be raised (`Simulation::set_oracle_step_limit`) for fast movements.
+pub const ORACLE_STEP_LIMIT: f64 = 0.3;
 
 /// Control ticks per second of the oracle (physics steps per tick = 1 / (rate·dt)).
 pub const CONTROL_RATE_HZ: f64 = 50.0;
@@ -82,7 +87,7 @@ impl Controller {
             q_target_set: [false; 5],
             last_error: None,
             groups: [true; 5],
-            step_limit: [super::oracle::ORACLE_STEP_LIMIT; 5],
+            step_limit: [ORACLE_STEP_LIMIT; 5],
         }
     }
 }

@@ -15,6 +15,7 @@
 use super::ik::dls_step;
 use super::task::{end_effector_jacobian, head_angles, head_jacobian};
 use super::controller::{ControllerKind, CONTROL_RATE_HZ, LIMBS};
+pub use super::controller::ORACLE_STEP_LIMIT;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::rnea::rnea;
 use crate::error::{SimError, SimResult};
@@ -30,10 +31,6 @@ pub const HORIZON: f64 = 0.1;
 pub const KP: f64 = 2.0 * (1.0 - GAMMA) / (HORIZON * HORIZON);
 /// Derivative gain kd = 2/h (1/s).
 pub const KD: f64 = 2.0 / HORIZON;
-/// Largest joint-space error the PD law acts on per tick (rad), by default: with kp and kd
-/// it caps a joint's speed near kp·ORACLE_STEP_LIMIT/kd = 2.7 rad/s, the unhurried pace of the motor
-/// training data. A group's limit can be raised (`set_oracle_step_limit`) for fast movements.
-pub const ORACLE_STEP_LIMIT: f64 = 0.3;
 /// Largest step limit `set_oracle_step_limit` accepts (rad).
 pub const MAX_ORACLE_STEP_LIMIT: f64 = std::f64::consts::PI;
 /// Co-activation floor of every controlled muscle (antagonists included), for stiffness.
