@@ -66,6 +66,7 @@ pub fn shared_constants() -> Value {
         model::GRAVITY,
         sim::DEFAULT_DT,
         sim::MAX_DT,
+        sim::MAX_STEPS_PER_CALL,
         // Retina and eyes.
         layout::RETINA_RINGS,
         layout::RETINA_ANGLES,
@@ -145,6 +146,7 @@ mod tests {
             ("GRAVITY", model::GRAVITY),
             ("DEFAULT_DT", sim::DEFAULT_DT),
             ("MAX_DT", sim::MAX_DT),
+            ("MAX_STEPS_PER_CALL", sim::MAX_STEPS_PER_CALL as f64),
             ("RETINA_RINGS", layout::RETINA_RINGS as f64),
             ("RETINA_ANGLES", layout::RETINA_ANGLES as f64),
             ("EYE_RADIUS", eye::EYE_RADIUS),

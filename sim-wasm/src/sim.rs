@@ -17,6 +17,9 @@ pub const DEFAULT_DT: f64 = 0.001;
 pub const MAX_DT: f64 = 0.01;
 /// Most steps accepted in one `step` call.
 pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
+/// Largest |q| (rad) `set_q` accepts: one turn. Every joint's range of motion is far inside it,
+/// and beyond it the limit springs' torques grow without bound (to ∞ near f64::MAX).
+pub const MAX_JOINT_ANGLE: f64 = std::f64::consts::TAU;
 /// Reflex gain s used by `hold_pose` around the held pose.
 pub const HOLD_REFLEX_GAIN: f64 = 1.0;
 /// A joint speed above this (rad/s) counts as divergence.
@@ -135,6 +138,9 @@ impl Simulation {
     /// Sets the joint angles (rad, len nv, finite); velocities are kept.
     pub fn set_q(&mut self, q: &[f64]) -> SimResult<()> {
         self.check_joint_vector("q", q)?;
+        if let Some((i, v)) = q.iter().enumerate().find(|(_, v)| v.abs() > MAX_JOINT_ANGLE) {
+            return Err(SimError::invalid(&format!("q[{i}]"), v, &format!("an angle within ±{MAX_JOINT_ANGLE:.4} rad (one turn)")));
+        }
         self.q.copy_from_slice(q);
         self.good_q.copy_from_slice(q);
         Ok(())

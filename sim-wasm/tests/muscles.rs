@@ -181,9 +181,29 @@ fn muscle_files_with_a_repeated_name_a_short_path_a_wrong_format_a_bad_rest_leng
             }),
             vec![first.clone(), "points 0 and 1 coincide".into()],
         ),
+        // A rest length too short for its path, given or derived, and a point far off its body.
+        (edited_muscles(|d| d["muscles"][0]["rest_length"] = 1e-12.into()), vec![first.clone(), "rest_length".into(), "at least 0.001 m".into()]),
+        (
+            edited_muscles(|d| {
+                d["muscles"][0]["rest_length"] = 0.001.into();
+            }),
+            vec![first.clone(), "rest_length".into(), "rest lengths at the natural pose".into()],
+        ),
+        (edited_muscles(|d| d["muscles"][0]["path"][0]["point"][1] = 4e243.into()), vec![first.clone(), "path[0].point[1]".into(), "within ±10 m".into()]),
+        (
+            edited_muscles(|d| {
+                // From c7's parent to c7 through c7's joint centre: length 0 at every pose.
+                let model = sim.model();
+                let c7 = model.bodies.iter().position(|b| b.name == "c7").unwrap();
+                let parent = model.bodies[c7].parent.map_or("torso".to_string(), |p| model.bodies[p].name.clone());
+                let o = model.bodies[c7].placement.inv_apply_point(&homunculus_sim::spatial::Vec3::zeros());
+                d["muscles"][0]["path"] = serde_json::json!([{"body": parent, "point": [o.x, o.y, o.z]}, {"body": "c7", "point": [0.0, 0.0, 0.0]}]);
+            }),
+            vec![first.clone(), "path".into(), "give a rest_length".into()],
+        ),
     ];
-    for (text, needles) in cases {
-        let err = sim.load_muscles(&text).unwrap_err();
+    for (k, (text, needles)) in cases.into_iter().enumerate() {
+        let err = sim.load_muscles(&text).err().unwrap_or_else(|| panic!("case {k} (naming {needles:?}) was accepted"));
         for needle in &needles {
             assert!(err.message.contains(needle.as_str()), "{:?} should name {needle}", err.message);
         }

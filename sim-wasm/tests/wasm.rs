@@ -31,6 +31,11 @@ fn bad_input_is_rejected_and_state_kept() {
     assert!(err.message.contains("-0.001"), "{}", err.message);
     let err = Simulation::steps_from_f64(f64::NAN).unwrap_err();
     assert!(err.message.contains("NaN"), "{}", err.message);
+    // An angle beyond one turn: finite, but the joint springs' torques overflow near f64::MAX.
+    let mut q = sim.q().to_vec();
+    q[3] = f64::MAX;
+    let err = sim.set_q(&q).unwrap_err();
+    assert!(err.message.contains("q[3]") && err.message.contains("one turn"), "{}", err.message);
     assert_eq!(sim.state_digest(), before);
 }
 

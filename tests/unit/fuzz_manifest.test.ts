@@ -57,23 +57,6 @@ const ENTRY_FIELDS: Array<[string, (v: unknown) => boolean]> = [
   ['training.validation_loss', (v) => typeof v === 'number' && Number.isFinite(v)],
 ];
 
-/**
- * Known bug, reported with the fuzz record (docs/evaluation.md, "The fuzz"): `checkManifest`
- * checks `hidden` with forEach, which skips an array's holes, so an already-parsed manifest
- * whose `hidden` has a hole (`delete hidden[0]`) is accepted. JSON text cannot carry a hole;
- * the fix belongs in web/src/models/manifest.ts. Removing `hidden[0]` is not generated.
- */
-const KNOWN_HOLE = 'hidden[0]';
-
-/**
- * Known bug, reported likewise: the message for a bad `shape` is built with JSON.stringify,
- * which throws a TypeError ("Do not know how to serialize a BigInt") for a shape holding a
- * BigInt, instead of the ModelLoadError. JSON text cannot carry one either. Not generated.
- */
-function bigIntInside(value: unknown): boolean {
-  return typeof value === 'bigint' || (typeof value === 'object' && value !== null && Object.values(value).some(bigIntInside));
-}
-
 /** Values a field may be given: odd values, numbers of every kind, near-miss strings, paths. */
 const wrongValue = fc.oneof(
   oddValue,
@@ -100,7 +83,7 @@ interface Defect {
 const entryDefect: fc.Arbitrary<Defect> = fc
   .tuple(fc.nat({ max: NETWORK_NAMES.length - 1 }), fc.constantFrom(...ENTRY_FIELDS), fc.boolean(), wrongValue)
   .filter(([i, [field, valid], remove, value]) =>
-    remove ? field !== KNOWN_HOLE : !(valid(value) || (field === 'number' && value === NETWORK_NUMBERS[NETWORK_NAMES[i]]) || (field.endsWith('shape') && bigIntInside(value))),
+    remove || !(valid(value) || (field === 'number' && value === NETWORK_NUMBERS[NETWORK_NAMES[i]])),
   )
   .map(([i, [field], remove, value]) => {
     const path = `networks[${i}].${field}`;

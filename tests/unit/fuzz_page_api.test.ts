@@ -10,23 +10,6 @@ import { apiCall, ARGUMENT_NAMES, WELL_TYPED, type ApiCall } from './page_api_ca
 import { createTestApp, type TestApp } from './page_app_support';
 import { checkProperty, describeValue } from './fuzz_support';
 
-/**
- * Known bug, reported with the fuzz record (docs/evaluation.md, "The fuzz"): the checks these
- * methods reach build their message with String(value), which throws this TypeError for a
- * null-prototype object, so the refusal does not name the argument (the state is kept):
- * web/src/sim/simulation.ts (checkedString, muscleIndex, endEffector, setGroupActive, step)
- * and web/src/app/reach_control.ts (checkTargetLimb, checkOracleFollows, setTarget). The
- * naming check is skipped for exactly that message there; the state check is not.
- */
-const UNPRINTABLE = 'Cannot convert object to primitive value';
-const KNOWN_UNPRINTABLE = new Set(['step', 'endEffector', 'setMuscleGroupActive', 'selectMuscle', 'muscleInfo', 'musclePath', 'setEyeAngles', 'setTarget', 'setOracleFollows']);
-
-/** Whether `value` is, or holds (one level down), a null-prototype object. */
-function holdsNullPrototype(value: unknown): boolean {
-  const bare = (v: unknown) => typeof v === 'object' && v !== null && Object.getPrototypeOf(v) === null;
-  return bare(value) || (typeof value === 'object' && value !== null && Object.values(value).some(bare));
-}
-
 /** The first non-finite number in `value` (deep), named by its path; null if there is none. */
 function firstNonFinite(value: unknown, path = 'state()'): string | null {
   if (typeof value === 'number') return Number.isFinite(value) ? null : `${path} = ${value}`;
@@ -72,8 +55,7 @@ async function checkCall(app: TestApp, call: ApiCall): Promise<void> {
   if (refusal !== null) {
     if (!(refusal instanceof Error)) throw new Error(`${shown} threw ${describeValue(refusal)}, not an Error`);
     const names = ARGUMENT_NAMES[call.method];
-    const known = refusal.message === UNPRINTABLE && KNOWN_UNPRINTABLE.has(call.method) && call.args.some(holdsNullPrototype);
-    if (!known && !names.some((n) => refusal.message.includes(n))) throw new Error(`${shown} threw ${JSON.stringify(refusal.message)}, naming none of ${names.join(', ')}`);
+    if (!names.some((n) => refusal.message.includes(n))) throw new Error(`${shown} threw ${JSON.stringify(refusal.message)}, naming none of ${names.join(', ')}`);
     // A refused controller is also shown in the status line (docs/api.md, setController): that
     // warning is the one change allowed, and is taken back before comparing.
     if (call.method === 'setController') app.warnings.splice(warningsBefore);

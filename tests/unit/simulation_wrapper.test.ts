@@ -40,6 +40,17 @@ describe('Simulation wrapper', () => {
     sim.free();
   });
 
+  it('names an argument String() cannot print (a null-prototype object) in its refusal', async () => {
+    const sim = await Simulation.load(bytes);
+    const bare = Object.create(null) as unknown;
+    expect(() => sim.step(bare as number)).toThrow('step: n must be a number, got [object Object] (object)');
+    expect(() => sim.endEffector(bare as string)).toThrow('endEffector: limb must be one of');
+    expect(() => sim.setGroupActive('neck', bare as boolean)).toThrow('setGroupActive: active must be true or false');
+    expect(() => sim.setController(bare as string)).toThrow('controller');
+    expect(sim.time).toBe(0);
+    sim.free();
+  });
+
   it('refuses use after free, and free twice is harmless', async () => {
     const sim = await Simulation.load(bytes);
     sim.free();

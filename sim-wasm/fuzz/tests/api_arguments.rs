@@ -18,12 +18,6 @@ use sim_wasm_fuzz::muscle_file::Expect;
 use sim_wasm_fuzz::numbers::{any_f64, vector_of};
 use sim_wasm_fuzz::observed::{first_bad_number, Observed};
 
-/// Joint angles (rad) beyond this are the known issue skipped in `check_call`.
-const KNOWN_OVERFLOWING_ANGLE: f64 = 1e300;
-/// Foveation points (m) with a component beyond this are the other known issue there: a sum of
-/// three such products can overflow.
-const KNOWN_OVERFLOWING_POINT: f64 = f64::MAX / 4.0;
-
 /// The refusal of `call` names one of its arguments and says what was expected (a muscle
 /// file's refusal: the words its edit calls for, `muscle_file::Expect`).
 fn check_refusal(call: &Call, e: &SimError) -> Result<(), TestCaseError> {
@@ -60,16 +54,7 @@ fn check_call(call: &Call, sim: &mut Simulation) -> Result<(), TestCaseError> {
             prop_assert!(oa == ob, "refused {:?} ({}) but 3 steps later the {} differs", call, e.message, oa.first_difference(&ob).unwrap_or("?"));
         }
         Ok(out) => {
-            // Known issues, reported with the fuzz record (docs/evaluation.md, "The fuzz"); their
-            // answers are skipped, the state is still checked. `set_q` accepts any finite angle,
-            // and near f64::MAX the joint springs' torques overflow, so `hold_pose` answers an
-            // infinite residual. The foveation queries rotate `point − eye centre` into the
-            // skull's frame unchecked, and for components near ±f64::MAX the rotation overflows
-            // to ∞ − ∞, so `retinal_angles_toward` and `eye_angles_toward` answer NaN instead of
-            // refusing the point (`control::sensorimotor`, `skull_direction`).
-            let known = (matches!(call, Call::HoldPose(_)) && sim.q().iter().any(|q| q.abs() > KNOWN_OVERFLOWING_ANGLE))
-                || matches!(call, Call::RetinalAnglesToward(_, p) | Call::EyeAnglesToward(_, p) if p.iter().any(|x| x.abs() > KNOWN_OVERFLOWING_POINT));
-            if let Some((i, x)) = out.iter().enumerate().find(|(_, x)| !x.is_finite() && !known) {
+            if let Some((i, x)) = out.iter().enumerate().find(|(_, x)| !x.is_finite()) {
                 return Err(TestCaseError::fail(format!("{call:?} returned {x} at {i}")));
             }
             if call.is_query() {

@@ -13,13 +13,6 @@ use sim_wasm_fuzz::fixtures::busy_simulation;
 use sim_wasm_fuzz::muscle_file::{accepted_variant, malformed_file, one_character_replaced, EditedFile, Expect};
 use sim_wasm_fuzz::observed::{first_bad_number, Observed};
 
-/// Rest lengths (m) below this are the known bug skipped in `check_accepted` (the shipped set's
-/// shortest muscle is 1 cm long).
-const KNOWN_BAD_REST_LENGTH: f64 = 1e-6;
-/// Natural path lengths more than this many rest lengths are the same known bug (the shipped
-/// set's rest lengths are its natural lengths).
-const KNOWN_BAD_LENGTH_RATIO: f64 = 50.0;
-
 /// Loads `file` into a copy of the busy human and checks the outcome against `file.expect`.
 fn check_load(file: &EditedFile) -> Result<(), TestCaseError> {
     let mut sim = busy_simulation().clone();
@@ -50,23 +43,6 @@ fn check_accepted(sim: &mut Simulation, text: &str, plausible: bool) -> Result<(
     let doc: serde_json::Value = serde_json::from_str(text).map_err(|e| TestCaseError::fail(format!("accepted text that is not JSON: {e}")))?;
     let n = sim.muscles().len();
     prop_assert_eq!(n, doc["muscles"].as_array().map_or(0, Vec::len), "one muscle per entry");
-    // Known bug, reported with the fuzz record (docs/evaluation.md, "The fuzz"): the loader
-    // accepts any positive rest length, and one under ~1 % of the muscle's path length at the
-    // natural pose puts the passive element's exp(kc·strain) (thesis eq. 3.6) past f64: the
-    // tension is ∞ or NaN and every step diverges. It derives a rest length of 0 from a path
-    // of length 0 at the natural pose (both ends at a joint centre), and an infinite one from
-    // a point coordinate as large as 4e243 m (any finite number passes), with the same end.
-    // The checks belong in the loader (`muscle::set::parse`, `Muscles::from_json`), outside
-    // this crate; until they are there such files are skipped.
-    let natural_lengths = {
-        let mut natural = sim.clone();
-        let q = natural.natural_q().to_vec();
-        natural.set_q(&q).map_err(|e| TestCaseError::fail(e.message))?;
-        natural.muscle_lengths()
-    };
-    if sim.muscles().params.iter().zip(&natural_lengths).any(|(p, &l)| !(p.rest_length >= KNOWN_BAD_REST_LENGTH && p.rest_length.is_finite() && l <= KNOWN_BAD_LENGTH_RATIO * p.rest_length)) {
-        return Ok(());
-    }
     for (d, p) in sim.muscles().defs.iter().zip(&sim.muscles().params) {
         let hill = [p.rest_length, p.ks, p.kd, p.kmax, p.lm, p.vm];
         prop_assert!(hill.iter().all(|x| x.is_finite()) && p.rest_length > 0.0, "muscle {}: Hill constants {:?} (rest length must be finite and > 0)", d.name, hill);

@@ -55,7 +55,9 @@ impl Simulation {
         Ok(self.vision.eyes[i].retinal_angles(&d))
     }
 
-    /// Eye `eye`'s index and the skull-frame vector from its centre to world point `point`.
+    /// Eye `eye`'s index and the skull-frame direction from its centre to world point `point`
+    /// (the vector itself, or scaled down to a largest component of 1 where it is longer, so a
+    /// far point near ±f64::MAX does not overflow in the rotation; only its direction is read).
     fn skull_direction(&mut self, eye: &str, point: [f64; 3]) -> SimResult<(usize, Vec3)> {
         let i = self.eye_index(eye)?;
         if let Some(v) = point.iter().find(|v| !v.is_finite()) {
@@ -64,10 +66,12 @@ impl Simulation {
         let head = self.skull_to_world();
         let e = &self.model.eyes[i];
         let centre = self.data.x_world[e.body].inv_apply_point(&e.center);
-        let d = head.transpose() * (Vec3::from(point) - centre);
-        if d.norm() < 1e-6 {
+        let w = Vec3::from(point) - centre;
+        let largest = w.amax();
+        if largest < 1e-6 && w.norm() < 1e-6 {
             return Err(SimError::invalid("foveation point", format!("[{}, {}, {}]", point[0], point[1], point[2]), &format!("a point away from the {eye} eye's centre")));
         }
+        let d = head.transpose() * if largest > 1.0 { w / largest } else { w };
         Ok((i, d))
     }
 
@@ -155,6 +159,25 @@ mod tests {
         let m = Mat3::new(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]);
         assert!((m * m.transpose() - Mat3::identity()).norm() < 1e-9);
         assert!((m.determinant() - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn far_points_give_finite_angles_in_their_direction() {
+        // A point near ±f64::MAX overflowed in the rotation (∞ − ∞); scaled, it looks where a
+        // near point in the same direction does.
+        let mut sim = Simulation::new();
+        for eye in ["left", "right"] {
+            let near = sim.retinal_angles_toward(eye, [0.0, 1.2, 5.0]).unwrap();
+            for far in [[f64::MAX, f64::MAX, f64::MAX], [-f64::MAX, 0.0, f64::MAX], [0.0, -f64::MAX, 1.0]] {
+                let (a, b) = sim.retinal_angles_toward(eye, far).unwrap();
+                let (t, p) = sim.eye_angles_toward(eye, far).unwrap();
+                assert!(a.is_finite() && b.is_finite() && t.is_finite() && p.is_finite(), "{eye} {far:?}: ({a}, {b}), ({t}, {p})");
+            }
+            // Straight ahead from far away: the same angles as a point 5 m ahead, to within the eye's offset.
+            let (a, b) = sim.retinal_angles_toward(eye, [0.0, 1.2 * 1e300, 5.0 * 1e300]).unwrap();
+            let (a0, b0) = sim.retinal_angles_toward(eye, [0.0, 1.2 * 1e6, 5.0 * 1e6]).unwrap();
+            assert!((a - a0).abs() < 1e-6 && (b - b0).abs() < 1e-6, "({a}, {b}) vs ({a0}, {b0}); near {near:?}");
+        }
     }
 
     #[test]

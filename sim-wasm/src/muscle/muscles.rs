@@ -45,13 +45,18 @@ pub struct Muscles {
 
 impl Muscles {
     /// Loads `json` (see `set`) for `model`; rest lengths not given by the file are the path
-    /// lengths at `natural_q`.
+    /// lengths at `natural_q` (`set::rest_length` refuses either when out of range).
     pub fn from_json(json: &str, model: &Model, natural_q: &[f64]) -> Result<Self, SimError> {
         let defs = set::parse(json, model)?;
         let paths = defs.iter().map(|d| MusclePath::new(model, d)).collect::<Result<Vec<_>, _>>()?;
         let mut data = Data::new(model);
         forward_kinematics(model, &mut data, natural_q);
-        let params: Vec<HillParameters> = defs.iter().zip(&paths).map(|(d, p)| HillParameters::new(d.rest_length.unwrap_or_else(|| p.length(&data)), d.strength)).collect();
+        let params = defs
+            .iter()
+            .zip(&paths)
+            .enumerate()
+            .map(|(i, (d, p))| Ok(HillParameters::new(set::rest_length(i, d, p.length(&data))?, d.strength)))
+            .collect::<Result<Vec<HillParameters>, SimError>>()?;
         let n = defs.len();
         let moment_arms = paths.iter().map(|p| vec![0.0; p.joints.len()]).collect();
         Ok(Self {

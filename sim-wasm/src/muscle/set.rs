@@ -17,6 +17,17 @@ pub const VERSION: u64 = 1;
 /// Consecutive path points on one body closer than this (m) coincide: the segment between them
 /// has no direction, so its moment arms are undefined.
 const COINCIDENT_M: f64 = 1e-6;
+/// Path points farther than this (m) from their body's origin (the world origin for the
+/// torso) are refused: the body is about 1.8 m tall, and a point 1e243 m away makes the rest
+/// length infinite.
+pub const MAX_POINT_M: f64 = 10.0;
+/// Rest lengths (given, or the path's length at the natural pose) below this (m) are refused:
+/// a muscle of no length has no strain (a path through a joint centre is 0 long).
+pub const MIN_REST_LENGTH: f64 = 1e-3;
+/// A muscle whose path at the natural pose is more than this many rest lengths is refused:
+/// its passive element, exp(kc·strain) (thesis eq. 3.6), is then beyond any muscle's range
+/// (e^63 at 10) and past f64 at about 100, where every step diverges.
+pub const MAX_NATURAL_STRETCH: f64 = 10.0;
 /// The muscle groups, in the order of `muscle_groups()` (docs/api.md).
 pub const GROUPS: [&str; 5] = ["neck", "left_arm", "right_arm", "left_leg", "right_leg"];
 
@@ -49,6 +60,25 @@ pub struct MuscleDef {
 
 fn bad(index: usize, name: &str, field: &str, problem: String) -> SimError {
     SimError { message: format!("muscle file: muscle {index} '{name}': {field} {problem}") }
+}
+
+/// Muscle `index`'s rest length: the one given, or `natural`, its path's length at the natural
+/// pose (m); refused naming the muscle when it is under MIN_REST_LENGTH or the natural path is
+/// more than MAX_NATURAL_STRETCH of them.
+pub fn rest_length(index: usize, def: &MuscleDef, natural: f64) -> Result<f64, SimError> {
+    let l0 = def.rest_length.unwrap_or(natural);
+    let what = if def.rest_length.is_some() { "rest_length" } else { "path" };
+    if !(l0 >= MIN_REST_LENGTH) {
+        let problem = match def.rest_length {
+            Some(l0) => format!("must be at least {MIN_REST_LENGTH} m, got {l0}"),
+            None => format!("is {natural} m long at the natural pose, under {MIN_REST_LENGTH} m: give a rest_length"),
+        };
+        return Err(bad(index, &def.name, what, problem));
+    }
+    if !(natural <= MAX_NATURAL_STRETCH * l0) {
+        return Err(bad(index, &def.name, what, format!("stretches the muscle to {:.3e} rest lengths at the natural pose (path {natural} m, rest length {l0} m); at most {MAX_NATURAL_STRETCH}", natural / l0)));
+    }
+    Ok(l0)
 }
 
 fn number(v: &Value, index: usize, name: &str, field: &str) -> Result<f64, SimError> {
@@ -107,6 +137,9 @@ pub fn parse(text: &str, model: &Model) -> Result<Vec<MuscleDef>, SimError> {
             let mut c = [0.0; 3];
             for (i, v) in xyz.iter().enumerate() {
                 c[i] = number(v, index, &name, &format!("{field}.point[{i}]"))?;
+                if c[i].abs() > MAX_POINT_M {
+                    return Err(bad(index, &name, &format!("{field}.point[{i}]"), format!("must be within ±{MAX_POINT_M} m of the body's origin, got {}", c[i])));
+                }
             }
             let point = PathPoint { body, point: Vec3::from(c) };
             if let Some(prev) = path.last().filter(|q: &&PathPoint| q.body == point.body && (q.point - point.point).norm() < COINCIDENT_M) {

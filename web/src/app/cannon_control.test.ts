@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Emitter, forwardBallEvents } from './events';
 import { seededRandom } from '../math/random';
-import { Simulation, type BallEvent, type CannonPose } from '../sim/simulation';
+import { Simulation, simConstants, type BallEvent, type CannonPose } from '../sim/simulation';
 import { CannonControl, checkFireOptions, checkThrowOptions, randomBodyPoint, type CannonSim } from './cannon_control';
 
 // The shot limits and the default ball radius are the sim's constants: load the physics module.
@@ -125,6 +125,15 @@ describe('CannonControl', () => {
     control.setAutoFire(true, 1);
     control.step(Number.MAX_VALUE); // the fake takes any whole count; the real sim names it
     expect(sim.steps).toBe(Number.MAX_VALUE);
+    expect(sim.shots).toHaveLength(0);
+  });
+
+  it("passes a count above the sim's per-call limit whole, to refuse: chunks would each pass", () => {
+    const { sim, control } = makeControl();
+    control.setAutoFire(true, 1);
+    const n = simConstants().MAX_STEPS_PER_CALL + 1;
+    control.step(n); // the fake takes any whole count in one call; the real sim names it
+    expect(sim.steps).toBe(n);
     expect(sim.shots).toHaveLength(0);
   });
 

@@ -16,7 +16,7 @@ import type { Steppable } from './loop';
 import { seededRandom } from '../math/random';
 import type { Vec3 } from '../math/vec3';
 import { simConstants, type CannonPose, type Simulation } from '../sim/simulation';
-import { jsonOrString, safeString } from './show_value';
+import { jsonOrString, safeString } from '../sim/show_value';
 
 
 /** What the cannon control needs of the simulation (the Simulation; a fake in tests). */
@@ -284,9 +284,10 @@ export class CannonControl implements Steppable {
 
   /** Advance exactly n steps, firing every shot that falls due on the way (see the header). */
   step(n: number): void {
-    // Only a safe integer is split: beyond 2^53, `left -= chunk` leaves `left` as it was and
-    // the loop below would never end. The sim refuses such an n by name.
-    if (this.nextShotStep === null || !Number.isSafeInteger(n) || n < 1) {
+    // Only a count the sim itself takes is split: beyond 2^53, `left -= chunk` leaves `left`
+    // as it was and the loop below would never end, and above the sim's limit the chunks would
+    // each pass where the whole is refused. The sim refuses such an n by name.
+    if (this.nextShotStep === null || !Number.isSafeInteger(n) || n < 1 || n > simConstants().MAX_STEPS_PER_CALL) {
       this.inner.step(n); // names a bad n
       return;
     }

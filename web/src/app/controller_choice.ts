@@ -5,7 +5,7 @@
  * 'dnn' runs only once the networks have loaded. One check for every caller, with messages
  * that name the bad value.
  */
-import { safeString } from './show_value';
+import { safeString } from '../sim/show_value';
 
 /** Every controller name of the page API, in the GUI's order. */
 export const CONTROLLER_CHOICES = ['dnn', 'oracle', 'none'] as const;

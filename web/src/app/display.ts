@@ -2,7 +2,7 @@
  * The display toggles: one typed params object, shared by the GUI (lil-gui binds to it),
  * the keyboard shortcuts and the page API's setDisplay(), validated in one place.
  */
-import { jsonOrString } from './show_value';
+import { jsonOrString } from '../sim/show_value';
 
 export interface DisplayParams {
   /** Muscle lines, coloured by group and activation (key m). */

@@ -13,7 +13,7 @@ import { gazeError } from '../render/vision_view';
 import type { ScenePhase } from '../scenes/scene';
 import type { MuscleInfo } from '../sim/muscle_info';
 import { describeMuscle } from '../sim/muscle_info';
-import { safeString } from './show_value';
+import { safeString } from '../sim/show_value';
 import { EYE_NAMES, type BallState, type Simulation } from '../sim/simulation';
 import type { ViewController } from './view_controller';
 import type { Vec3 } from '../math/vec3';

@@ -14,6 +14,8 @@ import { LIMBS, type Simulation } from '../sim/simulation';
 import { checkControllerChoice, type AvailableController, type ControllerChoice } from './controller_choice';
 import type { SensorimotorCycle } from '../cycle/sensorimotor_cycle';
 import type { Vec3 } from '../math/vec3';
+import { safeString } from '../sim/show_value';
+import { checkVec3 } from './cannon_control';
 
 
 /** Which limb reaches for the target: one of the four, or none (the head alone follows). */
@@ -33,7 +35,7 @@ export type OracleFollows = (typeof ORACLE_FOLLOWS)[number];
 /** `value` if it is one of ORACLE_FOLLOWS, else an Error naming it. */
 export function checkOracleFollows(value: unknown): OracleFollows {
   if ((ORACLE_FOLLOWS as readonly unknown[]).includes(value)) return value as OracleFollows;
-  const shown = typeof value === 'string' ? `'${value}'` : `${String(value)} (${typeof value})`;
+  const shown = typeof value === 'string' ? `'${value}'` : `${safeString(value)} (${typeof value})`;
   throw new Error(`The oracle can follow ${ORACLE_FOLLOWS.map((f) => `'${f}'`).join(' or ')}, got ${shown}`);
 }
 
@@ -67,7 +69,7 @@ export function clampTarget(p: readonly number[]): Vec3 {
 /** `value` if it is one of TARGET_LIMBS, else an Error naming it. */
 export function checkTargetLimb(value: unknown): TargetLimb {
   if ((TARGET_LIMBS as readonly unknown[]).includes(value)) return value as TargetLimb;
-  const shown = typeof value === 'string' ? `'${value}'` : `${String(value)} (${typeof value})`;
+  const shown = typeof value === 'string' ? `'${value}'` : `${safeString(value)} (${typeof value})`;
   throw new Error(`Unknown target limb ${shown}: expected one of ${TARGET_LIMBS.join(', ')}`);
 }
 
@@ -190,10 +192,7 @@ export class ReachControl {
    */
   setTarget(p: readonly number[], limb?: unknown): void {
     const chosen = limb === undefined ? this.params.limb : checkTargetLimb(limb);
-    if (!Array.isArray(p) || p.length !== 3 || !p.every((v) => typeof v === 'number' && Number.isFinite(v))) {
-      throw new TypeError(`target must be a finite [x, y, z] in metres, got ${Array.isArray(p) ? `[${p.map(String).join(', ')}]` : String(p)}`);
-    }
-    const point = clampTarget(p);
+    const point = clampTarget(checkVec3('target', p));
     // The look-at first: it throws (keeping everything) for a point at the eyes. While the
     // cycle drives, it owns the head target: only check the point.
     this.headAngles = this.cycleDrives ? this.sim.headAnglesToward(point) : this.sim.setHeadTargetToward(point);

@@ -10,7 +10,7 @@ import type { SimView } from '../render/sim_view';
 import type { Stage } from '../render/stage';
 import type { ScenePhase } from '../scenes/scene';
 import { describeMuscle, type MuscleInfo } from '../sim/muscle_info';
-import { safeString } from './show_value';
+import { safeString } from '../sim/show_value';
 import type { Simulation } from '../sim/simulation';
 import type { MuscleInfoPanel } from '../ui/muscle_info_panel';
 import type { RetinaPanels } from '../ui/retina_panels';

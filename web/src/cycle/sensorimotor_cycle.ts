@@ -39,6 +39,7 @@ import { GazeRate } from './neck_pursuit';
 import { LIMB_CHOICES, cycleParams, type CycleParams } from './params';
 import { add, scale, sub, type Vec3 } from '../math/vec3';
 import type { NetworkSet } from '../models/network_set';
+import { safeString } from '../sim/show_value';
 
 export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
 export type CycleMode = (typeof CYCLE_MODES)[number];
@@ -120,27 +121,27 @@ export class SensorimotorCycle {
     this.limbPerception = limbPerception ?? 'nets';
     this.gravity = simConstants().GRAVITY;
     if (!(LIMB_PERCEPTION_SOURCES as readonly unknown[]).includes(this.limbPerception)) {
-      throw new RangeError(`limbPerception must be one of ${LIMB_PERCEPTION_SOURCES.join(', ')}, got ${String(this.limbPerception)}`);
+      throw new RangeError(`limbPerception must be one of ${LIMB_PERCEPTION_SOURCES.join(', ')}, got ${safeString(this.limbPerception)}`);
     }
     const { controlRateHz, reflexGain, neckLeadS } = this.params;
     if (!(Number.isFinite(controlRateHz) && controlRateHz > 0)) {
-      throw new RangeError(`controlRateHz must be a finite number of Hz > 0, got ${String(controlRateHz)}`);
+      throw new RangeError(`controlRateHz must be a finite number of Hz > 0, got ${safeString(controlRateHz)}`);
     }
     if (!(Number.isFinite(reflexGain) && reflexGain >= 0)) {
-      throw new RangeError(`reflexGain must be a finite number ≥ 0, got ${String(reflexGain)}`);
+      throw new RangeError(`reflexGain must be a finite number ≥ 0, got ${safeString(reflexGain)}`);
     }
     if (!(Number.isFinite(neckLeadS) && neckLeadS >= 0)) {
-      throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${String(neckLeadS)}`);
+      throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${safeString(neckLeadS)}`);
     }
     if (!(LIMB_CHOICES as readonly unknown[]).includes(this.params.limbChoice)) {
-      throw new RangeError(`limbChoice must be one of ${LIMB_CHOICES.join(', ')}, got ${String(this.params.limbChoice)}`);
+      throw new RangeError(`limbChoice must be one of ${LIMB_CHOICES.join(', ')}, got ${safeString(this.params.limbChoice)}`);
     }
     requireGain('neckGain', this.params.neckGain);
     requireGain('interceptUrgency', this.params.interceptUrgency);
     requireGain('reachGain', this.params.reachGain);
     const window = this.params.interceptWindow;
     if (!(window === 0 || (Number.isInteger(window) && window >= 3))) {
-      throw new RangeError(`interceptWindow must be 0 (off) or an integer ≥ 3 ticks, got ${String(window)}`);
+      throw new RangeError(`interceptWindow must be 0 (off) or an integer ≥ 3 ticks, got ${safeString(window)}`);
     }
     this.gazeRate = new GazeRate(this.params.neckRateSmoothing, this.params.neckRateCapDegS);
     this.ballTrack = window === 0 ? null : new BallTrack(this.gravity, window, Math.min(window, this.params.interceptMinTicks), this.params.interceptJumpM);
@@ -187,7 +188,7 @@ export class SensorimotorCycle {
    */
   setMode(mode: CycleMode): void {
     if (!(CYCLE_MODES as readonly unknown[]).includes(mode)) {
-      const shown = typeof mode === 'string' ? `'${mode}'` : `${String(mode)} (${typeof mode})`;
+      const shown = typeof mode === 'string' ? `'${mode}'` : `${safeString(mode)} (${typeof mode})`;
       throw new Error(`Unknown cycle mode ${shown}: expected one of ${CYCLE_MODES.join(', ')}`);
     }
     if (mode === 'dnn' && this.dnnUnavailable !== null) {
@@ -220,7 +221,7 @@ export class SensorimotorCycle {
    * work is synchronous and done before the promise is returned.
    */
   async advance(n: number): Promise<void> {
-    if (!Number.isInteger(n) || n < 1) throw new RangeError(`advance: n must be an integer ≥ 1, got ${String(n)}`);
+    if (!Number.isInteger(n) || n < 1) throw new RangeError(`advance: n must be an integer ≥ 1, got ${safeString(n)}`);
     if (this.current === 'none') {
       this.stepper.step(n);
       this.steps += n;
@@ -438,7 +439,7 @@ export class SensorimotorCycle {
 
 /** A gain option must be finite and ≥ 1 (1: the error itself). */
 function requireGain(name: string, value: number): void {
-  if (!(Number.isFinite(value) && value >= 1)) throw new RangeError(`${name} must be a finite gain ≥ 1, got ${String(value)}`);
+  if (!(Number.isFinite(value) && value >= 1)) throw new RangeError(`${name} must be a finite gain ≥ 1, got ${safeString(value)}`);
 }
 
 /** clamp(a + Δa, 0, 1) per muscle. */

@@ -17,7 +17,7 @@
  */
 import { EVENT_NAMES, type EventName } from '../app/events';
 import type { HomunculusApi } from '../app/page_api';
-import { jsonOrString, safeString } from '../app/show_value';
+import { jsonOrString, safeString } from '../sim/show_value';
 
 /** What the postMessage protocol carries to tell its messages from others on the same window. */
 export const MESSAGE_TAG = 'homunculus';

@@ -26,6 +26,7 @@
  * e.g. "manifest.json: networks[3].bytes missing".
  */
 import { ModelLoadError } from './load_error';
+import { jsonOrString, safeString } from '../sim/show_value';
 
 export const MANIFEST_FORMAT = 'homunculus-models v1';
 export const MANIFEST_FILE = 'manifest.json';
@@ -144,11 +145,14 @@ function checkEntry(value: unknown, at: string): NetworkEntry {
   checkTensor(entry, 'input', at);
   checkTensor(entry, 'output', at);
   const hidden = field(entry, 'hidden', at, 'array') as unknown[];
-  hidden.forEach((width, i) => {
+  // An index loop, not forEach: a hole of a sparse array (which JSON cannot give, but a caller's
+  // object can) is refused as undefined rather than skipped.
+  for (let i = 0; i < hidden.length; i++) {
+    const width = hidden[i];
     if (!Number.isInteger(width) || (width as number) <= 0) {
       fail(`${at}.hidden[${i}]`, `is ${show(width)}, expected a positive integer layer width`);
     }
-  });
+  }
   const training = record(field(entry, 'training', at, 'object'), `${at}.training`);
   field(training, 'samples', `${at}.training`, 'integer');
   field(training, 'validation_loss', `${at}.training`, 'number');
@@ -162,7 +166,7 @@ function checkTensor(entry: Record<string, unknown>, key: 'input' | 'output', at
   const shape = field(tensor, 'shape', path, 'array') as unknown[];
   const width = shape[1];
   if (shape.length !== 2 || shape[0] !== null || !Number.isInteger(width) || (width as number) <= 0) {
-    fail(`${path}.shape`, `is ${JSON.stringify(shape)}, expected [null, n] (batch rows × n > 0 values)`);
+    fail(`${path}.shape`, `is ${jsonOrString(shape)}, expected [null, n] (batch rows × n > 0 values)`);
   }
   const dtype = field(tensor, 'dtype', path, 'string');
   if (dtype !== 'float32') fail(`${path}.dtype`, `is ${show(dtype)}, expected 'float32'`);
@@ -212,5 +216,5 @@ function show(value: unknown): string {
   if (Array.isArray(value)) return 'an array';
   if (value === null) return 'null';
   if (typeof value === 'object') return 'an object';
-  return `${String(value)} (${typeof value})`;
+  return `${safeString(value)} (${typeof value})`;
 }

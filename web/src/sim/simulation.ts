@@ -12,6 +12,7 @@ import init, { Simulation as WasmSimulation, shared_constants } from '../../../s
 // site also works from a sub-path.
 import defaultWasmUrl from '../../../sim-wasm/pkg/homunculus_sim_bg.wasm?url';
 import { EYE_NAMES, LIMBS, type EyeName, type Limb } from './body_names';
+import { safeString } from './show_value';
 
 /** Floats per body pose: px, py, pz (m), qx, qy, qz, qw (unit quaternion). */
 export const POSE_STRIDE = 7;
@@ -80,6 +81,8 @@ export interface SimConstants {
   /** The Rust oracle's default pace: the largest joint-space error its PD law acts on per tick (rad), and the most setOracleStepLimit takes. */
   readonly ORACLE_STEP_LIMIT: number;
   readonly MAX_ORACLE_STEP_LIMIT: number;
+  /** Most physics steps one step(n) call takes. */
+  readonly MAX_STEPS_PER_CALL: number;
   /** Gravity (m/s², −Y) that the body and the ball fall under. */
   readonly GRAVITY: number;
   /** Photoreceptor rings and angles per retina (index k = ring·RETINA_ANGLES + angle). */
@@ -187,7 +190,7 @@ export class Simulation {
 
   /** Advance exactly n physics steps (integer 1…1e6). Throws naming a bad n; state kept. */
   step(n: number): void {
-    if (typeof n !== 'number') throw new TypeError(`step: n must be a number, got ${String(n)} (${typeof n})`);
+    if (typeof n !== 'number') throw new TypeError(`step: n must be a number, got ${safeString(n)} (${typeof n})`);
     guard(() => this.live().step(n));
   }
   /** Back to the initial pose, time 0. */
@@ -251,7 +254,7 @@ export class Simulation {
    */
   endEffector(limb: string): [number, number, number] {
     if (typeof limb !== 'string') {
-      throw new TypeError(`endEffector: limb must be one of ${LIMBS.join(', ')}, got ${String(limb)} (${typeof limb})`);
+      throw new TypeError(`endEffector: limb must be one of ${LIMBS.join(', ')}, got ${safeString(limb)} (${typeof limb})`);
     }
     const [x, y, z] = guard(() => this.live().end_effector(limb));
     return [x, y, z];
@@ -288,7 +291,7 @@ export class Simulation {
   muscleIndex(name: string): number {
     const index = typeof name === 'string' ? this.indexByName.get(name) : undefined;
     if (index === undefined) {
-      const shown = typeof name === 'string' ? `'${name}'` : `${String(name)} (${typeof name})`;
+      const shown = typeof name === 'string' ? `'${name}'` : `${safeString(name)} (${typeof name})`;
       throw new Error(`Unknown muscle ${shown}: expected one of the ${this.names.length} names of muscleNames(), e.g. '${this.names[0] ?? ''}'`);
     }
     return index;
@@ -342,7 +345,7 @@ export class Simulation {
   /** Switch a muscle group off (its activations forced to 0) or back on. Throws naming a bad value. */
   setGroupActive(group: string, active: boolean): void {
     if (typeof active !== 'boolean') {
-      throw new TypeError(`setGroupActive: active must be true or false, got ${String(active)} (${typeof active})`);
+      throw new TypeError(`setGroupActive: active must be true or false, got ${safeString(active)} (${typeof active})`);
     }
     guard(() => this.live().set_group_active(checkedString('group', group), active));
     this.groupActive.set(group, active);
@@ -553,7 +556,7 @@ export class Simulation {
   /** World unit ray directions of every `stride`-th photoreceptor (stride ≥ 1), 3 each. */
   photoreceptorDirections(eye: string, stride: number): Float64Array {
     if (!Number.isInteger(stride) || stride < 1) {
-      throw new RangeError(`photoreceptorDirections: stride must be an integer ≥ 1, got ${String(stride)}`);
+      throw new RangeError(`photoreceptorDirections: stride must be an integer ≥ 1, got ${safeString(stride)}`);
     }
     return guard(() => this.live().photoreceptor_directions(checkedString('eye', eye), stride));
   }
@@ -600,12 +603,12 @@ function guard<T>(call: () => T): T {
 
 /** `value` if it is a string; otherwise a TypeError naming it (wasm would only say "expected a string"). */
 function checkedString(name: string, value: unknown): string {
-  if (typeof value !== 'string') throw new TypeError(`${name} must be a string, got ${String(value)} (${typeof value})`);
+  if (typeof value !== 'string') throw new TypeError(`${name} must be a string, got ${safeString(value)} (${typeof value})`);
   return value;
 }
 
 function messageOf(thrown: unknown): string {
-  return thrown instanceof Error ? thrown.message : String(thrown);
+  return thrown instanceof Error ? thrown.message : safeString(thrown);
 }
 
 function describe(source: WasmSource): string {
