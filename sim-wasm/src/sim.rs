@@ -292,7 +292,7 @@ impl Simulation {
 
     /// Indices of the muscles of `group` (neck, left_arm, right_arm, left_leg, right_leg).
     pub fn muscle_group(&self, group: &str) -> SimResult<Vec<usize>> {
-        let g = GROUPS.iter().position(|g| *g == group).ok_or_else(|| SimError::invalid("muscle group", format!("'{group}'"), &format!("one of {GROUPS:?}")))?;
+        let g = crate::muscle::set::group_index(group)?;
         Ok((0..self.muscles.len()).filter(|&i| self.muscles.defs[i].group == g).collect())
     }
 

@@ -20,6 +20,7 @@ use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::rnea::rnea;
 use crate::error::{SimError, SimResult};
 use crate::muscle::optimisation::{optimal_activations, Activations};
+use crate::muscle::set::group_index;
 use crate::sim::Simulation;
 use crate::spatial::Vec3;
 
@@ -90,7 +91,7 @@ impl Simulation {
     pub fn set_oracle_groups(&mut self, groups: &[&str]) -> SimResult<()> {
         let mut mask = [false; 5];
         for g in groups {
-            let k = crate::muscle::GROUPS.iter().position(|x| x == g).ok_or_else(|| SimError::invalid("muscle group", format!("'{g}'"), "a muscle group"))?;
+            let k = group_index(g)?;
             mask[k] = true;
         }
         self.controller.groups = mask;
@@ -361,8 +362,3 @@ impl Simulation {
     }
 }
 
-/// The index of a muscle group in `muscle::GROUPS`, or an error naming it.
-fn group_index(group: &str) -> SimResult<usize> {
-    let groups = crate::muscle::GROUPS;
-    groups.iter().position(|x| *x == group).ok_or_else(|| SimError::invalid("muscle group", format!("'{group}'"), &format!("one of {}", groups.join(", "))))
-}

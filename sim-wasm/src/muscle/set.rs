@@ -31,6 +31,11 @@ pub const MAX_NATURAL_STRETCH: f64 = 10.0;
 /// The muscle groups, in the order of `muscle_groups()` (docs/api.md).
 pub const GROUPS: [&str; 5] = ["neck", "left_arm", "right_arm", "left_leg", "right_leg"];
 
+/// The index of muscle group `group` in GROUPS, or an error naming it.
+pub fn group_index(group: &str) -> Result<usize, SimError> {
+    GROUPS.iter().position(|g| *g == group).ok_or_else(|| SimError::invalid("muscle group", format!("'{group}'"), &format!("one of {GROUPS:?}")))
+}
+
 /// One attachment or via point: a body (None = the fixed torso, world coordinates) and a point
 /// in its frame (m).
 #[derive(Clone, Copy, Debug, PartialEq)]
