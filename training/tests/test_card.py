@@ -49,7 +49,7 @@ def fake_manifest() -> dict:
             "normalisation": "inside the model",
             "training": {"config": "full", "samples": 200_000 + spec.number, "train_samples": 180_000, "validation_samples": 20_000,
                          "epochs": 40 + spec.number, "stopped": "early stopping", "validation_loss": 0.0123 + spec.number / 1e4,
-                         "validation_rmse": rmse, "seconds": 321.0, "loss_curve": f"loss_curves/{spec.name}.png"},
+                         "validation_rmse": rmse, "seconds": 321.0, "device": "cuda:0 (NVIDIA H100)" if spec.number == 3 else None, "loss_curve": f"loss_curves/{spec.name}.png"},
             "parity_onnxruntime_vs_torch": 1e-6,
             "closed_loop": None,
         }
@@ -136,6 +136,8 @@ def test_a_section_per_network_with_data_training_curve_size_and_float16_cost(mo
         assert f"![DNN {entry['number']} loss curve: {entry['name']}]({t['loss_curve']})" in body
         assert f"{t['samples']:,} samples" in body and f"{t['epochs']} epochs, stopped by early stopping" in body
         assert f"{t['validation_loss']:.4g}" in body
+        where = "on cuda:0 (NVIDIA H100)" if entry["number"] == 3 else "(the device was not recorded)"
+        assert f"{t['seconds']:g} s wall time {where}" in body
         assert f"{entry['bytes']:,} bytes" in body and f"{entry['bytes'] / 1e6:.2f} MB" in body
         ranges = {"foveation": "`FOVEATION_ECCENTRICITY_DEG`", "limb_perception": "`LIMB_BALL_BOX`", "motor": "`TICKS_PER_TARGET`"}
         assert ranges[entry["kind"]] in body

@@ -337,7 +337,8 @@ def network_section(entry: dict, constants: dict | None = None) -> list:
         f"- network: {entry['activation']} MLP, hidden {hidden}, {entry['weights']:,} weights; {entry['normalisation']}",
         f"- dataset: {t['samples']:,} samples ({t['train_samples']:,} training, {t['validation_samples']:,} validation), drawn as follows:",
         *["  " + line for line in data_ranges(entry, constants)],
-        f"- training: {t['epochs']} epochs, {_stopped(t['stopped'])}, {t['seconds']:g} s",
+        f"- training: {t['epochs']} epochs, {_stopped(t['stopped'])}, {t['seconds']:g} s wall time"
+        + (f" on {t['device']}" if t.get("device") else " (the device was not recorded)"),
         *refinement_lines(t),
         f"- validation loss ({t.get('loss', 'MSE of normalised outputs, 1.0 = predicting the mean')}): {t['validation_loss']:.4g}",
         f"- validation RMSE: {rmse_text(entry)}",

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import torch
 
+from .device import describe, of
 from .fit import physical_rmse
 from .model import hidden_widths
 from .synth import SAMPLE_VERSIONS, set_size
@@ -61,7 +62,7 @@ def saved_checkpoint(path: Path, key: dict, label: str, log=print):
     if not Path(path).exists():
         return None
     try:
-        saved = torch.load(path, weights_only=False)
+        saved = torch.load(path, weights_only=False, map_location="cpu")
     except (EOFError, OSError, RuntimeError, pickle.UnpicklingError) as e:
         log(f"  {label}: checkpoint {Path(path).name} is unreadable ({str(e).splitlines()[0][:120]}), training again")
         return None
@@ -73,7 +74,8 @@ def saved_checkpoint(path: Path, key: dict, label: str, log=print):
 
 def finished_checkpoint(spec, config, model, examples, rows, history, key, seconds, trained_with) -> dict:
     """A base training's finished checkpoint: the weights, the settings and the figures the
-    export and the card read. `rows` = (training rows, validation rows)."""
+    export and the card read (the device it trained on among them). `rows` = (training rows,
+    validation rows)."""
     train_rows, val_rows = rows
     return {
         "model": model.state_dict(), "done": True, "config": config.as_dict(), "training_key": key, "spec": spec.as_dict(),
@@ -81,6 +83,6 @@ def finished_checkpoint(spec, config, model, examples, rows, history, key, secon
         "samples": examples.n, "train_samples": len(train_rows), "validation_samples": len(val_rows),
         "validation_loss": min(history["validation_loss"]),
         "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),
-        "train_seconds": seconds, "trained_with": trained_with,
+        "train_seconds": seconds, "trained_with": trained_with, "device": describe(of(model)),
         "weights": model.weight_count(), "validation_rows": val_rows[:16].tolist(),
     }

@@ -2,7 +2,8 @@
 
     python -m training all --config tiny                 # ≈ minutes; writes to a fresh temp dir
     python -m training all --config full --jobs 2        # the shipped controllers → public/models
-    python -m training sweep                             # thesis 5.2 experiments → training/sweep
+    python -m training sweep --config cpu                # thesis 5.2 experiments on Ray → training/sweep
+    python -m training sweep --config full --address auto  # the thesis-size sweep on a running Ray cluster
     python -m training card --out public/models          # rewrite the model card (README.md), no training
     python -m training parity --out public/models        # rewrite parity_fixture.json from torch, no training
 
@@ -29,12 +30,14 @@ def parse(argv):
     p = argparse.ArgumentParser(prog="python -m training", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
     p.add_argument("step", choices=["synth", "train", "export", "all", "sweep", "card", "parity"])
-    p.add_argument("--config", default="tiny", help="tiny or full (default tiny)")
+    p.add_argument("--config", default="tiny", help="tiny or full (default tiny); for sweep: tiny, cpu or full")
     p.add_argument("--out", type=Path, help="where the models, manifest and report go "
                    "(default: full → public/models; tiny → a new temporary directory)")
     p.add_argument("--work", type=Path, help="datasets and checkpoints (default: full → "
                    "~/.cache/homunculus/training/full; tiny → OUT/work)")
     p.add_argument("--jobs", type=int, default=0, help="threads for synthesis and training (0 = every core)")
+    p.add_argument("--device", default="auto", help="where torch trains: auto (a CUDA GPU when torch sees one, else the CPU), "
+                   "cpu, cuda or cuda:N (default auto); synthesis runs on the CPU, and the export traces its ONNX files there")
     p.add_argument("--seed", type=int, help="the datasets' seed (default: the config's)")
     p.add_argument("--fresh", action="store_true", help="discard this config's datasets and checkpoints first")
     p.add_argument("--networks", help="synthesise, train or export only these: comma-separated names or kinds (motor, foveation, "
@@ -43,6 +46,8 @@ def parse(argv):
                    "files in DIR (a models directory, checked against its manifest; e.g. a copy of public/models) and are "
                    "fine-tuned, not trained from random weights (training/warm_start.py); give the same DIR to export")
     p.add_argument("--ship", action="store_true", help="allow a tiny run to write over public/models")
+    p.add_argument("--address", help="sweep: the Ray cluster to run on (e.g. auto, or HOST:6379; default: a local cluster "
+                   "of --jobs CPUs started for the run); every node needs this environment and WORK on a shared filesystem")
     return p.parse_args(argv)
 
 
@@ -50,8 +55,10 @@ def main(argv=None):
     args = parse(sys.argv[1:] if argv is None else argv)
     from .config import get_config
 
+    if args.address is not None and args.step != "sweep":
+        sys.exit(f"error: --address is for the sweep step, got step {args.step}")
     try:
-        config = get_config(args.config)
+        config = get_config(args.config if args.step != "sweep" else "tiny")  # a sweep's config is its own (sweep.SWEEPS)
     except ValueError as e:
         sys.exit(f"error: {e}")
     if args.seed is not None:
@@ -66,9 +73,29 @@ def main(argv=None):
     if args.warm_from is not None and (args.step not in ("train", "export") or args.networks is None):
         sys.exit("error: --warm-from is for the train and export steps with --networks (the motor nets to start from DIR's files)")
 
+    if args.step in ("train", "export", "all", "sweep"):  # export trains what is unfinished
+        from .device import resolve
+
+        try:
+            device = resolve(args.device)
+        except ValueError as e:
+            sys.exit(f"error: {e}")
+    else:
+        device = "cpu"
     if args.step == "sweep":
-        from .sweep import run_sweep
-        run_sweep(jobs=jobs, work=args.work or CACHE / "training" / "sweep", out=args.out or REPO / "training" / "sweep")
+        from .sweep import get_sweep, run_sweep
+
+        try:
+            get_sweep(args.config)
+        except ValueError as e:
+            sys.exit(f"error: {e}")
+        # The cpu sweep's results are committed in training/sweep; the others go to their own folders.
+        default_out = REPO / "training" / "sweep" if args.config == "cpu" else CACHE / "training" / f"sweep-{args.config}" / "out"
+        try:
+            run_sweep(jobs=jobs, work=args.work or CACHE / "training" / f"sweep-{args.config}", out=args.out or default_out,
+                      device=device, sweep_name=args.config, address=args.address)
+        except RuntimeError as e:
+            sys.exit(f"error: {e}")
         return 0
     if args.step == "card":  # from OUT's manifest.json and closed_loop_*.json (training/card.py)
         from .card import write_model_card_from_dir
@@ -120,7 +147,8 @@ def main(argv=None):
         synthesise(human, config, data_dir, jobs, names=None if args.networks is None else {s.dataset for s in chosen})
     if args.step in ("train", "export", "all"):  # export alone: loads the finished checkpoints
         try:
-            checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from)
+            checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from,
+                                    device=device)
         except (FileNotFoundError, ValueError) as e:
             sys.exit(f"error: {e}")
     if args.step in ("export", "all"):

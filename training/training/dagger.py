@@ -26,6 +26,7 @@ import torch
 
 from .synth import load_set, piece_seed, set_size, write_set
 from .checkpoint import continued_history, saved_checkpoint, weights_digest
+from .device import describe, of
 from .examples import Examples, split
 from .files import save_checkpoint
 from .fit import evaluate, fit, physical_rmse
@@ -94,9 +95,10 @@ def round_key(base_key: dict, config, k: int, previous_digest: str) -> dict:
     return {**base_key, "dagger_round": k, **settings, "driven_by": previous_digest}
 
 
-def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path, jobs: int, log=print) -> dict:
+def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path, jobs: int, log=print, device="cpu") -> dict:
     """The motor net of finished base checkpoint `base` after `config.dagger_rounds` rounds
-    (module header); returns the last round's finished checkpoint (the base one if 0 rounds)."""
+    (module header), fine-tuned on `device` (its data synthesised through the simulator on the
+    CPU); returns the last round's finished checkpoint (the base one if 0 rounds)."""
     state, rounds = base, []
     for k in range(1, config.dagger_rounds + 1):
         path = Path(checkpoint_dir) / f"{spec.name}.dagger{k}.pt"
@@ -108,6 +110,7 @@ def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path
             continue
         model = build_model(spec, config)
         model.load_state_dict(state["model"])
+        model.to(device)
         started = time.time()
         synthesise_round(human, spec, config, model, k, data_dir, jobs, log)
         examples, train_rows, val_rows = _union(spec, config, data_dir, k)
@@ -129,6 +132,7 @@ def refine(spec, config, base: dict, human, data_dir: Path, checkpoint_dir: Path
             "validation_rmse": physical_rmse(model, examples, val_rows, config.batch_size),
             "train_seconds": state["train_seconds"] + seconds, "base_validation_loss": base["validation_loss"],
             "initialised_from": base.get("initialised_from"),  # warm_start.py; None for random weights
+            "device": describe(of(model)),
             "dagger": rounds,
         }
         save_checkpoint(state, path)

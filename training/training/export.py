@@ -171,6 +171,8 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             "stopped": checkpoint["history"]["stopped"], "validation_loss": checkpoint["validation_loss"],
             "loss": loss_text(spec, config),
             "validation_rmse": checkpoint["validation_rmse"], "seconds": round(checkpoint["train_seconds"], 1),
+            # Where torch trained it (device.describe); None in checkpoints made before it was recorded.
+            "device": checkpoint.get("device"),
             "loss_curve": str(plot.relative_to(out)),
             # Motor nets: the DAgger rounds after the base training (dagger.py), None otherwise.
             "dagger": checkpoint.get("dagger"),

@@ -33,11 +33,23 @@ def write_file(path, content):
 
 
 def save_checkpoint(state: dict, path):
-    """torch.save through `replacing`."""
+    """torch.save through `replacing`, every tensor in `state` on the CPU: a checkpoint written
+    by a run on a GPU loads, resumes and exports on a machine without one (device.py)."""
     import torch  # here, so that the card (card.py) writes without loading torch
 
     with replacing(path) as partial:
-        torch.save(state, partial)
+        torch.save(_on_cpu(state, torch), partial)
+
+
+def _on_cpu(value, torch):
+    """`value` with its tensors (in dicts, lists and tuples, as state dicts nest them) on the CPU."""
+    if isinstance(value, torch.Tensor):
+        return value.cpu()
+    if isinstance(value, dict):
+        return {k: _on_cpu(v, torch) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return type(value)(_on_cpu(v, torch) for v in value)
+    return value
 
 
 def _fsync(path):

@@ -3,11 +3,13 @@ validation loss with patience. Here too: the normalisation a model carries (from
 training rows), the loss's row weights, and the validation figures. `fit_group` trains
 several networks on the same rows together; `fit` is a group of one."""
 
+import math
 import time
 
 import numpy as np
 import torch
 
+from . import device as devices
 from .files import save_checkpoint
 
 
@@ -59,8 +61,8 @@ def row_weights(spec, config, y):
     # A scene without a ball (label exactly (0, 0)) weighs as a ball foveation_no_ball_weight_deg
     # away: at the fovea's weight the empty scenes would outweigh all the rest, and the net
     # would learn to answer ≈ 0 for far balls.
-    angle = torch.where(angle == 0, torch.deg2rad(torch.tensor(config.foveation_no_ball_weight_deg)), angle)
-    return 1.0 / (angle + float(torch.deg2rad(torch.tensor(c)))) ** 2
+    angle = torch.where(angle == 0, angle.new_tensor(math.radians(config.foveation_no_ball_weight_deg)), angle)
+    return 1.0 / (angle + math.radians(c)) ** 2
 
 
 def weighted_mse(pred, target, weights, reduction="mean"):
@@ -71,12 +73,18 @@ def weighted_mse(pred, target, weights, reduction="mean"):
     return (weights * rows).sum() / weights.sum() if reduction == "mean" else (weights * rows).sum()
 
 
+def on(device, *tensors):
+    """The tensors on `device` (a batch gathered on the CPU, for a model elsewhere)."""
+    return tuple(t.to(device, non_blocking=True) for t in tensors)
+
+
 def evaluate(model, examples, rows, batch_size, config=None):
     model.eval()
+    device = devices.of(model)
     total, count = 0.0, 0.0
     with torch.no_grad():
         for k in range(0, len(rows), 4 * batch_size):
-            x, y = examples.batch(rows[k:k + 4 * batch_size])
+            x, y = on(device, *examples.batch(rows[k:k + 4 * batch_size]))
             pred = model.normalised(model.normalise(x))
             w = row_weights(examples.spec, config, y) if config is not None else None
             total += weighted_mse(pred, model.normalised_target(x, y), w, reduction="sum").item()
@@ -171,12 +179,13 @@ def fit_group(models, examples_list, train_rows, val_rows, config, *, learning_r
             r.model.train()
             r.total, r.count = 0.0, 0
         order = np.random.default_rng((config.seed, epoch)).permutation(train_rows)
+        device = devices.of(active[0].model)  # the group's models are on one device (train.py)
         for b in range(0, len(order), config.batch_size):
             index = order[b:b + config.batch_size]
-            x = active[0].examples.inputs(index)
+            (x,) = on(device, active[0].examples.inputs(index))
             xn = active[0].model.normalise(x).detach() if shared else None
             for r in active:
-                r.step(xn if shared else r.model.normalise(x), x, r.examples.labels(index))
+                r.step(xn if shared else r.model.normalise(x), x, *on(device, r.examples.labels(index)))
         seconds = time.time() - started
         for r in active:
             r.end_epoch(val_rows, seconds, log)
@@ -194,9 +203,10 @@ def fit(model, examples, train_rows, val_rows, config, *, learning_rate=None, ma
 def physical_rmse(model, examples, rows, batch_size):
     """Validation RMSE per output in the output's own units (rad or m)."""
     model.eval()
-    se = torch.zeros(examples.spec.n_out, dtype=torch.float64)
+    device = devices.of(model)
+    se = torch.zeros(examples.spec.n_out, dtype=torch.float64, device=device)
     with torch.no_grad():
         for k in range(0, len(rows), 4 * batch_size):
-            x, y = examples.batch(rows[k:k + 4 * batch_size])
+            x, y = on(device, *examples.batch(rows[k:k + 4 * batch_size]))
             se += ((model(x) - y).double() ** 2).sum(0)
     return (se / len(rows)).sqrt().tolist()

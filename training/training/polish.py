@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 from .checkpoint import continued_history, saved_checkpoint, weights_digest
+from .device import describe, of
 from .examples import group_examples, split
 from .files import save_checkpoint
 from .fit import fit_group, physical_rmse
@@ -27,8 +28,8 @@ def polish_key(base: dict, config) -> dict:
     return {**base["training_key"], **settings, "polished_from": weights_digest(base["model"])}
 
 
-def polish_group(specs, config, bases: dict, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
-    """Polishes the finished base checkpoints `bases[spec.name]` of `specs` (one dataset);
+def polish_group(specs, config, bases: dict, data_dir: Path, checkpoint_dir: Path, log=print, device="cpu") -> dict:
+    """Polishes the finished base checkpoints `bases[spec.name]` of `specs` (one dataset) on `device`;
     returns the polished checkpoints by name (kept ones loaded, the rest trained)."""
     results, pending = {}, []
     for spec in specs:
@@ -48,7 +49,7 @@ def polish_group(specs, config, bases: dict, data_dir: Path, checkpoint_dir: Pat
     for spec, base, *_ in pending:
         model = build_model(spec, config)
         model.load_state_dict(base["model"])  # weights and normalisation
-        models.append(model)
+        models.append(model.to(device))
     slow = dataclasses.replace(config, learning_rate=config.polish_learning_rate, patience=config.polish_patience)
     started = time.time()
     histories = fit_group(models, examples_list, train_rows, val_rows, slow, max_epochs=config.polish_epochs,
@@ -66,6 +67,7 @@ def polish_group(specs, config, bases: dict, data_dir: Path, checkpoint_dir: Pat
             "validation_loss": min(base["validation_loss"], *history["validation_loss"]),
             "validation_rmse": physical_rmse(model, ex, val_rows, config.batch_size) if improved else base["validation_rmse"],
             "train_seconds": base["train_seconds"] + seconds, "base_validation_loss": base["validation_loss"],
+            "device": describe(of(model)),
             "polish": {"learning_rate": config.polish_learning_rate, "epochs": len(history["validation_loss"]),
                        "stopped": history["stopped"], "validation_loss_before": base["validation_loss"],
                        "validation_loss": min(history["validation_loss"]), "kept": "polished" if improved else "base"},

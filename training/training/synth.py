@@ -86,18 +86,53 @@ def _generate(human, name: str, n: int, seed: int, start: int, piece: int, jobs:
     return human.synth_limb_perception(n, seed, start=start, jobs=jobs)
 
 
-def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=print) -> Path:
-    """Writes (or completes) the set `name` under data_dir/name and returns its directory."""
+def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=print, ray=None) -> Path:
+    """Writes (or completes) the set `name` under data_dir/name and returns its directory.
+    With `ray` (cluster.connect), the pieces are generated as tasks over the cluster, each on
+    its own `homunculus_sim.Human(seed=0)` (the body `human` must be), and written here as
+    they come: the same rows and digests as a single process writes (module header)."""
     n, seed = set_size(config, name), config.seed
     meta = {"set": name, "samples": n, "seed": seed, "piece": config.piece, "dims": _dims(human, name), "version": SAMPLE_VERSIONS[name]}
+    produce = None if ray is None else _cluster_pieces(ray, name, seed, config.piece, n)
     return write_set(Path(data_dir) / name, meta, _arrays(name, n, meta["dims"]),
-                     lambda start, count, p: _generate(human, name, count, seed, start, p, jobs), log)
+                     lambda start, count, p: _generate(human, name, count, seed, start, p, jobs), log, produce)
 
 
-def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
+_WORKER_HUMAN = {}  # a cluster worker's body, built once per worker process
+
+
+def _piece_task(name: str, seed: int, start: int, count: int, piece: int):
+    """A piece generated in a Ray worker (synthesise_set with `ray`)."""
+    import homunculus_sim as hs
+
+    from .cluster import worker_threads
+
+    if "human" not in _WORKER_HUMAN:
+        _WORKER_HUMAN["human"] = hs.Human(seed=0)
+    return _generate(_WORKER_HUMAN["human"], name, count, seed, start, piece, worker_threads())
+
+
+def _cluster_pieces(ray, name: str, seed: int, size: int, n: int):
+    """write_set's `produce` over a Ray cluster: pieces as tasks, at most two per CPU in flight."""
+    from .cluster import RETRIES, as_completed, cpus
+
+    task = ray.remote(max_retries=RETRIES)(_piece_task)
+
+    def produce(pieces):
+        submit = lambda p: task.remote(name, seed, p * size, min(size, n - p * size), p)  # noqa: E731
+        for p, parts in as_completed(ray, pieces, in_flight=2 * cpus(ray), submit=submit):
+            if isinstance(parts, Exception):
+                raise RuntimeError(f"synth {name}: piece {p} failed on the cluster: {parts}") from parts
+            yield p, parts
+
+    return produce
+
+
+def write_set(out: Path, meta: dict, shapes: dict, generate, log=print, produce=None) -> Path:
     """Writes (or completes) a set of `meta["samples"]` rows into out/<key>.npy (`shapes`:
     key → (shape, dtype)) in pieces of `meta["piece"]` rows, `generate(start, count, piece)`
-    returning one part per key; progress.json records `meta`, the pieces done and their
+    returning one part per key (or `produce(pieces)` yielding (piece, parts) for the pieces
+    still to write, in any order: synthesise_set's cluster); progress.json records `meta`, the pieces done and their
     digests (module header), and data under other `meta` are written again — but for a
     larger sample count alone, which keeps the whole pieces already written (piece p is the
     same in a set of any size: motor pieces are seeded by their index, perception samples
@@ -126,12 +161,12 @@ def write_set(out: Path, meta: dict, shapes: dict, generate, log=print) -> Path:
     if done:
         log(f"  {name}: resuming, {len(done)} of {len(pieces)} pieces done")
     started = time.time()
+    todo = [p for p in pieces if p not in done]
+    if produce is None:
+        produce = lambda ps: ((p, generate(p * size, min(size, n - p * size), p)) for p in ps)  # noqa: E731
     with tqdm(total=n, desc=f"synth {name}", unit="sample", initial=min(n, len(done) * size), leave=True) as bar:
-        for p in pieces:
-            if p in done:
-                continue
+        for p, parts in produce(todo):
             start, count = p * size, min(size, n - p * size)
-            parts = generate(start, count, p)
             for key, part in zip(arrays, parts):
                 arrays[key][start:start + count] = part
             for a in arrays.values():

@@ -11,8 +11,11 @@ import dataclasses
 import time
 from pathlib import Path
 
+import torch
+
 from .checkpoint import finished_checkpoint, saved_checkpoint, training_key
 from .dagger import refine
+from .device import describe
 from .examples import group_examples, split
 from .files import save_checkpoint
 from .fit import fit_group, normalisation, same_input
@@ -21,14 +24,14 @@ from .polish import polish_group
 from .warm_start import warm_start
 
 
-def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
+def train_network(spec, config, data_dir: Path, checkpoint_dir: Path, log=print, device="cpu") -> dict:
     """Trains one network (or resumes / keeps it) and returns its finished checkpoint."""
-    return train_group([spec], config, data_dir, checkpoint_dir, log)[spec.name]
+    return train_group([spec], config, data_dir, checkpoint_dir, log, device)[spec.name]
 
 
-def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
-    """Trains networks of one dataset together (fit_group), each resumed or kept on its own;
-    returns their finished checkpoints by name."""
+def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, device="cpu") -> dict:
+    """Trains networks of one dataset together (fit_group) on `device`, each resumed or kept
+    on its own; returns their finished checkpoints by name."""
     results, pending = {}, []
     for spec in specs:
         checkpoint = Path(checkpoint_dir) / f"{spec.name}.pt"
@@ -50,7 +53,7 @@ def train_group(specs, config, data_dir: Path, checkpoint_dir: Path, log=print) 
         # a run that resumes after a kill, or trains some networks, starts each as a whole run does.
         model = build_model(spec, config, seed=config.seed * 100 + spec.number)
         model.set_normalisation(*normalisation(ex, train_rows, config, model))
-        models.append(model)
+        models.append(model.to(device))
     if len(pending) > 1:
         log(f"  training together ({'one shared input batch' if same_input(models, examples_list) else 'separate inputs'}): "
             f"{', '.join(spec.name for spec, *_ in pending)}")
@@ -93,30 +96,32 @@ def select_networks(specs, names: str | None):
     return [s for s in specs if s.name in wanted or s.kind in wanted]
 
 
-def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, human=None, jobs: int = 1, warm_from=None) -> dict:
+def train_all(specs, config, data_dir: Path, checkpoint_dir: Path, log=print, human=None, jobs: int = 1, warm_from=None,
+              device="cpu") -> dict:
     """Trains (or resumes, or keeps) `specs`, then refines them: the motor nets by
     `config.dagger_rounds` DAgger rounds (dagger.py; synthesis through `human` on `jobs`
     threads), the perception nets by a polish at a lower learning rate (polish.py). With
     `warm_from` (a models directory), the motor nets start from their files there
     (warm_start.py) instead of a base training, and `config.warm_dagger_rounds` rounds follow.
-    Returns the finished checkpoints by name — the refined ones."""
+    Every network trains on `device` (a torch device; device.resolve). Returns the finished
+    checkpoints by name — the refined ones."""
     if warm_from is not None and any(spec.kind != "motor" for spec in specs):
         raise ValueError("--warm-from starts motor nets only; name them with --networks (e.g. --networks motor)")
 
     Path(checkpoint_dir).mkdir(parents=True, exist_ok=True)
-    log(f"train: {len(specs)} networks ({config.name}), checkpoints in {checkpoint_dir}")
+    log(f"train: {len(specs)} networks ({config.name}) on {describe(torch.device(device))}, checkpoints in {checkpoint_dir}")
     refining = config if warm_from is None else dataclasses.replace(config, dagger_rounds=config.warm_dagger_rounds)
     results = {}
     for group in training_groups(specs):
         if warm_from is not None:
-            results.update({spec.name: warm_start(spec, config, warm_from, data_dir, checkpoint_dir, log) for spec in group})
+            results.update({spec.name: warm_start(spec, config, warm_from, data_dir, checkpoint_dir, log, device) for spec in group})
         else:
-            results.update(train_group(group, config, data_dir, checkpoint_dir, log))
+            results.update(train_group(group, config, data_dir, checkpoint_dir, log, device))
         if group[0].kind != "motor" and config.polish_epochs > 0:
-            results.update(polish_group(group, config, results, data_dir, checkpoint_dir, log))
+            results.update(polish_group(group, config, results, data_dir, checkpoint_dir, log, device))
         for spec in group:
             if spec.kind == "motor" and refining.dagger_rounds > 0:
                 if human is None:
                     raise ValueError("train_all: DAgger rounds synthesise through the simulator; pass human")
-                results[spec.name] = refine(spec, refining, results[spec.name], human, data_dir, checkpoint_dir, jobs, log)
+                results[spec.name] = refine(spec, refining, results[spec.name], human, data_dir, checkpoint_dir, jobs, log, device)
     return {spec.name: results[spec.name] for spec in specs}

@@ -60,9 +60,9 @@ def shipped_weights(spec, config, models_dir: Path):
     return tensors, digest
 
 
-def warm_start(spec, config, models_dir: Path, data_dir: Path, checkpoint_dir: Path, log=print) -> dict:
-    """The base checkpoint of motor net `spec` fine-tuned from its shipped file (module header),
-    resumed or kept like a base training's."""
+def warm_start(spec, config, models_dir: Path, data_dir: Path, checkpoint_dir: Path, log=print, device="cpu") -> dict:
+    """The base checkpoint of motor net `spec` fine-tuned from its shipped file (module header)
+    on `device`, resumed or kept like a base training's."""
     weights, digest = shipped_weights(spec, config, models_dir)
     key = {**training_key(spec, config), "initialised_from": digest,
            **{f: getattr(config, f) for f in ("dagger_learning_rate", "dagger_epochs")}}
@@ -73,6 +73,7 @@ def warm_start(spec, config, models_dir: Path, data_dir: Path, checkpoint_dir: P
         return saved
     model = build_model(spec, config)
     model.load_state_dict(weights)
+    model.to(device)
     (examples,) = group_examples([spec], data_dir)
     train_rows, val_rows = split(examples.n, config.validation_fraction, config.seed)
     before = evaluate(model, examples, val_rows, config.batch_size, config)
