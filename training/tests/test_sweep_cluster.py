@@ -111,3 +111,31 @@ def test_a_bad_sweep_config_or_address_is_refused_by_name(tmp_path):
     r = subprocess.run([sys.executable, "-m", "training", "train", "--address", "auto"], cwd=TRAINING, capture_output=True, text=True,
                        env=ENV, timeout=120)
     assert r.returncode != 0 and "--address is for the sweep step" in r.stderr, r.stderr[-2000:]
+
+
+def test_each_initialisation_of_the_init_experiment_draws_its_kind_of_weights():
+    import math
+
+    import torch
+
+    from training.model import INITS, MLP
+
+    fan_in = 400
+    first = {name: MLP(fan_in, (300, 8), 2, init=name, seed=1).net[0].weight.detach() for name in INITS}
+    assert torch.count_nonzero(first["zeros"]) == 0 and bool((first["ones"] == 1).all())
+    assert abs(first["he_normal"].std().item() - math.sqrt(2 / fan_in)) < 0.05 * math.sqrt(2 / fan_in)
+    assert first["he_uniform"].abs().max().item() <= math.sqrt(6 / fan_in)
+    assert first["lecun_uniform"].abs().max().item() <= math.sqrt(3 / fan_in)
+    assert first["uniform"].abs().max().item() <= 0.05 and abs(first["normal"].std().item() - 0.05) < 0.0025
+    assert torch.allclose(first["orthogonal"] @ first["orthogonal"].T, torch.eye(300), atol=1e-4)
+    assert abs(first["glorot_uniform"].abs().max().item() - math.sqrt(6 / (fan_in + 300))) < 0.01 * math.sqrt(6 / (fan_in + 300))
+    # The shipped nets' init is the default: torch's He normal, the first draw from the seed's generator.
+    he = torch.empty(300, fan_in)
+    torch.nn.init.kaiming_normal_(he, nonlinearity="relu", generator=torch.Generator().manual_seed(1))
+    assert torch.equal(MLP(fan_in, (300, 8), 2, seed=1).net[0].weight.detach(), he)
+    try:
+        MLP(fan_in, (8,), 2, init="xavier")
+    except ValueError as e:
+        assert "'xavier'" in str(e)
+    else:
+        raise AssertionError("an unknown init was accepted")

@@ -21,6 +21,22 @@ ACTIVATIONS = {
 }
 
 
+# Initial weights (thesis 5.2.1's weight-initialisation experiment, Keras's names): every
+# shipped net starts He-normal; "uniform" and "normal" are Keras's U(±0.05) and N(0, 0.05²).
+INITS = {
+    "he_normal": lambda w, g: nn.init.kaiming_normal_(w, nonlinearity="relu", generator=g),
+    "he_uniform": lambda w, g: nn.init.kaiming_uniform_(w, nonlinearity="relu", generator=g),
+    "lecun_uniform": lambda w, g: nn.init.kaiming_uniform_(w, nonlinearity="linear", generator=g),
+    "glorot_normal": lambda w, g: nn.init.xavier_normal_(w, generator=g),
+    "glorot_uniform": lambda w, g: nn.init.xavier_uniform_(w, generator=g),
+    "orthogonal": lambda w, g: nn.init.orthogonal_(w, generator=g),
+    "uniform": lambda w, g: nn.init.uniform_(w, -0.05, 0.05, generator=g),
+    "normal": lambda w, g: nn.init.normal_(w, 0.0, 0.05, generator=g),
+    "zeros": lambda w, g: nn.init.zeros_(w),
+    "ones": lambda w, g: nn.init.ones_(w),
+}
+
+
 FEATURES = ("rgb", "red", "rgb+red", "hue", "rgb+hue", "signed-red", "red+signed-red")
 
 
@@ -75,8 +91,10 @@ class OpponentFeatures(nn.Module):
 
 class MLP(nn.Module):
     def __init__(self, n_in: int, hidden, n_out: int, activation: str = "relu", features: str = "rgb", current=None,
-                 joined: int = 0, seed=None):
+                 joined: int = 0, seed=None, init: str = "he_normal"):
         super().__init__()
+        if init not in INITS:
+            raise ValueError(f"init must be one of {', '.join(INITS)}, got {init!r}")
         # (start, stop) of the input columns that the output is taken relative to, or None.
         self.current = None if current is None else (int(current[0]), int(current[1]))
         if self.current is not None and (self.current[1] - self.current[0] != n_out or not 0 <= self.current[0] < self.current[1] <= n_in):
@@ -102,7 +120,7 @@ class MLP(nn.Module):
         generator = None if seed is None else torch.Generator().manual_seed(seed)  # None: torch's global one
         for layer in self.modules():
             if isinstance(layer, nn.Linear):
-                nn.init.kaiming_normal_(layer.weight, nonlinearity="relu", generator=generator)  # He normal
+                INITS[init](layer.weight, generator)  # He normal unless asked otherwise
                 nn.init.zeros_(layer.bias)
         width = self.feature_width + self.joined
         self.register_buffer("in_mean", torch.zeros(width))
@@ -165,7 +183,8 @@ def current_columns(spec, config):
     return (start, start + spec.n_out)
 
 
-def build_model(spec, config, hidden=None, activation="relu", features=None, seed=None):
-    """`spec`'s MLP under `config`; `seed` draws its initial weights (None: from torch's global generator)."""
+def build_model(spec, config, hidden=None, activation="relu", features=None, seed=None, init="he_normal"):
+    """`spec`'s MLP under `config`; `seed` draws its initial weights (None: from torch's global generator), `init` says how (INITS)."""
     return MLP(spec.n_in, tuple(hidden or hidden_widths(spec, config)), spec.n_out, activation,
-               features=features or features_of(spec, config), current=current_columns(spec, config), joined=spec.posture, seed=seed)
+               features=features or features_of(spec, config), current=current_columns(spec, config), joined=spec.posture, seed=seed,
+               init=init)

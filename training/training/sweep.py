@@ -1,6 +1,7 @@
-"""The thesis 5.2.1 experiments on the foveation network (left eye): network shape, depth,
-width, Adam learning rate and activation function (and, beyond the thesis, dataset size and
-a fixed colour-opponent input stage). Each variant is one run, scheduled as a Ray task
+"""The thesis 5.2.1 experiments on a perception network (the left eye's foveation net, or a
+limb-perception net): network shape, depth, width, Adam learning rate, weight
+initialisation and activation function (and, beyond the thesis, dataset size and a fixed
+colour-opponent input stage). Each variant is one run, scheduled as a Ray task
 (cluster.py) on a local cluster or the one at --address; the dataset is synthesised first,
 its pieces spread over the same cluster. Writes one validation-loss plot per experiment,
 results.json and a README.md table (epochs to converge, time per epoch, best validation
@@ -10,7 +11,8 @@ error) under OUT (the `cpu` sweep's: training/sweep/).
 
 Sweeps (SWEEPS): `tiny` (a few runs in minutes, run by the test suite), `cpu` (the 40,000-sample
 sweep that fits a laptop; its results are committed in training/sweep/), `full` (the thesis's
-architectures at 500,000 samples: days of CPU, hours on a GPU cluster).
+architectures at 500,000 samples: weeks of a laptop's CPU, hours on a GPU cluster) and
+`full-limb` (the same on the left eye's left-arm perception net).
 
 Every run writes under WORK/runs/<run key>/ its checkpoint after each epoch and, once
 finished, result.json; a run whose worker dies is retried by Ray and resumes from its last
@@ -54,7 +56,8 @@ class Sweep:
     patience: int
     piece: int  # samples per resumable (and, on a cluster, parallel) piece of the dataset
     base: tuple  # the hidden widths the runs vary from
-    experiments: dict  # experiment → variant label → settings (hidden, learning_rate, activation, features, train_samples)
+    experiments: dict  # experiment → variant label → settings (hidden, learning_rate, activation, init, features, train_samples)
+    network: str = "foveation_left"  # the network swept (networks.py)
 
 
 def _cpu_experiments():
@@ -100,8 +103,7 @@ def _numbered(shapes):
 def _full_experiments():
     """The thesis 5.2.1 lists as printed (its input was 10,800 photoreceptor values; ours is
     the shipped retina's), at its 6-hidden-layer taper where it fixed the architecture. Not
-    here: its weight-initialisation experiment (every net here starts He-normal) and its
-    learning rates below 1e-8, which it reports do not converge."""
+    here: its learning rates below 1e-8, which it reports do not converge."""
     return {
         "shape": _numbered([(100, 200), (200, 100), (300, 200, 100), (100, 200, 300), THESIS[1:], tuple(reversed(THESIS[1:])),
                             (100, 250, 500, 250, 100), (500, 250, 100, 250, 500), (10_000, 10_000), (20_000, 10_000),
@@ -112,6 +114,8 @@ def _full_experiments():
         "width": _numbered([(100, 100), (1_000, 1_000), (10_000, 10_000), (200, 100), (2_000, 1_000), (20_000, 10_000),
                             (100, 200), (1_000, 2_000), (10_000, 20_000)]),
         "learning_rate": {f"{lr:g}": {"learning_rate": lr} for lr in (1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)},
+        "init": {i: {"init": i} for i in ("uniform", "lecun_uniform", "normal", "orthogonal", "zeros", "ones", "he_uniform",
+                                          "he_normal", "glorot_uniform", "glorot_normal")},
         "activation": {a: {"activation": a} for a in ("linear", "softplus", "softsign", "hardsigmoid", "sigmoid", "tanh", "relu")},
         "dataset_size": {f"{n // 1000}k": {"train_samples": n} for n in (100_000, 250_000, 450_000)},
         "features": {"rgb (the ONV, thesis)": {}, "red opponent": {"features": "red"}, "rgb + red opponent": {"features": "rgb+red"}},
@@ -126,6 +130,8 @@ SWEEPS = {
                  experiments=_cpu_experiments()),
     "full": Sweep("full", samples=500_000, size_samples=(100_000, 250_000, 450_000), epochs=100, patience=5, piece=10_000,
                   base=THESIS, experiments=_full_experiments()),
+    "full-limb": Sweep("full-limb", samples=500_000, size_samples=(100_000, 250_000, 450_000), epochs=100, patience=5,
+                       piece=10_000, base=THESIS, experiments=_full_experiments(), network="perception_left_eye_left_arm"),
 }
 
 
@@ -143,8 +149,8 @@ def run_key(sweep: Sweep, settings: dict) -> str:
     """A run's directory name: the sweep's data and training settings and the variant's own,
     its defaults filled in (so identical runs across experiments train once)."""
     full = {"hidden": sweep.base, "learning_rate": sweep_config(sweep).learning_rate, "activation": "relu", "features": "rgb",
-            **settings}
-    text = json.dumps({"sweep": sweep.name, "samples": sweep.samples, "epochs": sweep.epochs, "patience": sweep.patience,
+            "init": "he_normal", **settings}
+    text = json.dumps({"sweep": sweep.name, "network": sweep.network, "samples": sweep.samples, "epochs": sweep.epochs, "patience": sweep.patience,
                        **_jsonable(full)}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
@@ -152,7 +158,8 @@ def run_key(sweep: Sweep, settings: dict) -> str:
 def sweep_config(sweep: Sweep):
     """The pipeline config the sweep's runs train under."""
     total = sweep.samples + max(0, max(sweep.size_samples) - int(sweep.samples * 0.9))
-    return dataclasses.replace(get_config("full"), name=f"sweep-{sweep.name}", foveation_samples=total, piece=sweep.piece,
+    return dataclasses.replace(get_config("full"), name=f"sweep-{sweep.name}", foveation_samples=total,
+                               limb_perception_samples=total, piece=sweep.piece,
                                max_epochs=sweep.epochs, patience=sweep.patience)
 
 
@@ -185,12 +192,12 @@ def train_run(sweep_name: str, work: str, settings: dict, device: str = "cpu", t
     write_file(attempts_file, json.dumps(attempts))
     torch.set_num_threads(threads or worker_threads())
 
-    spec = next(s for s in human_specs(hs.Human(seed=0)) if s.name == "foveation_left")
-    examples = Examples(spec, load_set(Path(work) / "data", "foveation"))
+    spec = _spec(sweep)
+    examples = Examples(spec, load_set(Path(work) / "data", spec.dataset))
     train_rows, val_rows = _rows(sweep, config, examples.n, settings)
     torch.manual_seed(config.seed)
     model = build_model(spec, config, hidden=settings.get("hidden", sweep.base), activation=settings.get("activation", "relu"),
-                        features=settings.get("features", "rgb"))
+                        features=settings.get("features", "rgb"), init=settings.get("init", "he_normal"))
     model.set_normalisation(*normalisation(examples, train_rows, config, model))
     model.to(device)
     checkpoint, key = run_dir / "checkpoint.pt", {"run": run_key(sweep, settings), **_jsonable(settings)}
@@ -206,7 +213,9 @@ def train_run(sweep_name: str, work: str, settings: dict, device: str = "cpu", t
         "settings": _jsonable(settings), "weights": model.weight_count(), "megabytes_float32": model.weight_count() * 4 / 1e6,
         "history": history, "best_validation_loss": best, "epochs_to_converge": converged,
         "seconds_per_epoch": sum(history["epoch_seconds"]) / len(history["epoch_seconds"]),
-        "validation_rmse_deg": [v * 57.29578 for v in rmse], "seconds": time.time() - started,
+        # Foveation answers angles (rad → deg), limb perception a vector (m).
+        **({"validation_rmse_deg": [v * 57.29578 for v in rmse]} if spec.kind == "foveation" else {"validation_rmse_m": rmse}),
+        "seconds": time.time() - started,
         "train_samples": len(train_rows), "validation_samples": len(val_rows),
         "device": describe(next(model.parameters()).device), "host": os.uname().nodename, "attempts": len(attempts),
     }
@@ -215,7 +224,7 @@ def train_run(sweep_name: str, work: str, settings: dict, device: str = "cpu", t
     return result
 
 
-def plot(name, runs, path):
+def plot(name, runs, path, network="foveation_left"):
     fig, ax = plt.subplots(figsize=(6, 3.8), dpi=100)
     for label, r in runs.items():
         v = r["history"]["validation_loss"]
@@ -223,7 +232,7 @@ def plot(name, runs, path):
     ax.set_yscale("log")
     ax.set_xlabel("epoch")
     ax.set_ylabel("validation MSE (normalised)")
-    ax.set_title(f"Foveation DNN (left eye): {name.replace('_', ' ')}")
+    ax.set_title(f"{network}: {name.replace('_', ' ')}")
     ax.legend(fontsize=8)
     fig.tight_layout()
     with replacing(path) as partial:
@@ -231,23 +240,36 @@ def plot(name, runs, path):
     plt.close(fig)
 
 
+def _spec(sweep: Sweep):
+    import homunculus_sim as hs
+
+    return next(s for s in human_specs(hs.Human(seed=0)) if s.name == sweep.network)
+
+
+def _rmse_text(result: dict) -> str:
+    """A run's validation RMSE per output: Δθ, Δφ in degrees, or a vector's x, y, z in cm."""
+    if "validation_rmse_deg" in result:
+        return "Δθ, Δφ " + ", ".join(f"{v:.2f}" for v in result["validation_rmse_deg"][:2]) + "°"
+    return "x, y, z " + ", ".join(f"{100 * v:.1f}" for v in result["validation_rmse_m"]) + " cm"
+
+
 def write_readme(results, out: Path, sweep: Sweep, config):
     sizes = ", ".join(f"{n:,}" for n in sweep.size_samples)
     lines = [
-        f"# Thesis 5.2.1: foveation-network experiments (the `{sweep.name}` sweep)", "",
+        f"# Thesis 5.2.1: {sweep.network} experiments (the `{sweep.name}` sweep)", "",
         f"Reproduce: `npm run train -- sweep --config {sweep.name}` (`python -m training sweep --config {sweep.name}`). "
-        f"Dataset: {sweep.samples:,} foveation samples (the size experiment: {sizes} training rows, the same validation rows) "
+        f"Dataset: {sweep.samples:,} {_spec(sweep).dataset.replace('_', ' ')} samples (the size experiment: {sizes} training rows, the same validation rows) "
         f"(seed {config.seed}), 9:1 split, Adam (lr {config.learning_rate:g} unless varied), batch {config.batch_size}, "
         f"MSE on normalised outputs, early stopping with patience {config.patience}, at most {config.max_epochs} epochs. "
         "Epochs to converge: the first epoch within 5 % of the best validation loss.", "",
-        "| experiment | variant | weights | MB (f32) | epochs to converge | s / epoch | best validation MSE | RMSE Δθ, Δφ (deg) | device |",
+        "| experiment | variant | weights | MB (f32) | epochs to converge | s / epoch | best validation MSE | validation RMSE | device |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for name, runs in results.items():
         for label, r in runs.items():
             lines.append(f"| {name} | {label} | {r['weights']:,} | {r['megabytes_float32']:.2f} | {r['epochs_to_converge']} | "
                          f"{r['seconds_per_epoch']:.1f} | {r['best_validation_loss']:.4f} | "
-                         f"{r['validation_rmse_deg'][0]:.2f}, {r['validation_rmse_deg'][1]:.2f} | {r.get('device', 'cpu')} |")
+                         f"{_rmse_text(r)} | {r.get('device', 'cpu')} |")
     lines += ["", *[f"![{name}]({name}.png)" for name in results], ""]
     conclusions = out / "conclusions.md"
     write_file(out / "README.md", "\n".join(lines) + "\n" + (conclusions.read_text() if conclusions.exists() else ""))
@@ -266,7 +288,7 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print, device="cpu", sweep_n
     config = sweep_config(sweep)
     work, out = Path(work), Path(out)
     ray = connect(address, jobs, log)
-    synthesise_set(hs.Human(seed=0), config, "foveation", work / "data", jobs, log, ray=ray)
+    synthesise_set(hs.Human(seed=0), config, _spec(sweep).dataset, work / "data", jobs, log, ray=ray)
     variants = {(name, label): settings for name, runs in sweep.experiments.items() for label, settings in runs.items()}
     unique = {}
     for settings in variants.values():  # identical settings across experiments train once
@@ -291,7 +313,7 @@ def run_sweep(jobs: int, work: Path, out: Path, log=print, device="cpu", sweep_n
     out.mkdir(parents=True, exist_ok=True)
     for name, runs in sweep.experiments.items():
         results[name] = {label: finished[run_key(sweep, settings)] for label, settings in runs.items()}
-        plot(name, results[name], out / f"{name}.png")
+        plot(name, results[name], out / f"{name}.png", sweep.network)
     write_file(out / "results.json", json.dumps(results, indent=1) + "\n")
     write_readme(results, out, sweep, config)
     log(f"sweep: {sum(len(v) for v in results.values())} variants → {out}")
