@@ -110,7 +110,7 @@ def test_a_bad_sweep_config_or_address_is_refused_by_name(tmp_path):
     assert r.returncode != 0 and "'huge'" in r.stderr, r.stderr[-2000:]
     r = subprocess.run([sys.executable, "-m", "training", "train", "--address", "auto"], cwd=TRAINING, capture_output=True, text=True,
                        env=ENV, timeout=120)
-    assert r.returncode != 0 and "--address is for the sweep step" in r.stderr, r.stderr[-2000:]
+    assert r.returncode != 0 and "--address is for the sweep, synth and all steps" in r.stderr, r.stderr[-2000:]
 
 
 def test_each_initialisation_of_the_init_experiment_draws_its_kind_of_weights():

@@ -47,7 +47,8 @@ def parse(argv):
                    "fine-tuned, not trained from random weights (training/warm_start.py); give the same DIR to export")
     p.add_argument("--ship", action="store_true", help="allow a tiny run to write over public/models")
     p.add_argument("--address", help="sweep: the Ray cluster to run on (e.g. auto, or HOST:6379; default: a local cluster "
-                   "of --jobs CPUs started for the run); every node needs this environment and WORK on a shared filesystem")
+                   "of --jobs CPUs started for the run); synth, all: generate the datasets' pieces on that cluster (default: "
+                   "in this process); every node needs this environment and WORK on a shared filesystem")
     return p.parse_args(argv)
 
 
@@ -55,8 +56,8 @@ def main(argv=None):
     args = parse(sys.argv[1:] if argv is None else argv)
     from .config import get_config
 
-    if args.address is not None and args.step != "sweep":
-        sys.exit(f"error: --address is for the sweep step, got step {args.step}")
+    if args.address is not None and args.step not in ("sweep", "synth", "all"):
+        sys.exit(f"error: --address is for the sweep, synth and all steps, got step {args.step}")
     try:
         config = get_config(args.config if args.step != "sweep" else "tiny")  # a sweep's config is its own (sweep.SWEEPS)
     except ValueError as e:
@@ -144,7 +145,15 @@ def main(argv=None):
     data_dir, checkpoint_dir = work / "data", work / "checkpoints"
     started = time.time()
     if args.step in ("synth", "all"):  # --networks: only their datasets
-        synthesise(human, config, data_dir, jobs, names=None if args.networks is None else {s.dataset for s in chosen})
+        ray = None
+        if args.address is not None:
+            from .cluster import connect
+
+            try:
+                ray = connect(args.address, jobs)
+            except RuntimeError as e:
+                sys.exit(f"error: {e}")
+        synthesise(human, config, data_dir, jobs, names=None if args.networks is None else {s.dataset for s in chosen}, ray=ray)
     if args.step in ("train", "export", "all"):  # export alone: loads the finished checkpoints
         try:
             checkpoints = train_all(chosen, config, data_dir, checkpoint_dir, human=human, jobs=jobs, warm_from=args.warm_from,

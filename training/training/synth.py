@@ -282,9 +282,10 @@ def load_set(data_dir: Path, name: str) -> dict:
     return arrays
 
 
-def synthesise(human, config, data_dir: Path, jobs: int, log=print, names=None):
-    """Writes (or completes) every dataset, or only those named in `names`."""
+def synthesise(human, config, data_dir: Path, jobs: int, log=print, names=None, ray=None):
+    """Writes (or completes) every dataset, or only those named in `names` (with `ray`, their
+    pieces generated over that cluster: synthesise_set)."""
     chosen = [n for n in MOTOR_SETS + PERCEPTION_SETS if names is None or n in names]
     log(f"synth: {config.name} datasets into {data_dir}" + ("" if names is None else f" ({', '.join(chosen)})"))
     for name in chosen:
-        synthesise_set(human, config, name, data_dir, jobs, log)
+        synthesise_set(human, config, name, data_dir, jobs, log, ray=ray)
