@@ -86,10 +86,11 @@ test('an element scrolled out of view stops stepping and goes on when back', asy
   await expect.poll(clock, { timeout: 20_000 }).toBeGreaterThan(t0);
   await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
   // The observer's callback comes after a frame, and a frame of the other element (software
-  // WebGPU, under load) can take long: wait until the clock holds still, then that it stays.
+  // WebGPU, under load) can take long — longer than a short window: wait until the clock holds
+  // still for a whole second, then that it stays.
   const still = async () => {
     const before = await clock();
-    await page.waitForTimeout(400);
+    await page.waitForTimeout(1_000);
     return (await clock()) - before;
   };
   await expect.poll(still, { timeout: 15_000, intervals: [0] }).toBe(0);
