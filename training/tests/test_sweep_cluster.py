@@ -40,6 +40,14 @@ def test_synthesis_over_the_cluster_writes_the_single_process_rows(tmp_path):
             assert len(a["piece_sha256"]) == 5, name
             assert b["piece_sha256"] == a["piece_sha256"], name
             assert b["sha256"] == a["sha256"], name
+        # A body the workers do not build (another seed: other retinas) is refused before any piece runs.
+        other = hs.Human(seed=1)
+        try:
+            synthesise_set(other, config, "foveation", tmp_path / "other", jobs=1, log=quiet, ray=ray)
+            raise AssertionError("a driver's body other than the default was taken")
+        except ValueError as e:
+            assert "differs from it in seed" in str(e), e
+        assert not (tmp_path / "other" / "foveation" / "progress.json").exists()
     finally:
         ray.shutdown()
 
@@ -102,6 +110,17 @@ def test_the_tiny_sweep_survives_a_killed_worker_and_keeps_what_it_finished(tmp_
     assert " epoch " not in output, output[-3000:]
     assert {p: p.stat().st_mtime_ns for p in (work / "runs").glob("*/result.json")} == stamps
     assert json.loads((out / "results.json").read_text()) == results
+
+
+def test_bounded_refuses_a_bad_in_flight_count():
+    from training.cluster import bounded
+
+    for bad in (0, -1, 1.5, None):
+        try:
+            next(bounded(None, [1], lambda k: k, bad))
+            raise AssertionError(f"in_flight {bad!r} was taken")
+        except ValueError as e:
+            assert repr(bad) in str(e), e
 
 
 def test_a_bad_sweep_config_or_address_is_refused_by_name(tmp_path):

@@ -46,19 +46,24 @@ def cpus(ray) -> int:
     return max(1, int(ray.cluster_resources().get("CPU", 1)))
 
 
-def as_completed(ray, refs: dict, in_flight: int | None = None, submit=None):
-    """Yields (key, result or exception) for the task references `refs` (key → ObjectRef) as
-    each finishes. With `submit` (key → ObjectRef) and `in_flight`, `refs` is instead the
-    keys to run, at most `in_flight` submitted at a time (a dataset's pieces: their results
-    wait in the object store until written)."""
-    if submit is None:
-        pending = dict(refs)
-        queue = []
-    else:
-        queue = list(refs)
-        pending = {}
+def as_completed(ray, refs: dict):
+    """Yields (key, result or exception) for the submitted tasks `refs` (key → ObjectRef) as
+    each finishes (the sweep's runs)."""
+    yield from _drain(ray, [], dict(refs), None, 0)
+
+
+def bounded(ray, keys, submit, in_flight: int):
+    """Yields (key, result or exception) for `keys`, submitting each with `submit(key)` →
+    ObjectRef, at most `in_flight` at a time, as each finishes (a dataset's pieces: their
+    results wait in the object store until written, so only so many at once)."""
+    if not (isinstance(in_flight, int) and in_flight >= 1):
+        raise ValueError(f"in_flight must be an integer ≥ 1, got {in_flight!r}")
+    yield from _drain(ray, list(keys), {}, submit, in_flight)
+
+
+def _drain(ray, queue: list, pending: dict, submit, in_flight: int):
     while queue or pending:
-        while submit is not None and queue and len(pending) < (in_flight or 1):
+        while queue and len(pending) < in_flight:
             key = queue.pop(0)
             pending[key] = submit(key)
         ready, _ = ray.wait(list(pending.values()), num_returns=1)
@@ -66,16 +71,18 @@ def as_completed(ray, refs: dict, in_flight: int | None = None, submit=None):
         del pending[key]
         try:
             yield key, ray.get(ready[0])
-        except Exception as e:  # a task that failed beyond its retries: the caller names it
+        except ray.exceptions.RayError as e:  # a task that failed beyond its retries: the caller names it
             yield key, e
 
 
 def worker_threads() -> int:
-    """Torch threads for a task: the CPUs Ray gave it (one unless asked for more)."""
+    """Torch threads for a task: the CPUs Ray gave it (one unless asked for more); outside a
+    Ray worker (Ray not installed or not initialised), all of this machine's cores."""
     try:
         import ray
-
-        ids = ray.get_runtime_context().get_assigned_resources().get("CPU")
-        return max(1, int(ids or 1))
-    except Exception:
+    except ImportError:
         return max(1, os.cpu_count() or 1)
+    if not ray.is_initialized():
+        return max(1, os.cpu_count() or 1)
+    ids = ray.get_runtime_context().get_assigned_resources().get("CPU")
+    return max(1, int(ids or 1))

@@ -20,6 +20,7 @@ epoch, a finished run is never trained again, and a sweep stopped whole and star
 goes on where it stopped. attempts.json there lists the processes that took the run up."""
 
 import dataclasses
+import functools
 import hashlib
 import json
 import os
@@ -240,10 +241,16 @@ def plot(name, runs, path, network="foveation_left"):
     plt.close(fig)
 
 
-def _spec(sweep: Sweep):
+@functools.cache
+def _specs() -> dict:
+    """The default body's network specs by name, built once per process (a Human is not free)."""
     import homunculus_sim as hs
 
-    return next(s for s in human_specs(hs.Human(seed=0)) if s.name == sweep.network)
+    return {s.name: s for s in human_specs(hs.Human(seed=0))}
+
+
+def _spec(sweep: Sweep):
+    return _specs()[sweep.network]
 
 
 def _rmse_text(result: dict) -> str:

@@ -89,11 +89,22 @@ def _generate(human, name: str, n: int, seed: int, start: int, piece: int, jobs:
 def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=print, ray=None) -> Path:
     """Writes (or completes) the set `name` under data_dir/name and returns its directory.
     With `ray` (cluster.connect), the pieces are generated as tasks over the cluster, each on
-    its own `homunculus_sim.Human(seed=0)` (the body `human` must be), and written here as
-    they come: the same rows and digests as a single process writes (module header)."""
+    its own `homunculus_sim.Human(seed=0)`, and written here as they come: the same rows and
+    digests as a single process writes (module header). The workers' body must be `human`:
+    a driver's body that is not the default one (another seed or muscle set) is refused, and a
+    worker whose default body differs from the driver's (another build) fails its piece."""
     n, seed = set_size(config, name), config.seed
     meta = {"set": name, "samples": n, "seed": seed, "piece": config.piece, "dims": _dims(human, name), "version": SAMPLE_VERSIONS[name]}
-    produce = None if ray is None else _cluster_pieces(ray, name, seed, config.piece, n)
+    produce = None
+    if ray is not None:
+        import homunculus_sim as hs
+
+        body, default = body_fingerprint(human), body_fingerprint(hs.Human(seed=0))
+        differs = [k for k in body if body[k] != default[k]]
+        if differs:
+            raise ValueError(f"synth {name} on a cluster: the workers build the default body (Human(seed=0)), and this one "
+                             f"differs from it in {', '.join(differs)}; synthesise it in one process (without --address)")
+        produce = _cluster_pieces(ray, name, seed, config.piece, n, body)
     return write_set(Path(data_dir) / name, meta, _arrays(name, n, meta["dims"]),
                      lambda start, count, p: _generate(human, name, count, seed, start, p, jobs), log, produce)
 
@@ -101,26 +112,40 @@ def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=prin
 _WORKER_HUMAN = {}  # a cluster worker's body, built once per worker process
 
 
-def _piece_task(name: str, seed: int, start: int, count: int, piece: int):
-    """A piece generated in a Ray worker (synthesise_set with `ray`)."""
+def body_fingerprint(human) -> dict:
+    """What a piece's rows depend on besides its seed: the retina seed, the joints and the
+    muscle set (names and rest lengths)."""
+    lengths = np.asarray(human.muscle_rest_lengths(), dtype=np.float64)
+    return {"seed": int(human.seed), "joints": list(human.joint_names()), "muscles": list(human.muscle_names()),
+            "rest_lengths_sha256": hashlib.sha256(lengths.tobytes()).hexdigest()}
+
+
+def _piece_task(name: str, seed: int, start: int, count: int, piece: int, body: dict):
+    """A piece generated in a Ray worker (synthesise_set with `ray`), on the worker's default
+    body, which must be the driver's (`body`, body_fingerprint)."""
     import homunculus_sim as hs
 
     from .cluster import worker_threads
 
     if "human" not in _WORKER_HUMAN:
         _WORKER_HUMAN["human"] = hs.Human(seed=0)
+    mine = body_fingerprint(_WORKER_HUMAN["human"])
+    if mine != body:
+        differs = [k for k in body if mine.get(k) != body[k]]
+        raise RuntimeError(f"this worker's body differs from the driver's in {', '.join(differs)}: "
+                           "every node needs the same build of homunculus_sim")
     return _generate(_WORKER_HUMAN["human"], name, count, seed, start, piece, worker_threads())
 
 
-def _cluster_pieces(ray, name: str, seed: int, size: int, n: int):
+def _cluster_pieces(ray, name: str, seed: int, size: int, n: int, body: dict):
     """write_set's `produce` over a Ray cluster: pieces as tasks, at most two per CPU in flight."""
-    from .cluster import RETRIES, as_completed, cpus
+    from .cluster import RETRIES, bounded, cpus
 
     task = ray.remote(max_retries=RETRIES)(_piece_task)
 
     def produce(pieces):
-        submit = lambda p: task.remote(name, seed, p * size, min(size, n - p * size), p)  # noqa: E731
-        for p, parts in as_completed(ray, pieces, in_flight=2 * cpus(ray), submit=submit):
+        submit = lambda p: task.remote(name, seed, p * size, min(size, n - p * size), p, body)  # noqa: E731
+        for p, parts in bounded(ray, pieces, submit, in_flight=2 * cpus(ray)):
             if isinstance(parts, Exception):
                 raise RuntimeError(f"synth {name}: piece {p} failed on the cluster: {parts}") from parts
             yield p, parts
