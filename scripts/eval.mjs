@@ -66,11 +66,11 @@ async function provenance(args, networks, dir, sourcesBefore) {
       manifest_sha256: createHash('sha256').update(bytes).digest('hex'),
     };
   }
-  const { scenario, shots, seed, seeds, ablate, controller, limbPerception } = args;
+  const { scenario, shots, seed, seeds, ablate, controller, limbPerception, eye, visualLatencyMs } = args;
   return {
     format: 'homunculus-closed-loop v2',
     command: commandLine(process.argv.slice(2)),
-    options: { scenario, shots, seed, seeds, ablate, controller, limb_perception: limbPerception, models: relative(root, dir) || '.' },
+    options: { scenario, shots, seed, seeds, ablate, controller, limb_perception: limbPerception, eye, visual_latency_ms: visualLatencyMs, models: relative(root, dir) || '.' },
     date: new Date().toISOString(),
     git: gitState(),
     node: process.version,
@@ -161,11 +161,18 @@ try {
     // A diagnostic limb perception (--limb-perception) and the ablations reach every scenario's cycle.
     if (args.limbPerception !== 'nets') log(`limb perception: ${args.limbPerception} (a diagnostic, not the product)`);
     for (const name of args.ablate) log(`ablated: ${ABLATIONS[name].stage}; instead ${ABLATIONS[name].instead}`);
-    const cycleOptions = { limbPerception: args.limbPerception, ...ablationOptions(args.ablate) };
+    const cycleOptions = { limbPerception: args.limbPerception, visualLatencyS: args.visualLatencyMs / 1000, ...ablationOptions(args.ablate) };
     args.cycle = () => cycleOptions;
     // The passive body has no cycle to ablate: the run without --ablate on the same seeds has it.
-    if (args.ablate.length > 0) args.passive = false;
-    const newSimulation = () => Simulation.load(wasm);
+    // Nor a latency: its eyes do not move.
+    if (args.ablate.length > 0 || args.visualLatencyMs > 0) args.passive = false;
+    if (args.eye !== 'thesis') log(`eye motion: ${args.eye}`);
+    if (args.visualLatencyMs > 0) log(`visual latency: ${args.visualLatencyMs} ms`);
+    const newSimulation = async () => {
+      const sim = await Simulation.load(wasm);
+      sim.setEyeMotion(args.eye);
+      return sim;
+    };
     const sourcesBefore = sourcesHash(root);
     const ablation = args.ablate.length > 0 ? { ablate: args.ablate, ablations: Object.fromEntries(args.ablate.map((n) => [n, ABLATIONS[n]])) } : { ablate: [] };
     /** One seed's figures, with its progress and summary lines on stderr. */
@@ -182,7 +189,7 @@ try {
         log(`all, seed ${seed}: ${pass}; ${tick === null ? 'no control ticks' : `${tick.toFixed(2)} CPU ms per control tick`}`);
         return figures;
       }
-      const unit = { cannon: 'cannon shots', foveation: 'foveation placements', neck: 'neck trials', reach: 'reach trials' }[args.scenario];
+      const unit = { cannon: 'cannon shots', foveation: 'foveation placements', neck: 'neck trials', reach: 'reach trials', fidelity: 'saccade trials per amplitude and reaches' }[args.scenario];
       log(`${args.shots} ${unit}, seed ${seed}, controller ${args.controller}`);
       const figures = await runEvalScenario(args.scenario, newSimulation, networks, options, log);
       const line = againstPassive(figures);

@@ -3,7 +3,10 @@
 // at a time, then rewrites the card (python -m training card). docs/evaluation.md has the
 // protocol: the development seeds 1–5 (seed 1's records for the DNN and the oracle, the
 // DNN's seed2…seed5), and the test seeds 101–110 (`--seeds test`), reported and never tuned
-// on: the DNN, the oracle and each ablation of the DNN's cycle (web/src/eval/ablations.ts).
+// on: the DNN, the oracle and each ablation of the DNN's cycle (web/src/eval/ablations.ts), and
+// the DNN and the oracle with the main-sequence eye (`--eye main_sequence`); then the fidelity
+// records (docs/fidelity/fidelity_*.json: `--scenario fidelity` under each controller and eye, and
+// the DNN with a visual latency), and rewrites the fidelity report (scripts/fidelity_report.py).
 // Each eval's progress goes to its own log (target/eval-records/NAME.log); a line here says when each
 // starts and ends. Exit 1 when any eval fails (the others still run; the card is not written).
 import { spawn } from 'node:child_process';
@@ -18,15 +21,36 @@ const OUT = 'public/models';
 const TEST_SHOTS = 'cannon=40,foveation=50,neck=3,reach=10';
 const ABLATIONS = ['consensus', 'fit', 'early-aim', 'urgency', 'reach-gain', 'limb-choice', 'neck-lead', 'neck-gain', 'all'];
 
+/** The fidelity records' directory (docs/fidelity.md) and the human visual latency they try (ms). */
+const FIDELITY_OUT = 'docs/fidelity';
+const HUMAN_LATENCY_MS = '100';
+
 /** Every record: its name and the eval's arguments (after `npm run eval --`). */
 const RECORDS = [
-  ...ABLATIONS.map((a) => [`test_dnn_ablate_${a}`, ['--seeds', 'test', '--shots', TEST_SHOTS, '--controller', 'dnn', '--ablate', a]]),
-  ['test_dnn', ['--seeds', 'test', '--shots', TEST_SHOTS, '--controller', 'dnn']],
-  ['test_oracle', ['--seeds', 'test', '--shots', TEST_SHOTS, '--controller', 'oracle']],
-  ['dnn', ['--controller', 'dnn']],
-  ['oracle', ['--controller', 'oracle']],
-  ...[2, 3, 4, 5].map((s) => [`dnn_seed${s}`, ['--controller', 'dnn', '--seed', String(s)]]),
-].map(([name, args]) => ({ name, args: ['--scenario', 'all', ...args, '--out', `${OUT}/closed_loop_${name}.json`] }));
+  ...[
+    ...ABLATIONS.map((a) => [`test_dnn_ablate_${a}`, ['--seeds', 'test', '--shots', TEST_SHOTS, '--controller', 'dnn', '--ablate', a]]),
+    ['test_dnn', ['--seeds', 'test', '--shots', TEST_SHOTS, '--controller', 'dnn']],
+    ['test_oracle', ['--seeds', 'test', '--shots', TEST_SHOTS, '--controller', 'oracle']],
+    ...['dnn', 'oracle'].map((c) => [`test_${c}_eye_main_sequence`, ['--seeds', 'test', '--shots', TEST_SHOTS, '--controller', c, '--eye', 'main_sequence']]),
+    ['dnn', ['--controller', 'dnn']],
+    ['oracle', ['--controller', 'oracle']],
+    ...[2, 3, 4, 5].map((s) => [`dnn_seed${s}`, ['--controller', 'dnn', '--seed', String(s)]]),
+  ].map(([name, args]) => ({ name, args: ['--scenario', 'all', ...args, '--out', `${OUT}/closed_loop_${name}.json`] })),
+  ...[
+    ...['dnn', 'oracle'].flatMap((c) => ['thesis', 'main_sequence'].map((eye) => [`fidelity_${c}_${eye}`, ['--controller', c, '--eye', eye]])),
+    [`fidelity_dnn_main_sequence_latency${HUMAN_LATENCY_MS}`, ['--controller', 'dnn', '--eye', 'main_sequence', '--visual-latency', HUMAN_LATENCY_MS]],
+  ].map(([name, args]) => ({ name, args: ['--scenario', 'fidelity', ...args, '--out', `${FIDELITY_OUT}/${name}.json`] })),
+  // What the main-sequence eye, and the human latency with it, cost on a development seed (the
+  // test seeds' eye records are the card's; no card record has a latency).
+  {
+    name: 'dnn_main_sequence',
+    args: ['--scenario', 'all', '--controller', 'dnn', '--eye', 'main_sequence', '--out', `${FIDELITY_OUT}/closed_loop_dnn_main_sequence.json`],
+  },
+  {
+    name: `dnn_main_sequence_latency${HUMAN_LATENCY_MS}`,
+    args: ['--scenario', 'all', '--controller', 'dnn', '--eye', 'main_sequence', '--visual-latency', HUMAN_LATENCY_MS, '--out', `${FIDELITY_OUT}/closed_loop_dnn_main_sequence_latency${HUMAN_LATENCY_MS}.json`],
+  },
+];
 
 function parse(argv) {
   const options = { jobs: Math.max(1, cpus().length), only: null, list: false };
@@ -96,6 +120,6 @@ if (failed.length > 0) {
   process.stderr.write(`eval:records: ${failed.length} failed: ${failed.join(', ')}; the card is not written\n`);
   process.exit(1);
 }
-process.stderr.write(`[records] ${stamp()}: all ${records.length} measured; writing the card\n`);
-const card = spawn('bash', ['scripts/train.sh', 'card', '--out', OUT], { cwd: root, stdio: 'inherit' });
+process.stderr.write(`[records] ${stamp()}: all ${records.length} measured; writing the card and the fidelity report\n`);
+const card = spawn('bash', ['-c', `bash scripts/train.sh card --out ${OUT} && bash scripts/fidelity_report.sh`], { cwd: root, stdio: 'inherit' });
 card.on('close', (code) => process.exit(code ?? 1));

@@ -37,6 +37,26 @@ test('?speed=abc names the bad value and runs at 1×; ?speed=0.5 is taken', asyn
   expect(s.warnings).toEqual([]);
 });
 
+test('?eye=main_sequence moves the eyes by the main sequence; ?eye=fast is named and the thesis eye kept', async ({ page }) => {
+  await openApp(page, './?eye=main_sequence');
+  expect((await state(page)).eyeMotion).toBe('main_sequence');
+  await expect(page.locator('#status')).toBeHidden();
+  const refused = await page.evaluate(() => {
+    try {
+      window.homunculus.setEyeMotion('quick' as never);
+      return null;
+    } catch (error) {
+      return String(error);
+    }
+  });
+  expect(refused).toContain("'quick'");
+  expect((await state(page)).eyeMotion).toBe('main_sequence');
+  await openApp(page, './?eye=fast');
+  await expect(page.locator('#status')).toContainText('"fast"');
+  expect((await state(page)).eyeMotion).toBe('thesis');
+  await expect.poll(async () => (await state(page)).time).toBeGreaterThan(0);
+});
+
 test('the plots panel starts hidden on a narrow page, P shows it and it draws from the running sim', async ({ page }) => {
   await openApp(page, './');
   const panel = page.locator('#plots');

@@ -50,6 +50,8 @@ describe('eval command line', () => {
       controller: 'oracle',
       models: '/tmp/m',
       limbPerception: 'nets',
+      eye: 'thesis',
+      visualLatencyMs: 0,
       help: false,
     });
     expect(parseEvalArgs(['--controller=dnn']).controller).toBe('dnn');
@@ -86,7 +88,7 @@ describe('eval command line', () => {
 
   it('rejects every bad value, naming it', () => {
     const bad: Array<[string[], string]> = [
-      [['--scenario', 'volley'], "unknown scenario 'volley' (expected one of cannon, foveation, neck, reach, all)"],
+      [['--scenario', 'volley'], "unknown scenario 'volley' (expected one of cannon, foveation, neck, reach, all, fidelity)"],
       [['--scenario', 'Foveation'], "unknown scenario 'Foveation'"],
       [['--scenario', 'ALL'], "unknown scenario 'ALL'"],
       [['--scenario', 'all,cannon'], "unknown scenario 'all,cannon'"],
@@ -108,7 +110,11 @@ describe('eval command line', () => {
       [['--seed', '4294967296'], "got '4294967296'"],
       [['--shots'], '--shots needs a value'],
       [['--models', ''], "--models needs a directory, got ''"],
-      [['--shot', '3'], "unknown argument '--shot' (expected --scenario, --shots, --seed, --seeds, --controller, --ablate, --models, --out, --limb-perception or --help)"],
+      [['--shot', '3'], "unknown argument '--shot' (expected --scenario, --shots, --seed, --seeds, --controller, --ablate, --models, --out, --limb-perception, --eye, --visual-latency or --help)"],
+      [['--eye', 'quick'], "unknown --eye 'quick' (expected one of thesis, main_sequence)"],
+      [['--visual-latency', '1.5'], "--visual-latency (ms) must be an integer in 0…1000, got '1.5'"],
+      [['--visual-latency', '2000'], "--visual-latency (ms) must be an integer in 0…1000, got '2000'"],
+      [['--scenario', 'fidelity', '--ablate', 'fit'], '--ablate is for the cannon, foveation, neck and reach scenarios, not fidelity'],
       [['--limb-perception', 'oracle'], "unknown --limb-perception 'oracle' (expected one of nets, nets-per-limb, truth, vergence)"],
       [['--limb-perception', 'truth', '--controller', 'oracle'], "--limb-perception truth replaces the DNN's limb perception: it needs --controller dnn, got 'oracle'"],
       [['cannon'], "unknown argument 'cannon'"],

@@ -47,6 +47,7 @@ const CALLS: Record<string, fc.Arbitrary<unknown[]>> = {
   aimCannonAt: fc.tuple(mostlyPoint(-2, 2), optional(mostlyIn(0.3, 31))),
   setAutoFire: fc.tuple(fc.oneof(fc.boolean(), oddValue), optional(mostlyIn(0.1, 31))),
   setEyeAngles: fc.tuple(mostlyOneOf(['left', 'right']), mostlyIn(-1.6, 1.6), mostlyIn(-1.6, 1.6)),
+  setEyeMotion: fc.tuple(mostlyOneOf(['thesis', 'main_sequence'])),
   setTarget: fc.tuple(mostlyPoint(-1.5, 2.2), optional(options({ limb: mostlyOneOf([...LIMBS, 'none']) }))),
   setController: fc.tuple(mostlyOneOf(['oracle', 'none', 'dnn'])),
   setOracleFollows: fc.tuple(mostlyOneOf(['target', 'ball'])),
@@ -70,6 +71,7 @@ export const ARGUMENT_NAMES: Record<string, readonly string[]> = {
   aimCannonAt: ['aim point', 'cannon speed'],
   setAutoFire: ['auto-fire'],
   setEyeAngles: ['eye'],
+  setEyeMotion: ['eye motion'],
   setTarget: ['target', 'setTarget', 'look-at point'],
   setController: ['ontroller'],
   setOracleFollows: ['oracle can follow'],
@@ -105,6 +107,7 @@ export const WELL_TYPED: Record<string, (args: unknown[]) => boolean> = {
   aimCannonAt: ([p, s]) => isPoint(p) && optionalOf(isNumber)(s),
   setAutoFire: ([e, i]) => isBoolean(e) && optionalOf(isNumber)(i),
   setEyeAngles: ([e, t, p]) => isString(e) && isNumber(t) && isNumber(p),
+  setEyeMotion: ([m]) => isString(m),
   // setTarget reads only options.limb.
   setTarget: ([p, o]) => isPoint(p) && (o === undefined || (typeof o === 'object' && o !== null && optionalOf(isString)((o as { limb?: unknown }).limb))),
   setController: ([n]) => isString(n),

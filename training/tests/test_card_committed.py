@@ -19,7 +19,7 @@ import pytest
 
 from training.card import (CARD, CLOSED_LOOP_FILES, SOURCES_FILE, closed_loop_status, load_closed_loop, load_seed_records,
                            model_card, seed_record_status, sources_sha256, tree_state)
-from training.card_protocol import TEST_FILES, load_test_records, seeds_record_status
+from training.card_protocol import EYE_FILES, EYE_MOTION, TEST_FILES, load_test_records, seeds_record_status
 
 REPO = Path(__file__).resolve().parents[2]
 MODELS = REPO / "public" / "models"
@@ -75,6 +75,9 @@ def test_no_committed_record_is_stale():
         ablate = ablations["all"]["ablate"] if name == "all" else [name]
         why = seeds_record_status("dnn", ablations[name], tree, file, dev_seeds, reference, ablate)
         assert why is None, f"{file}: {why}; {REGENERATE}"
+    for controller, name in EYE_FILES.items():
+        why = seeds_record_status(controller, test["eye"][controller], tree, name, dev_seeds, reference, (), EYE_MOTION)
+        assert why is None, f"{name}: {why}; {REGENERATE}"
     card = (MODELS / CARD).read_text()
     assert "stale" not in card and "left out" not in card and "not measured yet" not in card
 

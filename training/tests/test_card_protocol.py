@@ -13,7 +13,7 @@ import json
 import pytest
 
 from training.card import write_model_card
-from training.card_protocol import TEST_FILES, wilson
+from training.card_protocol import EYE_FILES, TEST_FILES, wilson
 
 from test_card import SCENARIOS, fake_record, models, write_records  # noqa: F401  (models: the fixture)
 
@@ -31,7 +31,7 @@ def per_seed_result(controller: str, seed: int, sha, deflected: int, passed=EVER
                               "wall_s", "cpu_s")}
 
 
-def seeds_record(controller: str, sha, seeds=(101, 102), deflected=(40, 60), ablate=(), neck=None) -> dict:
+def seeds_record(controller: str, sha, seeds=(101, 102), deflected=(40, 60), ablate=(), neck=None, eye=None) -> dict:
     base = fake_record(controller, EVERYTHING, sha)
     per_seed = [per_seed_result(controller, s, sha, d) for s, d in zip(seeds, deflected)]
     if neck is not None:
@@ -43,6 +43,8 @@ def seeds_record(controller: str, sha, seeds=(101, 102), deflected=(40, 60), abl
                   ablate=list(ablate), wall_s=99.0, cpu_s=98.0)
     if ablate:
         record["ablations"] = {n: {"stage": f"the {n} stage", "instead": f"no {n}", "options": {}} for n in ablate}
+    if eye is not None:
+        record["options"] = {"eye": eye, "visual_latency_ms": 0}
     return record
 
 
@@ -115,6 +117,24 @@ def test_a_test_record_on_development_seeds_or_other_counts_is_refused(models):
     write(out, TEST_FILES["dnn"], stale)
     card = write_model_card(manifest, out).read_text()
     assert "- DNN (config `full`): stale: measured on other sources" in card
+
+
+def test_the_main_sequence_eye_rows_stand_beside_the_thesis_eye_and_a_record_of_another_eye_is_refused(models):
+    out, manifest, sha = models
+    write_records(out, sha, EVERYTHING)
+    write(out, TEST_FILES["dnn"], seeds_record("dnn", sha))
+    write(out, EYE_FILES["dnn"], seeds_record("dnn", sha, deflected=(30, 40), eye="main_sequence"))
+    write(out, EYE_FILES["oracle"], seeds_record("oracle", None, eye="thesis"))  # measured with the thesis's eye
+    card = write_model_card(manifest, out).read_text()
+    table = card.split("### With the main-sequence eye")[1].split("## ")[0]
+    rows = [line for line in table.splitlines() if line.startswith("| ") and not line.startswith("| controller")]
+    assert rows[0].startswith("| DNN (config `full`) | 35 % (70/200) (−15 points) | 90 % (180/200) (+0 points) |"), rows[0]
+    assert rows[1].startswith("| oracle (IK / ID / QP) | measured with the eye motion 'thesis', not 'main_sequence' (`--eye`) — run: "
+                              "`npm run eval:records -- --only test_oracle_eye_main_sequence`"), rows[1]
+    # A record with the main-sequence eye does not stand for the shipped (thesis-eye) cycle.
+    write(out, TEST_FILES["dnn"], seeds_record("dnn", sha, eye="main_sequence"))
+    card = write_model_card(manifest, out).read_text()
+    assert "measured with the eye motion 'main_sequence', not 'thesis' (`--eye`)" in card
 
 
 def test_the_paired_standard_error_of_an_ablations_difference():

@@ -59,6 +59,20 @@ def test_eyes_saccade_at_most_900_degrees_per_second(human):
     assert human.eye_angles("right") == (-0.3, 0.2)
 
 
+def test_the_main_sequence_eye_lasts_its_main_sequence_duration_and_is_kept_by_reset():
+    h = hs.Human(seed=0)
+    assert h.eye_motion() == "thesis"
+    h.set_eye_motion("main_sequence")
+    h.reset()
+    assert h.eye_motion() == "main_sequence"
+    h.set_eye_target("left", math.radians(20), 0.0)
+    h.step(30)  # half of the 65 ms a 20° saccade lasts (21 ms + 2.2 ms/°): past its middle, not there yet
+    theta = h.eye_angles("left")[0]
+    assert math.radians(5) < theta < math.radians(19)
+    h.step(40)
+    assert h.eye_angles("left")[0] == pytest.approx(math.radians(20), abs=1e-12)
+
+
 def test_layouts_per_eye_and_seed():
     a, b, c = hs.Human(seed=0), hs.Human(seed=0), hs.Human(seed=1)
     assert not np.array_equal(a.retina_layout("left"), a.retina_layout("right"))
@@ -89,6 +103,7 @@ def test_onv_digest_matches_rust():
     "call, needle",
     [
         (lambda h: h.onv("middle"), "'middle'"),
+        (lambda h: h.set_eye_motion("quick"), "'quick'"),
         (lambda h: h.set_eye_angles("left", float("nan"), 0.0), "NaN"),
         (lambda h: h.set_eye_angles("cyclops", 0.0, 0.0), "'cyclops'"),
         (lambda h: h.set_ball([0.0, float("nan"), 1.0], [0, 0, 0]), "NaN"),

@@ -5,6 +5,7 @@ seeds and the ablation table, from the `--seeds` records `npm run eval:records` 
     closed_loop_test_dnn.json               npm run eval -- --scenario all --seeds test --shots … --controller dnn
     closed_loop_test_oracle.json            … --controller oracle
     closed_loop_test_dnn_ablate_NAME.json   … --controller dnn --ablate NAME (NAME: a stage, or all)
+    closed_loop_test_CONTROLLER_eye_main_sequence.json   … --controller CONTROLLER --eye main_sequence
 
 Each holds `seeds` and `per_seed`, one `--scenario all` result per seed; the card pools them
 (the counts summed, the neck the mean of the seeds' RMS) with a 95 % Wilson interval and the
@@ -24,6 +25,9 @@ from .card_format import COUNTED, PASSIVE, _lift, _pct, _pooled, _share, _verdic
 from .card_records import SCENARIOS, closed_loop_status
 
 TEST_FILES = {"dnn": "closed_loop_test_dnn.json", "oracle": "closed_loop_test_oracle.json"}
+# The same runs with the main-sequence eye (`--eye main_sequence`; docs/fidelity.md).
+EYE_FILES = {"dnn": "closed_loop_test_dnn_eye_main_sequence.json", "oracle": "closed_loop_test_oracle_eye_main_sequence.json"}
+EYE_MOTION = "main_sequence"
 ABLATION_FILE = re.compile(r"closed_loop_test_dnn_ablate_([a-z][a-z-]*)\.json")
 # `--ablate all`: every stage together, the last row of the table.
 ABLATE_ALL = "all"
@@ -36,6 +40,7 @@ def load_test_records(out_dir: Path) -> dict:
     out = {c: (json.loads(p.read_text()) if (p := Path(out_dir) / f).exists() else None) for c, f in TEST_FILES.items()}
     found = [(m.group(1), p) for p in Path(out_dir).glob("closed_loop_test_dnn_ablate_*.json") if (m := ABLATION_FILE.fullmatch(p.name))]
     out["ablations"] = [(n, json.loads(p.read_text())) for n, p in sorted(found, key=lambda f: (f[0] == ABLATE_ALL, f[0]))]
+    out["eye"] = {c: (json.loads(p.read_text()) if (p := Path(out_dir) / f).exists() else None) for c, f in EYE_FILES.items()}
     return out
 
 
@@ -47,11 +52,11 @@ def _ablate_of(name: str, reference_all) -> list:
     return list((reference_all or {}).get("ablate") or [])
 
 
-def seeds_record_status(controller: str, record, tree: dict, name: str, dev_seeds: set, reference=None, ablate=()):
+def seeds_record_status(controller: str, record, tree: dict, name: str, dev_seeds: set, reference=None, ablate=(), eye="thesis"):
     """Why a test-seed record cannot be used (None: it can): closed_loop_status, then a `--seeds` record
     whose seeds are not development seeds and, beside `reference` (the DNN's test record), its seeds and
     counts."""
-    why = closed_loop_status(controller, record, tree, name, ablate)
+    why = closed_loop_status(controller, record, tree, name, ablate, eye)
     if why is not None:
         return why
     seeds, per_seed = record.get("seeds"), record.get("per_seed")
@@ -168,6 +173,30 @@ def protocol_section(test: dict, tree: dict, dev_seeds: set, label: dict) -> lis
     lines += passive_table([(label[c], {sc: [s["scenarios"][sc] for s in r["per_seed"]] for sc in PASSIVE})
                             for c, r in usable.items()])
     lines += ablation_section(test, tree, dev_seeds, reference)
+    lines += eye_section(test, tree, dev_seeds, reference, usable, label)
+    return lines
+
+
+def eye_section(test: dict, tree: dict, dev_seeds: set, reference, usable: dict, label: dict) -> list:
+    """The DNN's and the oracle's test-seed figures with the main-sequence eye, beside the thesis's eye
+    (the records above), each with its difference from it."""
+    lines = ["", "### With the main-sequence eye", "",
+             "The same runs with the simulator's eyes moving as a person's do (`--eye main_sequence`: ballistic saccades "
+             "of the human main sequence's duration and peak speed, sim-wasm/src/retina/saccade.rs; docs/fidelity.md) "
+             "instead of the thesis's constant 900°/s; in brackets the difference from the thesis eye's figure above.", "",
+             "| controller | cannon strict | cannon lenient | reach | neck RMS | foveation |", "|---|---|---|---|---|---|"]
+    for c, file in EYE_FILES.items():
+        record = (test.get("eye") or {}).get(c)
+        why = seeds_record_status(c, record, tree, file, dev_seeds, reference, (), EYE_MOTION)
+        if why is not None:
+            name = file.removeprefix("closed_loop_").removesuffix(".json")
+            lines.append(f"| {label[c]} | {why} — run: `{RECORDS_COMMAND} -- --only {name}` | | | | |")
+            continue
+        base = usable[c]["per_seed"] if c in usable else None
+        cells = [_ablation_cell("cannon", record["per_seed"], base), _ablation_cell("cannon", record["per_seed"], base, lenient=True),
+                 _ablation_cell("reach", record["per_seed"], base), _ablation_cell("neck", record["per_seed"], base),
+                 _ablation_cell("foveation", record["per_seed"], base)]
+        lines.append(f"| {label[c]} | {' | '.join(cells)} |")
     return lines
 
 

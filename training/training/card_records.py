@@ -102,10 +102,11 @@ def check_records(out_dir: Path, records: dict, seed_records: list):
             record_targets(Path(out_dir) / name, record)
 
 
-def closed_loop_status(controller: str, record, tree: dict, name=None, ablate=()):
+def closed_loop_status(controller: str, record, tree: dict, name=None, ablate=(), eye="thesis"):
     """Why a record cannot stand for these networks and this tree (None: it can); `tree`: tree_state().
     `name`: its file's name (default the development record's, CLOSED_LOOP_FILES); `ablate`: the
-    ablations it must have been measured with (`--ablate`; none: the shipped cycle)."""
+    ablations it must have been measured with (`--ablate`; none: the shipped cycle); `eye`: the eye
+    motion (`--eye`; the simulator's default, the thesis's). No card record has a visual latency."""
     name = CLOSED_LOOP_FILES[controller] if name is None else name
     if record is None:
         return "not measured yet"
@@ -121,6 +122,11 @@ def closed_loop_status(controller: str, record, tree: dict, name=None, ablate=()
     if list(record.get("ablate") or []) != list(ablate):
         measured = ", ".join(record.get("ablate") or []) or "none"
         return f"measured with the ablations {measured}, not {', '.join(ablate) or 'none'} (`--ablate`)"
+    options = record.get("options") or {}
+    if options.get("eye", "thesis") != eye:
+        return f"measured with the eye motion {options.get('eye')!r}, not {eye!r} (`--eye`)"
+    if options.get("visual_latency_ms", 0) != 0:
+        return f"measured with a visual latency of {options.get('visual_latency_ms')} ms (`--visual-latency`), not the shipped cycle's none"
     sha = tree["manifest"]
     if controller == "dnn":
         measured = (record.get("models") or {}).get("manifest_sha256")

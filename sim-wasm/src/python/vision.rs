@@ -52,9 +52,20 @@ impl Human {
     fn set_eye_angles(&mut self, eye: &str, theta: f64, phi: f64) -> PyResult<()> {
         self.sim.set_eye_angles(eye, theta, phi).map_err(value_error)
     }
-    /// set_eye_target(eye, theta, phi): saccade target (rad); each step moves the eye toward it at ≤ 900°/s.
+    /// set_eye_target(eye, theta, phi): saccade target (rad); the steps move the eye there by
+    /// the eye motion (at ≤ 900°/s by default; set_eye_motion).
     fn set_eye_target(&mut self, eye: &str, theta: f64, phi: f64) -> PyResult<()> {
         self.sim.set_eye_target(eye, theta, phi).map_err(value_error)
+    }
+    /// eye_motion() -> str: how the eyes move to their targets, "thesis" (constant 900°/s,
+    /// the default) or "main_sequence" (main-sequence saccades).
+    fn eye_motion(&self) -> &'static str {
+        self.sim.eye_motion().name()
+    }
+    /// set_eye_motion(motion): "thesis" or "main_sequence"; kept by reset.
+    fn set_eye_motion(&mut self, motion: &str) -> PyResult<()> {
+        self.sim.set_eye_motion(crate::retina::EyeMotion::parse(motion).map_err(value_error)?);
+        Ok(())
     }
     /// set_retina(rings=40, angles=90): redraw both retinas with these counts from the Human's seed.
     #[pyo3(signature = (rings = 40, angles = 90))]

@@ -9,6 +9,7 @@ use super::layout::{eye_seed, RetinaLayout, RetinaParams};
 use super::onv::render_onv;
 use super::raycast::{Scene, Viewpoint};
 use super::render_path::RenderPath;
+use super::saccade::EyeMotion;
 use super::shading::{Lights, Material};
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::error::{SimError, SimResult};
@@ -70,15 +71,27 @@ impl Simulation {
         let e = &self.vision.eyes[self.eye_index(name)?];
         Ok((e.theta, e.phi))
     }
-    /// Turns eye `name` to (θ, φ) (rad, finite, within ±π/2) at once.
+    /// Turns eye `name` to (θ, φ) (rad, finite, within ±π/2) at once (a saccade in flight is dropped).
     pub fn set_eye_angles(&mut self, name: &str, theta: f64, phi: f64) -> SimResult<()> {
         let i = self.eye_index(name)?;
-        self.vision.eyes[i].set_angles(theta, phi)
+        self.vision.eyes[i].set_angles(theta, phi)?;
+        self.vision.saccades[i] = None;
+        Ok(())
     }
-    /// Sets eye `name`'s saccade target (rad); each step moves it there at ≤ 900°/s.
+    /// Sets eye `name`'s saccade target (rad); the steps move it there by the eye motion
+    /// (`set_eye_motion`: at ≤ 900°/s by default).
     pub fn set_eye_target(&mut self, name: &str, theta: f64, phi: f64) -> SimResult<()> {
         let i = self.eye_index(name)?;
         self.vision.eyes[i].set_target(theta, phi)
+    }
+    /// How both eyes move to their targets (retina/saccade.rs): the thesis's constant speed
+    /// (the default) or main-sequence saccades. Kept by `reset`.
+    pub fn eye_motion(&self) -> EyeMotion {
+        self.vision.eye_motion
+    }
+    /// Sets the eye motion; a saccade in flight is dropped, the eyes stay where they are.
+    pub fn set_eye_motion(&mut self, motion: EyeMotion) {
+        self.vision.set_eye_motion(motion);
     }
 
     /// The retina of eye `name`.

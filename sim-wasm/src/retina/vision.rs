@@ -2,6 +2,7 @@
 //! the rendering workspace. The `Simulation` methods that use it are in `sight.rs`.
 
 use super::eye::Eye;
+use super::saccade::{main_sequence_step, EyeMotion, Saccade};
 use super::layout::{eye_seed, RetinaLayout, RetinaParams};
 use super::raycast::{Scene, Viewpoint};
 use super::render_path::RenderPath;
@@ -17,6 +18,10 @@ pub struct Vision {
     pub world: World,
     /// One per `model.eyes` entry (left, right).
     pub eyes: Vec<Eye>,
+    /// How the eyes move to their targets (saccade.rs); kept by `reset`.
+    pub eye_motion: EyeMotion,
+    /// Each eye's saccade in flight under `EyeMotion::MainSequence` (None between saccades).
+    pub saccades: Vec<Option<Saccade>>,
     /// One retina per eye.
     pub layouts: Vec<RetinaLayout>,
     /// The seed the retinas were drawn from (`Human(seed)`).
@@ -37,6 +42,8 @@ impl Vision {
         Self {
             world: World::default(),
             eyes: vec![Eye::default(); eye_count],
+            eye_motion: EyeMotion::default(),
+            saccades: vec![None; eye_count],
             layouts: (0..eye_count).map(|e| RetinaLayout::generate(&params, eye_seed(seed, e))).collect(),
             seed,
             scene: Scene::new(Lights::default(), 0),
@@ -48,16 +55,30 @@ impl Vision {
         }
     }
 
-    /// One physics step of `dt` s: the eyes saccade toward their targets (the ball is stepped
-    /// by `world::ball_dynamics`).
+    /// One physics step of `dt` s: the eyes saccade toward their targets by `eye_motion` (the
+    /// ball is stepped by `world::ball_dynamics`).
     pub fn advance(&mut self, dt: f64) {
-        self.eyes.iter_mut().for_each(|e| e.advance(dt));
+        match self.eye_motion {
+            EyeMotion::Thesis => self.eyes.iter_mut().for_each(|e| e.advance(dt)),
+            EyeMotion::MainSequence => {
+                for (eye, flight) in self.eyes.iter_mut().zip(self.saccades.iter_mut()) {
+                    main_sequence_step(eye, flight, dt);
+                }
+            }
+        }
+    }
+
+    /// Sets how the eyes move (saccade.rs); a saccade in flight is dropped, the eyes stay where they are.
+    pub fn set_eye_motion(&mut self, motion: EyeMotion) {
+        self.eye_motion = motion;
+        self.saccades.iter_mut().for_each(|s| *s = None);
     }
 
     /// Eyes straight ahead, the default ball, the cannon aimed level; retinas, slopes, the
-    /// ball's colour and whether the cannon is present are kept.
+    /// eye motion, the ball's colour and whether the cannon is present are kept.
     pub fn reset(&mut self) {
         self.eyes.iter_mut().for_each(|e| *e = Eye::default());
+        self.saccades.iter_mut().for_each(|s| *s = None);
         self.world.ball = Ball { color: self.world.ball.color, ..Ball::default() };
         self.world.cannon = Cannon { present: self.world.cannon.present, ..Cannon::default() };
     }

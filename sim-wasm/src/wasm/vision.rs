@@ -39,9 +39,20 @@ impl Simulation {
     pub fn set_eye_angles(&mut self, eye: &str, theta: f64, phi: f64) -> Result<(), JsError> {
         self.core.set_eye_angles(eye, theta, phi).map_err(js_error)
     }
-    /// Saccade target of `eye` (rad); each physics step moves the eye toward it at ≤ 900°/s.
+    /// Saccade target of `eye` (rad); the physics steps move the eye there by the eye motion
+    /// (at ≤ 900°/s by default; `set_eye_motion`).
     pub fn set_eye_target(&mut self, eye: &str, theta: f64, phi: f64) -> Result<(), JsError> {
         self.core.set_eye_target(eye, theta, phi).map_err(js_error)
+    }
+    /// How the eyes move to their targets: "thesis" (constant 900°/s, the default) or
+    /// "main_sequence" (retina/saccade.rs); kept by `reset`.
+    pub fn eye_motion(&self) -> String {
+        self.core.eye_motion().name().to_string()
+    }
+    /// Sets the eye motion by name; a bad name is an error naming it and the choices.
+    pub fn set_eye_motion(&mut self, motion: &str) -> Result<(), JsError> {
+        self.core.set_eye_motion(crate::retina::EyeMotion::parse(motion).map_err(js_error)?);
+        Ok(())
     }
     /// Retinal positions of `eye`'s photoreceptors, 2 per photoreceptor (normalised: 1 = edge of the field of view).
     pub fn retina_layout(&self, eye: &str) -> Result<Vec<f64>, JsError> {

@@ -133,6 +133,7 @@ async function start(
   ]);
   const [{ renderer, backend, notice }, sim] = created;
   if (notice) reporter.warn(notice);
+  sim.setEyeMotion(params.eye);
 
   const stage = new Stage(renderer, canvas);
   const sceneInfo = SCENES[params.scene]({ scene: stage.scene, sim });

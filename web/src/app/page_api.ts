@@ -14,7 +14,7 @@ import type { ScenePhase } from '../scenes/scene';
 import type { MuscleInfo } from '../sim/muscle_info';
 import { describeMuscle } from '../sim/muscle_info';
 import { safeString } from '../sim/show_value';
-import { EYE_NAMES, type BallState, type Simulation } from '../sim/simulation';
+import { EYE_MOTIONS, EYE_NAMES, type BallState, type EyeMotion, type Simulation } from '../sim/simulation';
 import type { ViewController } from './view_controller';
 import type { Vec3 } from '../math/vec3';
 /** A point or direction in the world frame, m: [x, y, z] (math/vec3.ts). */
@@ -48,6 +48,8 @@ export interface HomunculusState {
   ball: BallState;
   /** Eye angles (rad): θ toward the human's left, φ up. */
   eyes: Record<'left' | 'right', { theta: number; phi: number }>;
+  /** (An extension) How the eyes move to their targets: 'thesis' (900°/s) or 'main_sequence' (setEyeMotion). */
+  eyeMotion: EyeMotion;
   /** (An extension) Per eye, the angle (rad) between its optical axis and the line to the ball's centre; null without a ball. */
   gazeError: Record<'left' | 'right', number | null>;
   /** (An extension) The cannon: aim (rad), muzzle (m), the GUI's speed (m/s) and auto-fire. */
@@ -155,6 +157,11 @@ export interface HomunculusApi {
   setBall(pos: Vec3, vel?: Vec3, radius?: number): void;
   /** Turn an eye ('left' | 'right') to (θ, φ), rad within ±π/2; redraws. */
   setEyeAngles(eye: string, theta: number, phi: number): void;
+  /**
+   * (An extension) How both eyes move to their saccade targets: 'thesis' (constant 900°/s, the
+   * default) or 'main_sequence' (saccades of human duration and peak speed; docs/fidelity.md).
+   */
+  setEyeMotion(motion: EyeMotion): void;
 
   // Shots (thesis 5.3.2): the ball's flights end in 'contact' and 'miss' events (on())
   /**
@@ -306,6 +313,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
         scenePhase: attached().phase()?.id ?? null,
         ball: sim.ball(),
         eyes,
+        eyeMotion: sim.eyeMotion,
         gazeError: Object.fromEntries(EYE_NAMES.map((eye) => [eye, gazeError(sim.pupil(eye), sim.gaze(eye), sim.ball())])) as HomunculusState['gazeError'],
         cannon: cannonOf(attached()),
         head: headOf(sim),
@@ -389,6 +397,11 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       }
       current.sim.setEyeAngles(eye, theta, phi);
       current.redraw();
+    },
+    setEyeMotion(motion) {
+      const current = attached();
+      if (typeof motion !== 'string') throw new TypeError(`eye motion must be one of ${EYE_MOTIONS.join(', ')}, got ${safeString(motion)} (${typeof motion})`);
+      current.sim.setEyeMotion(motion);
     },
     fireCannon(options) {
       const current = attached();

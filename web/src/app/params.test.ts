@@ -4,6 +4,13 @@ import { parseParams } from './params';
 const scenes = ['default', 'cannon'];
 
 describe('parseParams', () => {
+  it('reads the eye motion, and names a bad one, keeping the thesis eye', () => {
+    expect(parseParams('?eye=main_sequence', scenes)).toMatchObject({ params: { eye: 'main_sequence' }, problems: [] });
+    const { params, problems } = parseParams('?eye=fast', scenes);
+    expect(params.eye).toBe('thesis');
+    expect(problems[0]).toContain('eye "fast"');
+  });
+
   it('reads skin as a switch: 1 / true / on shows it, 0 / false / off or nothing hides it, anything else is named', () => {
     for (const raw of ['1', 'true', 'ON']) expect(parseParams(`?skin=${raw}`, scenes).params.skin).toBe(true);
     for (const raw of ['0', 'false', 'off']) expect(parseParams(`?skin=${raw}`, scenes)).toMatchObject({ params: { skin: false }, problems: [] });
@@ -14,7 +21,7 @@ describe('parseParams', () => {
 
   it('gives the defaults for an empty query', () => {
     expect(parseParams('', scenes)).toEqual({
-      params: { renderer: 'auto', scene: 'default', speed: 1, controller: null, panels: null, skin: false },
+      params: { renderer: 'auto', scene: 'default', speed: 1, controller: null, panels: null, skin: false, eye: 'thesis' },
       problems: [],
     });
   });
@@ -40,7 +47,7 @@ describe('parseParams', () => {
 
   it('falls back and names the bad scene value, keeping other params', () => {
     const { params, problems } = parseParams('?scene=moon&renderer=webgl2', scenes);
-    expect(params).toEqual({ renderer: 'webgl2', scene: 'default', speed: 1, controller: null, panels: null, skin: false });
+    expect(params).toEqual({ renderer: 'webgl2', scene: 'default', speed: 1, controller: null, panels: null, skin: false, eye: 'thesis' });
     expect(problems[0]).toContain('"moon"');
   });
 

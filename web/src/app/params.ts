@@ -10,12 +10,15 @@
  *                                  carries each eye's retino-cortical map beside its retina
  *   ?skin=1|0                      start with the translucent skin over the skeleton shown
  *                                  (the display toggle `skin`; also true|false, on|off)
+ *   ?eye=thesis|main_sequence      how the eyes move: the thesis's 900°/s (default) or saccades
+ *                                  of human duration and peak speed (docs/fidelity.md)
  *
  * A bad value never stops the page: it falls back to the default and yields a
  * problem message (naming the bad value) for the status line.
  */
 
 import { TIME_SCALE_LIMITS } from './loop';
+import { EYE_MOTIONS, type EyeMotion } from '../sim/sim_types';
 
 /** Graphics backend the user asked for. */
 export const RENDERER_PREFERENCES = ['auto', 'webgpu', 'webgl2'] as const;
@@ -46,6 +49,8 @@ export interface AppParams {
   panels: PanelChoice | null;
   /** Show the translucent skin from the start (the display toggle `skin`). */
   skin: boolean;
+  /** How the eyes move (Simulation.setEyeMotion). */
+  eye: EyeMotion;
 }
 
 /** Result of parsing: the usable params plus human-readable problems (empty when all good). */
@@ -69,7 +74,8 @@ export function parseParams(search: string | URLSearchParams, sceneNames: readon
   const controller = query.get('controller') === null ? null : pickOne(query, 'controller', START_CONTROLLERS, null, problems, source);
   const panels = pickPanels(query, problems, source);
   const skin = (SWITCH_ON as readonly string[]).includes(pickOne(query, 'skin', [...SWITCH_ON, ...SWITCH_OFF], '0', problems, source));
-  return { params: { renderer, scene, speed, controller, panels, skin }, problems };
+  const eye = pickOne(query, 'eye', EYE_MOTIONS, 'thesis', problems, source);
+  return { params: { renderer, scene, speed, controller, panels, skin, eye }, problems };
 }
 
 /** `panels`: a comma-separated list of PANEL_NAMES, or `none`; null when not given or bad (the defaults). */

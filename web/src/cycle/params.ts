@@ -32,6 +32,13 @@ export interface CycleParams {
    */
   reflexGain: number;
 
+  /**
+   * Visual latency under the DNN (s, ≥ 0; default 0, the thesis's loop): the foveation and
+   * limb-perception nets see the retinas of round(latency · rate) ticks ago, with the eye and
+   * body angles of then (visual_delay.ts). A person's is 60–100 ms from retina to cortex, and
+   * 180–200 ms from a target's appearing to the saccade; docs/fidelity.md measures its cost.
+   */
+  visualLatencyS: number;
   // ---- The intercept (DNN: where the reaching limb aims at a ball in flight) ----
 
   /**
@@ -179,6 +186,7 @@ export interface CycleParams {
 
 /** The defaults that are the cycle's own (not read from the simulator). */
 const CYCLE_DEFAULTS: Readonly<Omit<CycleParams, 'controlRateHz' | 'reflexGain'>> = Object.freeze({
+  visualLatencyS: 0,
   interceptZ: 0.3,
   interceptWindow: 4,
   interceptMinTicks: 4,

@@ -6,7 +6,8 @@
  *
  * Modes:
  * - 'dnn': the 15 networks (the sim's controller is 'external'). One tick:
- *     1. both retinas → ONV_L, ONV_R;
+ *     1. both retinas → ONV_L, ONV_R (those of `visualLatencyS` ago, with the eye and body
+ *        angles of then, when the cycle has a visual latency: visual_delay.ts);
  *     2. foveation nets → where the ball lies on each retina → each eye's saccade target (gaze.ts);
  *     3. the neck net on the head error — the mean of the eyes' saccade targets, led by the
  *        gaze target's rate and times a loop gain (neck_pursuit.ts);
@@ -36,12 +37,15 @@ import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, v
 import { interceptPlaneZ, interceptPoint } from './intercept';
 import { chooseLimb } from './limb_choice';
 import { GazeRate } from './neck_pursuit';
+import { DelayLine } from './visual_delay';
 import { LIMB_CHOICES, cycleParams, type CycleParams } from './params';
 import { add, scale, sub, type Vec3 } from '../math/vec3';
 import type { NetworkSet } from '../models/network_set';
 import { safeString } from '../sim/show_value';
 
 export const CYCLE_MODES = ['dnn', 'oracle', 'none'] as const;
+/** Longest visual latency accepted (s): beyond it a cannon ball has landed before it is seen. */
+export const MAX_VISUAL_LATENCY_S = 1;
 export type CycleMode = (typeof CYCLE_MODES)[number];
 
 /** Foveation and limb-perception network names per eye (docs/design.md, the 15 networks). */
@@ -63,6 +67,16 @@ export interface CycleOptions extends Partial<CycleParams> {
    * so a scene's timeline still runs at its own simulated times.
    */
   stepper?: { step(n: number): void };
+}
+
+/** What the retinas saw at one tick, with the angles they saw it with (the visual delay line's entries). */
+interface Sight {
+  onv: Record<EyeName, Float32Array>;
+  eyeAngles: Record<EyeName, [number, number]>;
+  q: Float64Array;
+  /** Skull → world rotation, row-major. */
+  skull: ArrayLike<number>;
+  effector: Record<Limb, Vec3>;
 }
 
 /** What the last control tick saw and decided (for tests, the runner and the UI). */
@@ -95,6 +109,8 @@ export class SensorimotorCycle {
   private reaching: Limb | null = null;
   /** The gaze target's rate for the neck's pursuit lead. */
   private readonly gazeRate: GazeRate;
+  /** What the retinas saw, `visualLatencyS` behind (visual_delay.ts). */
+  private readonly sights: DelayLine<Sight>;
   /** The perceived ball's fitted flight for the intercept (null: the intercept is off). */
   private readonly ballTrack: BallTrack | null;
   private readonly groupMuscles: Record<'neck' | Limb, number[]>;
@@ -130,6 +146,11 @@ export class SensorimotorCycle {
     if (!(Number.isFinite(reflexGain) && reflexGain >= 0)) {
       throw new RangeError(`reflexGain must be a finite number ≥ 0, got ${safeString(reflexGain)}`);
     }
+    const latency = this.params.visualLatencyS;
+    if (!(Number.isFinite(latency) && latency >= 0 && latency <= MAX_VISUAL_LATENCY_S)) {
+      throw new RangeError(`visualLatencyS must be a finite number of seconds in [0, ${MAX_VISUAL_LATENCY_S}], got ${safeString(latency)}`);
+    }
+    this.sights = new DelayLine(Math.round(latency * controlRateHz));
     if (!(Number.isFinite(neckLeadS) && neckLeadS >= 0)) {
       throw new RangeError(`neckLeadS must be a finite number of seconds ≥ 0, got ${safeString(neckLeadS)}`);
     }
@@ -212,6 +233,7 @@ export class SensorimotorCycle {
     this.epoch++;
     this.gazeRate.reset();
     this.ballTrack?.reset();
+    this.sights.reset();
   }
 
   /**
@@ -258,7 +280,16 @@ export class SensorimotorCycle {
     const sim = this.sim;
     const epoch = this.epoch;
     const time = sim.time;
-    const onv = { left: sim.onv('left'), right: sim.onv('right') } as Record<EyeName, Float32Array>;
+    const effector = Object.fromEntries(LIMBS.map((limb) => [limb, sim.endEffector(limb)])) as Record<Limb, Vec3>;
+    const now: Sight = {
+      onv: { left: sim.onv('left'), right: sim.onv('right') },
+      eyeAngles: { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') },
+      q: sim.q(),
+      skull: sim.skullRotation(),
+      effector,
+    };
+    const seen = this.sights.push(now);
+    const onv = seen.onv;
     const outputs: Record<string, Float32Array> = {};
     const run = async (name: string, input: Float32Array): Promise<Float32Array> => {
       const out = await nets.run(name, input);
@@ -271,18 +302,18 @@ export class SensorimotorCycle {
       const d = await run(FOVEATION_NET[eye], onv[eye]);
       foveation[eye] = [d[0], d[1]];
     }
-    const eyeAngles = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') } as Record<EyeName, [number, number]>;
+    const eyeAngles = seen.eyeAngles;
     const skull: Record<Limb, Vec3> = {} as Record<Limb, Vec3>;
-    const pose = posture(eyeAngles, sim.q());
-    const seen = {} as Record<EyeName, Float32Array>; // [ONV, posture] per eye, shared by its four nets
+    const pose = posture(eyeAngles, seen.q);
+    const rows = {} as Record<EyeName, Float32Array>; // [ONV, posture] per eye, shared by its four nets
     for (const eye of EYE_NAMES) {
       const name = perceptionNet(eye, LIMBS[0]);
-      seen[eye] = limbPerceptionInput(name, nets.inputWidth(name), onv[eye], pose);
+      rows[eye] = limbPerceptionInput(name, nets.inputWidth(name), onv[eye], pose);
     }
     for (const limb of LIMBS) {
       const sum: Vec3 = [0, 0, 0];
       for (const eye of EYE_NAMES) {
-        const v = await run(perceptionNet(eye, limb), seen[eye]);
+        const v = await run(perceptionNet(eye, limb), rows[eye]);
         for (let c = 0; c < 3; c++) sum[c] += v[c] / EYE_NAMES.length;
       }
       skull[limb] = sum;
@@ -298,16 +329,16 @@ export class SensorimotorCycle {
     const neckInput = this.motorInput('neck', [gain * (look[0] + lead * rate[0]), gain * (look[1] + lead * rate[1])]);
     const neckDelta = await run(motorNet('neck'), neckInput.input);
 
-    // Proprioception and the limb errors, then the limb nets.
-    const r = sim.skullRotation();
+    // Proprioception and the limb errors, then the limb nets. A perceived vector runs from
+    // the end effector as it was when the retinas saw the ball (the same one without a latency).
+    const r = seen.skull;
     const limbToBall = {} as Record<Limb, Vec3>;
-    const effector = {} as Record<Limb, Vec3>;
     const source = this.limbPerception;
     const ball = source === 'truth' ? sim.ball().pos : source === 'vergence' ? vergencePoint(sim.pupil('left'), sim.gaze('left'), sim.pupil('right'), sim.gaze('right')) : null;
     for (const limb of LIMBS) {
       const v = skull[limb];
-      effector[limb] = sim.endEffector(limb);
-      limbToBall[limb] = ball !== null ? sub(ball as Vec3, effector[limb]) : ([0, 1, 2].map((i) => r[3 * i] * v[0] + r[3 * i + 1] * v[1] + r[3 * i + 2] * v[2]) as Vec3);
+      const moved = sub(seen.effector[limb], effector[limb]);
+      limbToBall[limb] = ball !== null ? sub(ball as Vec3, effector[limb]) : ([0, 1, 2].map((i) => r[3 * i] * v[0] + r[3 * i + 1] * v[1] + r[3 * i + 2] * v[2] + moved[i]) as Vec3);
     }
     // The perceived ball: the limbs' consensus (for 'truth' and a met 'vergence', the one ball).
     const perceived = limbConsensus(effector, limbToBall);

@@ -7,14 +7,19 @@ import { LIMB_PERCEPTION_SOURCES, type LimbPerceptionSource } from '../cycle/lim
 import { ABLATE_ALL, ABLATION_NAMES, parseAblations, type AblationName } from './ablations';
 import { CANNON_TARGET } from './cannon';
 import { EVAL_CONTROLLERS, EVAL_SCENARIOS, type EvalController, type EvalScenario } from './common';
+import { EYE_MOTIONS, type EyeMotion } from '../sim/sim_types';
 
-/** What `--scenario` takes: one scenario, or 'all' of them in turn. */
-export const EVAL_SCENARIO_CHOICES = [...EVAL_SCENARIOS, 'all'] as const;
+/** What `--scenario` takes: one scenario, 'all' of them in turn, or the fidelity report (fidelity.ts; not in 'all'). */
+export const EVAL_SCENARIO_CHOICES = [...EVAL_SCENARIOS, 'all', 'fidelity'] as const;
 export type EvalScenarioChoice = (typeof EVAL_SCENARIO_CHOICES)[number];
 /** `--shots` when the command line gives none: shots, placements or trials (a neck trial is 10 s). */
 export const DEFAULT_SHOTS: Record<EvalScenario, number> = { cannon: 20, foveation: 100, neck: 5, reach: 20 };
 /** Trials per scenario under `--scenario all` without `--shots`: the defaults, the cannon at its target's 100 shots. */
 export const ALL_SHOTS: Record<EvalScenario, number> = { ...DEFAULT_SHOTS, cannon: CANNON_TARGET.shots };
+/** `--shots` of the fidelity scenario when none is given: saccade trials per amplitude, and reaches. */
+export const FIDELITY_SHOTS = 5;
+/** Longest `--visual-latency` accepted (ms): the cycle's MAX_VISUAL_LATENCY_S. */
+export const MAX_VISUAL_LATENCY_MS = 1000;
 /** Most shots accepted on the command line. */
 export const MAX_SHOTS = 100_000;
 /**
@@ -48,6 +53,10 @@ export interface EvalArgs {
   out?: string;
   /** Where the DNN's end effector → ball vectors come from: 'nets' (the product) or a diagnostic (sensorimotor_cycle.ts). */
   limbPerception: LimbPerceptionSource;
+  /** `--eye`: the simulator's eye motion on every trial's sim (Simulation.setEyeMotion). */
+  eye: EyeMotion;
+  /** `--visual-latency` (ms, integer ≥ 0): the DNN cycle's visualLatencyS, in ms. */
+  visualLatencyMs: number;
   help: boolean;
 }
 
@@ -60,15 +69,19 @@ export const EVAL_DEFAULTS: Omit<EvalArgs, 'help'> = {
   controller: 'dnn',
   models: 'public/models',
   limbPerception: 'nets',
+  eye: 'thesis',
+  visualLatencyMs: 0,
 };
 
-export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all] [--shots N|SCENARIO=N,…] [--seed S | --seeds LIST]
+export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|neck|reach|all|fidelity] [--shots N|SCENARIO=N,…] [--seed S | --seeds LIST]
                        [--controller dnn|oracle|none] [--ablate NAME[,NAME…]] [--models DIR] [--out FILE]
-                       [--limb-perception nets|nets-per-limb|truth|vergence]
+                       [--limb-perception nets|nets-per-limb|truth|vergence] [--eye thesis|main_sequence] [--visual-latency MS]
   --scenario    cannon (default): cannon shots to deflect; foveation: a static ball within 60° of the gaze,
                 two saccades; neck: the head follows a slowly moving ball for 10 s; reach: a hand to a
                 static ball in front of the chest within 1 s (web/src/eval/*.ts);
-                all: the four in turn, each against its target, with the compute per control tick
+                all: the four in turn, each against its target, with the compute per control tick;
+                fidelity: saccades, pursuit, the head's lag and reach profiles against human data
+                (web/src/eval/fidelity.ts; --shots: saccade trials per amplitude and reaches, default ${FIDELITY_SHOTS})
   --shots       number of trials, an integer in 1…${MAX_SHOTS}: cannon shots, foveation placements, neck or
                 reach trials (default ${DEFAULT_SHOTS.cannon} shots, ${DEFAULT_SHOTS.foveation} placements, ${DEFAULT_SHOTS.neck} neck trials, ${DEFAULT_SHOTS.reach} reach trials;
                 under all: every scenario's count, default ${ALL_SHOTS.cannon} shots and the others as above; or a count
@@ -89,6 +102,10 @@ export const EVAL_USAGE = `usage: npm run eval -- [--scenario cannon|foveation|n
                 vector, as in the thesis), truth (the simulator's ball: what perfect perception would give) or
                 vergence (where the two gaze lines meet), diagnostics only, with --controller dnn; the
                 JSON says which (limb_perception), and the model card takes only nets
+  --eye         how the simulator's eyes move: thesis (constant 900°/s, default) or main_sequence (saccades of
+                human duration and peak speed, sim-wasm/src/retina/saccade.rs)
+  --visual-latency  the DNN's visual latency in ms, an integer in 0…${MAX_VISUAL_LATENCY_MS} (default 0): its nets see the
+                retinas of that long ago (web/src/cycle/visual_delay.ts); with --controller dnn
 Prints progress on stderr and one JSON object last on stdout: where it came from (the command line and
 its options, the date, the commit, the sources' sha256, the models' config and manifest sha256), then
 scenario, controller, seed and the figures (foveation, neck and reach add pass and thresholds; all adds
@@ -115,10 +132,10 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
       args.help = true;
       continue;
     }
-    const match = /^--(scenario|shots|seeds|seed|controller|ablate|models|out|limb-perception)(?:=(.*))?$/s.exec(arg);
+    const match = /^--(scenario|shots|seeds|seed|controller|ablate|models|out|limb-perception|eye|visual-latency)(?:=(.*))?$/s.exec(arg);
     if (match === null) {
       throw new EvalArgumentError(
-        `unknown argument '${arg}' (expected --scenario, --shots, --seed, --seeds, --controller, --ablate, --models, --out, --limb-perception or --help)`,
+        `unknown argument '${arg}' (expected --scenario, --shots, --seed, --seeds, --controller, --ablate, --models, --out, --limb-perception, --eye, --visual-latency or --help)`,
       );
     }
     const key = match[1];
@@ -172,7 +189,22 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
         }
         args.limbPerception = value as LimbPerceptionSource;
         break;
+      case 'eye':
+        if (!(EYE_MOTIONS as readonly string[]).includes(value)) {
+          throw new EvalArgumentError(`unknown --eye '${value}' (expected one of ${EYE_MOTIONS.join(', ')})`);
+        }
+        args.eye = value as EyeMotion;
+        break;
+      case 'visual-latency':
+        args.visualLatencyMs = integerArg('--visual-latency (ms)', value, 0, MAX_VISUAL_LATENCY_MS);
+        break;
     }
+  }
+  if (args.visualLatencyMs > 0 && args.controller !== 'dnn') {
+    throw new EvalArgumentError(`--visual-latency delays what the DNN's nets see: it needs --controller dnn, got '${args.controller}'`);
+  }
+  if (args.scenario === 'fidelity' && args.controller === 'none') {
+    throw new EvalArgumentError("--scenario fidelity measures how the eyes, head and arms move: it needs --controller dnn or oracle, got 'none'");
   }
   if (args.limbPerception !== 'nets' && args.controller !== 'dnn') {
     throw new EvalArgumentError(`--limb-perception ${args.limbPerception} replaces the DNN's limb perception: it needs --controller dnn, got '${args.controller}'`);
@@ -187,10 +219,11 @@ export function parseEvalArgs(argv: readonly string[]): EvalArgs {
       throw new EvalArgumentError(`--ablate consensus sets the limb perception itself: not with --limb-perception ${args.limbPerception}`);
     }
   }
+  if (args.scenario === 'fidelity' && args.ablate.length > 0) throw new EvalArgumentError('--ablate is for the cannon, foveation, neck and reach scenarios, not fidelity');
   if (typeof args.shots === 'object' && args.shots !== null && args.scenario !== 'all') {
     throw new EvalArgumentError(`--shots with a count per scenario needs --scenario all, got '${args.scenario}' (give one count: --shots N)`);
   }
-  if (!shotsGiven) args.shots = args.scenario === 'all' ? null : DEFAULT_SHOTS[args.scenario];
+  if (!shotsGiven) args.shots = args.scenario === 'all' ? null : args.scenario === 'fidelity' ? FIDELITY_SHOTS : DEFAULT_SHOTS[args.scenario];
   return args;
 }
 

@@ -32,10 +32,12 @@ import type { ControlTickCompute } from './clock';
 import { EVAL_SCENARIOS, type EvalController, type EvalScenario, type ScenarioOptions } from './common';
 import { FOVEATION_ECCENTRICITY_DEG, FOVEATION_RATE, FOVEATION_SACCADES, FOVEATION_WITHIN_DEG, describeFoveationTrial, runFoveationEval, type FoveationResult } from './foveation';
 import { NECK_RMS_DEG, describeNeckTrial, runNeckEval, type NeckResult } from './neck';
+import { runFidelityEval, type FidelityResult } from './fidelity';
 import { REACH_RATE, REACH_TIME_S, REACH_WITHIN_M, describeReachTrial, runReachEval, withReachPassive, type ReachResult } from './reach';
 
 export { ballInPlainView, segmentDistance, type ScenarioHooks, type ScenarioOptions } from './common';
 export * from './deflection';
+export * from './fidelity';
 export * from './foveation';
 export * from './neck';
 export * from './reach';
@@ -43,7 +45,7 @@ export { quantile, quantiles, type Quantiles } from './stats';
 
 // ---- Dispatch (scripts/eval.mjs) ----
 
-export type ScenarioResult = EvalResult | FoveationResult | NeckResult | ReachResult;
+export type ScenarioResult = EvalResult | FoveationResult | NeckResult | ReachResult | FidelityResult;
 
 /** The scenarios that get the passive baseline (module header). */
 export const PASSIVE_SCENARIOS = ['cannon', 'reach'] as const satisfies readonly EvalScenario[];
@@ -59,12 +61,13 @@ export function wantsPassive(scenario: EvalScenario, options: Pick<ScenarioOptio
  * prefixed 'passive: ').
  */
 export async function runEvalScenario(
-  scenario: EvalScenario,
+  scenario: EvalScenario | 'fidelity',
   newSimulation: () => Promise<Simulation>,
   networks: NetworkSet | null,
   options: ScenarioOptions,
   onProgress: (line: string) => void = () => {},
 ): Promise<ScenarioResult> {
+  if (scenario === 'fidelity') return runFidelityEval(newSimulation, networks, options, { onTrial: (line, done, total) => onProgress(`${done}/${total} ${line}`) });
   const result = await runOne(scenario, newSimulation, networks, options, onProgress);
   if (!wantsPassive(scenario, options)) return result;
   onProgress(`passive: the same ${options.shots} trials under 'none'`);

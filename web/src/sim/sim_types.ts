@@ -16,6 +16,10 @@ export const SUPPORT_STRIDE = 4;
 /** Floats per eye in eyes(): centre x, y, z (m, world), radius (m); left eye first. */
 export const EYE_STRIDE = 4;
 
+/** How the eyes move to their saccade targets (Simulation.setEyeMotion; sim-wasm/src/retina/saccade.rs). */
+export const EYE_MOTIONS = ['thesis', 'main_sequence'] as const;
+export type EyeMotion = (typeof EYE_MOTIONS)[number];
+
 /** The ball: centre (m), velocity (m/s), radius (m; 0 = no ball). */
 export interface BallState {
   pos: [number, number, number];

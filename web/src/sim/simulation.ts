@@ -13,9 +13,9 @@ import init, { Simulation as WasmSimulation, shared_constants } from '../../../s
 import defaultWasmUrl from '../../../sim-wasm/pkg/homunculus_sim_bg.wasm?url';
 import { EYE_NAMES, LIMBS, type EyeName, type Limb } from './body_names';
 import { safeString } from './show_value';
-import { EYE_STRIDE, type BallEvent, type BallState, type CannonPose } from './sim_types';
+import { EYE_STRIDE, type BallEvent, type BallState, type CannonPose, type EyeMotion } from './sim_types';
 
-export { POSE_STRIDE, SHAPE_STRIDE, SUPPORT_STRIDE, EYE_STRIDE, type BallState, type BallEvent, type CannonPose } from './sim_types';
+export { POSE_STRIDE, SHAPE_STRIDE, SUPPORT_STRIDE, EYE_STRIDE, EYE_MOTIONS, type BallState, type BallEvent, type CannonPose, type EyeMotion } from './sim_types';
 export { EYE_NAMES, LIMBS, type EyeName, type Limb };
 
 /** Where the wasm bytes come from: a URL (browser) or the bytes themselves (Node tests). */
@@ -490,9 +490,21 @@ export class Simulation {
   setEyeAngles(eye: string, theta: number, phi: number): void {
     guard(() => this.live().set_eye_angles(checkedString('eye', eye), theta, phi));
   }
-  /** Saccade target of an eye (rad); each step turns it there at ≤ 900°/s. */
+  /** Saccade target of an eye (rad); the steps turn it there by the eye motion (≤ 900°/s by default; setEyeMotion). */
   setEyeTarget(eye: string, theta: number, phi: number): void {
     guard(() => this.live().set_eye_target(checkedString('eye', eye), theta, phi));
+  }
+  /**
+   * How both eyes move to their targets: 'thesis' (constant 900°/s, thesis 4.3.1; the default)
+   * or 'main_sequence' (ballistic saccades whose duration and peak speed follow the human main
+   * sequence; sim-wasm/src/retina/saccade.rs). Kept by reset.
+   */
+  get eyeMotion(): EyeMotion {
+    return guard(() => this.live().eye_motion()) as EyeMotion;
+  }
+  /** Set the eye motion ('thesis' | 'main_sequence'); throws naming a bad value. A saccade in flight is dropped. */
+  setEyeMotion(motion: EyeMotion): void {
+    guard(() => this.live().set_eye_motion(checkedString('eye motion', motion)));
   }
   /** Retinal positions, 2 per photoreceptor (normalised: 1 = edge of the field of view). */
   retinaLayout(eye: string): Float64Array {
