@@ -13,6 +13,7 @@ Runs in the training environment (matplotlib): scripts/fidelity_report.sh.
 import argparse
 import json
 import math
+import statistics
 import sys
 from pathlib import Path
 
@@ -57,11 +58,8 @@ def human_duration(amplitude: float, human) -> float:
 
 
 def median(xs):
-    xs = sorted(xs)
-    if not xs:
-        return None
-    n = len(xs)
-    return xs[n // 2] if n % 2 else (xs[n // 2 - 1] + xs[n // 2]) / 2
+    """The median of `xs`, or None when there are none."""
+    return statistics.median(xs) if xs else None
 
 
 def figures(record) -> dict:

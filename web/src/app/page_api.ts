@@ -14,7 +14,7 @@ import type { ScenePhase } from '../scenes/scene';
 import type { MuscleInfo } from '../sim/muscle_info';
 import { describeMuscle } from '../sim/muscle_info';
 import { safeString } from '../sim/show_value';
-import { EYE_MOTIONS, EYE_NAMES, type BallState, type EyeMotion, type Simulation } from '../sim/simulation';
+import { EYE_NAMES, type BallState, type EyeMotion, type Simulation } from '../sim/simulation';
 import type { ViewController } from './view_controller';
 import type { Vec3 } from '../math/vec3';
 /** A point or direction in the world frame, m: [x, y, z] (math/vec3.ts). */
@@ -399,9 +399,7 @@ export function createPageApi(emitter: Emitter): PageApiHandle {
       current.redraw();
     },
     setEyeMotion(motion) {
-      const current = attached();
-      if (typeof motion !== 'string') throw new TypeError(`eye motion must be one of ${EYE_MOTIONS.join(', ')}, got ${safeString(motion)} (${typeof motion})`);
-      current.sim.setEyeMotion(motion);
+      attached().sim.setEyeMotion(motion);
     },
     fireCannon(options) {
       const current = attached();
