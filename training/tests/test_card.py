@@ -193,6 +193,19 @@ def test_a_warm_started_motor_net_says_which_file_it_started_from(models):
     assert card.count("started from the shipped") == 1
 
 
+def test_a_limb_motor_net_says_the_pace_of_its_teacher(models):
+    """A limb net's manifest entry records the oracle's pace in its data
+    (config.limb_oracle_step_limit) and the card says it; an entry without it (made before
+    the setting, at the simulator's default) says nothing."""
+    out, manifest, _ = models
+    arm = next(e for e in manifest["networks"] if e["name"] == "motor_left_arm")
+    assert not any("the oracle's pace" in line for line in data_ranges(arm))
+    arm["training"]["teacher_step_limit"] = 1.0
+    assert ("- the oracle's pace: its PD law acts on at most 1 rad of joint error per tick (`limb_oracle_step_limit`; "
+            "the simulator's default 0.3, `ORACLE_STEP_LIMIT`)") in data_ranges(arm)
+    assert write_model_card(manifest, out).read_text().count("the oracle's pace") == 1
+
+
 def test_the_targets_are_the_records_and_a_record_without_them_is_an_error(models):
     out, manifest, sha = models
     everything = {s: True for s in SCENARIOS}

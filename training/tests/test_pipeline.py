@@ -46,6 +46,9 @@ def test_fifteen_models_pass_the_checker_and_match_the_manifest(tiny):
         assert (out / n["training"]["loss_curve"]).stat().st_size > 1000
         assert np.isfinite(n["training"]["validation_loss"])
     assert "| 15 | motor_right_leg |" in (out / "report.md").read_text()
+    # The limb nets record the pace of the oracle in their data; the neck's data are at the sim's own.
+    pace = {n["name"]: n["training"].get("teacher_step_limit") for n in nets if n["kind"] == "motor"}
+    assert pace == {"motor_neck": None, **{f"motor_{l}": 0.3 for l in ("left_arm", "right_arm", "left_leg", "right_leg")}}
 
 
 def test_weights_are_stored_as_float16_at_a_measured_small_cost(tiny):
@@ -274,6 +277,10 @@ def test_a_checkpoint_depends_only_on_its_own_kind_of_settings():
     assert training_key(motor, other_motor) != training_key(motor, base)
     assert training_key(motor, dataclasses.replace(base, seed=9)) != training_key(motor, base)
     assert training_key(specs["motor_left_arm"], dataclasses.replace(base, neck_samples=7)) == training_key(specs["motor_left_arm"], base)
+    # The limbs' teacher pace retrains the limbs, not the neck.
+    paced = dataclasses.replace(base, limb_oracle_step_limit=1.0)
+    assert training_key(specs["motor_left_arm"], paced) != training_key(specs["motor_left_arm"], base)
+    assert training_key(motor, paced) == training_key(motor, base)
 
 
 def test_the_tiny_config_never_writes_over_the_shipped_models():

@@ -45,3 +45,34 @@ def test_other_settings_start_again(tmp_path):
     calls.clear()
     make(tmp_path, 10, calls, seed=2)  # fewer samples: not a growth, written again
     assert calls == [0]
+
+
+def test_a_limb_set_is_made_at_the_configs_teacher_pace(tmp_path):
+    """config.limb_oracle_step_limit sets the oracle's pace for a limb's set: the rows are the
+    simulator's own at that pace, the set records it, a set of another pace is written again,
+    and the body keeps its own pace afterwards."""
+    import dataclasses
+
+    import homunculus_sim as hs
+
+    from training.config import get_config
+    from training.synth import load_set, piece_seed, synthesise_set
+
+    human = hs.Human(seed=0)
+    slow = dataclasses.replace(get_config("tiny"), limb_samples=200, piece=200)
+    fast = dataclasses.replace(slow, limb_oracle_step_limit=1.0)
+    calls = []
+    synthesise_set(human, fast, "right_arm", tmp_path, jobs=2, log=calls.append)
+    assert human.oracle_step_limit("right_arm") == 0.3
+    assert json.loads((tmp_path / "right_arm" / "progress.json").read_text())["oracle_step_limit"] == 1.0
+    made = np.array(load_set(tmp_path, "right_arm")["Y"])
+    human.set_oracle_step_limit("right_arm", 1.0)
+    _, direct = human.synth_limb("right_arm", 200, piece_seed(fast.seed, "right_arm", 0), jobs=2)
+    human.set_oracle_step_limit("right_arm", 0.3)
+    assert np.array_equal(made, direct)
+
+    synthesise_set(human, slow, "right_arm", tmp_path, jobs=2, log=calls.append)
+    assert json.loads((tmp_path / "right_arm" / "progress.json").read_text())["oracle_step_limit"] == 0.3
+    unhurried = np.array(load_set(tmp_path, "right_arm")["Y"])
+    # The fast teacher's activation changes are larger: it closes the same errors sooner.
+    assert np.abs(made).mean() > 1.15 * np.abs(unhurried).mean()

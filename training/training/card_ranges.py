@@ -115,11 +115,16 @@ def data_ranges(entry: dict, constants: dict | None = None) -> list:
     ranges, joints = (R["ARM_RANGES_DEG"], joint_labels("right_arm")) if arm else (R["LEG_RANGES_DEG"], joint_labels("right_leg"))
     joint_text = ", ".join(f"{name} {_interval(r, '°')}" for name, r in zip(joints, ranges))
     foot = "" if arm else f"; a foot target at least {100 * R['MIN_FOOT_HEIGHT']:g} cm above the floor (`MIN_FOOT_HEIGHT`)"
+    pace = entry["training"].get("teacher_step_limit")
+    paced = ([] if pace is None else
+             [f"- the oracle's pace: its PD law acts on at most {pace:g} rad of joint error per tick "
+              f"(`limb_oracle_step_limit`; the simulator's default {R['ORACLE_STEP_LIMIT']:g}, `ORACLE_STEP_LIMIT`)"])
     return [
         f"- targets: the {'hand' if arm else 'foot'} at uniform random joint angles in `{'ARM' if arm else 'LEG'}_RANGES_DEG` — {joint_text} — "
         f"kept when the muscles can hold the pose and the {R['PATH_CHECKS'] - 1} poses on the way from rest (static residual ≤ "
         f"{R['HOLDABLE_RESIDUAL']:g} N·m, `HOLDABLE_RESIDUAL`){foot}",
         f"- {episode}",
+        *paced,
         pair,
     ]
 

@@ -11,7 +11,7 @@ import torch
 from .device import describe, of
 from .fit import physical_rmse
 from .model import hidden_widths
-from .synth import SAMPLE_VERSIONS, set_size
+from .synth import SAMPLE_VERSIONS, set_size, teacher_pace
 
 
 # The config fields a network's training depends on, by kind; a checkpoint made under other
@@ -37,6 +37,9 @@ def training_key(spec, config) -> dict:
     version = SAMPLE_VERSIONS[spec.dataset]
     if version != 1:  # data of another kind (synth.SAMPLE_VERSIONS); version 1 predates the key
         key["data_version"] = version
+    pace = teacher_pace(config, spec.dataset)
+    if pace is not None:  # a limb's teacher pace (config.limb_oracle_step_limit)
+        key["oracle_step_limit"] = pace
     return key
 
 

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from .synth import load_set, piece_seed, set_size, write_set
+from .synth import load_set, paced, piece_seed, set_size, teacher_pace, write_set
 from .checkpoint import continued_history, saved_checkpoint, weights_digest
 from .device import describe, of
 from .examples import Examples, split
@@ -61,6 +61,9 @@ def synthesise_round(human, spec, config, model, k: int, data_dir: Path, jobs: i
     name = round_set_name(spec, k)
     meta = {"set": name, "samples": n, "seed": config.seed, "piece": config.piece, "beta": config.dagger_beta,
             "policy": digest, "dims": {"n_in": spec.n_in, "n_out": spec.n_out}}
+    pace = teacher_pace(config, spec.dataset)
+    if pace is not None:  # the oracle labels at the pace of the base set
+        meta["oracle_step_limit"] = pace
     shapes = {"X": ((n, spec.n_in), np.float32), "Y": ((n, spec.n_out), np.float32)}
     policy = policy_arguments(model)
     # Seeds apart from the base set's pieces (synth.piece_seed) and from other rounds'.
@@ -68,7 +71,8 @@ def synthesise_round(human, spec, config, model, k: int, data_dir: Path, jobs: i
     group = spec.dataset
 
     def generate(start, count, p):
-        return human.synth_dagger(group, count, seed(p), beta=config.dagger_beta, jobs=jobs, **policy)
+        with paced(human, group, pace):
+            return human.synth_dagger(group, count, seed(p), beta=config.dagger_beta, jobs=jobs, **policy)
 
     return write_set(Path(data_dir) / name, meta, shapes, generate, log)
 

@@ -181,6 +181,10 @@ def export_network(spec, config, checkpoint: dict, data_dir: Path, out: Path, lo
             "base_validation_loss": checkpoint.get("base_validation_loss"),
             # Motor nets fine-tuned from a shipped file (warm_start.py): its name and sha256; None otherwise.
             "initialised_from": checkpoint.get("initialised_from"),
+            # Limb motor nets: the oracle's pace in their data (config.limb_oracle_step_limit, rad);
+            # absent for nets made before it was a setting (the simulator's default).
+            **({"teacher_step_limit": checkpoint["training_key"]["oracle_step_limit"]}
+               if "oracle_step_limit" in checkpoint.get("training_key", {}) else {}),
         },
         "parity_onnxruntime_vs_torch": parity,
         "closed_loop": None,  # the closed-loop figures are the eval's records (closed_loop_*.json, card.py)

@@ -19,6 +19,7 @@ index, so a set is the same however it was cut into pieces, or interrupted.
 import hashlib
 import json
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -76,11 +77,33 @@ def _dims(human, name: str) -> dict:
     return {"onv": 3 * human.retina_layout("left").shape[0], "labels": 12, "posture": 4 + len(human.q)}
 
 
-def _generate(human, name: str, n: int, seed: int, start: int, piece: int, jobs: int):
+@contextmanager
+def paced(human, group: str, step_limit):
+    """`human`'s oracle drives `group` at `step_limit` (rad; None: as it is) inside the block,
+    and at its former pace after it."""
+    if step_limit is None:
+        yield
+        return
+    before = human.oracle_step_limit(group)
+    human.set_oracle_step_limit(group, step_limit)
+    try:
+        yield
+    finally:
+        human.set_oracle_step_limit(group, before)
+
+
+def teacher_pace(config, name: str):
+    """The oracle's step limit a motor set of `name` is made at (config.limb_oracle_step_limit
+    for a limb; None for the neck and the perception sets, made at the simulator's own)."""
+    return config.limb_oracle_step_limit if name in LIMBS else None
+
+
+def _generate(human, name: str, n: int, seed: int, start: int, piece: int, jobs: int, pace=None):
     if name == "neck":
         return human.synth_neck(n, piece_seed(seed, name, piece), jobs=jobs)
     if name in LIMBS:
-        return human.synth_limb(name, n, piece_seed(seed, name, piece), jobs=jobs)
+        with paced(human, name, pace):
+            return human.synth_limb(name, n, piece_seed(seed, name, piece), jobs=jobs)
     if name == "foveation":
         return human.synth_foveation(n, seed, start=start, jobs=jobs)
     return human.synth_limb_perception(n, seed, start=start, jobs=jobs)
@@ -95,6 +118,9 @@ def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=prin
     worker whose default body differs from the driver's (another build) fails its piece."""
     n, seed = set_size(config, name), config.seed
     meta = {"set": name, "samples": n, "seed": seed, "piece": config.piece, "dims": _dims(human, name), "version": SAMPLE_VERSIONS[name]}
+    pace = teacher_pace(config, name)
+    if pace is not None:  # a limb set made at another pace is another set
+        meta["oracle_step_limit"] = pace
     produce = None
     if ray is not None:
         import homunculus_sim as hs
@@ -104,9 +130,9 @@ def synthesise_set(human, config, name: str, data_dir: Path, jobs: int, log=prin
         if differs:
             raise ValueError(f"synth {name} on a cluster: the workers build the default body (Human(seed=0)), and this one "
                              f"differs from it in {', '.join(differs)}; synthesise it in one process (without --address)")
-        produce = _cluster_pieces(ray, name, seed, config.piece, n, body)
+        produce = _cluster_pieces(ray, name, seed, config.piece, n, body, pace)
     return write_set(Path(data_dir) / name, meta, _arrays(name, n, meta["dims"]),
-                     lambda start, count, p: _generate(human, name, count, seed, start, p, jobs), log, produce)
+                     lambda start, count, p: _generate(human, name, count, seed, start, p, jobs, pace), log, produce)
 
 
 _WORKER_HUMAN = {}  # a cluster worker's body, built once per worker process
@@ -120,7 +146,7 @@ def body_fingerprint(human) -> dict:
             "rest_lengths_sha256": hashlib.sha256(lengths.tobytes()).hexdigest()}
 
 
-def _piece_task(name: str, seed: int, start: int, count: int, piece: int, body: dict):
+def _piece_task(name: str, seed: int, start: int, count: int, piece: int, body: dict, pace=None):
     """A piece generated in a Ray worker (synthesise_set with `ray`), on the worker's default
     body, which must be the driver's (`body`, body_fingerprint)."""
     import homunculus_sim as hs
@@ -134,17 +160,17 @@ def _piece_task(name: str, seed: int, start: int, count: int, piece: int, body: 
         differs = [k for k in body if mine.get(k) != body[k]]
         raise RuntimeError(f"this worker's body differs from the driver's in {', '.join(differs)}: "
                            "every node needs the same build of homunculus_sim")
-    return _generate(_WORKER_HUMAN["human"], name, count, seed, start, piece, worker_threads())
+    return _generate(_WORKER_HUMAN["human"], name, count, seed, start, piece, worker_threads(), pace)
 
 
-def _cluster_pieces(ray, name: str, seed: int, size: int, n: int, body: dict):
+def _cluster_pieces(ray, name: str, seed: int, size: int, n: int, body: dict, pace=None):
     """write_set's `produce` over a Ray cluster: pieces as tasks, at most two per CPU in flight."""
     from .cluster import RETRIES, bounded, cpus
 
     task = ray.remote(max_retries=RETRIES)(_piece_task)
 
     def produce(pieces):
-        submit = lambda p: task.remote(name, seed, p * size, min(size, n - p * size), p, body)  # noqa: E731
+        submit = lambda p: task.remote(name, seed, p * size, min(size, n - p * size), p, body, pace)  # noqa: E731
         for p, parts in bounded(ray, pieces, submit, in_flight=2 * cpus(ray)):
             if isinstance(parts, Exception):
                 raise RuntimeError(f"synth {name}: piece {p} failed on the cluster: {parts}") from parts
