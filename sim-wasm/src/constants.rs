@@ -6,7 +6,7 @@
 
 use serde_json::{Map, Value};
 
-use crate::control::{controller, oracle, sensorimotor, synth as motor};
+use crate::control::{controller, oracle, sensorimotor, synth as motor, teacher};
 use crate::dynamics::model;
 use crate::retina::{eye, layout, synth as perception};
 use crate::sim;
@@ -62,6 +62,16 @@ pub fn shared_constants() -> Value {
         controller::ORACLE_STEP_LIMIT,
         oracle::MAX_ORACLE_STEP_LIMIT,
         sim::HOLD_REFLEX_GAIN,
+        // The teacher's targeting and the limb choice (control::teacher).
+        teacher::INTERCEPT_Z,
+        teacher::TEACHER_FAR_Z,
+        teacher::TEACHER_REACH_SHARE,
+        teacher::TEACHER_HAND_SPEED,
+        teacher::FLIGHT_MIN_SPEED,
+        teacher::LEG_HEIGHT,
+        teacher::MAX_REACH,
+        teacher::SWITCH_MARGIN,
+        teacher::PLANE_STEP,
         // Physics.
         model::GRAVITY,
         sim::DEFAULT_DT,

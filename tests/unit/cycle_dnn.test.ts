@@ -10,7 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { loadModels } from '../../web/src/models/loader';
 import type { NetworkSet } from '../../web/src/models/network_set';
 import { BallTrack } from '../../web/src/cycle/ball_track';
-import { interceptPoint } from '../../web/src/cycle/intercept';
+import { interceptPoint } from '../../web/src/sim/teacher';
 import { saccadeTarget } from '../../web/src/cycle/gaze';
 import { defaultCycleParams, type CycleParams } from '../../web/src/cycle/params';
 import { SensorimotorCycle } from '../../web/src/cycle/sensorimotor_cycle';

@@ -16,7 +16,7 @@ import { runEvalScenario } from '../../web/src/eval/scenarios';
 import { ALL_SHOTS, DEFAULT_SHOTS, EVAL_DEFAULTS, EVAL_USAGE, parseEvalArgs } from '../../web/src/eval/cli';
 import { EVAL_SCENARIOS } from '../../web/src/eval/common';
 import { AIM_BOX, SPEED_RANGE, drawShot, seededRandom } from '../../web/src/eval/shots';
-import { interceptPlaneZ, interceptPoint } from '../../web/src/cycle/intercept';
+import { interceptPlaneZ, interceptPoint } from '../../web/src/sim/teacher';
 import { defaultCycleParams } from '../../web/src/cycle/params';
 import { loadModels } from '../../web/src/models/loader';
 import { LIMBS, Simulation, simConstants } from '../../web/src/sim/simulation';

@@ -10,7 +10,7 @@ import { readFileSync } from 'node:fs';
 import { ABLATIONS, ABLATION_NAMES, ablationOptions, parseAblations } from '../../web/src/eval/ablations';
 import { DEV_SEEDS, EVAL_USAGE, TEST_SEEDS, parseEvalArgs } from '../../web/src/eval/cli';
 import { allTrials } from '../../web/src/eval/scenarios';
-import { chooseLimb, nearestLimb } from '../../web/src/cycle/limb_choice';
+import { chooseLimb, nearestLimb } from '../../web/src/sim/teacher';
 import { cycleParams, defaultCycleParams } from '../../web/src/cycle/params';
 import { SensorimotorCycle } from '../../web/src/cycle/sensorimotor_cycle';
 import { LIMBS, Simulation, type Limb } from '../../web/src/sim/simulation';

@@ -10,7 +10,8 @@ import { describe, expect, it } from 'vitest';
 import { DelayLine } from '../../web/src/cycle/visual_delay';
 import { SensorimotorCycle } from '../../web/src/cycle/sensorimotor_cycle';
 import { parseEvalArgs } from '../../web/src/eval/cli';
-import { FIDELITY_HUMAN, correlation, runFidelityEval } from '../../web/src/eval/fidelity';
+import { FIDELITY_HUMAN, runFidelityEval } from '../../web/src/eval/fidelity';
+import { correlation } from '../../web/src/eval/stats';
 import { Simulation } from '../../web/src/sim/simulation';
 
 const bytes = readFileSync(new URL('../../sim-wasm/pkg/homunculus_sim_bg.wasm', import.meta.url));

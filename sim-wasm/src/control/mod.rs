@@ -1,4 +1,4 @@
-//! Voluntary control: the controller choice and targets, IK tasks, the oracle (thesis §3.3) and the motor-data synthesis (eq. 3.11).
+//! Voluntary control: the controller choice and targets, IK tasks, the oracle (thesis §3.3), the teacher's targeting and the motor-data synthesis (eq. 3.11).
 
 pub mod controller;
 pub mod ik;
@@ -8,5 +8,6 @@ pub mod policy;
 pub mod sensorimotor;
 pub mod synth;
 pub mod task;
+pub mod teacher;
 
 pub use controller::{Controller, ControllerKind, CONTROL_RATE_HZ, LIMBS};

@@ -7,8 +7,10 @@ mod cycle;
 mod gpu;
 mod muscles;
 mod simulation;
+mod teacher;
 mod vision;
 mod world;
 
 pub use constants::shared_constants;
 pub use simulation::Simulation;
+pub use teacher::{choose_limb, intercept_plane_z, intercept_point};

@@ -5,6 +5,7 @@
 
 use wasm_bindgen::prelude::*;
 
+use crate::control::teacher::Teacher;
 use crate::dynamics::{aba::aba, crba::crba, rnea::rnea, Data};
 use crate::error::SimError;
 use crate::sim::Simulation as Core;
@@ -21,6 +22,8 @@ pub struct Simulation {
     poses: Vec<f64>,
     /// Workspace for the explicit-argument algorithms, apart from the state's.
     scratch: Data,
+    /// The cycle's oracle targeting between ticks (`teacher_tick`).
+    pub(crate) teacher: Teacher,
 }
 
 #[wasm_bindgen]
@@ -31,7 +34,7 @@ impl Simulation {
         let core = Core::new();
         let poses = vec![0.0; 7 * core.nv()];
         let scratch = Data::new(core.model());
-        Simulation { core, poses, scratch }
+        Simulation { core, poses, scratch, teacher: Teacher::new() }
     }
 
     /// The skeleton alone, without muscles (benchmarks, "arm without muscles" studies).
@@ -39,7 +42,7 @@ impl Simulation {
         let core = Core::from_skeleton(crate::body::seated_human());
         let poses = vec![0.0; 7 * core.nv()];
         let scratch = Data::new(core.model());
-        Simulation { core, poses, scratch }
+        Simulation { core, poses, scratch, teacher: Teacher::new() }
     }
 
     /// Physics step (s).
@@ -75,9 +78,10 @@ impl Simulation {
         let n = Core::steps_from_f64(n).map_err(js_error)?;
         self.core.step(n).map_err(js_error)
     }
-    /// Back to the starting pose at rest, time 0.
+    /// Back to the starting pose at rest, time 0 (the teacher forgets its ball too).
     pub fn reset(&mut self) {
         self.core.reset();
+        self.teacher.reset();
     }
     /// Joint names in q order.
     pub fn joint_names(&self) -> Vec<String> {

@@ -5,17 +5,18 @@
  * default and why it has that value; docs/controllers.md tells the stage each one belongs to,
  * and docs/journal/cycle-tunables.md the measurements behind the values.
  *
- * The control rate and the DNN's reflex gain are the simulator's own (`simConstants()`: the
- * Rust CONTROL_RATE_HZ and DNN_REFLEX_GAIN), so the defaults are read once the physics
- * module is loaded.
+ * The control rate, the DNN's reflex gain and the teacher's settings (the planes, the limbs'
+ * reach and speed, the flight threshold, the limb choice's) are the simulator's own
+ * (`simConstants()`: the Rust CONTROL_RATE_HZ, DNN_REFLEX_GAIN and the constants of
+ * sim-wasm/src/control/teacher.rs), so the defaults are read once the physics module is loaded.
  *
  * Units: SI (m, s, m/s) unless a name ends in Deg / DegS (degrees, degrees per second).
  */
 import { simConstants } from '../sim/simulation';
+import { LIMB_CHOICES, type LimbChoice } from '../sim/teacher';
 
 /** How the reaching limb is chosen (CycleParams.limbChoice). */
-export const LIMB_CHOICES = ['rule', 'nearest'] as const;
-export type LimbChoice = (typeof LIMB_CHOICES)[number];
+export { LIMB_CHOICES, type LimbChoice };
 
 export interface CycleParams {
   // ---- Rate and reflex ----
@@ -42,7 +43,7 @@ export interface CycleParams {
   // ---- The intercept (DNN: where the reaching limb aims at a ball in flight) ----
 
   /**
-   * The plane z (m, world; default 0.3) where the limbs meet an incoming ball under the DNN,
+   * The plane z (m, world; default the sim's INTERCEPT_Z, 0.3) where the limbs meet an incoming ball under the DNN,
    * and the oracle's nearest plane (oracleFarZ): in front of the knees and the chest, within
    * reach of the hands and the feet.
    */
@@ -78,7 +79,7 @@ export interface CycleParams {
   interceptMinSpeed: number;
   /**
    * `interceptPoint` aims at where a ball crosses the plane only when it flies faster than this
-   * (m/s, default 0.5), toward the human and in front of the plane; slower, at the ball itself.
+   * (m/s, default the sim's FLIGHT_MIN_SPEED, 0.5), toward the human and in front of the plane; slower, at the ball itself.
    * The oracle reads the true state, so any throw counts, and a ball at rest does not.
    */
   flightMinSpeed: number;
@@ -110,18 +111,19 @@ export interface CycleParams {
 
   /**
    * The oracle meets a flying ball on the farthest plane z ∈ [interceptZ, oracleFarZ] (m;
-   * default 0.6) that its limb reaches in time (intercept.ts interceptPlaneZ): a ball slowed by
+   * default the sim's TEACHER_FAR_Z, 0.6) that its limb reaches in time (teacher.rs
+   * intercept_plane_z): a ball slowed by
    * a hand farther out has farther to go before the trunk, so fewer strike it afterwards.
    */
   oracleFarZ: number;
   /**
-   * A plane's crossing counts as in reach within this share (0…1; default 0.9) of the limb's
+   * A plane's crossing counts as in reach within this share (0…1; default the sim's TEACHER_REACH_SHARE, 0.9) of the limb's
    * length from its shoulder or hip: at full stretch the inverse kinematics barely gets there.
    */
   oracleReachShare: number;
   /**
    * A plane counts as in time when the end effector, moving straight at this mean speed (m/s;
-   * default 3), gets to the crossing before the ball: about the speed the oracle's limbs reach
+   * default the sim's TEACHER_HAND_SPEED, 3), gets to the crossing before the ball: about the speed the oracle's limbs reach
    * at oracleStepLimit from rest.
    */
   oracleHandSpeed: number;
@@ -133,25 +135,25 @@ export interface CycleParams {
    */
   oracleStepLimit: number;
 
-  // ---- The limb choice (limb_choice.ts) ----
+  // ---- The limb choice (sim-wasm/src/control/teacher.rs choose_limb, via sim/teacher.ts) ----
 
   /**
-   * Balls estimated at or above this height (m, default 0.6: about the seated knees) go to the
+   * Balls estimated at or above this height (m, default the sim's LEG_HEIGHT, 0.6: about the seated knees) go to the
    * arms, lower ones to the legs.
    */
   legHeight: number;
   /**
    * No limb reaches for an aimed point farther than this from the candidate's rest end
-   * effector (m, default 1.5): a hanging hand is up to about that far from a ball it can reach.
+   * effector (m, default the sim's MAX_REACH, 1.5): a hanging hand is up to about that far from a ball it can reach.
    */
   maxReach: number;
   /**
-   * Hysteresis (m, default 0.05): the limb reaching keeps reaching while its distance is within
+   * Hysteresis (m, default the sim's SWITCH_MARGIN, 0.05): the limb reaching keeps reaching while its distance is within
    * this of the best candidate's, so the choice does not flicker between two near limbs.
    */
   switchMargin: number;
   /**
-   * How the reaching limb is chosen (default 'rule'): 'rule' is the rule above (limb_choice.ts);
+   * How the reaching limb is chosen (default 'rule'): 'rule' is the rule above;
    * 'nearest' is the simplest choice a loop needs, the limb whose current end effector is
    * nearest its aimed point, every tick, with no height split, reach limit or hysteresis: the
    * thesis does not say how its limb is chosen, and the ablation `limb-choice` (eval/ablations.ts)
@@ -184,27 +186,22 @@ export interface CycleParams {
   neckRateCapDegS: number;
 }
 
+/** The fields whose defaults are the simulator's constants (defaultCycleParams). */
+type SimDefaults = 'controlRateHz' | 'reflexGain' | 'interceptZ' | 'flightMinSpeed' | 'oracleFarZ' | 'oracleReachShare' | 'oracleHandSpeed' | 'legHeight' | 'maxReach' | 'switchMargin';
+
 /** The defaults that are the cycle's own (not read from the simulator). */
-const CYCLE_DEFAULTS: Readonly<Omit<CycleParams, 'controlRateHz' | 'reflexGain'>> = Object.freeze({
+const CYCLE_DEFAULTS: Readonly<Omit<CycleParams, SimDefaults>> = Object.freeze({
   visualLatencyS: 0,
-  interceptZ: 0.3,
   interceptWindow: 4,
   interceptMinTicks: 4,
   interceptJumpM: 0.5,
   interceptFoveatedDeg: 2,
   interceptMinSpeed: 3,
-  flightMinSpeed: 0.5,
   interceptUrgency: 2.5,
   reachGain: 1.5,
   earlyAim: true,
   earlyAimBeyondM: 1.0,
-  oracleFarZ: 0.6,
-  oracleReachShare: 0.9,
-  oracleHandSpeed: 3,
   oracleStepLimit: 1.0,
-  legHeight: 0.6,
-  maxReach: 1.5,
-  switchMargin: 0.05,
   limbChoice: 'rule',
   neckLeadS: 0.15,
   neckGain: 1.5,
@@ -216,12 +213,24 @@ let defaults: Readonly<CycleParams> | null = null;
 
 /**
  * The default CycleParams (frozen, the same object every call). Needs the physics module
- * loaded (`Simulation.load`), for the control rate and the reflex gain.
+ * loaded (`Simulation.load`), for the control rate, the reflex gain and the teacher's settings.
  */
 export function defaultCycleParams(): Readonly<CycleParams> {
   if (defaults === null) {
     const sim = simConstants();
-    defaults = Object.freeze({ controlRateHz: sim.CONTROL_RATE_HZ, reflexGain: sim.DNN_REFLEX_GAIN, ...CYCLE_DEFAULTS });
+    const fromSim: Pick<CycleParams, SimDefaults> = {
+      controlRateHz: sim.CONTROL_RATE_HZ,
+      reflexGain: sim.DNN_REFLEX_GAIN,
+      interceptZ: sim.INTERCEPT_Z,
+      flightMinSpeed: sim.FLIGHT_MIN_SPEED,
+      oracleFarZ: sim.TEACHER_FAR_Z,
+      oracleReachShare: sim.TEACHER_REACH_SHARE,
+      oracleHandSpeed: sim.TEACHER_HAND_SPEED,
+      legHeight: sim.LEG_HEIGHT,
+      maxReach: sim.MAX_REACH,
+      switchMargin: sim.SWITCH_MARGIN,
+    };
+    defaults = Object.freeze({ ...fromSim, ...CYCLE_DEFAULTS });
   }
   return defaults;
 }

@@ -15,27 +15,26 @@
  *        averaged, turned into the world frame, and the limbs agreeing on one ball
  *        (limb_perception.ts);
  *     5. the intercept: the perceived ball's fitted flight (ball_track.ts) moves every limb's
- *        vector on to where the ball will cross the plane z = interceptZ (intercept.ts), or an
- *        early aim before the fit answers; the limb choice (limb_choice.ts) picks the limb that
+ *        vector on to where the ball will cross the plane z = interceptZ (sim/teacher.ts), or an
+ *        early aim before the fit answers; the limb choice (sim/teacher.ts) picks the limb that
  *        reaches, whose error is that vector times a gain, and every other limb's error
  *        takes it back to its rest posture;
  *     6. the limb motor nets on [error, activations, proprioception] → new activations.
  *   The activations go to the muscles with `reflexGain` around the pose at the tick, as the
  *   motor training data were made; the Rust step runs the muscles and the dynamics.
- * - 'oracle': the eyes foveate the ball exactly, the head looks at it, and the chosen limb's
- *   target is where the ball will cross the plane z = interceptZ (the ball itself when it is
- *   not flying at the human), re-predicted every tick; the Rust oracle (thesis 3.3) does the
- *   rest at the same rate.
+ * - 'oracle': the teacher (sim-wasm/src/control/teacher.rs, through sim/teacher.ts) aims the
+ *   eyes exactly at the ball and the head at it, and sends the chosen limb to where the ball
+ *   will cross that limb's plane (the ball itself when it is not flying at the human),
+ *   re-predicted every tick; the Rust oracle (thesis 3.3) does the rest at the same rate.
  * - 'none': nothing; activations stay as set.
  *
  * Units: SI (m, rad, s); world frame +Y up, the human faces +Z.
  */
 import { saccadeTarget } from './gaze';
-import { EYE_NAMES, LIMBS, POSE_STRIDE, simConstants, type EyeName, type Limb, type Simulation } from '../sim/simulation';
+import { EYE_NAMES, LIMBS, simConstants, type EyeName, type Limb, type Simulation } from '../sim/simulation';
 import { BallTrack } from './ball_track';
 import { LIMB_PERCEPTION_SOURCES, limbConsensus, limbPerceptionInput, posture, vergencePoint, type LimbPerceptionSource } from './limb_perception';
-import { interceptPlaneZ, interceptPoint } from './intercept';
-import { chooseLimb } from './limb_choice';
+import { chooseLimb, interceptPoint, teacherTick } from '../sim/teacher';
 import { GazeRate } from './neck_pursuit';
 import { DelayLine } from './visual_delay';
 import { LIMB_CHOICES, cycleParams, type CycleParams } from './params';
@@ -52,8 +51,6 @@ export type CycleMode = (typeof CYCLE_MODES)[number];
 const FOVEATION_NET: Record<EyeName, string> = { left: 'foveation_left', right: 'foveation_right' };
 const perceptionNet = (eye: EyeName, limb: Limb): string => `perception_${eye}_eye_${limb}`;
 const motorNet = (group: 'neck' | Limb): string => `motor_${group}`;
-/** The segment whose origin is each limb's root joint (the shoulder, the hip). */
-const LIMB_ROOT_BODY: Record<Limb, string> = { left_arm: 'left_upper_arm', right_arm: 'right_upper_arm', left_leg: 'left_thigh', right_leg: 'right_thigh' };
 
 /**
  * A cycle's options: any CycleParams field (params.ts; the rest keep their defaults), and
@@ -120,10 +117,6 @@ export class SensorimotorCycle {
   /** The sim's gravity (m/s², −Y): the ball's flight for the intercept. */
   private readonly gravity: number;
   private readonly stepper: { step(n: number): void };
-  /** Each limb's root and length (limbReach), read once: the trunk is fixed. */
-  private readonly reachCache: Partial<Record<Limb, { root: Vec3; length: number }>> = {};
-  /** The oracle's plane per limb for the ball in flight (interceptPlaneZ), undefined when none flies. */
-  private readonly oraclePlane: Partial<Record<Limb, number>> = {};
   /** The last tick's report, or null before the first. */
   last: TickReport | null = null;
 
@@ -229,7 +222,7 @@ export class SensorimotorCycle {
   /** Restart the tick count (after a sim reset: ticks fall on the same steps as at the start). */
   restartTicks(): void {
     this.steps = 0;
-    for (const limb of LIMBS) this.oraclePlane[limb] = undefined;
+    this.sim.teacherReset();
     this.epoch++;
     this.gazeRate.reset();
     this.ballTrack?.reset();
@@ -394,62 +387,17 @@ export class SensorimotorCycle {
   // ---- Oracle ----
 
   private tickOracle(): TickReport {
-    const sim = this.sim;
-    const ball = sim.ball();
+    const tick = teacherTick(this.sim, this.params);
     const foveation = {} as Record<EyeName, [number, number]>;
     const eyeTargets = {} as Record<EyeName, [number, number]>;
-    const limbToBall = {} as Record<Limb, Vec3>;
-    const effector = {} as Record<Limb, Vec3>;
-    const p = this.params;
-    // Each limb's aim: where the ball crosses the limb's plane, chosen once per throw
-    // (interceptPlaneZ), or the ball itself when it is not flying at the human.
-    const flying = interceptPoint(ball.pos, ball.vel, p.interceptZ, this.gravity, p.flightMinSpeed)[2] === p.interceptZ;
-    const aims = {} as Record<Limb, Vec3>;
-    for (const limb of LIMBS) {
-      effector[limb] = sim.endEffector(limb);
-      if (!flying) this.oraclePlane[limb] = undefined;
-      else if (this.oraclePlane[limb] === undefined) {
-        const { root, length } = this.limbReach(limb);
-        this.oraclePlane[limb] = interceptPlaneZ(ball.pos, ball.vel, root, p.oracleReachShare * length, effector[limb], p.oracleHandSpeed, p.interceptZ, p.oracleFarZ, this.gravity);
-      }
-      aims[limb] = interceptPoint(ball.pos, ball.vel, this.oraclePlane[limb] ?? p.interceptZ, this.gravity, p.flightMinSpeed);
-      limbToBall[limb] = sub(aims[limb], effector[limb]);
+    for (const eye of EYE_NAMES) {
+      if (tick.eyes === null) continue;
+      foveation[eye] = tick.eyes[eye].retinal;
+      eyeTargets[eye] = tick.eyes[eye].target;
     }
-    let reaching: Limb | null = null;
-    if (ball.radius > 0) {
-      for (const eye of EYE_NAMES) {
-        const target = sim.foveatingAngles(eye, ball.pos);
-        sim.setEyeTarget(eye, target[0], target[1]);
-        foveation[eye] = sim.retinalAngles(eye, ball.pos);
-        eyeTargets[eye] = target;
-      }
-      try {
-        sim.setHeadTargetToward(ball.pos);
-      } catch {
-        // The ball at the eyes: no direction to look in; keep the last head target.
-      }
-      reaching = chooseLimb(aims, (limb) => sim.restEndEffector(limb), this.reaching, p, effector);
-    }
-    for (const limb of LIMBS) {
-      if (limb === reaching) sim.setLimbTarget(limb, aims[limb]);
-      else sim.clearLimbTarget(limb);
-    }
-    this.reaching = reaching;
-    return this.report('oracle', sim.time, foveation, eyeTargets, limbToBall, effector, reaching, {}, {});
-  }
-
-  /** A limb's root (the shoulder or hip joint, world, m) and its length from there to the end effector at the natural posture (m). */
-  private limbReach(limb: Limb): { root: Vec3; length: number } {
-    const cached = this.reachCache[limb];
-    if (cached !== undefined) return cached;
-    const body = LIMB_ROOT_BODY[limb];
-    const index = this.sim.bodyNames().indexOf(body);
-    if (index < 0) throw new Error(`The body has no segment '${body}' (the root of ${limb})`);
-    const poses = this.sim.bodyPoses();
-    const root: Vec3 = [poses[POSE_STRIDE * index], poses[POSE_STRIDE * index + 1], poses[POSE_STRIDE * index + 2]];
-    const reach = { root, length: Math.hypot(...sub(this.sim.restEndEffector(limb), root)) };
-    this.reachCache[limb] = reach;
-    return reach;
+    const limbToBall = Object.fromEntries(LIMBS.map((limb) => [limb, sub(tick.aims[limb], tick.effectors[limb])])) as Record<Limb, Vec3>;
+    this.reaching = tick.reaching;
+    return this.report('oracle', this.sim.time, foveation, eyeTargets, limbToBall, tick.effectors, tick.reaching, {}, {});
   }
 
   private report(

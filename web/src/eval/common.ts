@@ -200,9 +200,10 @@ function rotate(q: ArrayLike<number>, o: number, v: Vec3): Vec3 {
   return add(add(v, scale(t, w)), cross(u, t));
 }
 
+/** The angle (rad, 0…π) between two vectors. */
 export function angleBetween(a: readonly number[], b: readonly number[]): number {
-  const cos = dot(a, b) / (Math.hypot(a[0], a[1], a[2]) * Math.hypot(b[0], b[1], b[2]));
-  return Math.acos(Math.min(1, Math.max(-1, cos)));
+  // atan2(|a × b|, a · b): exact for small angles, where acos of the cosine loses digits.
+  return Math.atan2(Math.hypot(...cross(a, b)), dot(a, b));
 }
 
 /** Angle (deg) between an eye's gaze and the direction from its pupil to p. */

@@ -45,11 +45,11 @@ import { SensorimotorCycle } from '../cycle/sensorimotor_cycle';
 import { add, distance, scale, sub, type Vec3 } from '../math/vec3';
 import type { NetworkSet } from '../models/network_set';
 import { startClock, type RunFigures } from './clock';
-import { DEG, runTrials, settle, type EvalController, type ScenarioHooks, type ScenarioOptions } from './common';
+import { DEG, angleBetween, runTrials, settle, type EvalController, type ScenarioHooks, type ScenarioOptions } from './common';
 import { eyeMidpoint, headDirection as direction } from './neck';
 import { REACH_TIME_S, drawReachPoint } from './reach';
 import { seededRandom } from './shots';
-import { mean, median } from './stats';
+import { correlation, lineFit, mean, median } from './stats';
 
 // ---- Scenario parameters ----
 
@@ -186,34 +186,6 @@ function firstRun(speeds: readonly number[], threshold: number, from = 0): [numb
   return start >= 0 ? [start, speeds.length - 1] : null;
 }
 
-/** Pearson correlation of two equal-length series (NaN when either is constant). */
-export function correlation(a: readonly number[], b: readonly number[]): number {
-  const ma = mean(a);
-  const mb = mean(b);
-  let sab = 0;
-  let saa = 0;
-  let sbb = 0;
-  for (let i = 0; i < a.length; i++) {
-    sab += (a[i] - ma) * (b[i] - mb);
-    saa += (a[i] - ma) ** 2;
-    sbb += (b[i] - mb) ** 2;
-  }
-  return sab / Math.sqrt(saa * sbb);
-}
-
-/** Least-squares slope and intercept of y on x. */
-function lineFit(x: readonly number[], y: readonly number[]): { slope: number; intercept: number } {
-  const mx = mean(x);
-  const my = mean(y);
-  let sxy = 0;
-  let sxx = 0;
-  for (let i = 0; i < x.length; i++) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) ** 2;
-  }
-  const slope = sxy / sxx;
-  return { slope, intercept: my - slope * mx };
-}
 
 // ---- Trials ----
 
@@ -265,7 +237,7 @@ async function saccadeTrial(sim: Simulation, cycle: SensorimotorCycle, controlle
   }
   const headRun = firstRun(angularSpeeds(head, dt), HEAD_SPEED_DEG_S);
   const headLagMs = headRun !== null && onsets.length > 0 ? (headRun[0] * dt - mean(onsets)) * 1e3 : null;
-  const finalErrorDeg = mean(EYE_NAMES.map((eye) => angleDeg(sim.gaze(eye), sub(target, sim.pupil(eye)))));
+  const finalErrorDeg = mean(EYE_NAMES.map((eye) => angleBetween(sim.gaze(eye), sub(target, sim.pupil(eye))) / DEG));
   return { index, stepDeg, directionDeg, eyes: out, headLagMs, finalErrorDeg };
 }
 
@@ -276,11 +248,6 @@ async function holdBall(sim: Simulation, cycle: SensorimotorCycle, at: Vec3, ste
     await cycle.advance(1);
   }
   sim.takeBallEvents();
-}
-
-function angleDeg(a: readonly number[], b: readonly number[]): number {
-  const dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  return Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), dot) / DEG;
 }
 
 async function pursuitTrial(sim: Simulation, cycle: SensorimotorCycle, controller: EvalController, speedDegS: number): Promise<PursuitRecord> {

@@ -41,3 +41,32 @@ export function quantile(values: readonly number[], q: number): number {
 export function ratio(n: number, of: number): number {
   return of > 0 ? n / of : 0;
 }
+
+/** Pearson correlation of two equal-length series (NaN when either is constant). */
+export function correlation(a: readonly number[], b: readonly number[]): number {
+  const ma = mean(a);
+  const mb = mean(b);
+  let sab = 0;
+  let saa = 0;
+  let sbb = 0;
+  for (let i = 0; i < a.length; i++) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) ** 2;
+    sbb += (b[i] - mb) ** 2;
+  }
+  return sab / Math.sqrt(saa * sbb);
+}
+
+/** Least-squares slope and intercept of y on x. */
+export function lineFit(x: readonly number[], y: readonly number[]): { slope: number; intercept: number } {
+  const mx = mean(x);
+  const my = mean(y);
+  let sxy = 0;
+  let sxx = 0;
+  for (let i = 0; i < x.length; i++) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) ** 2;
+  }
+  const slope = sxy / sxx;
+  return { slope, intercept: my - slope * mx };
+}

@@ -35,6 +35,16 @@ export interface SimConstants {
   readonly CONTROL_RATE_HZ: number;
   /** Reflex gain s the DNN's motor training data were made with. */
   readonly DNN_REFLEX_GAIN: number;
+  /** The teacher's settings and the limb choice's (sim-wasm/src/control/teacher.rs; m, m/s). */
+  readonly INTERCEPT_Z: number;
+  readonly FLIGHT_MIN_SPEED: number;
+  readonly TEACHER_FAR_Z: number;
+  readonly TEACHER_REACH_SHARE: number;
+  readonly TEACHER_HAND_SPEED: number;
+  readonly LEG_HEIGHT: number;
+  readonly MAX_REACH: number;
+  readonly SWITCH_MARGIN: number;
+  readonly PLANE_STEP: number;
   /** The Rust oracle's default pace: the largest joint-space error its PD law acts on per tick (rad), and the most setOracleStepLimit takes. */
   readonly ORACLE_STEP_LIMIT: number;
   readonly MAX_ORACLE_STEP_LIMIT: number;
@@ -68,11 +78,17 @@ let constants: SimConstants | null = null;
  * loaded (after the first `Simulation.load()` has resolved); throws saying so before.
  */
 export function simConstants(): SimConstants {
-  if (constants === null) {
-    if (!loaded) throw new Error('simConstants() needs the physics module: await Simulation.load() first');
-    constants = deepFreeze(JSON.parse(guard(() => shared_constants())) as SimConstants);
-  }
+  if (constants === null) constants = deepFreeze(JSON.parse(physicsCall('simConstants()', () => shared_constants())) as SimConstants);
   return constants;
+}
+
+/**
+ * Runs `call`, a call of one of the physics module's free functions (`what` names it for the
+ * message): throws saying so before the module is loaded, and rethrows a wasm error as an Error.
+ */
+export function physicsCall<T>(what: string, call: () => T): T {
+  if (!loaded) throw new Error(`${what} needs the physics module: await Simulation.load() first`);
+  return guard(call);
 }
 
 function deepFreeze<T>(value: T): T {
@@ -399,6 +415,18 @@ export class Simulation {
   retinalAngles(eye: string, p: readonly number[]): [number, number] {
     const [alpha, beta] = guard(() => this.live().retinal_angles(checkedString('eye', eye), Float64Array.from(p)));
     return [alpha, beta];
+  }
+  /**
+   * One tick of the teacher (the cycle's oracle targeting; web/src/sim/teacher.ts types it):
+   * `settings` and the returned numbers as the wasm `teacher_tick` lays them out. Throws naming
+   * a bad setting; nothing changes then.
+   */
+  teacherTickFlat(settings: Float64Array, limbChoice: string): Float64Array {
+    return guard(() => Float64Array.from(this.live().teacher_tick(settings, checkedString('limbChoice', limbChoice))));
+  }
+  /** The teacher forgets its planes and the limb reaching (a new scene or mode). */
+  teacherReset(): void {
+    guard(() => this.live().teacher_reset());
   }
   /** World position (m) of a limb's end effector at its natural (rest) posture. Throws naming a bad limb. */
   restEndEffector(limb: string): [number, number, number] {
