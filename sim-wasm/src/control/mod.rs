@@ -2,6 +2,7 @@
 
 pub mod controller;
 pub mod ik;
+pub mod interception;
 pub mod look_at;
 pub mod oracle;
 pub mod policy;

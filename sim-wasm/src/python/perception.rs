@@ -3,6 +3,7 @@
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 use super::human::{value_error, Human};
 use crate::retina::synth::PerceptionTask;
@@ -45,5 +46,34 @@ impl Human {
     #[pyo3(signature = (n, seed, start = 0, jobs = 0, progress = false))]
     fn synth_limb_perception<'py>(&self, py: Python<'py>, n: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<LimbPerception<'py>> {
         perception(self, py, PerceptionTask::Limbs, n, seed, start, jobs, progress)
+    }
+    /// synth_interception(shots, seed, start=0, jobs=0, progress=False) -> dict: the samples
+    /// of cannon shots start … start+shots−1 of `seed` met by the teacher (each shot
+    /// reproducible on its own; `control::interception` documents the shots): "onv_left",
+    /// "onv_right", "onv_left_before", "onv_right_before" (n, 10800) uint8 = round(255·v), now and
+    /// one tick before; "posture", "posture_before" (n, 4 + nv) float32 = [θ_L, φ_L, θ_R, φ_R, q…]
+    /// (rad); "aims" (n, 12) float32 = end effector → the teacher's aim per limb (m, skull frame)
+    /// for left_arm, right_arm, left_leg, right_leg; "reaching" (n,) uint8 = the limb the
+    /// teacher sends, 0…3, or 4 for none; "ball" (n, 6) float32 = the true ball's position (m)
+    /// and velocity (m/s), world; "shot" (n,) uint32. The state is unchanged.
+    #[pyo3(signature = (shots, seed, start = 0, jobs = 0, progress = false))]
+    fn synth_interception<'py>(&self, py: Python<'py>, shots: usize, seed: u64, start: u64, jobs: usize, progress: bool) -> PyResult<Bound<'py, PyDict>> {
+        let threads = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+        let sim = &self.sim;
+        let s = py.detach(|| sim.synth_interception(start, shots, seed, threads, progress)).map_err(value_error)?;
+        let n = s.len();
+        let out = PyDict::new(py);
+        let [left, right] = s.onv;
+        let [left_before, right_before] = s.onv_before;
+        for (key, rows) in [("onv_left", left), ("onv_right", right), ("onv_left_before", left_before), ("onv_right_before", right_before)] {
+            out.set_item(key, PyArray1::from_vec(py, rows).reshape([n, s.onv_len])?)?;
+        }
+        out.set_item("posture", PyArray1::from_vec(py, s.posture).reshape([n, s.posture_dim])?)?;
+        out.set_item("posture_before", PyArray1::from_vec(py, s.posture_before).reshape([n, s.posture_dim])?)?;
+        out.set_item("aims", PyArray1::from_vec(py, s.aims).reshape([n, 12])?)?;
+        out.set_item("reaching", PyArray1::from_vec(py, s.reaching))?;
+        out.set_item("ball", PyArray1::from_vec(py, s.ball).reshape([n, 6])?)?;
+        out.set_item("shot", PyArray1::from_vec(py, s.shot))?;
+        Ok(out)
     }
 }
