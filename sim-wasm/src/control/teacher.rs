@@ -23,7 +23,6 @@
 //! faces +Z.
 
 use super::controller::LIMBS;
-use crate::dynamics::model::GRAVITY;
 use crate::error::{SimError, SimResult};
 use crate::sim::Simulation;
 
@@ -283,6 +282,8 @@ impl Teacher {
         let ball = sim.ball().clone();
         let (pos, vel) = (ball.position.into(), ball.velocity.into());
         let flying = is_flying(pos, vel, params.near_z, params.flight_min_speed);
+        // The ball flies under the model's gravity (world::ball `fly`), −Y.
+        let gravity = -sim.model.gravity[1];
         let mut effectors = [[0.0; 3]; 4];
         let mut rest = [[0.0; 3]; 4];
         let mut aims = [[0.0; 3]; 4];
@@ -294,9 +295,9 @@ impl Teacher {
             } else if self.planes[k].is_none() {
                 let root = limb_root(sim, k)?;
                 let reach = LimbReach { root, reach: params.reach_share * distance(rest[k], root), effector: effectors[k], hand_speed: params.hand_speed };
-                self.planes[k] = Some(intercept_plane_z(pos, vel, &reach, params.near_z, params.far_z, GRAVITY, PLANE_STEP));
+                self.planes[k] = Some(intercept_plane_z(pos, vel, &reach, params.near_z, params.far_z, gravity, PLANE_STEP));
             }
-            aims[k] = intercept_point(pos, vel, self.planes[k].unwrap_or(params.near_z), GRAVITY, params.flight_min_speed);
+            aims[k] = intercept_point(pos, vel, self.planes[k].unwrap_or(params.near_z), gravity, params.flight_min_speed);
         }
         let mut reaching = None;
         let mut eyes = None;
@@ -346,6 +347,7 @@ fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::model::GRAVITY;
 
     const G: f64 = GRAVITY;
 
