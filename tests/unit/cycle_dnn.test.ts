@@ -138,7 +138,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
         startMiss.push(...EYE_NAMES.map((eye) => gazeMissDeg(sim, eye, ball)));
       }
       const time = sim.time;
-      const exact = EYE_NAMES.map((eye) => sim.retinalAngles(eye, balls[Math.floor(t / 50)]));
+      const exact = EYE_NAMES.map((eye) => sim.sensorimotor.retinalAngles(eye, balls[Math.floor(t / 50)]));
       const start = performance.now();
       await cycle.advance(period); // one tick, then one period of physics
       tickMs.push(performance.now() - start);
@@ -194,7 +194,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     cycle.setMode('dnn');
     const eyes = { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') };
     const pose = posture(eyes, sim.q());
-    const proprioception = { neck: sim.proprioception('neck'), right_arm: sim.proprioception('right_arm') };
+    const proprioception = { neck: sim.sensorimotor.proprioception('neck'), right_arm: sim.sensorimotor.proprioception('right_arm') };
     const activations = sim.activations();
     const groups = sim.muscleGroupNames();
     const ids = sim.muscleGroupIds();
@@ -238,7 +238,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       restInHoldingPose(sim);
       sim.setBall(ball, [0, 0, 0], 0.1);
       // Both eyes exactly on the ball: their gaze lines meet at its centre.
-      for (const eye of EYE_NAMES) sim.setEyeAngles(eye, ...sim.foveatingAngles(eye, ball));
+      for (const eye of EYE_NAMES) sim.setEyeAngles(eye, ...sim.sensorimotor.foveatingAngles(eye, ball));
       const effectors = Object.fromEntries(LIMBS.map((limb) => [limb, sim.endEffector(limb)]));
       const cycle = new SensorimotorCycle(sim, networks, { limbPerception: source });
       cycle.setMode('dnn');
@@ -311,7 +311,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       run: async (name: string, input: Float32Array) => {
         const limb = LIMBS.find((l) => name.endsWith(`_eye_${l}`));
         if (limb === undefined) return networks.run(name, input);
-        const [b, e, r] = [sim.ball().pos, sim.endEffector(limb), sim.skullRotation()];
+        const [b, e, r] = [sim.ball().pos, sim.endEffector(limb), sim.sensorimotor.skullRotation()];
         const d = [0, 1, 2].map((i) => b[i] - e[i]);
         return Float32Array.from([0, 1, 2], (j) => r[j] * d[0] + r[3 + j] * d[1] + r[6 + j] * d[2]);
       },
@@ -388,7 +388,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       sim.setBall(ball, [0, 0, 0], 0.1);
       for (const eye of EYE_NAMES) {
         sim.setEyeAngles(eye, 0, 0);
-        const exact = sim.retinalAngles(eye, ball);
+        const exact = sim.sensorimotor.retinalAngles(eye, ball);
         const out = await networks.run(`foveation_${eye}`, sim.onv(eye));
         for (let c = 0; c < 2; c++) {
           n++;

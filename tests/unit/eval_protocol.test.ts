@@ -98,7 +98,7 @@ describe('the ablations', () => {
 describe("the limb choice's ablation", () => {
   const at = (p: Vec3): Record<Limb, Vec3> => Object.fromEntries(LIMBS.map((l) => [l, p])) as Record<Limb, Vec3>;
   const effector: Record<Limb, Vec3> = { left_arm: [0.3, 1.0, 0.2], right_arm: [-0.3, 1.0, 0.2], left_leg: [0.15, 0.3, 0.4], right_leg: [-0.15, 0.3, 0.4] };
-  const rest = (limb: Limb) => effector[limb];
+  const rest = effector;
   const rule = { legHeight: 0.6, maxReach: 1.5, switchMargin: 0.05 };
 
   it('takes the nearest limb where the rule takes another or none', () => {
@@ -112,6 +112,6 @@ describe("the limb choice's ablation", () => {
     expect(nearestLimb(far, effector)).toBe('left_arm');
     // No hysteresis: the kept limb does not stay when another is nearer.
     expect(chooseLimb(at([-0.3, 1.0, 0.3]), rest, 'left_arm', { ...rule, limbChoice: 'nearest' }, effector)).toBe('right_arm');
-    expect(() => chooseLimb(low, rest, null, { ...rule, limbChoice: 'nearest' })).toThrow("limbChoice 'nearest' needs the current end effectors");
+    expect(() => chooseLimb(low, rest, null, { ...rule, limbChoice: 'nearest' })).toThrow("the 'nearest' limb choice needs the end effectors");
   });
 });

@@ -184,7 +184,7 @@ describe('eval scenario geometry', () => {
         sim.setBall(ball, [0, 0, 0], 0.1);
         await cycle.advance(1);
       }
-      const r = sim.skullRotation();
+      const r = sim.sensorimotor.skullRotation();
       const [theta, phi] = sim.headOrientation();
       const forward = headDirection(theta, phi);
       expect(angle(forward, [r[2], r[5], r[8]])).toBeLessThan(1e-9);

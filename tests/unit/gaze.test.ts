@@ -1,8 +1,8 @@
 //! The saccade target of a foveation answer (web/src/cycle/gaze.ts) against the Rust
 //! definition through the real wasm module: from seeded eye angles up to 80° and points all
 //! around the face, turning an eye by where the point lies on its retina
-//! (sim.retinalAngles, the foveation labels) lands on the angles that foveate it
-//! (sim.foveatingAngles) and puts the point on the optical axis; at (0, 0) the retinal
+//! (sim.sensorimotor.retinalAngles, the foveation labels) lands on the angles that foveate it
+//! (sim.sensorimotor.foveatingAngles) and puts the point on the optical axis; at (0, 0) the retinal
 //! angles are the change of eye angles; and away from it they are not (the reason the
 //! composition exists).
 import { readFileSync } from 'node:fs';
@@ -36,8 +36,8 @@ describe('saccadeTarget', () => {
       for (const eye of EYE_NAMES) {
         const angles: [number, number] = [(-80 + 160 * random()) * (Math.PI / 180), (-80 + 160 * random()) * (Math.PI / 180)];
         sim.setEyeAngles(eye, ...angles);
-        const retinal = sim.retinalAngles(eye, point);
-        const exact = sim.foveatingAngles(eye, point);
+        const retinal = sim.sensorimotor.retinalAngles(eye, point);
+        const exact = sim.sensorimotor.foveatingAngles(eye, point);
         if (Math.max(...exact.map(Math.abs)) > simConstants().MAX_EYE_ANGLE - 1e-9) continue; // clamped: no exact target
         const target = saccadeTarget(...angles, ...retinal);
         worstRad = Math.max(worstRad, ...target.map((v, c) => Math.abs(v - exact[c])));
@@ -45,8 +45,8 @@ describe('saccadeTarget', () => {
         sim.setEyeAngles(eye, ...target);
         worstMissDeg = Math.max(worstMissDeg, gazeMissDeg(sim, eye, point));
         sim.setEyeAngles(eye, 0, 0);
-        const atRest = sim.retinalAngles(eye, point);
-        const fromRest = sim.foveatingAngles(eye, point);
+        const atRest = sim.sensorimotor.retinalAngles(eye, point);
+        const fromRest = sim.sensorimotor.foveatingAngles(eye, point);
         for (let c = 0; c < 2; c++) expect(atRest[c]).toBeCloseTo(fromRest[c], 12);
       }
     }

@@ -35,8 +35,8 @@ describe('the teacher', () => {
     expect(aim[2]).toBeGreaterThanOrEqual(settings.interceptZ);
     expect(aim[2]).toBeLessThanOrEqual(settings.oracleFarZ);
     expect(aim).toEqual(interceptPoint(pos, vel, aim[2], g, 0));
-    expect(first.eyes!.left.target).toEqual(sim.foveatingAngles('left', pos));
-    expect(first.eyes!.right.retinal).toEqual(sim.retinalAngles('right', pos));
+    expect(first.eyes!.left.target).toEqual(sim.sensorimotor.foveatingAngles('left', pos));
+    expect(first.eyes!.right.retinal).toEqual(sim.sensorimotor.retinalAngles('right', pos));
     for (const other of LIMBS) expect(first.effectors[other]).toEqual(sim.endEffector(other));
     sim.step(100);
     const ball = sim.ball();

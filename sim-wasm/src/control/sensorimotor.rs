@@ -8,6 +8,7 @@
 //! joint-space target q* for the setpoint method, so it holds the pose it has at each control
 //! tick; the motor training data are made under the same reflex, `control::synth`).
 
+use super::controller::LIMBS;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::error::{SimError, SimResult};
 use crate::retina::eye::{angles_of, MAX_EYE_ANGLE};
@@ -75,17 +76,23 @@ impl Simulation {
         Ok((i, d))
     }
 
-    /// World position (m) of `limb`'s end effector at its natural (rest) posture: the limbs
-    /// are independent chains on the fixed torso, so this does not depend on the other
-    /// parts' poses. Errors naming a bad limb.
-    pub fn rest_end_effector(&mut self, limb: &str) -> SimResult<[f64; 3]> {
-        let e = self.model.end_effector(limb).ok_or_else(|| SimError::invalid("limb", format!("'{limb}'"), "one of left_arm, right_arm, left_leg, right_leg"))?;
-        let (body, point) = (e.body, e.point);
+    /// Each limb's end effector at the natural (rest) posture (world, m), in `LIMBS` order: one
+    /// forward-kinematics pass for all four (the teacher reads them every tick). The limbs are
+    /// independent chains on the fixed torso, so a limb's does not depend on the others' poses.
+    pub fn rest_end_effectors(&mut self) -> SimResult<[[f64; 3]; 4]> {
+        let mut ends = Vec::with_capacity(4);
+        for limb in LIMBS {
+            let e = self.model.end_effector(limb).ok_or_else(|| SimError { message: format!("the body has no end effector for {limb}") })?;
+            ends.push((e.body, e.point));
+        }
         let natural = self.natural_q.clone();
         forward_kinematics(&self.model, &mut self.data, &natural);
-        let p = self.data.x_world[body].inv_apply_point(&point).into();
+        let mut points = [[0.0; 3]; 4];
+        for (k, (body, point)) in ends.iter().enumerate() {
+            points[k] = self.data.x_world[*body].inv_apply_point(point).into();
+        }
         forward_kinematics(&self.model, &mut self.data, &self.q); // leave the workspace at the state
-        Ok(p)
+        Ok(points)
     }
 
     /// Proprioception of a muscle group: the angles (rad) of the joints its muscles cross, in
@@ -203,18 +210,19 @@ mod tests {
     }
 
     #[test]
-    fn rest_end_effector_is_the_natural_pose() {
+    fn rest_end_effectors_are_the_natural_pose() {
         let mut sim = Simulation::new();
         let natural = sim.natural_q().to_vec();
         let before = sim.q().to_vec();
-        let rest = sim.rest_end_effector("right_arm").unwrap();
+        let rest = sim.rest_end_effectors().unwrap();
         assert_eq!(sim.q(), &before[..]);
         sim.set_q(&natural).unwrap();
-        let p = sim.end_effector("right_arm").unwrap();
-        for c in 0..3 {
-            assert!((p[c] - rest[c]).abs() < 1e-12);
+        for (k, limb) in LIMBS.iter().enumerate() {
+            let p = sim.end_effector(limb).unwrap();
+            for c in 0..3 {
+                assert!((p[c] - rest[k][c]).abs() < 1e-12, "{limb}");
+            }
         }
-        assert!(sim.rest_end_effector("tail").is_err());
     }
 
     #[test]

@@ -153,24 +153,42 @@ impl Default for ChoiceParams {
     }
 }
 
+impl ChoiceParams {
+    /// Errors naming the first setting out of its range.
+    pub fn check(&self) -> SimResult<()> {
+        if !self.leg_height.is_finite() {
+            return Err(SimError::invalid("leg height", self.leg_height, "a finite number"));
+        }
+        if !(self.max_reach > 0.0) {
+            return Err(SimError::invalid("maximum reach", self.max_reach, "a distance > 0 (m)"));
+        }
+        if !(self.switch_margin >= 0.0 && self.switch_margin.is_finite()) {
+            return Err(SimError::invalid("switch margin", self.switch_margin, "a finite distance ≥ 0 (m)"));
+        }
+        Ok(())
+    }
+}
+
 /// The reaching limb (an index into `LIMBS`) for each limb's aimed point `aimed` (world, m), or
-/// None (module header). `rest[k]` is limb k's end effector at its rest posture, `effector[k]`
-/// where it is now, `kept` the limb reaching now.
-pub fn choose_limb(aimed: &[[f64; 3]; 4], rest: &[[f64; 3]; 4], effector: &[[f64; 3]; 4], kept: Option<usize>, params: &ChoiceParams) -> Option<usize> {
+/// None (module header). `rest[k]` is limb k's end effector at its rest posture, `kept` the
+/// limb reaching now. `effector[k]`, where limb k's end effector is now, only the 'nearest'
+/// ablation reads; it errors without them.
+pub fn choose_limb(aimed: &[[f64; 3]; 4], rest: &[[f64; 3]; 4], effector: Option<&[[f64; 3]; 4]>, kept: Option<usize>, params: &ChoiceParams) -> SimResult<Option<usize>> {
     if params.choice == LimbChoice::Nearest {
-        return Some(nearest(|k| distance(aimed[k], effector[k])));
+        let effector = effector.ok_or_else(|| SimError { message: "the 'nearest' limb choice needs the end effectors where they are now".into() })?;
+        return Ok(Some(nearest(|k| distance(aimed[k], effector[k]))));
     }
     let height = aimed.iter().map(|p| p[1]).sum::<f64>() / 4.0;
     let candidates: [usize; 2] = if height >= params.leg_height { [0, 1] } else { [2, 3] };
     let away = |k: usize| distance(aimed[k], rest[k]);
     let best = if away(candidates[1]) < away(candidates[0]) { candidates[1] } else { candidates[0] };
     if !(away(best) <= params.max_reach) {
-        return None;
+        return Ok(None);
     }
-    match kept {
+    Ok(match kept {
         Some(k) if candidates.contains(&k) && away(k) <= away(best) + params.switch_margin => Some(k),
         _ => Some(best),
-    }
+    })
 }
 
 /// The index in 0..4 with the least `cost` (the first on a tie).
@@ -226,14 +244,7 @@ impl TeacherParams {
         if !(self.flight_min_speed >= 0.0 && self.flight_min_speed.is_finite()) {
             return Err(SimError::invalid("flight minimum speed", self.flight_min_speed, "a finite speed ≥ 0 (m/s)"));
         }
-        finite("leg height", self.choice.leg_height)?;
-        if !(self.choice.max_reach > 0.0) {
-            return Err(SimError::invalid("maximum reach", self.choice.max_reach, "a distance > 0 (m)"));
-        }
-        if !(self.choice.switch_margin >= 0.0 && self.choice.switch_margin.is_finite()) {
-            return Err(SimError::invalid("switch margin", self.choice.switch_margin, "a finite distance ≥ 0 (m)"));
-        }
-        Ok(())
+        self.choice.check()
     }
 }
 
@@ -285,11 +296,10 @@ impl Teacher {
         // The ball flies under the model's gravity (world::ball `fly`), −Y.
         let gravity = -sim.model.gravity[1];
         let mut effectors = [[0.0; 3]; 4];
-        let mut rest = [[0.0; 3]; 4];
+        let rest = sim.rest_end_effectors()?;
         let mut aims = [[0.0; 3]; 4];
         for (k, limb) in LIMBS.iter().enumerate() {
             effectors[k] = sim.end_effector(limb)?;
-            rest[k] = sim.rest_end_effector(limb)?;
             if !flying {
                 self.planes[k] = None;
             } else if self.planes[k].is_none() {
@@ -311,7 +321,7 @@ impl Teacher {
             eyes = Some(seen);
             // The ball at the eyes gives no direction to look in: the last head target stays.
             let _ = sim.set_head_target_toward(pos);
-            reaching = choose_limb(&aims, &rest, &effectors, self.reaching, &params.choice);
+            reaching = choose_limb(&aims, &rest, Some(&effectors), self.reaching, &params.choice)?;
         }
         for (k, limb) in LIMBS.iter().enumerate() {
             sim.set_limb_target(limb, (reaching == Some(k)).then_some(aims[k]))?;
@@ -392,22 +402,24 @@ mod tests {
         let rest = limbs_at([[0.2, 0.7, 0.1], [-0.2, 0.7, 0.1], [0.1, 0.1, 0.1], [-0.1, 0.1, 0.4]]);
         let p = ChoiceParams::default();
         let high = [[0.3, 1.0, 0.4]; 4];
-        assert_eq!(choose_limb(&high, &rest, &rest, None, &p), Some(0));
+        assert_eq!(choose_limb(&high, &rest, None, None, &p).unwrap(), Some(0));
         let low = [[-0.1, 0.2, 0.4]; 4];
-        assert_eq!(choose_limb(&low, &rest, &rest, None, &p), Some(3));
+        assert_eq!(choose_limb(&low, &rest, None, None, &p).unwrap(), Some(3));
         let far = [[5.0, 1.0, 4.0]; 4];
-        assert_eq!(choose_limb(&far, &rest, &rest, None, &p), None);
+        assert_eq!(choose_limb(&far, &rest, None, None, &p).unwrap(), None);
         // The right arm is 2 cm worse than the left: kept within the margin, dropped beyond it.
         let nearly = [[0.01, 1.0, 0.4]; 4];
         let (l, r) = (distance(nearly[0], rest[0]), distance(nearly[1], rest[1]));
         assert!(l < r && r - l < p.switch_margin);
-        assert_eq!(choose_limb(&nearly, &rest, &rest, Some(1), &p), Some(1));
-        assert_eq!(choose_limb(&nearly, &rest, &rest, Some(1), &ChoiceParams { switch_margin: 0.0, ..p }), Some(0));
+        assert_eq!(choose_limb(&nearly, &rest, None, Some(1), &p).unwrap(), Some(1));
+        assert_eq!(choose_limb(&nearly, &rest, None, Some(1), &ChoiceParams { switch_margin: 0.0, ..p }).unwrap(), Some(0));
         // A kept leg does not stay when the ball is the arms'.
-        assert_eq!(choose_limb(&high, &rest, &rest, Some(2), &p), Some(0));
+        assert_eq!(choose_limb(&high, &rest, None, Some(2), &p).unwrap(), Some(0));
         // Nearest: the current end effectors, no split or limit.
         let now = limbs_at([[9.0; 3], [9.0; 3], [5.0, 1.0, 4.1], [9.0; 3]]);
-        assert_eq!(choose_limb(&far, &rest, &now, None, &ChoiceParams { choice: LimbChoice::Nearest, ..p }), Some(2));
+        let nearest = ChoiceParams { choice: LimbChoice::Nearest, ..p };
+        assert_eq!(choose_limb(&far, &rest, Some(&now), None, &nearest).unwrap(), Some(2));
+        assert!(choose_limb(&far, &rest, None, None, &nearest).unwrap_err().message.contains("end effectors"));
     }
 
     #[test]

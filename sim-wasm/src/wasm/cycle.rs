@@ -24,9 +24,9 @@ impl Simulation {
         let (a, b) = self.core.retinal_angles_toward(eye, point3(xyz)?).map_err(js_error)?;
         Ok(vec![a, b])
     }
-    /// World position (m) of `limb`'s end effector at its natural (rest) posture.
-    pub fn rest_end_effector(&mut self, limb: &str) -> Result<Vec<f64>, JsError> {
-        self.core.rest_end_effector(limb).map(|p| p.to_vec()).map_err(js_error)
+    /// Each limb's end effector at its natural posture (world, m; 12 numbers in LIMBS order).
+    pub fn rest_end_effectors(&mut self) -> Result<Vec<f64>, JsError> {
+        self.core.rest_end_effectors().map(|p| p.iter().flatten().copied().collect()).map_err(js_error)
     }
     /// A muscle group's proprioception: its joints' angles (rad), then their speeds (rad/s)
     /// (the motor networks' last inputs).

@@ -38,20 +38,21 @@ impl Simulation {
 
 /// The reaching limb (or −1) for each limb's aimed point `aimed` (12 numbers, m) by the
 /// limb-choice rule or its ablation (`limb_choice`: "rule" or "nearest"): `rest` the limbs' end
-/// effectors at their rest posture (12), `effectors` where they are now (12), `kept` the limb
-/// reaching now (or −1), and the rule's settings (m).
+/// effectors at their rest posture (12), `effectors` where they are now (12; only "nearest" reads
+/// them), `kept` the limb reaching now (or −1), and the rule's settings (m).
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)] // the rule's three settings and its name, as CycleParams spells them
-pub fn choose_limb(aimed: &[f64], rest: &[f64], effectors: &[f64], kept: i32, leg_height: f64, max_reach: f64, switch_margin: f64, limb_choice: &str) -> Result<i32, JsError> {
-    let (aimed, rest, effectors) = (four_points("aimed points", aimed)?, four_points("rest end effectors", rest)?, four_points("end effectors", effectors)?);
+pub fn choose_limb(aimed: &[f64], rest: &[f64], effectors: Option<Vec<f64>>, kept: i32, leg_height: f64, max_reach: f64, switch_margin: f64, limb_choice: &str) -> Result<i32, JsError> {
+    let (aimed, rest) = (four_points("aimed points", aimed)?, four_points("rest end effectors", rest)?);
+    let effectors = effectors.map(|e| four_points("end effectors", &e)).transpose()?;
     let kept = match kept {
         -1 => None,
         0..=3 => Some(kept as usize),
         _ => return Err(JsError::new(&format!("kept limb must be −1 or 0…3, got {kept}"))),
     };
     let choice = ChoiceParams { leg_height, max_reach, switch_margin, choice: LimbChoice::parse(limb_choice).map_err(js_error)? };
-    TeacherParams { choice, ..TeacherParams::default() }.check().map_err(js_error)?;
-    Ok(teacher::choose_limb(&aimed, &rest, &effectors, kept, &choice).map_or(-1, |k| k as i32))
+    choice.check().map_err(js_error)?;
+    Ok(teacher::choose_limb(&aimed, &rest, effectors.as_ref(), kept, &choice).map_err(js_error)?.map_or(-1, |k| k as i32))
 }
 
 /// Where a ball at `pos` with velocity `vel` crosses the plane z = `plane_z` under `gravity`

@@ -104,6 +104,8 @@ export class SensorimotorCycle {
   /** Bumped by reset and setMode, so a tick in flight does not apply to a new state. */
   private epoch = 0;
   private reaching: Limb | null = null;
+  /** Each limb's end effector at rest (world, m): fixed for a body, read once per scene. */
+  private rest: Record<Limb, Vec3> | null = null;
   /** The gaze target's rate for the neck's pursuit lead. */
   private readonly gazeRate: GazeRate;
   /** What the retinas saw, `visualLatencyS` behind (visual_delay.ts). */
@@ -222,7 +224,8 @@ export class SensorimotorCycle {
   /** Restart the tick count (after a sim reset: ticks fall on the same steps as at the start). */
   restartTicks(): void {
     this.steps = 0;
-    this.sim.teacherReset();
+    this.sim.sensorimotor.teacherReset();
+    this.rest = null;
     this.epoch++;
     this.gazeRate.reset();
     this.ballTrack?.reset();
@@ -278,7 +281,7 @@ export class SensorimotorCycle {
       onv: { left: sim.onv('left'), right: sim.onv('right') },
       eyeAngles: { left: sim.eyeAngles('left'), right: sim.eyeAngles('right') },
       q: sim.q(),
-      skull: sim.skullRotation(),
+      skull: sim.sensorimotor.skullRotation(),
       effector,
     };
     const seen = this.sights.push(now);
@@ -349,12 +352,13 @@ export class SensorimotorCycle {
     const toAim = {} as Record<Limb, Vec3>;
     for (const limb of LIMBS) toAim[limb] = [0, 1, 2].map((c) => limbToBall[limb][c] + ahead[c]) as Vec3;
     const aimed = Object.fromEntries(LIMBS.map((limb) => [limb, add(effector[limb], toAim[limb])])) as Record<Limb, Vec3>;
-    const reaching = chooseLimb(aimed, (limb) => sim.restEndEffector(limb), this.reaching, p, effector);
+    const rest = (this.rest ??= sim.sensorimotor.restEndEffectors());
+    const reaching = chooseLimb(aimed, rest, this.reaching, p, effector);
     const limbError: Partial<Record<Limb, Vec3>> = {};
     const limbResults: Array<[Limb, ReturnType<SensorimotorCycle['motorInput']>, Float32Array]> = [];
     const reachingGain = coming || early ? p.interceptUrgency : p.reachGain;
     for (const limb of LIMBS) {
-      const error = limb !== reaching ? sub(sim.restEndEffector(limb), effector[limb]) : scale(toAim[limb], reachingGain);
+      const error = limb !== reaching ? sub(rest[limb], effector[limb]) : scale(toAim[limb], reachingGain);
       limbError[limb] = error;
       const input = this.motorInput(limb, error);
       limbResults.push([limb, input, await run(motorNet(limb), input.input)]);
@@ -363,9 +367,9 @@ export class SensorimotorCycle {
 
     // Apply: saccade targets, then every group's activations with the reflex.
     for (const eye of EYE_NAMES) sim.setEyeTarget(eye, ...eyeTargets[eye]);
-    sim.setGroupVoluntary('neck', addClamped(neckInput.activations, neckDelta), p.reflexGain);
+    sim.sensorimotor.setGroupVoluntary('neck', addClamped(neckInput.activations, neckDelta), p.reflexGain);
     for (const [limb, input, delta] of limbResults) {
-      sim.setGroupVoluntary(limb, addClamped(input.activations, delta), p.reflexGain);
+      sim.sensorimotor.setGroupVoluntary(limb, addClamped(input.activations, delta), p.reflexGain);
     }
     this.reaching = reaching;
     return this.report('dnn', time, foveation, eyeTargets, limbToBall, effector, reaching, limbError, outputs);
@@ -376,7 +380,7 @@ export class SensorimotorCycle {
     const muscles = this.groupMuscles[group];
     const all = this.sim.activations();
     const activations = Float64Array.from(muscles, (i) => all[i]);
-    const proprioception = this.sim.proprioception(group);
+    const proprioception = this.sim.sensorimotor.proprioception(group);
     const input = new Float32Array(error.length + muscles.length + proprioception.length);
     input.set(error);
     input.set(activations, error.length);

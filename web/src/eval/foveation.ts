@@ -25,7 +25,7 @@
  *      — dnn: the foveation net (`foveation_left` / `foveation_right`) on the eye's ONV,
  *      (Δθ, Δφ), where the ball lies on the retina, and the eye's target = where that
  *      points from the eye's angles (`saccadeTarget`, gaze.ts), clamped to ±π/2; oracle: the
- *      exact angles (sim.retinalAngles), turned alike; none: no movement —
+ *      exact angles (sim.sensorimotor.retinalAngles), turned alike; none: no movement —
  *      both views taken before either eye moves, as in the cycle; then physics steps, the
  *      ball re-placed at rest before every step (it would fall), until both eyes are within
  *      1e-6 rad of their targets or 0.25 s have passed. After each saccade each eye's miss:
@@ -89,7 +89,7 @@ export function cyclopeanEye(sim: Simulation): CyclopeanEye {
   const [gl, gr] = EYE_NAMES.map((e) => sim.gaze(e));
   const origin = scale(add(pl, pr), 0.5);
   const gaze = normalise(add(gl, gr));
-  const r = sim.skullRotation();
+  const r = sim.sensorimotor.skullRotation();
   const skullUp: Vec3 = [r[1], r[4], r[7]];
   const up = normalise(sub(skullUp, scale(gaze, dot(skullUp, gaze))));
   return { origin, gaze, left: cross(up, gaze), up };
@@ -239,7 +239,7 @@ async function foveationTrial(sim: Simulation, networks: NetworkSet | null, cont
 /** The controller's answer for an eye on its current view: where the ball lies on its retina (rad, gaze.ts). */
 async function foveationAnswer(sim: Simulation, networks: NetworkSet | null, controller: EvalController, eye: EyeName, ball: Vec3): Promise<[number, number]> {
   if (controller === 'none') return [0, 0];
-  if (controller === 'oracle') return sim.retinalAngles(eye, ball);
+  if (controller === 'oracle') return sim.sensorimotor.retinalAngles(eye, ball);
   const out = await (networks as NetworkSet).run(`foveation_${eye}`, sim.onv(eye));
   return [out[0], out[1]];
 }

@@ -95,7 +95,7 @@ export function eyeMidpoint(sim: Simulation): Vec3 {
 
 /** Angle (deg) between the skull's forward axis and the direction from the eye midpoint to p. */
 export function headErrorDeg(sim: Simulation, p: readonly number[]): number {
-  const r = sim.skullRotation();
+  const r = sim.sensorimotor.skullRotation();
   return angleBetween([r[2], r[5], r[8]], sub(p, eyeMidpoint(sim))) / DEG;
 }
 

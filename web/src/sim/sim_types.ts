@@ -55,3 +55,49 @@ export interface CannonPose {
   pitch: number;
   muzzle: [number, number, number];
 }
+
+/**
+ * The simulator's constants that the page reads, keyed by the Rust constant's own name (the
+ * wasm's `shared_constants()`; the crate's constants.rs lists them all). The ones the app
+ * uses are typed here; a tuple or an array of the Rust side is an array.
+ */
+export interface SimConstants {
+  /** Control ticks per second of the Rust oracle and of the motor training data (Hz). */
+  readonly CONTROL_RATE_HZ: number;
+  /** Reflex gain s the DNN's motor training data were made with. */
+  readonly DNN_REFLEX_GAIN: number;
+  /** The teacher's settings and the limb choice's (sim-wasm/src/control/teacher.rs; m, m/s). */
+  readonly INTERCEPT_Z: number;
+  readonly FLIGHT_MIN_SPEED: number;
+  readonly TEACHER_FAR_Z: number;
+  readonly TEACHER_REACH_SHARE: number;
+  readonly TEACHER_HAND_SPEED: number;
+  readonly LEG_HEIGHT: number;
+  readonly MAX_REACH: number;
+  readonly SWITCH_MARGIN: number;
+  readonly PLANE_STEP: number;
+  /** The Rust oracle's default pace: the largest joint-space error its PD law acts on per tick (rad), and the most setOracleStepLimit takes. */
+  readonly ORACLE_STEP_LIMIT: number;
+  readonly MAX_ORACLE_STEP_LIMIT: number;
+  /** Most physics steps one step(n) call takes. */
+  readonly MAX_STEPS_PER_CALL: number;
+  /** Gravity (m/s², −Y) that the body and the ball fall under. */
+  readonly GRAVITY: number;
+  /** Photoreceptor rings and angles per retina (index k = ring·RETINA_ANGLES + angle). */
+  readonly RETINA_RINGS: number;
+  readonly RETINA_ANGLES: number;
+  /** Largest eye angle, |θ| and |φ| (rad). */
+  readonly MAX_EYE_ANGLE: number;
+  /** The ball's radius when none is given (m). */
+  readonly DEFAULT_BALL_RADIUS: number;
+  /** The sim closes a shot this long after firing at the latest (s). */
+  readonly MAX_SHOT_TIME: number;
+  /** The cannon's largest muzzle speed (m/s), yaw (±, rad) and pitch range (rad). */
+  readonly MAX_CANNON_SPEED: number;
+  readonly MAX_YAW: number;
+  readonly PITCH_RANGE: readonly [number, number];
+  /** Ball radii and distances (m) of the perception training data. */
+  readonly BALL_RADIUS: readonly [number, number];
+  readonly BALL_DISTANCE: readonly [number, number];
+  readonly [name: string]: unknown;
+}

@@ -1,6 +1,7 @@
 /**
- * The browser's handle on the Rust physics: the ONLY module that imports the wasm
- * package (after rapier.js's raw.ts). It loads the wasm once, wraps the generated
+ * The browser's handle on the Rust physics: with its sim/ neighbours (sensorimotor.ts, the
+ * cycle's queries; teacher.ts, the teacher's free functions) the only code that imports the
+ * wasm package (after rapier.js's raw.ts). It loads the wasm once, wraps the generated
  * class in an idiomatic API, turns every thrown value into an Error, and owns the
  * wasm memory (call `free()` when done).
  *
@@ -13,9 +14,11 @@ import init, { Simulation as WasmSimulation, shared_constants } from '../../../s
 import defaultWasmUrl from '../../../sim-wasm/pkg/homunculus_sim_bg.wasm?url';
 import { EYE_NAMES, LIMBS, type EyeName, type Limb } from './body_names';
 import { safeString } from './show_value';
-import { EYE_STRIDE, type BallEvent, type BallState, type CannonPose, type EyeMotion } from './sim_types';
+import { Sensorimotor } from './sensorimotor';
+import { checkedString, guard, messageOf } from './wasm_call';
+import { EYE_STRIDE, type BallEvent, type BallState, type CannonPose, type EyeMotion, type SimConstants } from './sim_types';
 
-export { POSE_STRIDE, SHAPE_STRIDE, SUPPORT_STRIDE, EYE_STRIDE, EYE_MOTIONS, type BallState, type BallEvent, type CannonPose, type EyeMotion } from './sim_types';
+export { POSE_STRIDE, SHAPE_STRIDE, SUPPORT_STRIDE, EYE_STRIDE, EYE_MOTIONS, type BallState, type SimConstants, type BallEvent, type CannonPose, type EyeMotion } from './sim_types';
 export { EYE_NAMES, LIMBS, type EyeName, type Limb };
 
 /** Where the wasm bytes come from: a URL (browser) or the bytes themselves (Node tests). */
@@ -24,52 +27,6 @@ export type WasmSource = BufferSource | URL | string | Response;
 let loading: Promise<void> | null = null;
 /** Whether the wasm module is instantiated (simConstants() needs it). */
 let loaded = false;
-
-/**
- * The simulator's constants that the page reads, keyed by the Rust constant's own name (the
- * wasm's `shared_constants()`; the crate's constants.rs lists them all). The ones the app
- * uses are typed here; a tuple or an array of the Rust side is an array.
- */
-export interface SimConstants {
-  /** Control ticks per second of the Rust oracle and of the motor training data (Hz). */
-  readonly CONTROL_RATE_HZ: number;
-  /** Reflex gain s the DNN's motor training data were made with. */
-  readonly DNN_REFLEX_GAIN: number;
-  /** The teacher's settings and the limb choice's (sim-wasm/src/control/teacher.rs; m, m/s). */
-  readonly INTERCEPT_Z: number;
-  readonly FLIGHT_MIN_SPEED: number;
-  readonly TEACHER_FAR_Z: number;
-  readonly TEACHER_REACH_SHARE: number;
-  readonly TEACHER_HAND_SPEED: number;
-  readonly LEG_HEIGHT: number;
-  readonly MAX_REACH: number;
-  readonly SWITCH_MARGIN: number;
-  readonly PLANE_STEP: number;
-  /** The Rust oracle's default pace: the largest joint-space error its PD law acts on per tick (rad), and the most setOracleStepLimit takes. */
-  readonly ORACLE_STEP_LIMIT: number;
-  readonly MAX_ORACLE_STEP_LIMIT: number;
-  /** Most physics steps one step(n) call takes. */
-  readonly MAX_STEPS_PER_CALL: number;
-  /** Gravity (m/s², −Y) that the body and the ball fall under. */
-  readonly GRAVITY: number;
-  /** Photoreceptor rings and angles per retina (index k = ring·RETINA_ANGLES + angle). */
-  readonly RETINA_RINGS: number;
-  readonly RETINA_ANGLES: number;
-  /** Largest eye angle, |θ| and |φ| (rad). */
-  readonly MAX_EYE_ANGLE: number;
-  /** The ball's radius when none is given (m). */
-  readonly DEFAULT_BALL_RADIUS: number;
-  /** The sim closes a shot this long after firing at the latest (s). */
-  readonly MAX_SHOT_TIME: number;
-  /** The cannon's largest muzzle speed (m/s), yaw (±, rad) and pitch range (rad). */
-  readonly MAX_CANNON_SPEED: number;
-  readonly MAX_YAW: number;
-  readonly PITCH_RANGE: readonly [number, number];
-  /** Ball radii and distances (m) of the perception training data. */
-  readonly BALL_RADIUS: readonly [number, number];
-  readonly BALL_DISTANCE: readonly [number, number];
-  readonly [name: string]: unknown;
-}
 
 let constants: SimConstants | null = null;
 
@@ -123,9 +80,12 @@ export class Simulation {
   private indexByName = new Map<string, number>();
   /** Whether each muscle group is switched on (set_group_active), by group name. */
   private readonly groupActive = new Map<string, boolean>();
+  /** The sensorimotor cycle's queries and commands on this simulation (sim/sensorimotor.ts). */
+  readonly sensorimotor: Sensorimotor;
 
   private constructor(raw: WasmSimulation) {
     this.raw = raw;
+    this.sensorimotor = new Sensorimotor(() => this.live());
     this.cacheMuscleNames();
     for (const group of this.muscleGroupNames()) this.groupActive.set(group, true);
   }
@@ -389,66 +349,6 @@ export class Simulation {
     guard(() => this.live().clear_limb_target(checkedString('limb', limb)));
   }
 
-  // ---- The sensorimotor cycle (thesis Fig. 4.13; cycle/sensorimotor_cycle.ts) ----
-
-  /**
-   * Skull → world rotation now, row-major 3 × 3 (9 numbers): a skull-frame vector v (+X
-   * toward the human's left, +Y up, +Z forward when the head is level) is R·v in the world.
-   */
-  skullRotation(): Float64Array {
-    return guard(() => Float64Array.from(this.live().skull_rotation()));
-  }
-  /**
-   * The eye angles [θ, φ] (rad, in the skull, clamped to ±π/2) that put world point p (m)
-   * on `eye`'s optical axis through its centre: the oracle's saccade target. Throws naming a
-   * bad eye or point.
-   */
-  foveatingAngles(eye: string, p: readonly number[]): [number, number] {
-    const [theta, phi] = guard(() => this.live().foveating_angles(checkedString('eye', eye), Float64Array.from(p)));
-    return [theta, phi];
-  }
-  /**
-   * Where world point p (m) lies on `eye`'s retina: the retinal angles [α, β] (rad) an eye at
-   * (0, 0) would turn by, in the eye's own frame — what the foveation labels are defined by
-   * (cycle/gaze.ts turns them into a saccade target). Throws naming a bad eye or point.
-   */
-  retinalAngles(eye: string, p: readonly number[]): [number, number] {
-    const [alpha, beta] = guard(() => this.live().retinal_angles(checkedString('eye', eye), Float64Array.from(p)));
-    return [alpha, beta];
-  }
-  /**
-   * One tick of the teacher (the cycle's oracle targeting; web/src/sim/teacher.ts types it):
-   * `settings` and the returned numbers as the wasm `teacher_tick` lays them out. Throws naming
-   * a bad setting; nothing changes then.
-   */
-  teacherTickFlat(settings: Float64Array, limbChoice: string): Float64Array {
-    return guard(() => Float64Array.from(this.live().teacher_tick(settings, checkedString('limbChoice', limbChoice))));
-  }
-  /** The teacher forgets its planes and the limb reaching (a new scene or mode). */
-  teacherReset(): void {
-    guard(() => this.live().teacher_reset());
-  }
-  /** World position (m) of a limb's end effector at its natural (rest) posture. Throws naming a bad limb. */
-  restEndEffector(limb: string): [number, number, number] {
-    const [x, y, z] = guard(() => this.live().rest_end_effector(checkedString('limb', limb)));
-    return [x, y, z];
-  }
-  /**
-   * A muscle group's proprioception: the angles (rad) of the joints its muscles cross, root
-   * first, then their speeds (rad/s) — the motor networks' last inputs. Throws naming a bad group.
-   */
-  proprioception(group: string): Float64Array {
-    return guard(() => this.live().proprioception(checkedString('group', group)));
-  }
-  /**
-   * Voluntary activations of one muscle group (its muscles in muscleGroupIds() order),
-   * clipped to [0, 1], with a reflex of gain `reflexGain` (≥ 0; 0 = off) around the current
-   * pose (eqs. 3.8–3.10). Throws naming a bad group, length, NaN or gain; nothing changes then.
-   */
-  setGroupVoluntary(group: string, activations: Float64Array | number[], reflexGain: number): void {
-    guard(() => this.live().set_group_voluntary(checkedString('group', group), Float64Array.from(activations), reflexGain));
-  }
-
   // ---- World and eyes (thesis 4.2) ----
 
   /**
@@ -587,25 +487,6 @@ export class Simulation {
     if (this.raw === null) throw new Error('This Simulation was freed; create a new one with Simulation.load()');
     return this.raw;
   }
-}
-
-/** Run a wasm call and rethrow anything it throws as an Error (wasm may throw strings). */
-function guard<T>(call: () => T): T {
-  try {
-    return call();
-  } catch (thrown) {
-    throw thrown instanceof Error ? thrown : new Error(messageOf(thrown));
-  }
-}
-
-/** `value` if it is a string; otherwise a TypeError naming it (wasm would only say "expected a string"). */
-function checkedString(name: string, value: unknown): string {
-  if (typeof value !== 'string') throw new TypeError(`${name} must be a string, got ${safeString(value)} (${typeof value})`);
-  return value;
-}
-
-function messageOf(thrown: unknown): string {
-  return thrown instanceof Error ? thrown.message : safeString(thrown);
 }
 
 function describe(source: WasmSource): string {

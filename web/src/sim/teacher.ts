@@ -81,31 +81,37 @@ export function interceptPlaneZ(
 /**
  * The reaching limb for each limb's aimed point (world, m), or null (docs/controllers.md,
  * stage 6): by the aimed points' mean height the arms or the legs; of those the one whose REST
- * end effector (`restEndEffector`) is nearest its aim, unless beyond `maxReach`; the limb
- * reaching now (`kept`) stays while within `switchMargin` of the best. `limbChoice: 'nearest'`
- * (the rule's ablation): the limb whose CURRENT end effector (`effector`) is nearest its aim.
+ * end effector (`rest`, `Sensorimotor.restEndEffectors()`) is nearest its aim, unless beyond
+ * `maxReach`; the limb reaching now (`kept`) stays while within `switchMargin` of the best.
+ * `limbChoice: 'nearest'` (the rule's ablation): the limb whose CURRENT end effector
+ * (`effector`, which only it reads and throws without) is nearest its aim.
  */
 export function chooseLimb(
   aimed: Record<Limb, Vec3>,
-  restEndEffector: (limb: Limb) => Vec3,
+  rest: Record<Limb, Vec3>,
   kept: Limb | null,
   settings: LimbChoiceSettings,
   effector?: Record<Limb, Vec3>,
 ): Limb | null {
-  const choice = settings.limbChoice ?? 'rule';
-  if (choice === 'nearest' && effector === undefined) throw new Error("chooseLimb: limbChoice 'nearest' needs the current end effectors");
-  const flat = (points: (limb: Limb) => Vec3) => Float64Array.from(LIMBS.flatMap(points));
-  const now = effector === undefined ? flat((limb) => aimed[limb]) : flat((limb) => effector[limb]);
+  const flat = (points: Record<Limb, Vec3>) => Float64Array.from(LIMBS.flatMap((limb) => points[limb]));
   const k = physicsCall('chooseLimb', () =>
-    choose_limb(flat((limb) => aimed[limb]), flat(restEndEffector), now, kept === null ? -1 : LIMBS.indexOf(kept), settings.legHeight, settings.maxReach, settings.switchMargin, choice),
+    choose_limb(
+      flat(aimed),
+      flat(rest),
+      effector === undefined ? undefined : flat(effector),
+      kept === null ? -1 : LIMBS.indexOf(kept),
+      settings.legHeight,
+      settings.maxReach,
+      settings.switchMargin,
+      settings.limbChoice ?? 'rule',
+    ),
   );
   return k < 0 ? null : LIMBS[k];
 }
 
 /** The limb whose current end effector (world, m) is nearest its aimed point (the first of LIMBS on a tie). */
 export function nearestLimb(aimed: Record<Limb, Vec3>, effector: Record<Limb, Vec3>): Limb {
-  const unused = () => [0, 0, 0] as Vec3;
-  return chooseLimb(aimed, unused, null, { legHeight: 0, maxReach: 1, switchMargin: 0, limbChoice: 'nearest' }, effector) as Limb;
+  return chooseLimb(aimed, effector, null, { legHeight: 0, maxReach: 1, switchMargin: 0, limbChoice: 'nearest' }, effector) as Limb;
 }
 
 /**
@@ -117,7 +123,7 @@ export function nearestLimb(aimed: Record<Limb, Vec3>, effector: Record<Limb, Ve
  */
 export function teacherTick(sim: Simulation, s: TeacherSettings): TeacherTick {
   const settings = Float64Array.of(s.interceptZ, s.oracleFarZ, s.oracleReachShare, s.oracleHandSpeed, s.flightMinSpeed, s.legHeight, s.maxReach, s.switchMargin);
-  const out = sim.teacherTickFlat(settings, s.limbChoice ?? 'rule');
+  const out = sim.sensorimotor.teacherTickFlat(settings, s.limbChoice ?? 'rule');
   const point = (at: number): Vec3 => [out[at], out[at + 1], out[at + 2]];
   const perLimb = (from: number) => Object.fromEntries(LIMBS.map((limb, k) => [limb, point(from + 3 * k)])) as Record<Limb, Vec3>;
   const eyes =
