@@ -19,7 +19,7 @@ const root = fileURLToPath(new URL('..', import.meta.url));
 const OUT = 'public/models';
 /** The test seeds' trial counts per seed: 400 cannon shots, 500 placements, 30 neck and 100 reach trials over the ten. */
 const TEST_SHOTS = 'cannon=40,foveation=50,neck=3,reach=10';
-const ABLATIONS = ['consensus', 'fit', 'early-aim', 'urgency', 'reach-gain', 'limb-choice', 'neck-lead', 'neck-gain', 'all'];
+const ABLATIONS = ['consensus', 'fit', 'early-aim', 'limb-choice', 'neck-lead', 'neck-gain', 'all'];
 
 /** The fidelity records' directory (docs/fidelity.md) and the human visual latency they try (ms). */
 const FIDELITY_OUT = 'docs/fidelity';

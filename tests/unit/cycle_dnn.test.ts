@@ -298,7 +298,10 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(Math.abs(lead[0]) + Math.abs(lead[1])).toBeGreaterThan(1e-6); // the gaze moved: a lead
   }, 60_000);
 
-  it("aims the reaching limb where the perceived flight crosses z = 0.3 m, with urgency while the ball comes and the reach gain else; bad settings are refused", async () => {
+  it("aims the reaching limb where the perceived flight crosses z = 0.3 m, with urgency while the ball comes and the reach gain else (off by default); bad settings are refused", async () => {
+    // The gains are hand-written stages, off (1) by default: the limb motor nets learnt the teacher's pace.
+    expect([P.interceptUrgency, P.reachGain]).toEqual([1, 1]);
+    const G = { interceptUrgency: 2.5, reachGain: 1.5 };
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: 2 })).toThrow(/interceptWindow .*got 2/);
     expect(() => new SensorimotorCycle(sim, networks, { interceptWindow: Number.NaN })).toThrow(/interceptWindow .*NaN/);
     expect(() => new SensorimotorCycle(sim, networks, { interceptUrgency: 0.5 })).toThrow(/interceptUrgency must be a finite gain ≥ 1, got 0.5/);
@@ -320,7 +323,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     restInHoldingPose(sim);
     const [from, velocity]: [[number, number, number], [number, number, number]] = [[0.1, 1.0, 2.6], [0, 1.2, -7]]; // cannon-like, at the chest
     sim.setBall(from, velocity, 0.1);
-    const cycle = new SensorimotorCycle(sim, exact);
+    const cycle = new SensorimotorCycle(sim, exact, G);
     cycle.setMode('dnn');
     // The same fit on the perceived positions the cycle reports (end effector + perceived
     // vector, mean over the limbs), of the ticks whose foveation answers are within interceptFoveatedDeg.
@@ -344,7 +347,7 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
       const early = fit === null && foveated && perceived[2] > P.interceptZ + P.earlyAimBeyondM;
       const ahead = coming ? interceptPoint(fit.position, fit.velocity, P.interceptZ, simConstants().GRAVITY, P.flightMinSpeed).map((v, c) => v - fit.position[c]) : early ? [0, 0, P.interceptZ - perceived[2]] : [0, 0, 0];
       // The motor net gets the aimed vector, times the urgency while the ball is coming (or aimed early), else times the reach gain.
-      const gain = coming || early ? P.interceptUrgency : P.reachGain;
+      const gain = coming || early ? G.interceptUrgency : G.reachGain;
       if (coming) urged++;
       if (early) earlied++;
       for (let c = 0; c < 3; c++) expect(last.limbError[limb]![c]).toBeCloseTo(gain * (last.limbToBall[limb][c] + ahead[c]), 9);
@@ -358,10 +361,8 @@ describe.skipIf(found.dir === null)('sensorimotor cycle with the DNN controller'
     expect(aimed).toBeGreaterThan(0);
     expect(urged).toBeGreaterThan(0);
     expect(earlied).toBeGreaterThan(0);
-    expect(P.interceptUrgency).toBeGreaterThan(1);
-    expect(P.reachGain).toBeGreaterThan(1);
-    // Off (window 0): never "coming"; the error is the perceived vector times the reach gain (1: the vector itself).
-    for (const reachGain of [undefined, 1]) {
+    // Off (window 0): never "coming"; the error is the perceived vector times the reach gain (1, the default: the vector itself).
+    for (const reachGain of [undefined, G.reachGain]) {
       restInHoldingPose(sim);
       sim.setBall(from, velocity, 0.1);
       const plain = new SensorimotorCycle(sim, exact, { interceptWindow: 0, reachGain, earlyAim: false });

@@ -60,10 +60,10 @@ describe('the seed protocol on the command line', () => {
 
 describe('the ablations', () => {
   it("take names, 'all' and lists, in one order, each once", () => {
-    expect(ABLATION_NAMES).toEqual(['consensus', 'fit', 'early-aim', 'urgency', 'reach-gain', 'limb-choice', 'neck-lead', 'neck-gain']);
+    expect(ABLATION_NAMES).toEqual(['consensus', 'fit', 'early-aim', 'limb-choice', 'neck-lead', 'neck-gain']);
     expect(parseAblations('all')).toEqual(ABLATION_NAMES);
     expect(parseAblations('neck-gain,fit,fit')).toEqual(['fit', 'neck-gain']);
-    expect(parseEvalArgs(['--ablate', 'urgency,reach-gain']).ablate).toEqual(['urgency', 'reach-gain']);
+    expect(parseEvalArgs(['--ablate', 'limb-choice,consensus']).ablate).toEqual(['consensus', 'limb-choice']);
     expect(parseEvalArgs([]).ablate).toEqual([]);
   });
 

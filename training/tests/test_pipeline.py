@@ -48,7 +48,11 @@ def test_fifteen_models_pass_the_checker_and_match_the_manifest(tiny):
     assert "| 15 | motor_right_leg |" in (out / "report.md").read_text()
     # The limb nets record the pace of the oracle in their data; the neck's data are at the sim's own.
     pace = {n["name"]: n["training"].get("teacher_step_limit") for n in nets if n["kind"] == "motor"}
-    assert pace == {"motor_neck": None, **{f"motor_{l}": 0.3 for l in ("left_arm", "right_arm", "left_leg", "right_leg")}}
+    from training.config import get_config
+
+    limb_pace = get_config("tiny").limb_oracle_step_limit
+    assert limb_pace == 1.0  # the cycle's oracle's reaching pace (config.py)
+    assert pace == {"motor_neck": None, **{f"motor_{l}": limb_pace for l in ("left_arm", "right_arm", "left_leg", "right_leg")}}
 
 
 def test_weights_are_stored_as_float16_at_a_measured_small_cost(tiny):
@@ -278,7 +282,7 @@ def test_a_checkpoint_depends_only_on_its_own_kind_of_settings():
     assert training_key(motor, dataclasses.replace(base, seed=9)) != training_key(motor, base)
     assert training_key(specs["motor_left_arm"], dataclasses.replace(base, neck_samples=7)) == training_key(specs["motor_left_arm"], base)
     # The limbs' teacher pace retrains the limbs, not the neck.
-    paced = dataclasses.replace(base, limb_oracle_step_limit=1.0)
+    paced = dataclasses.replace(base, limb_oracle_step_limit=0.3)
     assert training_key(specs["motor_left_arm"], paced) != training_key(specs["motor_left_arm"], base)
     assert training_key(motor, paced) == training_key(motor, base)
 

@@ -59,7 +59,7 @@ def test_a_limb_set_is_made_at_the_configs_teacher_pace(tmp_path):
     from training.synth import load_set, piece_seed, synthesise_set
 
     human = hs.Human(seed=0)
-    slow = dataclasses.replace(get_config("tiny"), limb_samples=200, piece=200)
+    slow = dataclasses.replace(get_config("tiny"), limb_samples=200, piece=200, limb_oracle_step_limit=0.3)
     fast = dataclasses.replace(slow, limb_oracle_step_limit=1.0)
     calls = []
     synthesise_set(human, fast, "right_arm", tmp_path, jobs=2, log=calls.append)

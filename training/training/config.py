@@ -20,10 +20,11 @@ class Config:
     foveation_samples: int = 500_000
     limb_perception_samples: int = 200_000
     # The pace of the limbs' teacher in their motor data (rad): the largest joint error the
-    # oracle's PD law acts on per tick (Human.set_oracle_step_limit). 0.3 is the simulator's
-    # unhurried default (≈ 2.7 rad/s at a joint); the cycle's oracle reaches for a cannon ball
-    # at 1.0 (CycleParams.oracleStepLimit), and nets that learnt 0.3 need the cycle's urgency.
-    limb_oracle_step_limit: float = 0.3
+    # oracle's PD law acts on per tick (Human.set_oracle_step_limit). 1.0 is the pace the
+    # cycle's oracle reaches for a cannon ball at (CycleParams.oracleStepLimit), so the nets
+    # need no urgency gain; the simulator's own default, 0.3 (≈ 2.7 rad/s at a joint), is too
+    # slow for a ball that crosses the plane 0.3–0.45 s after the muzzle.
+    limb_oracle_step_limit: float = 1.0
     piece: int = 10_000  # samples written per resumable piece
     # Hidden layer widths of the networks (networks.py; docs/design.md).
     motor_hidden: tuple = (300,) * 6

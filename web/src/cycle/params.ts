@@ -84,15 +84,16 @@ export interface CycleParams {
    */
   flightMinSpeed: number;
   /**
-   * The reaching limb's error is this times the aimed vector while a ball is coming or aimed
-   * early (finite, ≥ 1; default 2.5): the motor nets learnt the oracle's pace toward targets
-   * held for 0.4 s, and a cannon ball crosses the plane 0.33–0.44 s after the muzzle.
+   * A hand-written stage, off by default (1): the reaching limb's error is this times the aimed
+   * vector while a ball is coming or aimed early (finite, ≥ 1). The limb motor nets learnt the
+   * teacher's own reaching pace (training's limb_oracle_step_limit, the oracleStepLimit below),
+   * so they need no urging; nets that learnt the unhurried 0.3 rad pace needed about 2.5.
    */
   interceptUrgency: number;
   /**
-   * The reaching limb's error is this times the aimed vector while no ball is coming (finite,
-   * ≥ 1; default 1.5): a loop gain. The aim is the same point, so the error still goes to zero
-   * there, but the palm no longer stops 1–6 cm short of a still ball.
+   * A hand-written stage, off by default (1): the reaching limb's error is this times the aimed
+   * vector while no ball is coming (finite, ≥ 1), a loop gain: the aim is the same point, so the
+   * error still goes to zero there. Nets of the unhurried pace stopped 1–6 cm short without 1.5.
    */
   reachGain: number;
   /**
@@ -197,8 +198,8 @@ const CYCLE_DEFAULTS: Readonly<Omit<CycleParams, SimDefaults>> = Object.freeze({
   interceptJumpM: 0.5,
   interceptFoveatedDeg: 2,
   interceptMinSpeed: 3,
-  interceptUrgency: 2.5,
-  reachGain: 1.5,
+  interceptUrgency: 1,
+  reachGain: 1,
   earlyAim: true,
   earlyAimBeyondM: 1.0,
   oracleStepLimit: 1.0,

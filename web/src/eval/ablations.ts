@@ -8,6 +8,8 @@
  *
  * An ablation changes only the DNN's cycle, so it needs `--controller dnn`, and its runs leave
  * out the passive body's (the run of the same seeds and trials without `--ablate` has it).
+ * Hand-written stages that are off by default (the urgency and reach gains, `interceptUrgency`
+ * and `reachGain`) are cycle parameters, not ablations.
  */
 import type { CycleOptions } from '../cycle/sensorimotor_cycle';
 
@@ -36,16 +38,6 @@ export const ABLATIONS = {
     stage: 'the early aim at a far foveated ball before the fit answers',
     instead: 'no aim until the fit answers (earlyAim false)',
     options: { earlyAim: false },
-  },
-  urgency: {
-    stage: "the urgency gain on the reaching limb's error while a ball is coming",
-    instead: 'the error itself (interceptUrgency 1)',
-    options: { interceptUrgency: 1 },
-  },
-  'reach-gain': {
-    stage: "the loop gain on the reaching limb's error for a still ball",
-    instead: 'the error itself (reachGain 1)',
-    options: { reachGain: 1 },
   },
   'limb-choice': {
     stage: 'the limb-choice rule (height split, reach limit, rest posture, hysteresis)',
