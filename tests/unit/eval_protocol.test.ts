@@ -80,7 +80,9 @@ describe('the ablations', () => {
       expect(ABLATIONS[name].stage.length).toBeGreaterThan(10);
     }
     const all = ablationOptions(ABLATION_NAMES);
-    expect(all).toMatchObject({ limbPerception: 'nets-per-limb', interceptWindow: 0, earlyAim: false, interceptUrgency: 1, reachGain: 1, limbChoice: 'nearest', neckLeadS: 0, neckGain: 1 });
+    expect(all).toEqual({ limbPerception: 'nets-per-limb', interceptWindow: 0, earlyAim: false, limbChoice: 'nearest', neckLeadS: 0, neckGain: 1 });
+    // The urgency and reach gains are off by default, so `all` is the thesis's loop without them.
+    expect([defaults.interceptUrgency, defaults.reachGain]).toEqual([1, 1]);
   });
 
   it('reach a SensorimotorCycle, which refuses a limb choice it does not know', async () => {
