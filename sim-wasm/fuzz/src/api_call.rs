@@ -54,7 +54,7 @@ pub enum Call {
     EyeAnglesToward(String, [f64; 3]),
     RetinalAnglesToward(String, [f64; 3]),
     EndEffector(String),
-    RestEndEffector(String),
+    RestEndEffectors,
     /// A muscle file the loader must refuse (`muscle_file::malformed_file`).
     LoadMalformedMuscles(EditedFile),
     Reset,
@@ -103,7 +103,7 @@ impl Call {
             Call::EyeAnglesToward(eye, p) => pair(sim.eye_angles_toward(eye, *p)),
             Call::RetinalAnglesToward(eye, p) => pair(sim.retinal_angles_toward(eye, *p)),
             Call::EndEffector(limb) => sim.end_effector(limb).map(|p| p.to_vec()),
-            Call::RestEndEffector(limb) => sim.rest_end_effector(limb).map(|p| p.to_vec()),
+            Call::RestEndEffectors => sim.rest_end_effectors().map(|p| p.iter().flatten().copied().collect()),
             Call::LoadMalformedMuscles(file) => none(sim.load_muscles(&file.text)),
             Call::Reset => {
                 sim.reset();
@@ -140,9 +140,9 @@ impl Call {
             Call::SetLimbTarget(..) => &["limb", "target"],
             Call::SetHeadTargetToward(_) | Call::HeadAnglesToward(_) => &["look-at point", "head target"],
             Call::EyeAnglesToward(..) | Call::RetinalAnglesToward(..) => &["eye", "foveation point"],
-            Call::EndEffector(_) | Call::RestEndEffector(_) => &["limb"],
+            Call::EndEffector(_) => &["limb"],
             Call::LoadMalformedMuscles(_) => &["muscle file"],
-            Call::SetCannonPresent(_) | Call::Reset => &[],
+            Call::SetCannonPresent(_) | Call::Reset | Call::RestEndEffectors => &[],
         }
     }
 
@@ -157,7 +157,7 @@ impl Call {
                 | Call::EyeAnglesToward(..)
                 | Call::RetinalAnglesToward(..)
                 | Call::EndEffector(_)
-                | Call::RestEndEffector(_)
+                | Call::RestEndEffectors
         )
     }
 }
@@ -223,7 +223,7 @@ pub fn any_call() -> impl Strategy<Value = Call> {
         (1, (eye(), point(metres())).prop_map(|(e, p)| Call::EyeAnglesToward(e, p)).boxed()),
         (1, (eye(), point(metres())).prop_map(|(e, p)| Call::RetinalAnglesToward(e, p)).boxed()),
         (1, limb().prop_map(Call::EndEffector).boxed()),
-        (1, limb().prop_map(Call::RestEndEffector).boxed()),
+        (1, Just(Call::RestEndEffectors).boxed()),
         (1, malformed_file().prop_map(Call::LoadMalformedMuscles).boxed()),
         (1, Just(Call::Reset).boxed()),
     ];
